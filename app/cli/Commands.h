@@ -1,0 +1,26 @@
+#pragma once
+// Each subcommand lives in its own file and registers itself on the CLI11 app.
+// Exit codes (documented in docs/cli.md and --help): 0 ok, 1 runtime/IO error, 2 usage error,
+// 3 cancelled (SIGINT), 4 finished but some pairs failed (register only).
+#include <CLI/CLI.hpp>
+
+namespace wsi::cli {
+
+enum ExitCode { kOk = 0, kError = 1, kUsage = 2, kCancelled = 3, kPartial = 4 };
+
+void addInfoCommand(CLI::App& app);
+void addSynthCommand(CLI::App& app);
+void addRegisterCommand(CLI::App& app);
+void addEvaluateCommand(CLI::App& app);
+
+// Set by the subcommand callbacks; main returns it.
+int& exitCode();
+
+}  // namespace wsi::cli
+
+#include "core/common/Progress.h"
+
+namespace wsi::cli {
+// Cancelled by SIGINT/SIGTERM; pass Progress(&sink, &cancelToken()) to core.
+CancelToken& cancelToken();
+}  // namespace wsi::cli

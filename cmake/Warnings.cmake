@@ -1,0 +1,11 @@
+# Warnings for the project's own targets only (third-party headers are SYSTEM includes).
+function(wsi_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
+  if(WSI_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(WSI_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()

@@ -1,0 +1,75 @@
+#include "core/common/Json.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/common/Error.h"
+
+namespace wsi {
+
+Json transformToJson(const Transform& t) {
+  Json j = Json::array();
+  for (int r = 0; r < 3; ++r) j.push_back({t(r, 0), t(r, 1), t(r, 2)});
+  return j;
+}
+
+Transform transformFromJson(const Json& j, const std::string& subject) {
+  if (!j.is_array() || j.size() != 3) throw UsageError(subject, "a transform must be a 3x3 array of numbers");
+  Transform t;
+  for (int r = 0; r < 3; ++r) {
+    if (!j[r].is_array() || j[r].size() != 3) throw UsageError(subject, "a transform must be a 3x3 array of numbers");
+    for (int c = 0; c < 3; ++c) {
+      if (!j[r][c].is_number()) throw UsageError(subject, "a transform must be a 3x3 array of numbers");
+      t(r, c) = j[r][c].get<double>();
+      if (!std::isfinite(t(r, c))) throw UsageError(subject, "transform holds a non-finite number");
+    }
+  }
+  return t;
+}
+
+Json rectToJson(const cv::Rect& r) { return {r.x, r.y, r.width, r.height}; }
+
+cv::Rect rectFromJson(const Json& j, const std::string& subject) {
+  if (!j.is_array() || j.size() != 4) throw UsageError(subject, "a box must be [x, y, width, height]");
+  for (const auto& v : j)
+    if (!v.is_number_integer()) throw UsageError(subject, "a box must be [x, y, width, height] in whole pixels");
+  return {j[0].get<int>(), j[1].get<int>(), j[2].get<int>(), j[3].get<int>()};
+}
+
+Json readJsonFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw IoError(path, "cannot open file");
+  try {
+    return Json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw IoError(path, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+  const std::string part = path + ".part";
+  {
+    std::ofstream out(part, std::ios::binary | std::ios::trunc);
+    if (!out) throw IoError(path, "cannot create file");
+    out << text;
+    out.flush();
+    if (!out) {
+      out.close();
+      std::remove(part.c_str());
+      throw IoError(path, "write failed (disk full?)");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(part, path, ec);
+  if (ec) {
+    std::remove(part.c_str());
+    throw IoError(path, "cannot rename into place: " + ec.message());
+  }
+}
+
+void writeJsonFile(const std::string& path, const Json& j) { writeTextFile(path, j.dump(2) + "\n"); }
+
+}  // namespace wsi

@@ -1,0 +1,39 @@
+#pragma once
+// JSON helpers. Parameter structs follow one pattern (see register/RegionalParams.h for an example):
+//   struct FooParams { int a = 3; double b = 0.5;  std::vector<std::string> validate() const; };
+//   NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FooParams, a, b)   // missing keys keep defaults
+// validate() returns human-readable problems ("a: must be >= 1, got 0"); empty means valid.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/common/Transform.h"
+
+namespace wsi {
+
+using Json = nlohmann::json;
+
+// 3x3 matrix as [[r0],[r1],[r2]].
+Json transformToJson(const Transform& t);
+// Throws UsageError(subject) if not a 3x3 array of finite numbers.
+Transform transformFromJson(const Json& j, const std::string& subject);
+
+Json rectToJson(const cv::Rect& r);  // [x, y, w, h]
+cv::Rect rectFromJson(const Json& j, const std::string& subject);
+
+// Reads and parses a JSON file; IoError naming the file on a missing file or a parse error.
+Json readJsonFile(const std::string& path);
+// Writes atomically: "<path>.part" then rename. IoError on failure.
+void writeJsonFile(const std::string& path, const Json& j);
+// Writes any text file atomically (same rule).
+void writeTextFile(const std::string& path, const std::string& text);
+
+// Parses `j` into T (missing keys keep defaults), then runs T::validate(); throws UsageError
+// listing every problem, naming `subject` (the file or option it came from).
+template <class T>
+T paramsFromJson(const Json& j, const std::string& subject);
+
+}  // namespace wsi
+
+#include "core/common/Json.inl"

@@ -1,0 +1,38 @@
+#pragma once
+// Scores registered transforms against the generator's ground truth: Dice of consecutive
+// registered lumen masks inside the ROI and the ROI-centre target registration error (TRE).
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/metrics/Dice.h"
+#include "core/metrics/GroundTruth.h"
+
+namespace wsi {
+
+struct VariantScore {
+  std::string variant;          // "none", "whole-tissue", "regional", "fine", "truth", …
+  std::vector<double> pairDice; // [i] = Dice(section i, section i+1); NaN if both masks empty
+  std::vector<double> tre;      // [i] = ROI-centre TRE of section i in level-0 px
+  MeanStd dice;
+  double treMedian = 0;
+  double treMax = 0;
+};
+
+struct VesselEvaluation {
+  std::string roi;
+  std::string vessel;
+  std::vector<VariantScore> variants;
+};
+
+using NamedTransforms = std::pair<std::string, std::vector<Transform>>;  // per slice, into the ref frame
+
+// `roiBox` is the ROI in level-0 px of section `ref`. Masks are read from the truth folder.
+VesselEvaluation evaluateVessel(const GroundTruth& truth, const std::string& vesselId, const cv::Rect& roiBox, int ref,
+                                const std::vector<NamedTransforms>& variants);
+
+// The vessel whose truth ROI centre (in section `ref`) is nearest to the box centre, or the one
+// named `name` if there is such a vessel id.
+std::string matchVessel(const GroundTruth& truth, const std::string& name, const cv::Rect& box, int ref);
+
+}  // namespace wsi

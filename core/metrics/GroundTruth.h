@@ -1,0 +1,44 @@
+#pragma once
+// The synthetic generator's ground truth (OUT/ground_truth.json, written by core/synth) as read
+// by the evaluator.
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/common/Transform.h"
+
+namespace wsi {
+
+struct TruthVesselSection {
+  std::string id;
+  std::string maskPath;      // absolute
+  cv::Point maskOffset;      // level-0 px of the mask's top-left in the section
+  cv::Point2d roiCenter;     // where the reference ROI centre's tissue lies in this section
+};
+
+struct TruthSection {
+  std::string file;          // absolute path of the slide
+  Transform blockToSection = Transform::Identity();
+  std::vector<TruthVesselSection> vessels;
+  const TruthVesselSection* vessel(const std::string& id) const;
+};
+
+struct TruthVessel {
+  std::string id;
+  cv::Rect roi;  // suggested ROI, level-0 px of section 1
+};
+
+struct GroundTruth {
+  std::string dir;
+  double mpp = 0;
+  std::vector<TruthVessel> vessels;
+  std::vector<TruthSection> sections;
+  // True rigid transform of section i into the frame of section `ref`: B_ref · B_i⁻¹.
+  Transform trueToRef(int i, int ref) const;
+};
+
+// Reads DIR/ground_truth.json; IoError naming the file on a missing or malformed file.
+GroundTruth readGroundTruth(const std::string& dir);
+
+}  // namespace wsi

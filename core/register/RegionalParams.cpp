@@ -1,0 +1,27 @@
+#include "core/register/RegionalParams.h"
+
+#include "core/common/Validate.h"
+
+namespace wsi {
+
+std::vector<std::string> RegionalParams::validate() const {
+  std::vector<std::string> out;
+  check::range(out, "levels", levels, 1, 8);
+  check::range(out, "siftOctaveLayers", siftOctaveLayers, 1, 20);
+  check::range(out, "siftContrastThreshold", siftContrastThreshold, 0.0, 1.0);
+  check::range(out, "siftEdgeThreshold", siftEdgeThreshold, 1.0, 100.0);
+  check::range(out, "siftSigma", siftSigma, 0.1, 10.0);
+  check::range(out, "maxKeypoints", maxKeypoints, 0, 100000);
+  check::range(out, "spatialWeight", spatialWeight, 0.0, 1000.0);
+  check::range(out, "ratioTest", ratioTest, 0.1, 1.0);
+  check::range(out, "maxMatches", maxMatches, 3, 20);
+  check::oneOf(out, "fit", fit, {"rigid", "similarity"});
+  check::oneOf(out, "cost", cost, {"tissue-zssd", "ssd"});
+  check::range(out, "tissueThreshold", tissueThreshold, 1.0, 255.0);
+  check::range(out, "distancePenalty", distancePenalty, 0.0, 10.0);
+  check::range(out, "maxJumpFraction", maxJumpFraction, 0.0, 10.0);
+  check::range(out, "minMatches", minMatches, 3, 20);
+  return out;
+}
+
+}  // namespace wsi

@@ -1,0 +1,40 @@
+#pragma once
+// Parameters of the regional multi-resolution SIFT registration (paper, "Target blood vessel
+// registration"). Also the reference example of the Params pattern (core/common/Json.h).
+#include <string>
+#include <vector>
+
+#include "core/common/Json.h"
+
+namespace wsi {
+
+struct RegionalParams {
+  int levels = 4;                 // r = levels-1 … 0; ROI^r has ROI^0's pixel size, centred at c/2^r
+  int siftOctaveLayers = 10;      // paper: 10 layers per octave
+  double siftContrastThreshold = 0.02;
+  double siftEdgeThreshold = 10.0;
+  double siftSigma = 1.6;
+  int maxKeypoints = 2000;        // strongest keypoints kept per ROI (0 = all)
+  // Spatial coordinates appended to the 128-d descriptor: ROI-local (x, y) in px of the current
+  // level times this weight. OpenCV descriptors have L2 norm ≈ 512 and true matches are typically
+  // 100-250 apart, so a weight of 4 makes a 25 px disagreement with the incoming estimate cost about
+  // as much as a poor descriptor; the published code used weight 2^k on raw coordinates.
+  double spatialWeight = 4.0;
+  double ratioTest = 0.8;         // Lowe's ratio on the extended descriptors
+  int maxMatches = 8;             // best matches kept; C(8,3) = 56 rigid proposals
+  std::string fit = "rigid";      // "rigid" (Kabsch, the design's choice) or "similarity" (published code)
+  // Proposal selection: mean squared difference of z-scored luminance over pixels that are tissue in
+  // both ROIs ("tissue-zssd"), or the paper's plain SSD over the whole ROI ("ssd").
+  std::string cost = "tissue-zssd";
+  double tissueThreshold = 215.0;   // luminance below this is tissue (white lumen/background above)
+  double distancePenalty = 0.002;   // cost added per px (at the level) that a proposal moves the ROI centre
+  double maxJumpFraction = 0.25;    // a level estimate moving the ROI centre more than this × ROI size is rejected
+  int minMatches = 3;
+  std::vector<std::string> validate() const;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegionalParams, levels, siftOctaveLayers, siftContrastThreshold,
+                                                siftEdgeThreshold, siftSigma, maxKeypoints, spatialWeight, ratioTest,
+                                                maxMatches, fit, cost, tissueThreshold, distancePenalty,
+                                                maxJumpFraction, minMatches)
+
+}  // namespace wsi

@@ -1,0 +1,63 @@
+#include "core/register/RegionalSiftAligner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/register/WarpedRegion.h"
+
+namespace wsi {
+
+cv::Rect2d roiAtLevel(const cv::Rect& roi0, int r, cv::Size bounds0) {
+  const double s = std::ldexp(1.0, r);
+  const double cx = roi0.x + roi0.width / 2.0, cy = roi0.y + roi0.height / 2.0;
+  const double x0 = std::max(0.0, cx - roi0.width * s / 2), y0 = std::max(0.0, cy - roi0.height * s / 2);
+  const double x1 = std::min<double>(bounds0.width, cx + roi0.width * s / 2);
+  const double y1 = std::min<double>(bounds0.height, cy + roi0.height * s / 2);
+  return {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
+}
+
+namespace {
+
+// F_r found in level-r ROI-local px -> level-0 reference px: shift by the ROI origin, scale by 2^r.
+Transform roiLocalToLevel0(const Transform& f, const cv::Rect2d& roi, double ds) {
+  const Transform local = levelToLevel0(f, ds);
+  return rigid(0, roi.x, roi.y) * local * rigid(0, -roi.x, -roi.y);
+}
+
+}  // namespace
+
+RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedToRef, const SlideSource& moving,
+                              const Transform& movingToRef, const cv::Rect& roi0, cv::Size refSize0,
+                              const RegionalParams& params, Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  RegionalResult result;
+  result.movingToRef = movingToRef;
+  double confidence = 1.0;
+  for (int r = params.levels - 1; r >= 0; --r) {
+    progress.check();
+    const double ds = std::ldexp(1.0, r);
+    const cv::Rect2d roi = roiAtLevel(roi0, r, refSize0);
+    LevelResult level;
+    level.level = r;
+    if (roi.width < 16 * ds || roi.height < 16 * ds) {
+      level.status = StageStatus::Fallback;
+      level.message = "ROI outside the reference image or too small";
+    } else {
+      const cv::Mat f = renderWarped(fixed, fixedToRef, ds, roi);
+      const cv::Mat m = renderWarped(moving, result.movingToRef, ds, roi);
+      level = alignRoiLevel(f, m, params, progress);
+      level.level = r;
+      // F* = F0 · F1 · … · Fk: each finer level's estimate is applied after the coarser ones.
+      result.movingToRef = compose(roiLocalToLevel0(level.estimate, roi, ds), result.movingToRef);
+    }
+    if (level.status != StageStatus::Ok) result.status = StageStatus::Fallback;
+    confidence = std::min(confidence, level.status == StageStatus::Ok ? std::max(level.agreement, 0.05) : 0.0);
+    result.levels.push_back(level);
+  }
+  result.confidence = confidence;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace wsi

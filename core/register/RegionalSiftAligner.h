@@ -1,0 +1,55 @@
+#pragma once
+// Stage 3: regional registration of one ROI between two slices, multi-resolution, by SIFT matches
+// with appended spatial coordinates, 56 rigid proposals from triples, selection by a cost inside
+// the ROI, composition F* = F0 · F1 · … · Fk.
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/common/Progress.h"
+#include "core/common/Status.h"
+#include "core/common/Transform.h"
+#include "core/io/SlideSource.h"
+#include "core/register/RegionalParams.h"
+
+namespace wsi {
+
+struct LevelResult {
+  int level = 0;
+  int keypointsFixed = 0, keypointsMoving = 0;
+  int matches = 0;
+  int proposals = 0;
+  int chosen = -1;           // index of the chosen proposal; -1 = the incoming estimate was kept
+  double costBefore = 0;     // cost of the incoming estimate (identity at this level)
+  double costAfter = 0;      // cost of the chosen one (<= costBefore)
+  double agreement = 0;      // fraction of proposals that agree with the chosen one within 2 px
+  Transform estimate = Transform::Identity();  // F_r in level-r ROI-local px (moving -> fixed)
+  StageStatus status = StageStatus::Ok;
+  std::string message;
+};
+
+// One level: `fixed` and `moving` are RGB images of the same ROI, the moving one already warped by
+// the incoming estimate. Returns F_r in their pixel frame.
+LevelResult alignRoiLevel(const cv::Mat& fixedRgb, const cv::Mat& movingRgb, const RegionalParams& params,
+                          Progress& progress);
+
+struct RegionalResult {
+  Transform movingToRef = Transform::Identity();  // level 0, moving slice -> reference frame
+  std::vector<LevelResult> levels;                 // coarsest first
+  StageStatus status = StageStatus::Ok;            // Fallback if any level fell back
+  double confidence = 0;
+  double seconds = 0;
+};
+
+// ROI^r for level r: centre of `roi0` and the same pixel size at level r (so 2^r × the level-0
+// size in level-0 px), clipped to `bounds0` (the reference slice's level-0 extent).
+cv::Rect2d roiAtLevel(const cv::Rect& roi0, int r, cv::Size bounds0);
+
+// All levels for one pair. `fixedToRef` places the fixed slice (already registered) in the
+// reference frame; `movingToRef` is the incoming estimate for the moving slice (whole-tissue).
+RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedToRef, const SlideSource& moving,
+                              const Transform& movingToRef, const cv::Rect& roi0, cv::Size refSize0,
+                              const RegionalParams& params, Progress& progress);
+
+}  // namespace wsi

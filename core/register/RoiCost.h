@@ -1,0 +1,40 @@
+#pragma once
+// The cost that picks one of the rigid proposals inside an ROI (paper: SSD; here by default the
+// mean squared difference of z-scored luminance over pixels that are tissue in both ROIs, plus a
+// small penalty on how far the proposal moves the ROI centre — see DESIGN.md, measured lessons).
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/common/Progress.h"
+#include "core/common/Transform.h"
+#include "core/register/RegionalParams.h"
+
+namespace wsi {
+
+struct Selection {
+  int index = -1;          // best proposal, -1 = identity (the incoming estimate) is best
+  double cost = 0;
+  double agreement = 0;    // fraction of proposals within 2 px of the chosen one at the ROI centre
+  bool rejectedJump = false;
+};
+
+class RoiCost {
+ public:
+  // Grey 8-bit images of the same size: fixed ROI and moving ROI (warped by the incoming estimate).
+  RoiCost(const cv::Mat& fixedGrey8, const cv::Mat& movingGrey8, const RegionalParams& params);
+
+  // Cost of warping the moving ROI by `t` (ROI-local px, moving -> fixed). +inf when the tissue
+  // overlap is below 10 % of the ROI.
+  double evaluate(const Transform& t) const;
+  // Best of identity and `proposals`, never worse than identity by this cost.
+  Selection select(const std::vector<Transform>& proposals, Progress& progress) const;
+
+ private:
+  double centreShift(const Transform& t) const;
+  cv::Mat m_fixed, m_moving;    // CV_32F
+  cv::Mat m_fixedTissue;        // CV_8U
+  const RegionalParams& m_params;
+};
+
+}  // namespace wsi

@@ -1,0 +1,127 @@
+// One level of the regional registration: SIFT with spatial coordinates, best matches, rigid
+// proposals from triples, selection by the ROI cost. (alignRoiLevel in RegionalSiftAligner.h)
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/register/RegionalSiftAligner.h"
+#include "core/register/RigidFit.h"
+#include "core/register/RoiCost.h"
+#include "core/register/WarpedRegion.h"
+
+namespace wsi {
+namespace {
+
+struct Features {
+  std::vector<cv::KeyPoint> keypoints;
+  cv::Mat descriptors;  // CV_32F, 128 + 2 columns (spatial coordinates appended)
+};
+
+Features detect(const cv::Mat& grey8, const RegionalParams& p) {
+  Features f;
+  auto sift = cv::SIFT::create(p.maxKeypoints, p.siftOctaveLayers, p.siftContrastThreshold, p.siftEdgeThreshold,
+                               p.siftSigma);
+  cv::Mat desc;
+  sift->detectAndCompute(grey8, cv::noArray(), f.keypoints, desc);
+  if (desc.empty()) return f;
+  f.descriptors.create(desc.rows, desc.cols + 2, CV_32F);
+  desc.copyTo(f.descriptors.colRange(0, desc.cols));
+  for (int i = 0; i < desc.rows; ++i) {
+    f.descriptors.at<float>(i, desc.cols) = float(p.spatialWeight * f.keypoints[i].pt.x);
+    f.descriptors.at<float>(i, desc.cols + 1) = float(p.spatialWeight * f.keypoints[i].pt.y);
+  }
+  return f;
+}
+
+struct Match {
+  cv::Point2d fixed, moving;
+  float distance;
+};
+
+// Ratio-tested nearest neighbours moving -> fixed on the extended descriptors; each fixed and
+// moving keypoint used at most once; sorted by distance, at most maxMatches.
+std::vector<Match> bestMatches(const Features& fixed, const Features& moving, const RegionalParams& p) {
+  std::vector<Match> out;
+  if (fixed.descriptors.rows < 2 || moving.descriptors.rows < 1) return out;
+  cv::BFMatcher matcher(cv::NORM_L2);
+  std::vector<std::vector<cv::DMatch>> knn;
+  matcher.knnMatch(moving.descriptors, fixed.descriptors, knn, 2);
+  std::vector<cv::DMatch> good;
+  for (const auto& m : knn)
+    if (m.size() == 2 && m[0].distance < p.ratioTest * m[1].distance) good.push_back(m[0]);
+  std::sort(good.begin(), good.end(), [](const auto& a, const auto& b) { return a.distance < b.distance; });
+  std::vector<char> usedFixed(fixed.keypoints.size(), 0);
+  for (const auto& m : good) {
+    if (usedFixed[m.trainIdx]) continue;
+    const cv::Point2d pf = fixed.keypoints[m.trainIdx].pt, pm = moving.keypoints[m.queryIdx].pt;
+    const bool duplicate = std::any_of(out.begin(), out.end(), [&](const Match& o) {
+      return cv::norm(o.fixed - pf) < 1.0 || cv::norm(o.moving - pm) < 1.0;
+    });
+    if (duplicate) continue;
+    usedFixed[m.trainIdx] = 1;
+    out.push_back({pf, pm, m.distance});
+    if (int(out.size()) >= p.maxMatches) break;
+  }
+  return out;
+}
+
+std::vector<Transform> proposalsFrom(const std::vector<Match>& matches, const RegionalParams& p) {
+  std::vector<Transform> out;
+  const bool withScale = p.fit == "similarity";
+  for (const auto& t : allTriples(int(matches.size()))) {
+    std::vector<cv::Point2d> from, to;
+    for (int i : t) from.push_back(matches[i].moving), to.push_back(matches[i].fixed);
+    if (auto fit = fitRigid(from, to, withScale)) out.push_back(*fit);
+  }
+  return out;
+}
+
+cv::Mat toGrey8(const cv::Mat& rgb) {
+  cv::Mat g;
+  cv::cvtColor(rgb, g, cv::COLOR_RGB2GRAY);
+  return g;
+}
+
+}  // namespace
+
+LevelResult alignRoiLevel(const cv::Mat& fixedRgb, const cv::Mat& movingRgb, const RegionalParams& params,
+                          Progress& progress) {
+  LevelResult r;
+  const cv::Mat fixedGrey = toGrey8(fixedRgb), movingGrey = toGrey8(movingRgb);
+  Features ff, fm;
+  cv::parallel_for_(cv::Range(0, 2), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end; ++i) (i == 0 ? ff : fm) = detect(i == 0 ? fixedGrey : movingGrey, params);
+  });
+  progress.check();
+  r.keypointsFixed = int(ff.keypoints.size());
+  r.keypointsMoving = int(fm.keypoints.size());
+  const std::vector<Match> matches = bestMatches(ff, fm, params);
+  r.matches = int(matches.size());
+
+  const RoiCost cost(fixedGrey, movingGrey, params);
+  r.costBefore = r.costAfter = cost.evaluate(Transform::Identity());
+  if (r.matches < params.minMatches) {
+    r.status = StageStatus::Fallback;
+    r.message = "too few matches (" + std::to_string(r.matches) + ")";
+    return r;
+  }
+  const std::vector<Transform> proposals = proposalsFrom(matches, params);
+  r.proposals = int(proposals.size());
+  const Selection sel = cost.select(proposals, progress);
+  r.agreement = sel.agreement;
+  if (sel.index >= 0) {
+    r.chosen = sel.index;
+    r.costAfter = sel.cost;
+    r.estimate = proposals[sel.index];
+  }
+  if (sel.rejectedJump) {
+    r.status = StageStatus::Fallback;
+    r.message = "best proposal jumped too far; incoming estimate kept";
+  }
+  return r;
+}
+
+}  // namespace wsi

@@ -1,0 +1,164 @@
+#include "core/register/StackRegistrar.h"
+
+#include <chrono>
+
+#include "core/common/Error.h"
+#include "core/common/Validate.h"
+#include "core/io/SlideFactory.h"
+#include "core/register/FineStage.h"
+
+namespace wsi {
+
+std::vector<std::string> RegistrationParams::validate() const {
+  std::vector<std::string> out;
+  check::range(out, "reference", reference, 0, 1 << 20);
+  check::nested(out, "wholeTissue", wholeTissue.validate());
+  check::nested(out, "regional", regional.validate());
+  check::nested(out, "fine", fine.validate());
+  return out;
+}
+
+namespace {
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A slice opened and prepared for whole-tissue work. Only the two slices of the current pair are
+// held, so memory does not grow with the stack.
+struct Loaded {
+  int index = -1;
+  SlidePtr slide;
+  PreparedSlice prepared;
+};
+
+Loaded load(const StackRegistration& out, int index, const RegistrationParams& params, Progress& progress) {
+  Loaded l;
+  l.index = index;
+  l.slide = openSlide(out.files[index]);
+  l.prepared = prepareSlice(*l.slide, params.wholeTissue, progress);
+  return l;
+}
+
+StageStatus worst(StageStatus a, StageStatus b) { return int(a) >= int(b) ? a : b; }
+
+class Chain {
+ public:
+  Chain(StackRegistration& out, const RegistrationParams& params, Progress& progress)
+      : m_out(out), m_params(params), m_progress(progress) {}
+
+  // Registers slices reference+step, reference+2·step, … each onto the last readable one.
+  void run(const Loaded& reference, int step) {
+    Loaded fixed = reference;
+    const int n = int(m_out.files.size());
+    for (int i = reference.index + step; i >= 0 && i < n; i += step) {
+      m_progress.report("register", m_pairsDone++, n - 1, "slice " + std::to_string(i + 1) + " of " + std::to_string(n));
+      PairReport pair;
+      pair.fixed = fixed.index;
+      pair.moving = i;
+      const auto t0 = std::chrono::steady_clock::now();
+      Loaded moving;
+      try {
+        moving = load(m_out, i, m_params, m_progress);
+        m_out.sizes0[i] = moving.slide->levelSize(0);
+      } catch (const IoError& e) {
+        failSlice(pair, e.what());
+        continue;
+      }
+      pair.prepareSeconds = since(t0);
+      registerPair(fixed, moving, pair);
+      m_out.pairs.push_back(std::move(pair));
+      fixed = std::move(moving);
+    }
+  }
+
+ private:
+  void failSlice(PairReport& pair, const std::string& why) {
+    const int i = pair.moving, f = pair.fixed;
+    m_out.sliceStatus[i] = StageStatus::Failed;
+    m_out.wholeToRef[i] = m_out.wholeToRef[f];
+    for (size_t r = 0; r < m_out.rois.size(); ++r)
+      m_out.regionalToRef[r][i] = m_out.finalToRef[r][i] = m_out.finalToRef[r][f];
+    pair.status = StageStatus::Failed;
+    pair.message = why;
+    m_out.pairs.push_back(std::move(pair));
+  }
+
+  void registerPair(const Loaded& fixed, const Loaded& moving, PairReport& pair) {
+    const int f = fixed.index, m = moving.index;
+    pair.whole = alignWholeTissue(fixed.prepared, moving.prepared, m_params.wholeTissue, m_progress);
+    // A failed whole-tissue search keeps the fixed slice's placement (identity between them), flagged.
+    const Transform w = pair.whole.status == StageStatus::Failed ? Transform::Identity() : pair.whole.movingToFixed;
+    pair.status = pair.whole.status == StageStatus::Failed ? StageStatus::Fallback : pair.whole.status;
+    m_out.wholeToRef[m] = compose(m_out.wholeToRef[f], w);
+    const cv::Size refSize = m_out.sizes0[m_out.reference];
+    for (size_t r = 0; r < m_out.rois.size(); ++r) {
+      const Transform incoming = compose(m_out.finalToRef[r][f], w);
+      Transform regional = incoming;
+      if (m_params.regionalEnabled) {
+        pair.regional.push_back(registerRegion(*fixed.slide, m_out.finalToRef[r][f], *moving.slide, incoming,
+                                               m_out.rois[r].box0, refSize, m_params.regional, m_progress));
+        regional = pair.regional.back().movingToRef;
+        pair.status = worst(pair.status, pair.regional.back().status);
+      }
+      m_out.regionalToRef[r][m] = regional;
+      pair.fine.push_back(runFineStage(*fixed.slide, m_out.finalToRef[r][f], *moving.slide, regional,
+                                       m_out.rois[r].box0, m_params.fine, m_progress));
+      m_out.finalToRef[r][m] = pair.fine.back().status == StageStatus::Ok
+                                   ? compose(fineToLevel0(pair.fine.back(), m_out.rois[r].box0), regional)
+                                   : regional;
+    }
+  }
+
+  StackRegistration& m_out;
+  const RegistrationParams& m_params;
+  Progress& m_progress;
+  int m_pairsDone = 0;
+};
+
+void checkInputs(const std::vector<std::string>& files, const std::vector<RoiSpec>& rois,
+                 const RegistrationParams& params, cv::Size refSize) {
+  for (const auto& roi : rois) {
+    const cv::Rect clipped = roi.box0 & cv::Rect(cv::Point(0, 0), refSize);
+    if (roi.box0.width <= 0 || roi.box0.height <= 0)
+      throw UsageError("ROI " + roi.name, "the box has zero area");
+    if (clipped.area() < roi.box0.area())
+      throw UsageError("ROI " + roi.name, "the box lies (partly) outside the reference slice " +
+                                              files[params.reference] + " (" + std::to_string(refSize.width) + " x " +
+                                              std::to_string(refSize.height) + " px)");
+  }
+}
+
+}  // namespace
+
+StackRegistration registerStack(const std::vector<std::string>& files, const std::vector<RoiSpec>& rois,
+                                const RegistrationParams& params, Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (files.empty()) throw UsageError("stack", "no slices to register");
+  if (const auto problems = params.validate(); !problems.empty()) throw UsageError("parameters", problems.front());
+  if (params.reference >= int(files.size()))
+    throw UsageError("reference", "slice " + std::to_string(params.reference) + " does not exist (stack has " +
+                                      std::to_string(files.size()) + ")");
+  StackRegistration out;
+  out.reference = params.reference;
+  out.files = files;
+  out.rois = rois;
+  const size_t n = files.size();
+  out.sizes0.assign(n, cv::Size());
+  out.wholeToRef.assign(n, Transform::Identity());
+  out.regionalToRef.assign(rois.size(), std::vector<Transform>(n, Transform::Identity()));
+  out.finalToRef = out.regionalToRef;
+  out.sliceStatus.assign(n, StageStatus::Ok);
+
+  const Loaded reference = load(out, params.reference, params, progress);  // IoError propagates
+  out.sizes0[params.reference] = reference.slide->levelSize(0);
+  checkInputs(files, rois, params, out.sizes0[params.reference]);
+  Chain chain(out, params, progress);
+  chain.run(reference, +1);
+  chain.run(reference, -1);
+  progress.report("register", int(n) - 1, int(n) - 1, "done");
+  out.seconds = since(t0);
+  return out;
+}
+
+}  // namespace wsi

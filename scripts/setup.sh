@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages WSIStack needs to build, test and run. Idempotent: when every
+# package is present it only checks (dpkg-query) and returns in well under a second.
+set -euo pipefail
+
+PACKAGES=(
+  cmake ninja-build g++ pkg-config file
+  libopencv-dev libopenslide-dev libeigen3-dev libtiff-dev
+  nlohmann-json3-dev libcli11-dev libgtest-dev
+  qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
+  qt6-charts-dev libqt6opengl6-dev qt6-svg-dev
+  libvtk9-dev libgl1-mesa-dri
+  xvfb xauth
+)
+# Extra tools for the benchmark (elastix is the paper's baseline).
+if [[ "${WSI_SETUP_BENCH:-0}" == 1 ]]; then PACKAGES+=(elastix); fi
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+echo "setup: installing ${#missing[@]} missing package(s): ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
