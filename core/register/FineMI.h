@@ -1,0 +1,59 @@
+#pragma once
+// Pipeline step 5 (optional): fine affine registration inside the ROI by Mattes mutual information,
+// optimised by stochastic gradient descent over randomly sampled pixels — the Moles Lopez et al.
+// method the paper used, which runs elastix (AdvancedMattesMutualInformation, RandomCoordinate
+// sampler, StandardGradientDescent / ASGD with a maximum step length). No library available here
+// (OpenCV, Eigen) provides MI registration, and ITK/elastix is not a dependency, so it is written
+// here with OpenCV for the images and Eigen for the parameters.
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/common/Json.h"
+#include "core/common/Progress.h"
+#include "core/common/Status.h"
+#include "core/common/Transform.h"
+
+namespace wsi {
+
+struct FineParams {
+  bool enabled = false;        // the stage is optional; registerFineMI returns Skipped when false
+  int samples = 8000;          // N_s: random coordinates drawn anew every iteration
+  int iterations = 2000;       // N_i: per pyramid level (elastix semantics)
+  double maxStepLength = 1.0;  // px of the full-resolution ROI: the largest displacement of any ROI
+                               // point in one iteration (the paper tried 1, 5, 10, 20)
+  int histogramBins = 32;      // joint histogram bins (Parzen windows: box for fixed, cubic B-spline for moving)
+  int pyramidLevels = 2;       // 1 = full resolution only; each coarser level halves the ROI
+  double stepA = 20.0;         // gain a/(A + k + 1)^alpha: A (elastix SP_A)
+  double stepAlpha = 1.0;      // alpha (elastix SP_alpha)
+  int guardSamples = 50000;    // fixed sample on which MI before/after are compared
+  unsigned seed = 1;           // the run is deterministic for a seed
+  std::vector<std::string> validate() const;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FineParams, enabled, samples, iterations, maxStepLength, histogramBins,
+                                                pyramidLevels, stepA, stepAlpha, guardSamples, seed)
+
+struct FineInput {
+  // Luminance, CV_8U or CV_32F, same size: the ROI of the fixed slice and the ROI of the moving slice
+  // already warped by the incoming (regional) estimate, both in the same ROI-local pixel frame.
+  cv::Mat fixedGrey, movingGrey;
+  cv::Mat fixedMask;  // optional CV_8U, same size: sample only where non-zero (tissue)
+};
+
+struct FineResult {
+  // 3x3 affine in ROI-local px: maps a point of the warped-moving ROI to the fixed ROI. Identity
+  // unless the optimum beats identity by MI on the guard sample.
+  Transform movingToFixed = Transform::Identity();
+  double miBefore = 0, miAfter = 0;  // MI (nats) at identity and at the result, on the guard sample
+  int iterations = 0;                // iterations run, summed over levels
+  StageStatus status = StageStatus::Skipped;
+  std::string message;
+  double seconds = 0;
+};
+
+// Throws UsageError on misuse (empty or mismatched images, bad types, invalid params); algorithmic
+// failure (flat image, empty mask, samples leaving the moving ROI, no gain) is a Fallback result.
+FineResult registerFineMI(const FineInput& input, const FineParams& params, Progress& progress);
+
+}  // namespace wsi
