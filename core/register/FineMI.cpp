@@ -92,7 +92,7 @@ double calibrateGain(MattesMI& metric, const Vec6& p, const AffineFrame& frame, 
 }
 
 // Stochastic gradient ascent of MI with gain a/(A + k + 1)^alpha, new samples every iteration, and
-// every step's displacement bounded by the maximum step length.
+// every step's displacement bounded by maxStepLength * ((A + 1)/(A + k + 1))^alpha <= maxStepLength.
 LevelRun optimiseLevel(const MiLevel& level, const FineParams& params, const AffineFrame& frame, Vec6& p, Rng& rng,
                        Progress& progress, int levelIndex) {
   LevelRun run;
@@ -107,9 +107,12 @@ LevelRun optimiseLevel(const MiLevel& level, const FineParams& params, const Aff
     metric.draw(params.samples, rng, samples);
     const fine::MiValue v = metric.evaluate(samples, p, frame, true);
     if (v.valid < minValid) return {k, false, "too many samples map outside the moving ROI"};
-    Vec6 step = a / std::pow(params.stepA + k + 1, params.stepAlpha) * v.gradient;
-    const double d = frame.maxDisplacement(step);
-    if (d > params.maxStepLength) step *= params.maxStepLength / d;
+    const double decay = std::pow((params.stepA + 1) / (params.stepA + k + 1), params.stepAlpha);
+    Vec6 step = a * decay / std::pow(params.stepA + 1, params.stepAlpha) * v.gradient;
+    // The bound decays with the gain: the MI gradient is often steeper near the optimum than where
+    // the gain was calibrated, and a fixed bound would then keep every late step at full length.
+    const double bound = params.maxStepLength * decay, d = frame.maxDisplacement(step);
+    if (d > bound) step *= bound / d;
     if (!step.allFinite()) return {k, false, "non-finite step"};
     p += step;
     run.iterations = k + 1;
@@ -171,8 +174,10 @@ FineResult registerFineMI(const FineInput& input, const FineParams& params, Prog
   result.miBefore = guard.evaluate(guardSamples, Vec6::Zero(), frame, false).mi;
   result.miAfter = guard.evaluate(guardSamples, p, frame, false).mi;
   const Transform fixedToMoving = frame.fixedToMoving(p);
+  if (fixedToMoving.allFinite()) result.optimum = fixedToMoving.inverse();
   if (!(result.miAfter >= result.miBefore) || !fixedToMoving.allFinite())
-    return finish(fallback(result, "MI did not improve on the incoming estimate"));
+    return finish(fallback(result, "MI did not improve on the incoming estimate (optimum within " +
+                                       std::to_string(frame.maxDisplacement(p)) + " px of it)"));
   result.movingToFixed = fixedToMoving.inverse();
   result.status = StageStatus::Ok;
   return finish(result);

@@ -24,7 +24,8 @@ struct FineParams {
   double maxStepLength = 1.0;  // px of the full-resolution ROI: the largest displacement of any ROI
                                // point in one iteration (the paper tried 1, 5, 10, 20)
   int histogramBins = 32;      // joint histogram bins (Parzen windows: box for fixed, cubic B-spline for moving)
-  int pyramidLevels = 2;       // 1 = full resolution only; each coarser level halves the ROI
+  int pyramidLevels = 1;       // 1 = full resolution only; each coarser level halves the ROI and
+                               // runs `iterations` more (the input is already close: 1 is enough)
   double stepA = 20.0;         // gain a/(A + k + 1)^alpha: A (elastix SP_A)
   double stepAlpha = 1.0;      // alpha (elastix SP_alpha)
   int guardSamples = 50000;    // fixed sample on which MI before/after are compared
@@ -45,6 +46,7 @@ struct FineResult {
   // 3x3 affine in ROI-local px: maps a point of the warped-moving ROI to the fixed ROI. Identity
   // unless the optimum beats identity by MI on the guard sample.
   Transform movingToFixed = Transform::Identity();
+  Transform optimum = Transform::Identity();  // the optimiser's own estimate, even when the guard rejected it
   double miBefore = 0, miAfter = 0;  // MI (nats) at identity and at the result, on the guard sample
   int iterations = 0;                // iterations run, summed over levels
   StageStatus status = StageStatus::Skipped;

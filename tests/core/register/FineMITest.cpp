@@ -67,6 +67,7 @@ FineParams testParams() {
   p.enabled = true;
   p.samples = 4000;
   p.iterations = 300;
+  p.pyramidLevels = 2;  // covers the pyramid; the default is 1
   return p;
 }
 
@@ -105,25 +106,32 @@ TEST(FineMI, RecoversAffineUnderGamma) {
 TEST(FineMI, IdentityStaysNearIdentity) {
   const cv::Mat fixed = texture(kSize, 3);
   const FineResult r = registerFineMI({fixed, 255 - fixed, {}}, testParams(), Progress::none());
-  const double err = rmsError(r.movingToFixed, Transform::Identity(), cv::Rect(0, 0, kSize, kSize));
-  std::printf("identity: RMS %.3f px, status %s\n", err, toString(r.status));
-  EXPECT_LT(err, 0.3);
+  const cv::Rect all(0, 0, kSize, kSize);
+  const double optimum = rmsError(r.optimum, Transform::Identity(), all);
+  const double result = rmsError(r.movingToFixed, Transform::Identity(), all);
+  std::printf("identity: optimiser RMS %.3f px, result RMS %.3f px, status %s\n", optimum, result, toString(r.status));
+  EXPECT_LT(optimum, 0.2);  // the optimiser itself, before the guard
+  EXPECT_LT(result, 0.2);
 }
 
 TEST(FineMI, MaskRestrictsSampling) {
-  // Left half: the known affine. Right half of the moving ROI: unrelated texture.
+  // Left half: the known affine. Right half of the moving ROI: the fixed texture, not moved.
   const cv::Mat fixed = texture(kSize, 5);
   const Transform w = knownAffine(kSize);
   cv::Mat moving = warpForward(fixed, w);
-  texture(kSize, 99).colRange(kSize / 2, kSize).copyTo(moving.colRange(kSize / 2, kSize));
+  fixed.colRange(kSize / 2, kSize).copyTo(moving.colRange(kSize / 2, kSize));
   cv::Mat mask = cv::Mat::zeros(kSize, kSize, CV_8U);
   mask.colRange(0, kSize / 2 - 20).setTo(255);  // fixed points whose moving match stays in the left half
-  const FineResult r = registerFineMI({fixed, moving, mask}, testParams(), Progress::none());
   // Judge on the moving left half, whose content comes from the masked fixed region.
-  const double after = rmsError(r.movingToFixed, w.inverse(), cv::Rect(0, 0, kSize / 2 - 24, kSize));
-  std::printf("mask: RMS after %.3f px\n", after);
-  EXPECT_EQ(r.status, StageStatus::Ok) << r.message;
-  EXPECT_LT(after, 0.7);
+  const cv::Rect left(0, 0, kSize / 2 - 24, kSize);
+  const FineResult masked = registerFineMI({fixed, moving, mask}, testParams(), Progress::none());
+  const FineResult unmasked = registerFineMI({fixed, moving, {}}, testParams(), Progress::none());
+  const double withMask = rmsError(masked.movingToFixed, w.inverse(), left);
+  const double without = rmsError(unmasked.movingToFixed, w.inverse(), left);
+  std::printf("mask: RMS on the left half %.3f px with the mask, %.3f px without\n", withMask, without);
+  EXPECT_EQ(masked.status, StageStatus::Ok) << masked.message;
+  EXPECT_LT(withMask, 0.7);
+  EXPECT_GT(without, 1.0);  // the unmoved right half pulls the unmasked estimate away
 }
 
 TEST(FineMI, DeterministicForASeed) {
