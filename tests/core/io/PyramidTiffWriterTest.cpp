@@ -1,0 +1,128 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/Error.h"
+#include "core/io/ImageSource.h"
+#include "core/io/PyramidTiffWriter.h"
+#include "core/io/SlideFactory.h"
+#include "tests/core/io/IoTestUtil.h"
+
+namespace wsi {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(PyramidTiffWriter, OpenSlideReadsBackLevelsPixelsAndMpp) {
+  const std::string dir = test::scratchDir("pyramid_readback");
+  const std::string path = dir + "/p.tif";
+  const cv::Mat img = test::patternImage(1500, 1100);
+  PyramidTiffWriter::Options opt;
+  opt.mpp = 0.5;
+  opt.description = "WSIStack test pyramid";
+  writePyramidTiff(path, img, opt);
+  EXPECT_FALSE(fs::exists(path + ".part"));
+
+  const SlidePtr s = openSlide(path);
+  EXPECT_EQ(s->vendor(), "generic-tiff");
+  ASSERT_EQ(s->levelCount(), 4);  // 1500x1100, 750x550, 375x275, 188x138
+  EXPECT_EQ(s->levelSize(0), cv::Size(1500, 1100));
+  EXPECT_EQ(s->levelSize(1), cv::Size(750, 550));
+  EXPECT_EQ(s->levelSize(2), cv::Size(375, 275));
+  EXPECT_EQ(s->levelSize(3), cv::Size(188, 138));
+  ASSERT_TRUE(s->mppX().has_value());
+  EXPECT_NEAR(*s->mppX(), 0.5, 1e-3);
+  EXPECT_NEAR(*s->mppY(), 0.5, 1e-3);
+
+  const cv::Rect r0(300, 200, 700, 600);
+  EXPECT_LT(test::meanAbsDiff(s->readRegion(0, r0), img(r0)), 4.0);
+  cv::Mat quarter;
+  cv::resize(img, quarter, cv::Size(375, 275), 0, 0, cv::INTER_AREA);
+  const cv::Rect r2(20, 30, 300, 200);
+  EXPECT_LT(test::meanAbsDiff(s->readRegion(2, r2), quarter(r2)), 4.0);
+}
+
+TEST(PyramidTiffWriter, BackendsAgreeOnPngAndTiledTiff) {
+  const std::string dir = test::scratchDir("backends_agree");
+  const cv::Mat img = test::patternImage(900, 700);
+  cv::Mat bgr;
+  cv::cvtColor(img, bgr, cv::COLOR_RGB2BGR);
+  ASSERT_TRUE(cv::imwrite(dir + "/a.png", bgr));
+  writePyramidTiff(dir + "/a.tif", img, {});
+  const SlidePtr png = openSlide(dir + "/a.png");
+  const SlidePtr tif = openSlide(dir + "/a.tif");
+  EXPECT_EQ(png->vendor(), "image");
+  EXPECT_EQ(tif->vendor(), "generic-tiff");
+  EXPECT_FALSE(tif->mppX().has_value());
+  const cv::Rect r(123, 77, 400, 300);
+  EXPECT_EQ(png->readRegion(0, r).size(), r.size());
+  EXPECT_LT(test::meanAbsDiff(png->readRegion(0, r), tif->readRegion(0, r)), 4.0);
+  EXPECT_LT(test::meanAbsDiff(png->readRegionAt(2.5, r), tif->readRegionAt(2.5, r)), 4.0);
+}
+
+TEST(PyramidTiffWriter, PartialFileRemovedWithoutFinish) {
+  const std::string dir = test::scratchDir("partial");
+  const std::string path = dir + "/x.tif";
+  {
+    PyramidTiffWriter w(path, 600, 600, {});
+    w.writeBand(test::patternImage(600, w.bandHeight()));
+    EXPECT_TRUE(fs::exists(path + ".part"));
+  }
+  EXPECT_FALSE(fs::exists(path + ".part"));
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_TRUE(fs::is_empty(dir));  // temporaries gone too
+}
+
+TEST(PyramidTiffWriter, RejectsWrongBands) {
+  const std::string dir = test::scratchDir("wrongband");
+  PyramidTiffWriter w(dir + "/x.tif", 300, 300, {});
+  EXPECT_THROW(w.writeBand(cv::Mat(256, 299, CV_8UC3)), UsageError);
+  EXPECT_THROW(w.finish(), UsageError);  // rows missing
+}
+
+// Manual benchmark: ./wsistack_core_tests --gtest_also_run_disabled_tests
+//   --gtest_filter='*DISABLED_Bench*'  (env WSI_BENCH_SIDE, default 40000)
+TEST(PyramidTiffWriter, DISABLED_BenchWriteAndRead) {
+  const int side = std::getenv("WSI_BENCH_SIDE") ? std::atoi(std::getenv("WSI_BENCH_SIDE")) : 40000;
+  const std::string path = std::string(WSI_TEST_TMP_DIR) + "/io_bench_" + std::to_string(side) + ".tif";
+  const auto t0 = std::chrono::steady_clock::now();
+  {
+    PyramidTiffWriter w(path, side, side, {});
+    const cv::Mat tilePattern = test::patternImage(1024, w.bandHeight());
+    cv::Mat band(w.bandHeight(), side, CV_8UC3);
+    for (int x = 0; x < side; x += 1024) {
+      const int cw = std::min(1024, side - x);
+      tilePattern(cv::Rect(0, 0, cw, w.bandHeight())).copyTo(band(cv::Rect(x, 0, cw, w.bandHeight())));
+    }
+    for (int y = 0; y < side; y += w.bandHeight()) {
+      const int rows = std::min(w.bandHeight(), side - y);
+      w.writeBand(band.rowRange(0, rows));
+    }
+    w.finish();
+  }
+  const double writeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const SlidePtr s = openSlide(path);
+  cv::RNG rng(1);
+  std::vector<double> ms;
+  for (int i = 0; i < 100; ++i) {
+    const cv::Rect r(rng.uniform(0, side - 512), rng.uniform(0, side - 512), 512, 512);
+    const auto a = std::chrono::steady_clock::now();
+    const cv::Mat m = s->readRegion(0, r);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
+    ASSERT_EQ(m.size(), r.size());
+  }
+  std::sort(ms.begin(), ms.end());
+  std::printf("write %dx%d: %.1f s, file %.0f MB, levels %d; read 512x512 level 0: median %.2f ms\n", side, side,
+              writeS, double(fs::file_size(path)) / 1e6, s->levelCount(), ms[50]);
+  fs::remove(path);
+}
+
+}  // namespace
+}  // namespace wsi
