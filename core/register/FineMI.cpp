@@ -51,6 +51,8 @@ void checkInput(const FineInput& in) {
     throw UsageError("fine registration", "the fixed mask must be CV_8U of the ROI's size");
   if (in.fixedGrey.cols < 16 || in.fixedGrey.rows < 16)
     throw UsageError("fine registration", "ROI smaller than 16x16 px");
+  if (in.fixedGrey.cols > 65535 || in.fixedGrey.rows > 65535)
+    throw UsageError("fine registration", "ROI larger than 65535 px on a side");
 }
 
 // Level 0 gets elastix's finest-level smoothing (sigma 0.5 px); each coarser level is a pyrDown.

@@ -109,7 +109,7 @@ MiLevel makeLevel(const cv::Mat& fixed, const cv::Mat& moving, const cv::Mat& ma
   for (int y = 0; y < fixed.rows; ++y) {
     const uchar* m = mask.ptr<uchar>(y);
     for (int x = 0; x < fixed.cols; ++x)
-      if (m[x]) level.candidates.push_back(static_cast<std::uint32_t>(y * fixed.cols + x));
+      if (m[x]) level.candidates.push_back(static_cast<std::uint32_t>(y) << 16 | static_cast<std::uint32_t>(x));
   }
   return level;
 }
@@ -121,29 +121,31 @@ MattesMI::MattesMI(const MiLevel& level, int bins)
   m_movingBinWidth = std::max(1e-12, static_cast<double>(level.movingMax - level.movingMin) / (bins - 5));
 }
 
-// Random pixels, counting-sorted by row so that the image is swept in memory order.
+// Random pixels as (y << 16) | x, counting-sorted by row so that the image is swept in memory order.
 void MattesMI::sortedPixels(int count, Rng& rng, std::vector<std::uint32_t>& out) const {
-  const std::uint32_t cols = static_cast<std::uint32_t>(m_level.cols());
-  const std::size_t pool = m_level.everywhere ? m_level.packed.total() : m_level.candidates.size();
+  const std::size_t rows = static_cast<std::size_t>(m_level.rows()), cols = static_cast<std::size_t>(m_level.cols());
   m_drawn.resize(static_cast<std::size_t>(count));
-  m_rowStart.assign(static_cast<std::size_t>(m_level.rows()) + 1, 0);
+  m_rowStart.assign(rows + 1, 0);
   for (auto& d : m_drawn) {
-    const std::size_t i = rng.below(pool);
-    d = m_level.everywhere ? static_cast<std::uint32_t>(i) : m_level.candidates[i];
-    ++m_rowStart[d / cols + 1];
+    if (m_level.everywhere) {
+      const auto y = static_cast<std::uint32_t>(rng.below(rows));
+      d = y << 16 | static_cast<std::uint32_t>(rng.below(cols));
+    } else {
+      d = m_level.candidates[rng.below(m_level.candidates.size())];
+    }
+    ++m_rowStart[(d >> 16) + 1];
   }
   for (std::size_t r = 1; r < m_rowStart.size(); ++r) m_rowStart[r] += m_rowStart[r - 1];
   out.resize(m_drawn.size());
-  for (const std::uint32_t d : m_drawn) out[m_rowStart[d / cols]++] = d;
+  for (const std::uint32_t d : m_drawn) out[m_rowStart[d >> 16]++] = d;
 }
 
 void MattesMI::draw(int count, Rng& rng, std::vector<Sample>& out) const {
   sortedPixels(count, rng, m_sorted);
   out.resize(m_sorted.size());
-  const std::uint32_t cols = static_cast<std::uint32_t>(m_level.cols());
   for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = {static_cast<float>(m_sorted[i] % cols) + static_cast<float>(rng.uniform()) - 0.5f,
-              static_cast<float>(m_sorted[i] / cols) + static_cast<float>(rng.uniform()) - 0.5f};
+    out[i] = {static_cast<float>(m_sorted[i] & 0xFFFFu) + static_cast<float>(rng.uniform()) - 0.5f,
+              static_cast<float>(m_sorted[i] >> 16) + static_cast<float>(rng.uniform()) - 0.5f};
 }
 
 // The fixed value (box window: one bin) and the moving value (cubic window: four bins) of each

@@ -45,7 +45,7 @@ struct Sample {
 struct MiLevel {
   double scale = 1;  // full-resolution px per level px
   cv::Mat packed;
-  std::vector<std::uint32_t> candidates;  // y * cols + x of the fixed pixels inside the mask
+  std::vector<std::uint32_t> candidates;  // (y << 16) | x of the fixed pixels inside the mask
   bool everywhere = true;                 // no mask: every pixel is a candidate
   float fixedMin = 0, fixedMax = 1, movingMin = 0, movingMax = 1;
   int cols() const { return packed.cols; }
