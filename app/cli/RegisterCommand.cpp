@@ -1,5 +1,89 @@
-// Placeholder until the command lands.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
+#include "app/cli/EvaluateSupport.h"
+#include "core/common/Error.h"
+#include "core/metrics/GroundTruth.h"
+#include "core/register/RegistrationIo.h"
+
 namespace wsi::cli {
-void addRegisterCommand(CLI::App&) {}
+namespace {
+
+struct RegisterOptions {
+  std::vector<std::string> stack;
+  std::vector<std::string> rois;
+  std::string roisFrom, paramsFile, masks, out;
+  int reference = -1;
+  bool fine = false, wholeOnly = false, force = false, quiet = false;
+};
+
+std::vector<RoiSpec> collectRois(const RegisterOptions& o) {
+  std::vector<RoiSpec> rois;
+  for (size_t k = 0; k < o.rois.size(); ++k) rois.push_back(parseRoi(o.rois[k], int(k) + 1));
+  if (!o.roisFrom.empty())
+    for (const auto& v : readGroundTruth(o.roisFrom).vessels) rois.push_back({v.id, v.roi});
+  if (rois.empty()) throw UsageError("register", "give at least one --roi x,y,w,h[,name] (or --rois-from DIR)");
+  return rois;
+}
+
+RegistrationParams collectParams(const RegisterOptions& o) {
+  RegistrationParams p;
+  if (!o.paramsFile.empty()) p = paramsFromJson<RegistrationParams>(readJsonFile(o.paramsFile), o.paramsFile);
+  if (o.reference >= 0) p.reference = o.reference;
+  if (o.fine) p.fine.enabled = true;
+  if (o.wholeOnly) p.regionalEnabled = false;
+  if (const auto problems = p.validate(); !problems.empty()) throw UsageError("parameters", problems.front());
+  return p;
+}
+
+void printSummary(const StackRegistration& reg) {
+  int flagged = 0, failed = 0;
+  for (const auto& p : reg.pairs) flagged += p.status == StageStatus::Fallback, failed += p.status == StageStatus::Failed;
+  std::printf("registered %zu slices around %zu ROI(s) in %.1f s (%.2f s per pair); %d pair(s) flagged, %d failed\n",
+              reg.files.size(), reg.rois.size(), reg.seconds, reg.seconds / std::max<size_t>(1, reg.pairs.size()),
+              flagged, failed);
+}
+
+void run(const RegisterOptions& o) {
+  const std::vector<std::string> files = stackFiles(o.stack);
+  const std::vector<RoiSpec> rois = collectRois(o);
+  const RegistrationParams params = collectParams(o);
+  prepareOutputDir(o.out, o.force);
+  ConsoleProgress sink(o.quiet);
+  Progress progress(&sink, &cancelToken());
+  const StackRegistration reg = registerStack(files, rois, params, progress);
+  writeRegistration(o.out, reg, params);
+  printSummary(reg);
+  if (!o.masks.empty()) {
+    const GroundTruth truth = readGroundTruth(o.masks);
+    evaluateAndWrite(truth, readTransformsJson((std::filesystem::path(o.out) / "transforms.json").string()), o.out);
+  }
+  for (const auto& p : reg.pairs)
+    if (p.status == StageStatus::Failed) exitCode() = kPartial;
+}
+
+}  // namespace
+
+void addRegisterCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("register", "Register a stack around one or more ROIs");
+  auto o = std::make_shared<RegisterOptions>();
+  cmd->add_option("--stack", o->stack, "A folder of slides, or the slide files in order")->required();
+  cmd->add_option("--roi", o->rois, "ROI box in level-0 px of the reference slice: x,y,w,h[,name] (repeatable)");
+  cmd->add_option("--rois-from", o->roisFrom, "Take the ROIs from a generated stack's ground_truth.json folder");
+  cmd->add_option("--reference", o->reference, "Index of the reference slice (default 0)");
+  cmd->add_option("--params", o->paramsFile, "Parameter file (JSON, as written to params.json)");
+  cmd->add_flag("--fine", o->fine, "Run the optional fine affine MI stage");
+  cmd->add_flag("--whole-only", o->wholeOnly, "Whole-tissue registration only (no regional stage)");
+  cmd->add_option("--masks", o->masks,
+                  "Folder with lumen masks and ground_truth.json (a generated stack) to report Dice");
+  cmd->add_option("--out", o->out, "Output folder for transforms.json, params.json, report.csv/json")->required();
+  cmd->add_flag("--force", o->force, "Write into a non-empty output folder");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
+  cmd->callback([o] { run(*o); });
+}
+
 }  // namespace wsi::cli

@@ -2,6 +2,7 @@
 // Every transform is a 3x3 homogeneous matrix in level-0 pixel coordinates mapping a point of
 // slice i into the reference frame. Level conversion lives here and nowhere else.
 #include <Eigen/Core>
+#include <Eigen/LU>  // inverse()
 #include <opencv2/core.hpp>
 
 namespace wsi {

@@ -1,7 +1,13 @@
 #include "core/register/RigidFit.h"
 
+// GCC 12 at -O3 reports a false -Wstringop-overread inside Eigen's vectorised umeyama.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wstringop-overread"
+#endif
+
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 namespace wsi {

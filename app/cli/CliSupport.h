@@ -1,0 +1,17 @@
+#pragma once
+// Small pieces shared by the CLI subcommands.
+#include <string>
+#include <vector>
+
+#include "core/register/StackRegistrar.h"
+
+namespace wsi::cli {
+
+// "x,y,w,h" or "x,y,w,h,name" -> RoiSpec (name defaults to "roi<k>"). UsageError when malformed.
+RoiSpec parseRoi(const std::string& text, int k);
+// The slices of `args`: one folder (natural-sorted slides in it) or a list of files.
+std::vector<std::string> stackFiles(const std::vector<std::string>& args);
+// Refuses an output folder that already has files unless `force`.
+void prepareOutputDir(const std::string& dir, bool force);
+
+}  // namespace wsi::cli

@@ -1,0 +1,82 @@
+#include "core/metrics/RegistrationEvaluation.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "core/common/Error.h"
+
+namespace wsi {
+namespace {
+
+bool differ(const std::vector<Transform>& a, const std::vector<Transform>& b) {
+  for (size_t i = 0; i < a.size(); ++i)
+    if (!a[i].isApprox(b[i], 1e-12)) return true;
+  return false;
+}
+
+std::string fmt(double v, const char* f = "%.4f") {
+  char b[32];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+}  // namespace
+
+RegistrationEvaluation evaluateRegistration(const GroundTruth& truth, const LoadedTransforms& t, bool withFine) {
+  if (t.files.size() != truth.sections.size())
+    throw UsageError("evaluate", "the result has " + std::to_string(t.files.size()) + " slices, the ground truth " +
+                                     std::to_string(truth.sections.size()));
+  const size_t n = t.files.size();
+  std::vector<Transform> none(n, Transform::Identity()), trueT(n);
+  for (size_t i = 0; i < n; ++i) trueT[i] = truth.trueToRef(int(i), t.reference);
+  RegistrationEvaluation ev;
+  for (size_t r = 0; r < t.rois.size(); ++r) {
+    std::vector<NamedTransforms> variants = {{"none", none}, {"whole-tissue", t.wholeToRef}};
+    if (differ(t.regionalToRef[r], t.wholeToRef)) variants.push_back({"regional", t.regionalToRef[r]});
+    if (withFine || differ(t.finalToRef[r], t.regionalToRef[r])) variants.push_back({"fine", t.finalToRef[r]});
+    variants.push_back({"truth", trueT});
+    const std::string id = matchVessel(truth, t.rois[r].name, t.rois[r].box0, t.reference);
+    VesselEvaluation v = evaluateVessel(truth, id, t.rois[r].box0, t.reference, variants);
+    v.roi = t.rois[r].name;
+    ev.vessels.push_back(std::move(v));
+  }
+  return ev;
+}
+
+Json RegistrationEvaluation::toJson() const {
+  Json out = Json::array();
+  for (const auto& v : vessels) {
+    Json jv = {{"roi", v.roi}, {"vessel", v.vessel}};
+    for (const auto& s : v.variants)
+      jv["variants"][s.variant] = {{"dice_mean", s.dice.mean}, {"dice_std", s.dice.std}, {"pair_dice", s.pairDice},
+                                   {"tre_median_px", s.treMedian}, {"tre_max_px", s.treMax}, {"tre_px", s.tre}};
+    out.push_back(jv);
+  }
+  return {{"vessels", out}};
+}
+
+std::string RegistrationEvaluation::toCsv() const {
+  std::ostringstream s;
+  s << "roi,vessel,variant,pair,dice,tre_px\n";
+  for (const auto& v : vessels)
+    for (const auto& sc : v.variants)
+      for (size_t i = 0; i < sc.pairDice.size(); ++i)
+        s << v.roi << ',' << v.vessel << ',' << sc.variant << ',' << i << "-" << i + 1 << ',' << sc.pairDice[i] << ','
+          << sc.tre[i + 1] << '\n';
+  return s.str();
+}
+
+std::string RegistrationEvaluation::summary() const {
+  std::string s;
+  for (const auto& v : vessels) {
+    s += "ROI " + v.roi + " (vessel " + v.vessel + "):\n";
+    for (const auto& sc : v.variants)
+      s += "  " + sc.variant + std::string(14 - std::min<size_t>(13, sc.variant.size()), ' ') + "Dice " +
+           fmt(sc.dice.mean, "%.3f") + " ± " + fmt(sc.dice.std, "%.3f") + "   TRE median " +
+           fmt(sc.treMedian, "%.2f") + " px, max " + fmt(sc.treMax, "%.2f") + " px\n";
+  }
+  return s;
+}
+
+}  // namespace wsi

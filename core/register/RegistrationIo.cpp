@@ -1,0 +1,154 @@
+#include "core/register/RegistrationIo.h"
+
+#include <filesystem>
+#include <sstream>
+
+#include "core/common/Error.h"
+
+namespace wsi {
+namespace {
+
+Json levelToJson(const LevelResult& l) {
+  return {{"level", l.level},       {"keypoints_fixed", l.keypointsFixed}, {"keypoints_moving", l.keypointsMoving},
+          {"matches", l.matches},   {"proposals", l.proposals},            {"chosen", l.chosen},
+          {"cost_before", l.costBefore}, {"cost_after", l.costAfter},      {"agreement", l.agreement},
+          {"status", toString(l.status)}, {"message", l.message}};
+}
+
+Json pairToJson(const StackRegistration& reg, const PairReport& p) {
+  Json j = {{"fixed", p.fixed},
+            {"moving", p.moving},
+            {"status", toString(p.status)},
+            {"message", p.message},
+            {"prepare_seconds", p.prepareSeconds},
+            {"whole_tissue",
+             {{"status", toString(p.whole.status)}, {"angle_deg", p.whole.angleDeg}, {"ssd", p.whole.ssd},
+              {"confidence", p.whole.confidence}, {"seconds", p.whole.seconds}, {"message", p.whole.message}}}};
+  Json rois = Json::array();
+  for (size_t r = 0; r < p.regional.size() || r < p.fine.size(); ++r) {
+    Json jr = {{"roi", reg.rois[r].name}};
+    if (r < p.regional.size()) {
+      const RegionalResult& rr = p.regional[r];
+      Json levels = Json::array();
+      for (const auto& l : rr.levels) levels.push_back(levelToJson(l));
+      jr["regional"] = {{"status", toString(rr.status)}, {"confidence", rr.confidence}, {"seconds", rr.seconds},
+                        {"levels", levels}};
+    }
+    if (r < p.fine.size())
+      jr["fine"] = {{"status", toString(p.fine[r].status)}, {"mi_before", p.fine[r].miBefore},
+                    {"mi_after", p.fine[r].miAfter}, {"seconds", p.fine[r].seconds}, {"message", p.fine[r].message}};
+    rois.push_back(jr);
+  }
+  j["rois"] = rois;
+  return j;
+}
+
+const PairReport* pairOf(const StackRegistration& reg, int slice) {
+  for (const auto& p : reg.pairs)
+    if (p.moving == slice) return &p;
+  return nullptr;
+}
+
+}  // namespace
+
+Json transformsToJson(const StackRegistration& reg, const RegistrationParams& params) {
+  Json slices = Json::array();
+  for (size_t i = 0; i < reg.files.size(); ++i) {
+    const PairReport* p = pairOf(reg, int(i));
+    Json s = {{"index", i}, {"file", reg.files[i]}, {"status", toString(reg.sliceStatus[i])},
+              {"whole_tissue", transformToJson(reg.wholeToRef[i])}};
+    Json rois = Json::array();
+    for (size_t r = 0; r < reg.rois.size(); ++r) {
+      const double conf = i == size_t(reg.reference) ? 1.0
+                          : (p && r < p->regional.size()) ? p->regional[r].confidence
+                                                          : (p ? p->whole.confidence : 0.0);
+      rois.push_back({{"roi", reg.rois[r].name},
+                      {"regional", transformToJson(reg.regionalToRef[r][i])},
+                      {"matrix", transformToJson(reg.finalToRef[r][i])},
+                      {"status", p ? toString(p->status) : "reference"},
+                      {"confidence", conf}});
+    }
+    s["rois"] = rois;
+    slices.push_back(s);
+  }
+  Json rois = Json::array();
+  for (const auto& r : reg.rois) rois.push_back({{"name", r.name}, {"box", rectToJson(r.box0)}});
+  return {{"format", "wsistack-transforms"},
+          {"format_version", 1},
+          {"convention", "3x3 matrices map level-0 px of each slice into level-0 px of the reference slice"},
+          {"reference", reg.reference},
+          {"rois", rois},
+          {"slices", slices},
+          {"params", params}};
+}
+
+Json reportToJson(const StackRegistration& reg) {
+  Json pairs = Json::array();
+  for (const auto& p : reg.pairs) pairs.push_back(pairToJson(reg, p));
+  return {{"reference", reg.reference}, {"seconds", reg.seconds}, {"pairs", pairs}};
+}
+
+std::string reportToCsv(const StackRegistration& reg) {
+  std::ostringstream s;
+  s << "fixed,moving,roi,pair_status,whole_status,whole_angle_deg,whole_seconds,prepare_seconds,regional_status,"
+       "regional_confidence,matches_per_level,regional_seconds,fine_status,fine_seconds\n";
+  for (const auto& p : reg.pairs) {
+    for (size_t r = 0; r < std::max<size_t>(1, reg.rois.size()); ++r) {
+      s << p.fixed << ',' << p.moving << ',' << (r < reg.rois.size() ? reg.rois[r].name : "") << ','
+        << toString(p.status) << ',' << toString(p.whole.status) << ',' << p.whole.angleDeg << ',' << p.whole.seconds
+        << ',' << p.prepareSeconds << ',';
+      if (r < p.regional.size()) {
+        std::string m;
+        for (const auto& l : p.regional[r].levels) m += (m.empty() ? "" : "|") + std::to_string(l.matches);
+        s << toString(p.regional[r].status) << ',' << p.regional[r].confidence << ',' << m << ','
+          << p.regional[r].seconds << ',';
+      } else {
+        s << "skipped,,,,";
+      }
+      if (r < p.fine.size()) s << toString(p.fine[r].status) << ',' << p.fine[r].seconds;
+      else s << "skipped,";
+      s << '\n';
+    }
+  }
+  return s.str();
+}
+
+LoadedTransforms readTransformsJson(const std::string& path) {
+  const Json j = readJsonFile(path);
+  LoadedTransforms t;
+  try {
+    t.reference = j.at("reference").get<int>();
+    for (const auto& r : j.at("rois")) t.rois.push_back({r.at("name"), rectFromJson(r.at("box"), path)});
+    t.regionalToRef.resize(t.rois.size());
+    t.finalToRef.resize(t.rois.size());
+    for (const auto& s : j.at("slices")) {
+      t.files.push_back(s.at("file"));
+      t.wholeToRef.push_back(transformFromJson(s.at("whole_tissue"), path));
+      const auto& rois = s.at("rois");
+      if (rois.size() != t.rois.size()) throw IoError(path, "a slice lists a different number of ROIs");
+      for (size_t r = 0; r < rois.size(); ++r) {
+        t.regionalToRef[r].push_back(transformFromJson(rois[r].at("regional"), path));
+        t.finalToRef[r].push_back(transformFromJson(rois[r].at("matrix"), path));
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError(path, std::string("malformed transforms file: ") + e.what());
+  } catch (const UsageError& e) {
+    throw IoError(path, e.reason());
+  }
+  if (t.reference < 0 || t.reference >= int(t.files.size())) throw IoError(path, "reference index out of range");
+  return t;
+}
+
+void writeRegistration(const std::string& dir, const StackRegistration& reg, const RegistrationParams& params) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw IoError(dir, "cannot create output folder: " + ec.message());
+  const std::filesystem::path d(dir);
+  writeJsonFile((d / "params.json").string(), Json(params));
+  writeJsonFile((d / "report.json").string(), reportToJson(reg));
+  writeTextFile((d / "report.csv").string(), reportToCsv(reg));
+  writeJsonFile((d / "transforms.json").string(), transformsToJson(reg, params));  // last: marks completion
+}
+
+}  // namespace wsi

@@ -1,0 +1,30 @@
+#pragma once
+// Files written next to every registration: transforms.json (per slice and ROI: the 3x3 level-0
+// matrix into the reference frame, status, confidence), report.json/report.csv (per pair: stage
+// statuses, costs, matches, times) and params.json (the parameters used).
+#include <string>
+
+#include "core/common/Json.h"
+#include "core/register/StackRegistrar.h"
+
+namespace wsi {
+
+Json transformsToJson(const StackRegistration& reg, const RegistrationParams& params);
+Json reportToJson(const StackRegistration& reg);
+std::string reportToCsv(const StackRegistration& reg);
+
+// What the evaluator and other tools need back from transforms.json.
+struct LoadedTransforms {
+  int reference = 0;
+  std::vector<std::string> files;
+  std::vector<RoiSpec> rois;
+  std::vector<Transform> wholeToRef;
+  std::vector<std::vector<Transform>> regionalToRef, finalToRef;  // [roi][slice]
+};
+// Throws IoError (file named) on malformed content, NaN/inf or inconsistent counts.
+LoadedTransforms readTransformsJson(const std::string& path);
+
+// Writes the four files into `dir` (created if missing), each atomically.
+void writeRegistration(const std::string& dir, const StackRegistration& reg, const RegistrationParams& params);
+
+}  // namespace wsi
