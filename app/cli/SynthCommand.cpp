@@ -1,0 +1,78 @@
+// wsistack-cli synth: writes a synthetic serial-section stack with ground truth (core/synth).
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+
+#include "app/cli/Commands.h"
+#include "core/common/Error.h"
+#include "core/synth/StackGenerator.h"
+
+namespace wsi::cli {
+namespace {
+
+struct SynthOptions {
+  std::string out, preset = "demo", paramsFile;
+  std::optional<uint64_t> seed;
+  std::optional<int> sections, size, vessels;
+  bool force = false;
+};
+
+SynthParams buildParams(const SynthOptions& o) {
+  SynthParams p = synthPreset(o.preset);
+  if (!o.paramsFile.empty()) {
+    Json j = Json(synthPreset(o.preset));
+    j.merge_patch(readJsonFile(o.paramsFile));  // the file overrides the preset, key by key
+    p = paramsFromJson<SynthParams>(j, o.paramsFile);
+  }
+  if (o.seed) p.seed = *o.seed;
+  if (o.sections) p.sections = *o.sections;
+  if (o.size) p.width = p.height = *o.size;
+  if (o.vessels) p.vessels = *o.vessels;
+  const auto problems = p.validate();
+  if (!problems.empty()) {
+    std::string msg = "invalid parameters:";
+    for (const auto& pr : problems) msg += "\n  " + pr;
+    throw UsageError("synth", msg);
+  }
+  return p;
+}
+
+void checkOutDir(const std::string& out, bool force) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) throw UsageError(out, "--out exists and is not a folder");
+  if (fs::is_directory(out, ec) && !fs::is_empty(out, ec) && !force)
+    throw UsageError(out, "the output folder is not empty (use --force to write into it)");
+}
+
+void run(const SynthOptions& o) {
+  const SynthParams p = buildParams(o);
+  checkOutDir(o.out, o.force);
+  ConsoleProgress sink;
+  Progress progress(&sink, &cancelToken());
+  const SynthGroundTruthSummary s = generateStack(p, o.out, progress);
+  std::cout << "wrote " << s.sections << " sections of " << s.width << " x " << s.height << " px (" << p.mpp
+            << " um/px, preset " << p.preset << ", seed " << p.seed << ") to " << s.outDir << "\n"
+            << "vessels: " << s.vessels << ", tissue artefacts: " << s.artefacts << ", time " << std::fixed
+            << std::setprecision(2) << s.seconds << " s\n"
+            << "ground truth: " << (std::filesystem::path(s.outDir) / "ground_truth.json").string() << "\n";
+}
+
+}  // namespace
+
+void addSynthCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("synth", "Generate a synthetic serial-section stack with ground truth");
+  auto o = std::make_shared<SynthOptions>();
+  cmd->add_option("--out", o->out, "Output folder")->required();
+  cmd->add_option("--preset", o->preset, "demo (8 x 4096²), bench (12 x 8192²), large (1 x 40000²), tiny (4 x 1024²)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Random seed");
+  cmd->add_option("--sections", o->sections, "Number of sections");
+  cmd->add_option("--size", o->size, "Section side in level-0 px");
+  cmd->add_option("--vessels", o->vessels, "Number of main vessel tubes");
+  cmd->add_option("--params", o->paramsFile, "JSON file with SynthParams keys (override the preset)");
+  cmd->add_flag("--force", o->force, "Write into a non-empty output folder");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace wsi::cli

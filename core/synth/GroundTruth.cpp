@@ -1,0 +1,145 @@
+// Ground truth of a synthetic stack (output contract, format_version 1): per section the rigid
+// block->section transform, stain, artefacts with boxes, and per vessel a lumen mask rendered
+// through the same mapping as the image, its area and where the reference ROI centre lands.
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/synth/SectionRenderer.h"
+#include "core/synth/GroundTruth.h"
+#include "core/synth/StackGenerator.h"
+
+namespace wsi {
+namespace synth {
+
+std::string sectionName(int i) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "section-%02d", i + 1);
+  return buf;
+}
+
+namespace {
+
+// The lumen mask of one vessel slice, cropped to its bounding box plus a margin.
+SynthVesselMask lumenMask(const SectionModel& m, const synth::VesselSlice& v) {
+  const SynthParams& p = m.block().params();
+  const double reach = v.r / v.cosTilt * 1.3 + 16 + m.maxDisplacement();
+  const cv::Point2d c = m.toSection(v.cx, v.cy);
+  const cv::Rect image(0, 0, p.width, p.height);
+  const cv::Rect box = cv::Rect(cv::Point(int(c.x - reach), int(c.y - reach)), cv::Point(int(c.x + reach) + 2, int(c.y + reach) + 2)) & image;
+  SynthVesselMask out;
+  out.id = m.block().tubes()[v.tube].id;
+  const cv::Mat full = synth::renderLumenMask(m, v.tube, box);
+  const cv::Rect nz = cv::boundingRect(full);
+  const int margin = 16;
+  const cv::Rect crop = nz.area() > 0 ? (cv::Rect(nz.x - margin, nz.y - margin, nz.width + 2 * margin, nz.height + 2 * margin) &
+                                         cv::Rect(0, 0, box.width, box.height))
+                                      : cv::Rect(0, 0, std::min(box.width, 1), std::min(box.height, 1));
+  out.mask = full(crop).clone();
+  out.offset = box.tl() + crop.tl();
+  return out;
+}
+
+cv::Point2d centroid(const SynthVesselMask& m) {
+  const cv::Moments mo = cv::moments(m.mask, true);
+  if (mo.m00 <= 0) return {-1, -1};
+  return {m.offset.x + mo.m10 / mo.m00, m.offset.y + mo.m01 / mo.m00};
+}
+
+Json artefactsJson(const SectionModel& m) {
+  Json arr = Json::array();
+  for (const auto& a : m.artefacts())
+    arr.push_back({{"type", synth::artefactName(a.type)}, {"bbox", rectToJson(a.bbox)},
+                   {"near_vessel", a.nearVessel.empty() ? Json(nullptr) : Json(a.nearVessel)}});
+  for (const auto& d : m.debris()) arr.push_back({{"type", "debris"}, {"bbox", rectToJson(d.bbox)}, {"near_vessel", nullptr}});
+  return arr;
+}
+
+Json centerline(const TissueBlock& block, const synth::VesselTube& t) {
+  const SynthParams& p = block.params();
+  const double step = p.sectionThicknessUm * 0.5, zEnd = block.sectionZ(p.sections - 1) + 2 * p.sectionThicknessUm;
+  Json pts = Json::array();
+  for (double z = t.parent >= 0 ? t.z0 : -2 * p.sectionThicknessUm; z <= zEnd + 1e-9; z += step) {
+    const Eigen::Vector2d c = t.centre(z);
+    pts.push_back({c.x(), c.y(), z});
+  }
+  return pts;
+}
+
+}  // namespace
+
+GroundTruthBuilder::GroundTruthBuilder(const TissueBlock& block)
+    : m_block(block), m_rois(block.tubes().size()), m_roiBlock(block.tubes().size()) {}
+
+void GroundTruthBuilder::addSection(const SectionModel& m, std::vector<SynthVesselMask>& masks) {
+  const int i = m.index();
+  Json vessels = Json::array();
+  masks.clear();
+  for (const auto& v : m.vessels()) {
+    SynthVesselMask mask = lumenMask(m, v);
+    const int area = cv::countNonZero(mask.mask);
+    if (i == 0) {  // the ROI box: centred on the lumen of the reference section
+      const cv::Point2d c = area > 0 ? centroid(mask) : m.toSection(v.cx, v.cy);
+      const int side = std::max(256, int(std::lround(5.5 * 2.0 * std::sqrt(area / 3.14159265358979))));
+      m_rois[v.tube] = cv::Rect(int(std::lround(c.x - side / 2.0)), int(std::lround(c.y - side / 2.0)), side, side);
+      const cv::Rect& r = m_rois[v.tube];
+      float bx, by;
+      MapState st;
+      m.toBlock(float(r.x + r.width / 2.0), float(r.y + r.height / 2.0), bx, by, st);
+      m_roiBlock[v.tube] = {bx, by};
+    }
+    const cv::Point2d rc = m.toSection(m_roiBlock[v.tube].x, m_roiBlock[v.tube].y);
+    const std::string file = "masks/" + sectionName(i) + "_" + mask.id + ".png";
+    vessels.push_back({{"id", mask.id}, {"mask", file}, {"mask_offset", {mask.offset.x, mask.offset.y}},
+                       {"lumen_area_px", area}, {"roi_center", {rc.x, rc.y}}});
+    masks.push_back(std::move(mask));
+  }
+  const auto& s = m.stain();
+  m_sections.push_back({{"index", i}, {"file", sectionName(i) + ".tif"}, {"z_um", m.z()},
+                        {"block_to_section", transformToJson(m.blockToSection())},
+                        {"stain", {{"hematoxylin", s.hematoxylin}, {"eosin", s.eosin}, {"dab", s.dab},
+                                   {"fast_red", s.red}, {"background_od", s.background}}},
+                        {"artefacts", artefactsJson(m)}, {"vessels", vessels}});
+}
+
+Json GroundTruthBuilder::finish() const {
+  const SynthParams& params = m_block.params();
+  Json gt = {{"generator", "wsistack-synth"}, {"format_version", 1}, {"seed", params.seed}, {"preset", params.preset},
+             {"mpp", params.mpp}, {"section_thickness_um", params.sectionThicknessUm}, {"width", params.width},
+             {"height", params.height}};
+  Json vessels = Json::array();
+  for (size_t t = 0; t < m_block.tubes().size(); ++t) {
+    const auto& tube = m_block.tubes()[t];
+    vessels.push_back({{"id", tube.id}, {"roi", rectToJson(m_rois[t])}, {"centerline_block", centerline(m_block, tube)},
+                       {"branch_of", tube.parent >= 0 ? Json(m_block.tubes()[tube.parent].id) : Json(nullptr)},
+                       {"lumen_radius_px", tube.r0}, {"sma", tube.smaFrac > 0}});
+  }
+  gt["vessels"] = vessels;
+  gt["sections"] = m_sections;
+  return gt;
+}
+
+}  // namespace synth
+
+Json synthGroundTruth(const SynthParams& params, std::vector<std::vector<SynthVesselMask>>* masksOut, Progress& progress) {
+  const synth::TissueBlock block(params);
+  synth::GroundTruthBuilder builder(block);
+  for (int i = 0; i < params.sections; ++i) {
+    progress.report("ground truth", i, params.sections, synth::sectionName(i));
+    const synth::SectionModel m(block, i);
+    std::vector<SynthVesselMask> masks;
+    builder.addSection(m, masks);
+    if (masksOut) masksOut->push_back(std::move(masks));
+  }
+  return builder.finish();
+}
+
+cv::Mat renderSynthRegion(const SynthParams& params, int section, const cv::Rect& rect) {
+  const synth::TissueBlock block(params);
+  const synth::SectionModel m(block, section);
+  cv::Mat rgb;
+  synth::renderSection(m, rect, rgb);
+  return rgb;
+}
+
+}  // namespace wsi

@@ -1,0 +1,209 @@
+#include "core/synth/SectionRenderer.h"
+
+#include <array>
+#include <cmath>
+
+#include <opencv2/core/utility.hpp>
+
+namespace wsi::synth {
+namespace {
+
+constexpr int kTile = 128;
+constexpr int kMaxList = 32;
+
+struct Conc {
+  float h = 0, e = 0, d = 0, r = 0;
+};
+
+inline float smoothstep(float a, float b, float x) {
+  const float t = std::clamp((x - a) / (b - a), 0.f, 1.f);
+  return t * t * (3.f - 2.f * t);
+}
+
+const std::array<uint8_t, 2048>& odLut() {
+  static const std::array<uint8_t, 2048> lut = [] {
+    std::array<uint8_t, 2048> t{};
+    for (int i = 0; i < 2048; ++i) t[i] = uint8_t(std::lround(255.0 * std::pow(10.0, -(i + 0.5) / 256.0)));
+    return t;
+  }();
+  return lut;
+}
+
+// What one tile needs: culled artefacts, vessels, debris.
+struct TileCtx {
+  const SectionModel* m = nullptr;
+  const Artefact* arts[kMaxList];
+  int nArts = 0;
+  const VesselSlice* ves[kMaxList];
+  int nVes = 0;
+  const Debris* deb[kMaxList];
+  int nDeb = 0;
+};
+
+TileCtx cull(const SectionModel& m, const cv::Rect& tile) {
+  TileCtx c;
+  c.m = &m;
+  for (const Artefact& a : m.artefacts())
+    if ((a.influence & tile).area() > 0 && c.nArts < kMaxList) c.arts[c.nArts++] = &a;
+  for (const Debris& d : m.debris())
+    if ((d.bbox & tile).area() > 0 && c.nDeb < kMaxList) c.deb[c.nDeb++] = &d;
+  float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+  for (int k = 0; k < 4; ++k) {
+    float bx, by;
+    MapState st;
+    m.toBlock(float(tile.x + (k & 1) * tile.width), float(tile.y + (k >> 1) * tile.height), bx, by, st, nullptr, 0);
+    x0 = std::min(x0, bx), y0 = std::min(y0, by), x1 = std::max(x1, bx), y1 = std::max(y1, by);
+  }
+  const float pad = m.maxDisplacement() + 2;
+  for (const VesselSlice& v : m.vessels()) {
+    const float o = v.outer() + pad;
+    if (v.cx + o > x0 && v.cx - o < x1 && v.cy + o > y0 && v.cy - o < y1 && c.nVes < kMaxList) c.ves[c.nVes++] = &v;
+  }
+  return c;
+}
+
+// Stain concentrations of the block at (bx, by); false outside the tissue. Sets lumen bits per tube.
+inline bool shade(const TileCtx& c, float bx, float by, Conc& k, unsigned& lumen) {
+  const TissueField& field = c.m->field();
+  const FieldSample f = field.sample(bx, by);
+  if (f.sdf < -8.f) return false;
+  const int ix = int(std::floor(bx)), iy = int(std::floor(by));
+  const float med = field.medium().at(ix, iy), fine = field.fine().at(ix + field.fineOffsetX(), iy + field.fineOffsetY());
+  const float sdf = f.sdf + (med - 0.5f) * 8.f;
+  if (sdf <= 0.f) return false;
+  const float alpha = std::min(1.f, sdf * 0.7f);
+  k.e = 0.08f + 0.14f * f.tone + 0.07f * med + 0.03f * fine;
+  k.h = 0.02f + 0.03f * fine + f.epi * (0.09f + 0.08f * med);
+  const float ph = f.phase - std::floor(f.phase), tri = std::fabs(ph - 0.5f) * 2.f;
+  const float fib = smoothstep(0.78f, 0.95f, tri) * (1.f - f.epi) * smoothstep(0.3f, 0.55f, f.tone + 0.3f * med);
+  k.e += 0.25f * fib, k.h += 0.02f * fib;
+  float kind = 0.f;
+  const float nuc = field.nucleus(bx, by, kind);
+  if (nuc > 0.f) {
+    if (kind < 0.f) k.d += 0.6f * nuc, k.h += 0.2f * nuc;
+    else k.h += nuc * kind * (0.55f + 0.5f * fine);
+  }
+  bool inLumen = false;
+  for (int i = 0; i < c.nVes; ++i) {
+    const VesselSlice& v = *c.ves[i];
+    const float dx = bx - v.cx, dy = by - v.cy, o = v.outer();
+    if (dx > o || dx < -o || dy > o || dy < -o) continue;
+    const float al = (dx * v.dx + dy * v.dy) * v.cosTilt, pe = dy * v.dx - dx * v.dy;
+    const float rho = std::sqrt(al * al + pe * pe), rr = v.r * (0.95f + 0.1f * med);
+    if (rho < rr) {
+      inLumen = true;
+      lumen |= 1u << v.tube;
+    } else if (rho < rr + v.wall) {
+      k.d += 0.5f * (0.6f + 0.7f * fine), k.h += 0.05f;
+    } else if (rho < rr + v.wall + v.sma) {
+      k.r += 0.45f * (0.6f + 0.6f * med);
+    }
+  }
+  if (inLumen) k = Conc{0.008f + 0.01f * fine, 0.012f + 0.02f * med, 0.f, 0.f};
+  k.h *= alpha, k.e *= alpha, k.d *= alpha, k.r *= alpha;
+  return true;
+}
+
+inline void addDebris(const TileCtx& c, float x, float y, Conc& k) {
+  for (int i = 0; i < c.nDeb; ++i) {
+    const Debris& d = *c.deb[i];
+    const float dx = x - d.cx, dy = y - d.cy, ca = std::cos(d.angle), sa = std::sin(d.angle);
+    const float lx = (dx * ca + dy * sa) / d.rx, ly = (dy * ca - dx * sa) / d.ry, q = lx * lx + ly * ly;
+    if (q >= 1.f) continue;
+    const float a = std::min(1.f, (1.f - q) * std::min(d.rx, d.ry) / (2.f * d.edge));
+    k.h += a * d.od[0], k.e += a * d.od[1], k.d += a * d.od[2], k.r += a * d.od[3];
+  }
+}
+
+struct StainMatrix {
+  float m[3][4];
+  float bg;
+};
+
+StainMatrix stainMatrix(const StainScale& s) {
+  static const float v[4][3] = {{0.650f, 0.704f, 0.286f}, {0.072f, 0.990f, 0.105f},
+                                {0.268f, 0.570f, 0.776f}, {0.214f, 0.851f, 0.478f}};
+  const float sc[4] = {s.hematoxylin, s.eosin, s.dab, s.red};
+  StainMatrix r{};
+  for (int ch = 0; ch < 3; ++ch)
+    for (int st = 0; st < 4; ++st) r.m[ch][st] = v[st][ch] * sc[st];
+  r.bg = s.background;
+  return r;
+}
+
+void renderTile(const SectionModel& m, const StainMatrix& sm, const cv::Rect& tile, const cv::Point& origin,
+                cv::Mat& rgb) {
+  const TileCtx c = cull(m, tile);
+  const auto& lut = odLut();
+  const TissueField& field = m.field();
+  for (int y = tile.y; y < tile.br().y; ++y) {
+    uint8_t* out = rgb.ptr<uint8_t>(y - origin.y) + 3 * (tile.x - origin.x);
+    for (int x = tile.x; x < tile.br().x; ++x, out += 3) {
+      MapState st;
+      float bx, by;
+      m.toBlock(float(x), float(y), bx, by, st, c.arts, c.nArts);
+      Conc k;
+      unsigned lumen = 0;
+      if (!st.white) {
+        shade(c, bx, by, k, lumen);
+        if (st.doubled) {
+          Conc k2;
+          if (shade(c, st.x2, st.y2, k2, lumen)) k.h += k2.h, k.e += k2.e, k.d += k2.d, k.r += k2.r;
+        }
+        if (st.density != 1.f) {
+          const float g = std::sqrt(std::max(st.density, 0.2f));
+          k.h *= g, k.e *= g, k.d *= g, k.r *= g;
+        }
+      }
+      if (c.nDeb) addDebris(c, float(x), float(y), k);
+      const float bg = sm.bg * (0.8f + 0.4f * field.fine().at(x, y));
+      for (int ch = 0; ch < 3; ++ch) {
+        const float od = bg + sm.m[ch][0] * k.h + sm.m[ch][1] * k.e + sm.m[ch][2] * k.d + sm.m[ch][3] * k.r;
+        out[ch] = lut[std::min(2047, int(od * 256.f))];
+      }
+    }
+  }
+}
+
+template <class Fn>
+void forTiles(const cv::Rect& rect, Fn fn) {
+  const int tx = (rect.width + kTile - 1) / kTile, ty = (rect.height + kTile - 1) / kTile;
+  cv::parallel_for_(cv::Range(0, tx * ty), [&](const cv::Range& r) {
+    for (int i = r.start; i < r.end; ++i) {
+      const cv::Rect t(rect.x + (i % tx) * kTile, rect.y + (i / tx) * kTile, kTile, kTile);
+      fn(t & rect);
+    }
+  });
+}
+
+}  // namespace
+
+void renderSection(const SectionModel& model, const cv::Rect& rect, cv::Mat& rgb) {
+  rgb.create(rect.size(), CV_8UC3);
+  const StainMatrix sm = stainMatrix(model.stain());
+  forTiles(rect, [&](const cv::Rect& t) { renderTile(model, sm, t, rect.tl(), rgb); });
+}
+
+cv::Mat renderLumenMask(const SectionModel& model, int tube, const cv::Rect& rect) {
+  cv::Mat mask(rect.size(), CV_8U, cv::Scalar(0));
+  forTiles(rect, [&](const cv::Rect& t) {
+    const TileCtx c = cull(model, t);
+    for (int y = t.y; y < t.br().y; ++y) {
+      uint8_t* out = mask.ptr<uint8_t>(y - rect.y) + (t.x - rect.x);
+      for (int x = t.x; x < t.br().x; ++x, ++out) {
+        MapState st;
+        float bx, by;
+        model.toBlock(float(x), float(y), bx, by, st, c.arts, c.nArts);
+        if (st.white) continue;
+        Conc k;
+        unsigned lumen = 0, lumen2 = ~0u;
+        shade(c, bx, by, k, lumen);
+        if (st.doubled) lumen2 = 0, shade(c, st.x2, st.y2, k, lumen2);
+        if ((lumen & lumen2) >> tube & 1u) *out = 255;
+      }
+    }
+  });
+  return mask;
+}
+
+}  // namespace wsi::synth
