@@ -6,6 +6,7 @@
 
 #include "core/common/Error.h"
 #include "core/io/ImageSource.h"
+#include "core/io/OpenSlideSource.h"
 
 namespace wsi {
 
@@ -53,6 +54,7 @@ ImageHeader probeTiff(const std::string& path) {
     if (unit == RESUNIT_INCH) hdr.mpp = 25400.0 / xres;
   }
   TIFFClose(tif);
+  if (hdr.mpp < kMinPlausibleMpp || hdr.mpp > kMaxPlausibleMpp) hdr.mpp = 0;
   if (w == 0 || h == 0) throw IoError(path, "TIFF header has no image size (damaged file)");
   return hdr;
 }

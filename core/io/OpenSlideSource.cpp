@@ -36,9 +36,13 @@ std::optional<double> mppFromProperties(const std::map<std::string, std::string>
   const auto res = parsePositive(props, std::string("tiff.") + char(std::toupper(axis)) + "Resolution");
   auto unit = props.find("tiff.ResolutionUnit");
   if (!res || unit == props.end()) return std::nullopt;
-  if (unit->second == "centimeter") return 10000.0 / *res;
-  if (unit->second == "inch") return 25400.0 / *res;
-  return std::nullopt;
+  double mpp = 0;
+  if (unit->second == "centimeter") mpp = 10000.0 / *res;
+  if (unit->second == "inch") mpp = 25400.0 / *res;
+  // Scanners and converters often leave placeholder resolutions (e.g. 10 px/cm = 1000 um/px);
+  // only a value in the range of microscopy is believed.
+  if (mpp < kMinPlausibleMpp || mpp > kMaxPlausibleMpp) return std::nullopt;
+  return mpp;
 }
 
 OpenSlideSource::OpenSlideSource(std::string path) : m_path(std::move(path)), m_handle(std::make_unique<Handle>()) {

@@ -43,7 +43,10 @@ class OpenSlideSource : public SlideSource {
 };
 
 // Microns per pixel from OpenSlide's properties: openslide.mpp-x/y, else the TIFF resolution tags
-// (tiff.XResolution/YResolution with tiff.ResolutionUnit centimeter or inch). `axis` is 'x' or 'y'.
+// (tiff.XResolution/YResolution with tiff.ResolutionUnit centimeter or inch) when the result lies in
+// [kMinPlausibleMpp, kMaxPlausibleMpp] (placeholder resolutions are ignored). `axis` is 'x' or 'y'.
+constexpr double kMinPlausibleMpp = 0.01;
+constexpr double kMaxPlausibleMpp = 100.0;
 std::optional<double> mppFromProperties(const std::map<std::string, std::string>& props, char axis);
 
 }  // namespace wsi

@@ -98,55 +98,81 @@ int SlideSource::bestLevelForDownsample(double downsample) const {
   return best;
 }
 
+namespace {
+
+// How one readRegionAt call maps onto its pyramid level.
+struct ResamplePlan {
+  int level;
+  double scale;      // level pixels per output pixel
+  cv::Point2d origin;  // region origin in level pixels
+  cv::Size outSize;
+  double widthL() const { return outSize.width * scale; }
+  double heightL() const { return outSize.height * scale; }
+};
+
+// Pixel-aligned region with whole sizes: OpenCV's resize does the same area average, faster.
+bool alignedRead(const SlideSource& s, const ResamplePlan& p, cv::Mat& out) {
+  const double wL = p.widthL(), hL = p.heightL();
+  if (!nearInt(p.origin.x) || !nearInt(p.origin.y) || !nearInt(wL) || !nearInt(hL) || wL * hL >= double(1 << 26)) {
+    return false;
+  }
+  const cv::Rect r(int(std::lround(p.origin.x)), int(std::lround(p.origin.y)), int(std::lround(wL)),
+                   int(std::lround(hL)));
+  cv::Mat patch = s.readRegion(p.level, r);
+  if (patch.size() == p.outSize) {
+    out = patch;
+  } else {
+    cv::resize(patch, out, p.outSize, 0, 0, p.scale >= 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  }
+  return true;
+}
+
+// Upsampling beyond level 0: bilinear with the exact pixel mapping.
+cv::Mat upsampledRead(const SlideSource& s, const ResamplePlan& p) {
+  const int x0 = int(std::floor(p.origin.x)) - 1, y0 = int(std::floor(p.origin.y)) - 1;
+  const cv::Rect r(x0, y0, int(std::ceil(p.widthL())) + 3, int(std::ceil(p.heightL())) + 3);
+  const cv::Mat patch = s.readRegion(p.level, r);
+  // output pixel centre u + 0.5 samples the source at (u + 0.5) * scale - 0.5 + origin - x0
+  const cv::Matx23d m(p.scale, 0, 0.5 * p.scale - 0.5 + p.origin.x - x0, 0, p.scale,
+                      0.5 * p.scale - 0.5 + p.origin.y - y0);
+  cv::Mat out;
+  cv::warpAffine(patch, out, m, p.outSize, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
+  return out;
+}
+
+// General downsampling: exact box filter, in bands of output rows so memory stays bounded.
+cv::Mat boxRead(const SlideSource& s, const ResamplePlan& p) {
+  cv::Mat out(p.outSize, CV_8UC3);
+  const int x0 = int(std::floor(p.origin.x));
+  const int x1 = int(std::ceil(p.origin.x + p.widthL()));
+  const int bandOut = std::max(1, int((double(1 << 24) / std::max(1, x1 - x0)) / (p.scale + 1)));
+  for (int v0 = 0; v0 < p.outSize.height; v0 += bandOut) {
+    const int v1 = std::min(p.outSize.height, v0 + bandOut);
+    const double ya = p.origin.y + v0 * p.scale, yb = p.origin.y + v1 * p.scale;
+    const int y0 = int(std::floor(ya)), y1 = std::max(y0 + 1, int(std::ceil(yb)));
+    const cv::Mat patch = s.readRegion(p.level, cv::Rect(x0, y0, x1 - x0, y1 - y0));
+    boxResample(patch, cv::Size(p.outSize.width, v1 - v0), {p.origin.x - x0, ya - y0}, p.scale)
+        .copyTo(out.rowRange(v0, v1));
+  }
+  return out;
+}
+
+}  // namespace
+
 cv::Mat SlideSource::readRegionAt(double downsample, const cv::Rect& rect0) const {
   if (!(downsample > 0) || !std::isfinite(downsample)) throw UsageError(path(), "downsample must be > 0");
   if (rect0.width <= 0 || rect0.height <= 0) throw UsageError(path(), "empty region");
-  const cv::Size outSize(std::max(1, int(std::lround(rect0.width / downsample))),
-                         std::max(1, int(std::lround(rect0.height / downsample))));
-  if (double(outSize.area()) > double(1 << 28)) throw UsageError(path(), "requested region is too large");
-  const int lv = bestLevelForDownsample(downsample);
-  const double dsL = level(lv).downsample;
-  const double scale = downsample / dsL;  // level-L pixels per output pixel
-  const cv::Point2d originL(rect0.x / dsL, rect0.y / dsL);
-
-  // Fast path: pixel-aligned region and exact sizes, OpenCV's resize does the same area average.
-  const double wL = outSize.width * scale, hL = outSize.height * scale;
-  if (nearInt(originL.x) && nearInt(originL.y) && nearInt(wL) && nearInt(hL) && wL * hL < double(1 << 26)) {
-    const cv::Rect r(int(std::lround(originL.x)), int(std::lround(originL.y)), int(std::lround(wL)),
-                     int(std::lround(hL)));
-    cv::Mat patch = readRegion(lv, r);
-    if (patch.size() == outSize) return patch;
-    cv::Mat out;
-    cv::resize(patch, out, outSize, 0, 0, scale >= 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
-    return out;
-  }
-
-  if (scale < 1) {  // upsampling beyond level 0: bilinear with the exact pixel mapping
-    const int x0 = int(std::floor(originL.x)) - 1, y0 = int(std::floor(originL.y)) - 1;
-    const cv::Rect r(x0, y0, int(std::ceil(wL)) + 3, int(std::ceil(hL)) + 3);
-    cv::Mat patch = readRegion(lv, r);
-    // out(u) samples the source at centre (u + 0.5) * scale - 0.5 + origin - x0
-    cv::Matx23d m(scale, 0, 0.5 * scale - 0.5 + originL.x - x0, 0, scale, 0.5 * scale - 0.5 + originL.y - y0);
-    cv::Mat out;
-    cv::warpAffine(patch, out, m, outSize, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
-    return out;
-  }
-
-  // General path: exact box filter, in bands of output rows so memory stays bounded.
-  cv::Mat out(outSize, CV_8UC3);
-  const int x0 = int(std::floor(originL.x));
-  const int x1 = int(std::ceil(originL.x + wL));
-  const double rowsPerOut = scale;
-  const int bandOut = std::max(1, int((double(1 << 24) / std::max(1, x1 - x0)) / (rowsPerOut + 1)));
-  for (int v0 = 0; v0 < outSize.height; v0 += bandOut) {
-    const int v1 = std::min(outSize.height, v0 + bandOut);
-    const double ya = originL.y + v0 * scale, yb = originL.y + v1 * scale;
-    const int y0 = int(std::floor(ya)), y1 = std::max(y0 + 1, int(std::ceil(yb)));
-    cv::Mat patch = readRegion(lv, cv::Rect(x0, y0, x1 - x0, y1 - y0));
-    cv::Mat band = boxResample(patch, cv::Size(outSize.width, v1 - v0), {originL.x - x0, ya - y0}, scale);
-    band.copyTo(out.rowRange(v0, v1));
-  }
-  return out;
+  ResamplePlan p;
+  p.outSize = cv::Size(std::max(1, int(std::lround(rect0.width / downsample))),
+                       std::max(1, int(std::lround(rect0.height / downsample))));
+  if (double(p.outSize.area()) > double(1 << 28)) throw UsageError(path(), "requested region is too large");
+  p.level = bestLevelForDownsample(downsample);
+  const double dsL = level(p.level).downsample;
+  p.scale = downsample / dsL;
+  p.origin = cv::Point2d(rect0.x / dsL, rect0.y / dsL);
+  cv::Mat out;
+  if (alignedRead(*this, p, out)) return out;
+  return p.scale < 1 ? upsampledRead(*this, p) : boxRead(*this, p);
 }
 
 cv::Mat SlideSource::thumbnail(int maxSide, double* downsampleOut) const {

@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <atomic>
 #include <filesystem>
+#include <thread>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -47,6 +49,34 @@ TEST(PyramidTiffWriter, OpenSlideReadsBackLevelsPixelsAndMpp) {
   cv::resize(img, quarter, cv::Size(375, 275), 0, 0, cv::INTER_AREA);
   const cv::Rect r2(20, 30, 300, 200);
   EXPECT_LT(test::meanAbsDiff(s->readRegion(2, r2), quarter(r2)), 4.0);
+
+  // Partly outside: white there, pixels inside.
+  const cv::Mat edge = s->readRegion(1, cv::Rect(700, 500, 100, 100));
+  EXPECT_EQ(edge.at<cv::Vec3b>(80, 80), cv::Vec3b(255, 255, 255));
+  cv::Mat half;
+  cv::resize(img, half, cv::Size(750, 550), 0, 0, cv::INTER_AREA);
+  EXPECT_LT(test::meanAbsDiff(edge(cv::Rect(0, 0, 50, 50)), half(cv::Rect(700, 500, 50, 50))), 6.0);
+  EXPECT_THROW(s->readRegion(0, cv::Rect(0, 0, 20000, 20000)), UsageError);
+  EXPECT_THROW(s->readRegion(4, cv::Rect(0, 0, 10, 10)), UsageError);
+}
+
+TEST(PyramidTiffWriter, ConcurrentReadsAgree) {
+  const std::string path = test::scratchDir("concurrent") + "/c.tif";
+  writePyramidTiff(path, test::patternImage(1024, 1024), {});
+  const SlidePtr s = openSlide(path);
+  const cv::Rect r(100, 200, 512, 512);
+  const cv::Mat expected = s->readRegion(0, r);
+  std::vector<std::thread> threads;
+  std::atomic<int> mismatches{0};
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&] {
+      for (int i = 0; i < 10; ++i) {
+        if (test::meanAbsDiff(s->readRegion(0, r), expected) != 0.0) ++mismatches;
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(mismatches.load(), 0);
 }
 
 TEST(PyramidTiffWriter, BackendsAgreeOnPngAndTiledTiff) {
@@ -91,7 +121,7 @@ TEST(PyramidTiffWriter, RejectsWrongBands) {
 //   --gtest_filter='*DISABLED_Bench*'  (env WSI_BENCH_SIDE, default 40000)
 TEST(PyramidTiffWriter, DISABLED_BenchWriteAndRead) {
   const int side = std::getenv("WSI_BENCH_SIDE") ? std::atoi(std::getenv("WSI_BENCH_SIDE")) : 40000;
-  const std::string path = std::string(WSI_TEST_TMP_DIR) + "/io_bench_" + std::to_string(side) + ".tif";
+  const std::string path = test::scratchDir("bench") + "/io_bench_" + std::to_string(side) + ".tif";
   const auto t0 = std::chrono::steady_clock::now();
   {
     PyramidTiffWriter w(path, side, side, {});

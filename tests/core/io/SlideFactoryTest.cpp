@@ -56,6 +56,22 @@ void writeHugeTiffHeader(const std::string& path, uint32_t side, bool tiled) {
   TIFFClose(tif);
 }
 
+TEST(SlideFactory, PlainImagesOpenAsRgb) {
+  const std::string dir = test::scratchDir("plain");
+  cv::Mat bgr(300, 520, CV_8UC3, cv::Scalar(0, 0, 255));  // pure red in OpenCV's BGR order
+  for (const char* ext : {"png", "jpg", "bmp", "tif"}) {
+    const std::string p = dir + "/red." + ext;
+    ASSERT_TRUE(cv::imwrite(p, bgr)) << p;
+    const SlidePtr s = openSlide(p);
+    EXPECT_EQ(s->vendor(), "image") << p;
+    EXPECT_EQ(s->levelSize(0), cv::Size(520, 300)) << p;
+    EXPECT_EQ(s->levelCount(), 3) << p;  // 520x300, 260x150, 130x75
+    const cv::Vec3b px = s->readRegion(1, cv::Rect(10, 10, 20, 20)).at<cv::Vec3b>(5, 5);
+    EXPECT_GT(px[0], 240) << p;
+    EXPECT_LT(px[2], 15) << p;
+  }
+}
+
 TEST(SlideFactory, MissingPath) {
   const std::string p = test::scratchDir("missing") + "/nothere.svs";
   const std::string e = openError(p);

@@ -4,6 +4,7 @@
 
 #include "core/common/Error.h"
 #include "core/io/ImageSource.h"
+#include "core/io/OpenSlideSource.h"
 #include "tests/core/io/IoTestUtil.h"
 
 namespace wsi {
@@ -47,6 +48,17 @@ TEST(SlideSource, ReadRegionAtMatchesAreaResize) {
   EXPECT_LT(test::meanAbsDiff(s.readRegionAt(3.0, odd), expected), 1.5);
 }
 
+TEST(SlideSource, ReadRegionAtUpsamplesBilinear) {
+  const cv::Mat img = test::patternImage(300, 200);
+  const ImageSource s("mem", img);
+  const cv::Rect r(40, 30, 50, 40);
+  const cv::Mat up = s.readRegionAt(0.7, r);  // 71 x 57, not a whole number of source pixels
+  ASSERT_EQ(up.size(), cv::Size(71, 57));
+  cv::Mat expected;
+  cv::resize(img(r), expected, up.size(), 0, 0, cv::INTER_LINEAR);
+  EXPECT_LT(test::meanAbsDiff(up, expected), 2.0);
+}
+
 TEST(SlideSource, OutsideIsWhite) {
   const ImageSource s("mem", cv::Mat(100, 100, CV_8UC3, cv::Scalar(10, 20, 30)));
   const cv::Mat m = s.readRegion(0, cv::Rect(-50, 50, 100, 100));
@@ -64,6 +76,19 @@ TEST(SlideSource, Thumbnail) {
   const cv::Mat t = s.thumbnail(200, &ds);
   EXPECT_DOUBLE_EQ(ds, 5.0);
   EXPECT_EQ(t.size(), cv::Size(200, 120));
+}
+
+TEST(SlideSource, MppFromProperties) {
+  using Props = std::map<std::string, std::string>;
+  EXPECT_DOUBLE_EQ(*mppFromProperties(Props{{"openslide.mpp-x", "0.25"}, {"tiff.XResolution", "10"}}, 'x'), 0.25);
+  EXPECT_NEAR(*mppFromProperties(Props{{"tiff.YResolution", "20000"}, {"tiff.ResolutionUnit", "centimeter"}}, 'y'),
+              0.5, 1e-12);
+  EXPECT_NEAR(*mppFromProperties(Props{{"tiff.XResolution", "101600"}, {"tiff.ResolutionUnit", "inch"}}, 'x'), 0.25,
+              1e-12);
+  // placeholder resolution (10 px/cm = 1000 um/px), no unit, unparsable: unknown
+  EXPECT_FALSE(mppFromProperties(Props{{"tiff.XResolution", "10"}, {"tiff.ResolutionUnit", "centimeter"}}, 'x'));
+  EXPECT_FALSE(mppFromProperties(Props{{"tiff.XResolution", "20000"}}, 'x'));
+  EXPECT_FALSE(mppFromProperties(Props{{"openslide.mpp-x", "abc"}}, 'x'));
 }
 
 }  // namespace
