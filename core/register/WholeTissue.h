@@ -21,11 +21,15 @@ struct WholeTissueSearchParams {
   double coarseAngleStepDeg = 6.0;   // full circle at this step on a coarse image
   int coarseMaxSide = 192;           // long side of the coarse search image
   double fineAngleStepDeg = 0.5;     // refinement around the best coarse angles
-  int refineCandidates = 3;          // coarse minima refined at full analysis resolution
+  int refineCandidates = 3;          // coarse minima refined (first on the coarse image)
+  int fineCandidates = 1;            // of those, how many are refined again at refineMaxSide
+  int refineMaxSide = 512;           // long side of the refinement image (0: the analysis image)
+  double separationDeg = 20.0;       // candidates and the confidence's rival are this far apart
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(WholeTissueSearchParams, coarseAngleStepDeg, coarseMaxSide,
-                                                fineAngleStepDeg, refineCandidates)
+                                                fineAngleStepDeg, refineCandidates, fineCandidates, refineMaxSide,
+                                                separationDeg)
 
 struct WholeTissueParams {
   int analysisMaxSide = 1024;  // long side of the analysis image read from the pyramid

@@ -1,0 +1,187 @@
+// Stage 2b: the whole-tissue rigid search over the full circle of rotations and every translation.
+//
+// 1. The moving segmented image is resampled to the fixed one's pixel size; both are cropped to
+//    their tissue (non-zero) bounding box.
+// 2. Coarse scan: on images scaled to coarseMaxSide (long side of the fixed analysis image), every
+//    coarseAngleStepDeg over 360 deg, all translations per angle by FFT (RotationCorrelator).
+// 3. The refineCandidates best local minima at least separationDeg apart are refined on the
+//    coarse image by bisection (step/2, step/4); the fineCandidates best go on at refineMaxSide,
+//    halving the step down to fineAngleStepDeg/2, then a parabola through the last three costs
+//    gives the sub-step angle (kept only when it is better).
+// 4. confidence = (c_rival - c_best) / c_rival on the coarse scan, with c_rival the lowest cost at
+//    least separationDeg away from the best angle: 0 when another orientation fits as well.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/register/WholeTissue.h"
+#include "core/register/WholeTissueSearch.h"
+
+namespace wsi {
+namespace {
+
+using Score = RotationCorrelator::Score;
+constexpr double kDeg = M_PI / 180.0;
+
+struct Crops {
+  cv::Mat fixed, moving;
+  Transform movingToCrop;  // moving analysis px -> moving crop px (at the fixed pixel size)
+  Transform cropToFixed;   // fixed crop px -> fixed analysis px
+};
+
+cv::Rect tissueBox(const cv::Mat& img) {
+  cv::Mat nz;
+  cv::compare(img, 0, nz, cv::CMP_GT);
+  return cv::boundingRect(nz);
+}
+
+Crops makeCrops(const PreparedSlice& fixed, const PreparedSlice& moving) {
+  Crops c;
+  const double s = moving.downsample / fixed.downsample;
+  cv::Mat m = moving.segmented;
+  Transform resample = Transform::Identity();
+  if (std::abs(s - 1.0) > 1e-6) {
+    cv::resize(moving.segmented, m, cv::Size(), s, s, s < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+    resample = pixelScale(s);
+  }
+  const cv::Rect fb = tissueBox(fixed.segmented), mb = tissueBox(m);
+  c.fixed = fixed.segmented(fb).clone();
+  c.moving = m(mb).clone();
+  c.movingToCrop = translate(-mb.x, -mb.y) * resample;
+  c.cropToFixed = translate(fb.x, fb.y);
+  return c;
+}
+
+struct Scaled {
+  RotationCorrelator corr;
+  Transform movingIn, fixedOut;  // analysis px -> scaled moving px; scaled fixed px -> analysis px
+  Transform toAnalysis(const Score& s) const { return fixedOut * corr.transform(s) * movingIn; }
+};
+
+Scaled makeScaled(const Crops& c, double r) {
+  cv::Mat f = c.fixed, m = c.moving;
+  if (r < 1) {
+    cv::resize(c.fixed, f, cv::Size(), r, r, cv::INTER_AREA);
+    cv::resize(c.moving, m, cv::Size(), r, r, cv::INTER_AREA);
+  }
+  const Transform sc = r < 1 ? pixelScale(r) : Transform::Identity();
+  return {RotationCorrelator(f, m), sc * c.movingToCrop, c.cropToFixed * sc.inverse()};
+}
+
+double angleGap(double a, double b) {
+  const double d = std::fmod(std::abs(a - b), 2 * M_PI);
+  return std::min(d, 2 * M_PI - d);
+}
+
+// Local minima of the circular scan, best first, at least `sep` apart.
+std::vector<Score> candidates(const std::vector<Score>& scan, int n, double sep) {
+  std::vector<Score> sorted = scan;
+  std::sort(sorted.begin(), sorted.end(), [](const Score& a, const Score& b) { return a.cost < b.cost; });
+  std::vector<Score> out;
+  for (const Score& s : sorted) {
+    if (int(out.size()) >= n) break;
+    bool far = true;
+    for (const Score& o : out) far = far && angleGap(s.angleRad, o.angleRad) >= sep;
+    if (far) out.push_back(s);
+  }
+  return out;
+}
+
+// Pattern search around `best`: try +-step, move to the better side and try again (at most a few
+// moves per step), else halve the step; stop below minStep. When `finish`, a parabola through the
+// last centred triple gives the sub-step angle, kept only when it is better.
+Score refine(const RotationCorrelator& corr, Score best, double step, double minStep, bool finish,
+             Progress& progress) {
+  double lastStep = 0, costMinus = 0, costPlus = 0;
+  int moves = 0;
+  while (step >= minStep) {
+    progress.check();
+    const Score minus = corr.evaluate(best.angleRad - step), plus = corr.evaluate(best.angleRad + step);
+    const Score centre = best;
+    if (minus.cost < best.cost) best = minus;
+    if (plus.cost < best.cost) best = plus;
+    if (best.angleRad == centre.angleRad || ++moves > 3) {
+      lastStep = best.angleRad == centre.angleRad ? step : 0;
+      costMinus = minus.cost, costPlus = plus.cost;
+      step /= 2, moves = 0;
+    }
+  }
+  if (finish && lastStep > 0) {
+    const double den = costMinus - 2 * best.cost + costPlus;
+    if (den > 1e-12) {
+      const double off = std::clamp(0.5 * (costMinus - costPlus) / den, -0.5, 0.5) * lastStep;
+      progress.check();
+      const Score p = corr.evaluate(best.angleRad + off);
+      if (p.cost <= best.cost) best = p;
+    }
+  }
+  return best;
+}
+
+double confidenceOf(const std::vector<Score>& scan, const Score& best, double sep) {
+  double rival = 1.0;
+  for (const Score& s : scan)
+    if (angleGap(s.angleRad, best.angleRad) >= sep) rival = std::min(rival, s.cost);
+  return rival > 0 ? std::clamp((rival - best.cost) / rival, 0.0, 1.0) : 0.0;
+}
+
+WholeTissueResult failed(const std::string& message) {
+  WholeTissueResult r;
+  r.status = StageStatus::Failed;
+  r.message = message;
+  return r;
+}
+
+}  // namespace
+
+WholeTissueResult alignWholeTissue(const PreparedSlice& fixed, const PreparedSlice& moving,
+                                   const WholeTissueParams& params, Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  if (fixed.status == StageStatus::Failed || fixed.segmented.empty() || cv::countNonZero(fixed.segmented) == 0)
+    return failed("fixed slice: " + (fixed.message.empty() ? std::string("no tissue") : fixed.message));
+  if (moving.status == StageStatus::Failed || moving.segmented.empty() || cv::countNonZero(moving.segmented) == 0)
+    return failed("moving slice: " + (moving.message.empty() ? std::string("no tissue") : moving.message));
+  const WholeTissueSearchParams& p = params.search;
+  const Crops crops = makeCrops(fixed, moving);
+  const double longSide = std::max(fixed.segmented.cols, fixed.segmented.rows);
+  const double sep = std::max(p.separationDeg, 2 * p.coarseAngleStepDeg) * kDeg;
+
+  const Scaled coarse = makeScaled(crops, std::min(1.0, p.coarseMaxSide / longSide));
+  std::vector<Score> scan;
+  const int n = int(std::ceil(360.0 / p.coarseAngleStepDeg - 1e-9));
+  for (int i = 0; i < n; ++i) {
+    progress.check();
+    scan.push_back(coarse.corr.evaluate((-180.0 + i * 360.0 / n) * kDeg));
+  }
+  const double step = 360.0 / n * kDeg;
+  std::vector<Score> cands = candidates(scan, p.refineCandidates, sep);
+  for (Score& c : cands) c = refine(coarse.corr, c, step / 2, step / 4, false, progress);
+  std::sort(cands.begin(), cands.end(), [](const Score& a, const Score& b) { return a.cost < b.cost; });
+  cands.resize(std::min<size_t>(cands.size(), p.fineCandidates));
+
+  const double rFine = p.refineMaxSide > 0 ? std::min(1.0, p.refineMaxSide / longSide) : 1.0;
+  const Scaled fine = makeScaled(crops, rFine);
+  Score best;
+  for (const Score& c : cands) {
+    const Score s = refine(fine.corr, fine.corr.evaluate(c.angleRad), step / 8, p.fineAngleStepDeg * kDeg / 2, true,
+                           progress);
+    if (s.cost < best.cost || best.cost >= 1.0) best = s;
+  }
+
+  WholeTissueResult r;
+  const Transform analysis = fine.toAnalysis(best);
+  Transform toFixedPixels = Transform::Identity();  // moving analysis px at the fixed pixel size
+  toFixedPixels(0, 0) = toFixedPixels(1, 1) = fixed.downsample / moving.downsample;
+  r.movingToFixed = levelToLevel0(analysis * toFixedPixels, fixed.downsample);
+  r.angleDeg = rotationAngle(r.movingToFixed) / kDeg;
+  r.ssd = best.cost;
+  const auto scanBest = std::min_element(scan.begin(), scan.end(),
+                                         [](const Score& a, const Score& b) { return a.cost < b.cost; });
+  r.confidence = confidenceOf(scan, *scanBest, sep);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace wsi
