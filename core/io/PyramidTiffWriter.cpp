@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/Error.h"
@@ -40,7 +41,6 @@ struct PyramidTiffWriter::Impl {
   std::FILE* nextRaw = nullptr;  // the level below the one being written, as raw RGB rows
   int64_t rowsDone = 0;          // rows of level 0 received
   bool finished = false;
-  cv::Mat tile;
 
   std::string rawPath(size_t level) const { return partPath + ".L" + std::to_string(level) + ".raw"; }
 
@@ -59,8 +59,7 @@ struct PyramidTiffWriter::Impl {
     TIFFSetField(tif, TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG);
     TIFFSetField(tif, TIFFTAG_COMPRESSION, COMPRESSION_JPEG);
     TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_YCBCR);
-    TIFFSetField(tif, TIFFTAG_JPEGQUALITY, opt.jpegQuality);
-    TIFFSetField(tif, TIFFTAG_JPEGCOLORMODE, JPEGCOLORMODE_RGB);
+    TIFFSetField(tif, TIFFTAG_YCBCRSUBSAMPLING, 2, 2);
     TIFFSetField(tif, TIFFTAG_SOFTWARE, "WSIStack " WSI_VERSION);
     if (k == 0 && !opt.description.empty()) TIFFSetField(tif, TIFFTAG_IMAGEDESCRIPTION, opt.description.c_str());
     if (opt.mpp > 0) {
@@ -72,18 +71,29 @@ struct PyramidTiffWriter::Impl {
     }
   }
 
-  // One row of tiles of level `k` starting at row `y`; band has the level's full width.
+  // One row of tiles starting at row `y`; band has the level's full width. Tiles are JPEG-encoded
+  // in parallel as complete JPEG streams (YCbCr 4:2:0, as the directory's tags say) and written raw.
   void writeTileRow(const cv::Mat& band, int64_t y) {
     const int ts = opt.tileSize;
-    for (int x = 0; x < band.cols; x += ts) {
-      const int w = std::min(ts, band.cols - x);
-      const cv::Mat part = band(cv::Rect(x, 0, w, band.rows));
-      if (w == ts && band.rows == ts) {
-        part.copyTo(tile);
-      } else {
-        cv::copyMakeBorder(part, tile, 0, ts - band.rows, 0, ts - w, cv::BORDER_REPLICATE);
+    const int n = (band.cols + ts - 1) / ts;
+    std::vector<std::vector<uchar>> jpegs(static_cast<size_t>(n));
+    const std::vector<int> params = {cv::IMWRITE_JPEG_QUALITY, opt.jpegQuality};
+    cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& range) {
+      cv::Mat padded, bgr;
+      for (int i = range.start; i < range.end; ++i) {
+        const int x = i * ts, w = std::min(ts, band.cols - x);
+        const cv::Mat part = band(cv::Rect(x, 0, w, band.rows));
+        cv::copyMakeBorder(part, padded, 0, ts - band.rows, 0, ts - w, cv::BORDER_REPLICATE);
+        cv::cvtColor(padded, bgr, cv::COLOR_RGB2BGR);
+        cv::imencode(".jpg", bgr, jpegs[size_t(i)], params);
       }
-      if (TIFFWriteTile(tif, tile.data, uint32_t(x), uint32_t(y), 0, 0) < 0) fail("writing a tile failed (disk full?)");
+    });
+    for (int i = 0; i < n; ++i) {
+      const ttile_t index = TIFFComputeTile(tif, uint32_t(i * ts), uint32_t(y), 0, 0);
+      std::vector<uchar>& j = jpegs[size_t(i)];
+      if (j.empty() || TIFFWriteRawTile(tif, index, j.data(), tmsize_t(j.size())) < 0) {
+        fail("writing a tile failed (disk full?)");
+      }
     }
   }
 
@@ -170,7 +180,6 @@ PyramidTiffWriter::PyramidTiffWriter(std::string path, int64_t width, int64_t he
   const bool big = double(width) * double(height) * 3.0 * 4.0 / 3.0 > 2.0e9;
   m.tif = TIFFOpen(m.partPath.c_str(), big ? "w8" : "w");
   if (!m.tif) throw IoError(m.path, "cannot create " + m.partPath);
-  m.tile.create(options.tileSize, options.tileSize, CV_8UC3);
   try {
     m.setupDirectory(0);
     m.openNextRaw(0);
