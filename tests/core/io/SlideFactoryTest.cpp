@@ -113,6 +113,25 @@ TEST(SlideFactory, TruncatedTiff) {
   EXPECT_TRUE(e.find("truncated") != std::string::npos || e.find("OpenSlide:") != std::string::npos) << e;
 }
 
+TEST(SlideFactory, CorruptTileDataIsAReadError) {
+  const std::string p = test::scratchDir("corrupt") + "/zeros.tif";
+  writePyramidTiff(p, test::patternImage(1200, 900), {});
+  const auto size = fs::file_size(p);
+  {
+    std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(std::streamoff(size / 10));
+    const std::string zeros(size / 5, '\0');  // level-0 tiles; the directories at the end stay intact
+    f.write(zeros.data(), std::streamsize(zeros.size()));
+  }
+  const SlidePtr s = openSlide(p);
+  try {
+    s->readRegion(0, cv::Rect(0, 0, 1200, 900));
+    FAIL() << "corrupt tiles decoded without error";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("zeros.tif: OpenSlide:"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SlideFactory, TruncatedPng) {
   const std::string dir = test::scratchDir("truncated_png");
   const std::string p = dir + "/cut.png";
