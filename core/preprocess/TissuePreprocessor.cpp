@@ -27,6 +27,7 @@ std::vector<std::string> PreprocessParams::validate() const {
     p.push_back("keepAreaFraction: must be in [0, 1], got " + num(keepAreaFraction));
   if (!(minAreaFraction >= 0 && minAreaFraction < 1))
     p.push_back("minAreaFraction: must be in [0, 1), got " + num(minAreaFraction));
+  if (workMaxSide != 0 && workMaxSide < 64) p.push_back("workMaxSide: must be 0 or >= 64, got " + num(workMaxSide));
   return p;
 }
 
@@ -95,18 +96,36 @@ cv::Mat openWithDisk(const cv::Mat& mask, double radius) {
   return dilateDisk(erodeDisk(mask, radius), radius);
 }
 
-PreprocessResult preprocessTissue(const cv::Mat& rgb, const PreprocessParams& params) {
-  const cv::Mat grey = toGrey(rgb);
-  const double scale = double(std::max(grey.cols, grey.rows)) / params.referenceSide;
-  PreprocessResult r;
+namespace {
 
+// Smoothing, threshold at the mean, closing then opening, on a grey image at most workMaxSide long.
+cv::Mat roughTissue(const cv::Mat& grey, const PreprocessParams& params) {
+  const int side = std::max(grey.cols, grey.rows);
+  const double work = params.workMaxSide > 0 && side > params.workMaxSide ? double(params.workMaxSide) / side : 1.0;
+  cv::Mat small = grey;
+  if (work < 1) cv::resize(grey, small, cv::Size(), work, work, cv::INTER_AREA);
+  const double scale = work * side / params.referenceSide;  // reference px -> work px
   cv::Mat smooth;
   const double sigma = std::max(0.5, params.sigmaPx * scale);
-  cv::GaussianBlur(grey, smooth, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
+  cv::GaussianBlur(small, smooth, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
   cv::Mat dark;
   cv::compare(smooth, cv::mean(smooth)[0], dark, cv::CMP_LT);
   const double radius = params.diskRadiusPx * scale;
-  const cv::Mat opened = openWithDisk(closeWithDisk(dark, radius), radius);
+  cv::Mat opened = openWithDisk(closeWithDisk(dark, radius), radius);
+  if (work < 1) {
+    cv::Mat up;
+    cv::resize(opened, up, grey.size(), 0, 0, cv::INTER_LINEAR);
+    cv::compare(up, 127, opened, cv::CMP_GT);
+  }
+  return opened;
+}
+
+}  // namespace
+
+PreprocessResult preprocessTissue(const cv::Mat& rgb, const PreprocessParams& params) {
+  const cv::Mat grey = toGrey(rgb);
+  PreprocessResult r;
+  const cv::Mat opened = roughTissue(grey, params);
 
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(opened, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);

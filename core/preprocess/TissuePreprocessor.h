@@ -13,7 +13,9 @@
 // to keep only the primary contour). Contours smaller than minAreaFraction are never tissue.
 //
 // Pixel parameters are given for an analysis image whose long side is referenceSide px and are
-// scaled linearly to the actual image.
+// scaled linearly to the actual image. For speed the smoothing, threshold and morphology run on
+// the grey image downscaled to workMaxSide (the result is smooth at that scale anyway); the mask
+// is upsampled (linear, threshold at half) before the contours are taken at full size.
 #include <string>
 #include <vector>
 
@@ -30,10 +32,11 @@ struct PreprocessParams {
   double diskRadiusPx = 20.0;      // closing/opening structuring element radius
   double keepAreaFraction = 0.05;  // also keep contours larger than this fraction of the image
   double minAreaFraction = 0.002;  // below this fraction of the image a contour is never tissue
+  int workMaxSide = 512;           // the mask is computed at most at this long side (0: full size)
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PreprocessParams, referenceSide, sigmaPx, diskRadiusPx,
-                                                keepAreaFraction, minAreaFraction)
+                                                keepAreaFraction, minAreaFraction, workMaxSide)
 
 struct PreprocessResult {
   cv::Mat tissueMask;  // CV_8U 0/255: the kept contours, filled (holes such as lumina included)
