@@ -5,6 +5,17 @@
 // sampler, StandardGradientDescent / ASGD with a maximum step length). No library available here
 // (OpenCV, Eigen) provides MI registration, and ITK/elastix is not a dependency, so it is written
 // here with OpenCV for the images and Eigen for the parameters.
+//
+// Method: T(x) = c + (I + M/r)(x - c) + t maps fixed ROI px to moving ROI px (c = ROI centre, r = RMS
+// radius, so all six parameters move points by ~1 px per unit). Mattes MI with a box Parzen window
+// for the fixed and a cubic B-spline window for the moving intensities; analytic gradient through
+// the moving image gradient at bilinearly sampled random coordinates, new samples every iteration;
+// gain a/(A + k + 1)^alpha with a calibrated so that the first step moves the ROI by maxStepLength,
+// every step's displacement also bounded by maxStepLength times the same decay. A fixed guard sample
+// keeps identity (status Fallback) unless MI improved.
+// Measured (512^2 synthetic ROI, inverted intensities): 8000 x 2000 converges to < 0.05 px; with
+// maxStepLength 1 the capture range is about 9 deg / 15 px (travel per iteration is bounded), with
+// 10 it reaches 12 deg / 20 px. The guard cannot detect a run stopped short or a false MI optimum.
 #include <string>
 #include <vector>
 

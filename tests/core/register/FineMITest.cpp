@@ -198,7 +198,7 @@ TEST(FineMI, ParamsValidateAndRoundTrip) {
 }
 
 
-// By hand: the default 8000 samples x 2000 iterations on a 512^2 ROI.
+// By hand: the default 8000 samples x 2000 iterations on a 512^2 ROI (WSI_FINE_SIZE=n for n^2).
 //   wsistack_core_tests --gtest_also_run_disabled_tests --gtest_filter='FineMI.DISABLED_TimingDefault512'
 TEST(FineMI, DISABLED_TimingDefault512) {
   const int size = std::getenv("WSI_FINE_SIZE") ? std::atoi(std::getenv("WSI_FINE_SIZE")) : 512;
