@@ -1,0 +1,133 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/Error.h"
+#include "core/register/RegionalSiftAligner.h"
+#include "core/register/RigidFit.h"
+#include "core/register/RoiCost.h"
+
+using namespace wsi;
+
+namespace {
+
+// A textured "tissue" image: blobs of several sizes and greys on a pale background, RGB.
+cv::Mat texturedImage(cv::Size size, unsigned seed) {
+  std::mt19937 rng(seed);
+  cv::Mat img(size, CV_8UC3, cv::Scalar(230, 200, 210));
+  std::uniform_int_distribution<int> x(0, size.width - 1), y(0, size.height - 1), r(2, 14), c(40, 200);
+  for (int i = 0; i < size.area() / 150; ++i) {
+    const int g = c(rng);
+    cv::circle(img, {x(rng), y(rng)}, r(rng), cv::Scalar(g, g * 0.7, 150 + g / 4), cv::FILLED, cv::LINE_AA);
+  }
+  cv::GaussianBlur(img, img, {3, 3}, 0.8);
+  return img;
+}
+
+cv::Mat warp(const cv::Mat& img, const Transform& t) {
+  cv::Mat out;
+  cv::warpAffine(img, out, toCvAffine(t), img.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(255));
+  return out;
+}
+
+double centreError(const Transform& est, const Transform& truth, cv::Size size) {
+  const cv::Point2d c(size.width / 2.0, size.height / 2.0);
+  return cv::norm(apply(est, c) - apply(truth, c));
+}
+
+}  // namespace
+
+TEST(RigidFit, RecoversExactRigidAndRejectsDegenerate) {
+  const Transform t = rigid(0.7, 12, -30);
+  std::vector<cv::Point2d> a = {{0, 0}, {100, 10}, {30, 80}}, b;
+  for (const auto& p : a) b.push_back(apply(t, p));
+  const auto fit = fitRigid(a, b);
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_TRUE(fit->isApprox(t, 1e-9));
+  EXPECT_FALSE(fitRigid({{0, 0}, {0, 0}, {0, 0}}, {{1, 1}, {1, 1}, {1, 1}}).has_value());
+  EXPECT_FALSE(fitRigid({{0, 0}, {10, 10}, {20, 20}}, {{1, 1}, {11, 11}, {21, 21}}).has_value());
+  EXPECT_EQ(allTriples(8).size(), 56u);
+}
+
+// The 56-proposal selection picks the right transform when a third of the matches are wrong.
+TEST(Regional, SelectionPicksTrueProposalWithAThirdOfMatchesWrong) {
+  const cv::Mat fixed = texturedImage({300, 300}, 3);
+  const Transform truth = rigidAbout(0.05, 150, 150, 6, -4);  // moving -> fixed
+  const cv::Mat moving = warp(fixed, truth.inverse());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(20, 280);
+  std::vector<cv::Point2d> mov, fix;
+  for (int i = 0; i < 8; ++i) {
+    const cv::Point2d m(u(rng), u(rng));
+    mov.push_back(m);
+    fix.push_back(i % 3 == 2 ? cv::Point2d(u(rng), u(rng)) : apply(truth, m));  // 3 of 8 wrong-ish
+  }
+  std::vector<Transform> proposals;
+  for (const auto& t : allTriples(8)) {
+    std::vector<cv::Point2d> a, b;
+    for (int i : t) a.push_back(mov[i]), b.push_back(fix[i]);
+    if (auto f = fitRigid(a, b)) proposals.push_back(*f);
+  }
+  cv::Mat fg, mg;
+  cv::cvtColor(fixed, fg, cv::COLOR_RGB2GRAY);
+  cv::cvtColor(moving, mg, cv::COLOR_RGB2GRAY);
+  RegionalParams p;
+  const Selection s = RoiCost(fg, mg, p).select(proposals, Progress::none());
+  ASSERT_GE(s.index, 0);
+  EXPECT_LT(centreError(proposals[s.index], truth, fixed.size()), 0.5);
+}
+
+TEST(Regional, LevelRecoversKnownRigidMotion) {
+  const cv::Mat fixed = texturedImage({400, 400}, 7);
+  for (const Transform& truth : {rigidAbout(0.12, 200, 200, 9, -13), rigidAbout(-0.2, 200, 200, -15, 4)}) {
+    const cv::Mat moving = warp(fixed, truth.inverse());
+    const LevelResult r = alignRoiLevel(fixed, moving, RegionalParams{}, Progress::none());
+    EXPECT_EQ(r.status, StageStatus::Ok) << r.message;
+    EXPECT_EQ(r.matches, 8);
+    EXPECT_LT(centreError(r.estimate, truth, fixed.size()), 1.0);
+    EXPECT_NEAR(rotationAngle(r.estimate), rotationAngle(truth), 0.01);
+    EXPECT_LE(r.costAfter, r.costBefore);
+  }
+}
+
+TEST(Regional, BlankRoiGivesFewMatchesStatusNotCrash) {
+  const cv::Mat blank(200, 200, CV_8UC3, cv::Scalar::all(255));
+  const LevelResult r = alignRoiLevel(blank, blank, RegionalParams{}, Progress::none());
+  EXPECT_EQ(r.status, StageStatus::Fallback);
+  EXPECT_LT(r.matches, 3);
+  EXPECT_TRUE(r.estimate.isApprox(Transform::Identity()));
+}
+
+TEST(Regional, RoiAtLevelKeepsPixelSizeAndClips) {
+  const cv::Rect roi0(1000, 1000, 200, 100);
+  const cv::Rect2d r2 = roiAtLevel(roi0, 2, {4000, 4000});
+  EXPECT_DOUBLE_EQ(r2.width, 800);  // 200 px at level 2 = 800 level-0 px
+  EXPECT_DOUBLE_EQ(r2.height, 400);
+  EXPECT_DOUBLE_EQ(r2.x + r2.width / 2, 1100);
+  const cv::Rect2d r3 = roiAtLevel(roi0, 3, {1500, 1500});  // 1600 x 800 around (1100, 1050), clipped
+  EXPECT_DOUBLE_EQ(r3.x, 300);
+  EXPECT_DOUBLE_EQ(r3.x + r3.width, 1500);
+  EXPECT_DOUBLE_EQ(r3.y, 650);
+}
+
+TEST(Regional, ParamsJsonRoundTripAndValidation) {
+  RegionalParams p;
+  p.spatialWeight = 2.5;
+  p.fit = "similarity";
+  const RegionalParams q = paramsFromJson<RegionalParams>(Json(p), "p.json");
+  EXPECT_EQ(q.spatialWeight, 2.5);
+  EXPECT_EQ(q.fit, "similarity");
+  EXPECT_EQ(paramsFromJson<RegionalParams>(Json::parse("{}"), "p.json").levels, 4);  // defaults kept
+  try {
+    paramsFromJson<RegionalParams>(Json::parse(R"({"levels": 0, "cost": "magic"})"), "p.json");
+    FAIL();
+  } catch (const UsageError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("p.json"), std::string::npos);
+    EXPECT_NE(m.find("levels: must be in [1, 8], got 0"), std::string::npos);
+    EXPECT_NE(m.find("cost: must be one of"), std::string::npos);
+  }
+  EXPECT_THROW(paramsFromJson<RegionalParams>(Json::parse(R"({"levels": "four"})"), "p.json"), UsageError);
+}

@@ -1,0 +1,138 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "core/common/Error.h"
+#include "core/metrics/GroundTruth.h"
+#include "core/metrics/RegistrationEvaluation.h"
+#include "core/register/RegistrationIo.h"
+#include "core/register/StackRegistrar.h"
+#include "core/synth/StackGenerator.h"
+
+using namespace wsi;
+namespace fs = std::filesystem;
+
+namespace {
+
+// One tiny generated stack (4 sections of 1024², any rotation, artefacts) shared by the tests.
+class StackRegistrarTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    s_dir = std::string(WSI_TEST_TMP_DIR) + "/registrar-tiny";
+    if (!fs::exists(s_dir + "/ground_truth.json")) {
+      fs::remove_all(s_dir);
+      generateStack(synthPreset("tiny"), s_dir, Progress::none());
+    }
+    s_truth = readGroundTruth(s_dir);
+  }
+  static std::vector<std::string> files() {
+    std::vector<std::string> f;
+    for (const auto& s : s_truth.sections) f.push_back(s.file);
+    return f;
+  }
+  static RoiSpec roi(int k) { return {s_truth.vessels[k].id, s_truth.vessels[k].roi}; }
+
+  static std::string s_dir;
+  static GroundTruth s_truth;
+};
+std::string StackRegistrarTest::s_dir;
+GroundTruth StackRegistrarTest::s_truth;
+
+LoadedTransforms asLoaded(const StackRegistration& reg) {
+  return {reg.reference, reg.files, reg.rois, reg.wholeToRef, reg.regionalToRef, reg.finalToRef};
+}
+
+}  // namespace
+
+TEST_F(StackRegistrarTest, RecoversTheStackAroundAVessel) {
+  const StackRegistration reg = registerStack(files(), {roi(1)}, RegistrationParams{}, Progress::none());
+  ASSERT_EQ(reg.pairs.size(), 3u);
+  const RegistrationEvaluation ev = evaluateRegistration(s_truth, asLoaded(reg), false);
+  const auto& v = ev.vessels.at(0).variants;
+  auto find = [&](const std::string& name) {
+    for (const auto& s : v)
+      if (s.variant == name) return s;
+    ADD_FAILURE() << "no variant " << name;
+    return VariantScore{};
+  };
+  const VariantScore none = find("none"), regional = find("regional"), truth = find("truth");
+  EXPECT_LT(none.dice.mean, 0.3);                       // the sections really are moved
+  EXPECT_GT(regional.dice.mean, 0.9 * truth.dice.mean);  // close to the ceiling
+  EXPECT_LE(regional.treMedian, 2.0);
+  EXPECT_LE(regional.treMax, 6.0);
+}
+
+TEST_F(StackRegistrarTest, ReferenceInTheMiddleChainsBothWays) {
+  RegistrationParams p;
+  p.reference = 2;
+  const StackRegistration reg = registerStack(files(), {roi(0)}, p, Progress::none());
+  EXPECT_TRUE(reg.finalToRef[0][2].isApprox(Transform::Identity()));
+  const RegistrationEvaluation ev = evaluateRegistration(s_truth, asLoaded(reg), false);
+  for (const auto& s : ev.vessels[0].variants)
+    if (s.variant == "regional") {
+      EXPECT_LE(s.treMedian, 2.5);
+    }
+}
+
+TEST_F(StackRegistrarTest, RoiOutsideOrEmptyIsAClearError) {
+  const auto f = files();
+  EXPECT_THROW(registerStack(f, {{"out", {5000, 5000, 100, 100}}}, {}, Progress::none()), UsageError);
+  EXPECT_THROW(registerStack(f, {{"zero", {100, 100, 0, 50}}}, {}, Progress::none()), UsageError);
+  try {
+    registerStack(f, {{"edge", {1000, 1000, 100, 100}}}, {}, Progress::none());
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the reference slice"), std::string::npos);
+  }
+}
+
+TEST_F(StackRegistrarTest, UnreadableSliceFailsThatPairAndTheStackGoesOn) {
+  auto f = files();
+  const std::string broken = std::string(WSI_TEST_TMP_DIR) + "/registrar-broken.tif";
+  { std::ofstream(broken) << "not a slide"; }
+  f.insert(f.begin() + 2, broken);
+  const StackRegistration reg = registerStack(f, {roi(1)}, {}, Progress::none());
+  ASSERT_EQ(reg.sliceStatus.size(), 5u);
+  EXPECT_EQ(reg.sliceStatus[2], StageStatus::Failed);
+  EXPECT_EQ(reg.sliceStatus[3], StageStatus::Ok);
+  int failed = 0;
+  for (const auto& p : reg.pairs) {
+    failed += p.status == StageStatus::Failed;
+    if (p.moving == 3) {
+      EXPECT_EQ(p.fixed, 1);  // registered onto the last readable slice
+    }
+  }
+  EXPECT_EQ(failed, 1);
+}
+
+TEST_F(StackRegistrarTest, CancelStopsWithinASecond) {
+  CancelToken token;
+  Progress progress(nullptr, &token);
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    token.cancel();
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_THROW(registerStack(files(), {roi(0), roi(1), roi(2)}, {}, progress), Cancelled);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  canceller.join();
+  EXPECT_LT(s, 0.3 + 1.0);
+}
+
+TEST_F(StackRegistrarTest, TransformsFileRoundTrips) {
+  const StackRegistration reg = registerStack(files(), {roi(0)}, RegistrationParams{}, Progress::none());
+  const std::string out = std::string(WSI_TEST_TMP_DIR) + "/registrar-out";
+  fs::remove_all(out);
+  writeRegistration(out, reg, RegistrationParams{});
+  const LoadedTransforms t = readTransformsJson(out + "/transforms.json");
+  ASSERT_EQ(t.files.size(), reg.files.size());
+  for (size_t i = 0; i < t.files.size(); ++i) EXPECT_TRUE(t.finalToRef[0][i].isApprox(reg.finalToRef[0][i], 1e-12));
+  EXPECT_EQ(t.rois[0].box0, reg.rois[0].box0);
+  EXPECT_TRUE(fs::exists(out + "/report.csv") && fs::exists(out + "/params.json"));
+  // A malformed or non-finite transforms file is a clear error naming the file.
+  { std::ofstream(out + "/bad.json") << R"({"reference":0,"rois":[],"slices":[{"file":"a","whole_tissue":[[1,0,NaN]]}]})"; }
+  EXPECT_THROW(readTransformsJson(out + "/bad.json"), IoError);
+}
