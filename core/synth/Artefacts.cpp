@@ -101,8 +101,13 @@ void computeBoxes(Artefact& a) {
       a.influence = boxOf(a, -3.5f * a.width, 3.5f * a.width, a.halfLen);
       break;
     case ArtefactType::Missing:
-      a.bbox = boxOf(a, -1.25f * a.width, 1.25f * a.width, 1.25f * a.halfLen);
+    {  // the bounding box of the (rotated) ellipse, ragged edge included
+      const float nx = -a.uy, ny = a.ux, k = 1.12f;
+      const float ex = k * std::hypot(a.halfLen * a.ux, a.width * nx), ey = k * std::hypot(a.halfLen * a.uy, a.width * ny);
+      a.bbox = cv::Rect(cv::Point(int(std::floor(a.ox - ex)), int(std::floor(a.oy - ey))),
+                        cv::Point(int(std::ceil(a.ox + ex)) + 1, int(std::ceil(a.oy + ey)) + 1));
       a.influence = a.bbox;
+    }
       break;
   }
 }

@@ -36,7 +36,7 @@ void applyInverse(const Artefact& a, float& x, float& y, MapState& st);
 void computeBoxes(Artefact& a);
 
 struct Debris {
-  float cx = 0, cy = 0, rx = 1, ry = 1, angle = 0;
+  float cx = 0, cy = 0, rx = 1, ry = 1, angle = 0, cosA = 1, sinA = 0;
   float od[4] = {0, 0, 0, 0};  // hematoxylin, eosin, DAB, red concentrations
   float edge = 1;              // soft edge width (px)
   cv::Rect bbox;

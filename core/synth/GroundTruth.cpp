@@ -59,7 +59,11 @@ Json centerline(const TissueBlock& block, const synth::VesselTube& t) {
   const SynthParams& p = block.params();
   const double step = p.sectionThicknessUm * 0.5, zEnd = block.sectionZ(p.sections - 1) + 2 * p.sectionThicknessUm;
   Json pts = Json::array();
-  for (double z = t.parent >= 0 ? t.z0 : -2 * p.sectionThicknessUm; z <= zEnd + 1e-9; z += step) {
+  const double zStart = t.parent >= 0 ? t.z0 : -2 * p.sectionThicknessUm;
+  if (t.parent >= 0) pts.push_back({t.centre(t.z0).x(), t.centre(t.z0).y(), t.z0});
+  for (int k = int(std::ceil(zStart / step - 1e-9)); k * step <= zEnd + 1e-9; ++k) {  // hits every section's z
+    const double z = k * step;
+    if (t.parent >= 0 && z <= t.z0 + 1e-9) continue;
     const Eigen::Vector2d c = t.centre(z);
     pts.push_back({c.x(), c.y(), z});
   }

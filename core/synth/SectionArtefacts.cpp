@@ -53,7 +53,7 @@ void SectionModel::makeArtefacts(std::mt19937_64& rng) {
   for (int k = 0; k < count; ++k) {
     const auto type = static_cast<ArtefactType>(std::uniform_int_distribution<int>(0, 3)(rng));
     const bool near = !m_vessels.empty() && (k + m_index) % 2 == 0;
-    for (int attempt = 0; attempt < 40; ++attempt) {
+    for (int attempt = 0; attempt < 100; ++attempt) {
       Artefact a = shapeArtefact(type, s, rng);
       const double dir = uni(rng, 0, 2 * kPi);
       cv::Point2d o;
@@ -69,7 +69,7 @@ void SectionModel::makeArtefacts(std::mt19937_64& rng) {
         a.ux = float(std::cos(dir)), a.uy = float(std::sin(dir));
         bool far = true;
         for (size_t i = 0; i < centres.size(); ++i)
-          far = far && cv::norm(o - centres[i]) > m_vessels[i].outer() + 0.1 * s + a.halfLen;
+          far = far && cv::norm(o - centres[i]) > m_vessels[i].outer() + 0.04 * s + 0.6 * a.halfLen;
         if (!far) continue;
       }
       a.ox = float(o.x), a.oy = float(o.y);
@@ -121,7 +121,8 @@ void SectionModel::makeDebris(std::mt19937_64& rng) {
     d.rx = float(size), d.ry = float(size * (kind == 4 ? uni(rng, 0.01, 0.03) : uni(rng, 0.4, 1.0)));
     if (kind == 4) d.rx *= 4;
     d.angle = float(uni(rng, 0, kPi));
-    const double c = kind == 3 ? uni(rng, 0.06, 0.18) : uni(rng, 0.4, 1.1);
+    d.cosA = std::cos(d.angle), d.sinA = std::sin(d.angle);
+    const double c = kind == 3 ? uni(rng, 0.03, 0.1) : uni(rng, 0.4, 1.1);
     d.od[kind == 4 ? 0 : std::min(kind, 3) == 3 ? int(uni(rng, 0, 3.99)) : (kind == 0 ? 0 : kind == 1 ? 2 : 3)] = float(c);
     d.od[1] = float(0.1 * c);
     d.edge = float(kind == 3 ? size * 0.3 : 1.5);

@@ -12,7 +12,7 @@ constexpr int kTile = 128;
 constexpr int kMaxList = 32;
 
 struct Conc {
-  float h = 0, e = 0, d = 0, r = 0;
+  float h = 0, e = 0, d = 0, r = 0, n = 0;  // hematoxylin, eosin, DAB, fast red, neutral grey
 };
 
 inline float smoothstep(float a, float b, float x) {
@@ -72,16 +72,17 @@ inline bool shade(const TileCtx& c, float bx, float by, Conc& k, unsigned& lumen
   const float sdf = f.sdf + (med - 0.5f) * 8.f;
   if (sdf <= 0.f) return false;
   const float alpha = std::min(1.f, sdf * 0.7f);
-  k.e = 0.08f + 0.14f * f.tone + 0.07f * med + 0.03f * fine;
-  k.h = 0.02f + 0.03f * fine + f.epi * (0.09f + 0.08f * med);
+  k.e = 0.015f + 0.05f * f.tone + 0.03f * med + 0.015f * fine;
+  k.n = 0.04f + 0.06f * f.tone * med;
+  k.h = 0.015f + 0.02f * fine + f.epi * (0.07f + 0.07f * med);
   const float ph = f.phase - std::floor(f.phase), tri = std::fabs(ph - 0.5f) * 2.f;
-  const float fib = smoothstep(0.78f, 0.95f, tri) * (1.f - f.epi) * smoothstep(0.3f, 0.55f, f.tone + 0.3f * med);
-  k.e += 0.25f * fib, k.h += 0.02f * fib;
+  const float fib = smoothstep(0.72f, 0.92f, tri) * (1.f - f.epi) * smoothstep(0.3f, 0.6f, 0.5f * f.tone + med);
+  k.e += 0.07f * fib, k.n += 0.04f * fib;
   float kind = 0.f;
   const float nuc = field.nucleus(bx, by, kind);
   if (nuc > 0.f) {
-    if (kind < 0.f) k.d += 0.6f * nuc, k.h += 0.2f * nuc;
-    else k.h += nuc * kind * (0.55f + 0.5f * fine);
+    if (kind < 0.f) k.d += 0.55f * nuc * (0.6f + 0.6f * fine), k.h += 0.15f * nuc;
+    else k.h += nuc * kind * (0.25f + 0.6f * fine * fine + 0.2f * f.epi);
   }
   bool inLumen = false;
   for (int i = 0; i < c.nVes; ++i) {
@@ -99,18 +100,20 @@ inline bool shade(const TileCtx& c, float bx, float by, Conc& k, unsigned& lumen
       k.r += 0.45f * (0.6f + 0.6f * med);
     }
   }
-  if (inLumen) k = Conc{0.008f + 0.01f * fine, 0.012f + 0.02f * med, 0.f, 0.f};
-  k.h *= alpha, k.e *= alpha, k.d *= alpha, k.r *= alpha;
+  if (inLumen) k = Conc{0.006f + 0.01f * fine, 0.01f + 0.015f * med, 0.f, 0.f, 0.01f};
+  k.h *= alpha, k.e *= alpha, k.d *= alpha, k.r *= alpha, k.n *= alpha;
   return true;
 }
 
 inline void addDebris(const TileCtx& c, float x, float y, Conc& k) {
   for (int i = 0; i < c.nDeb; ++i) {
     const Debris& d = *c.deb[i];
-    const float dx = x - d.cx, dy = y - d.cy, ca = std::cos(d.angle), sa = std::sin(d.angle);
+    const float dx = x - d.cx, dy = y - d.cy, ca = d.cosA, sa = d.sinA;
     const float lx = (dx * ca + dy * sa) / d.rx, ly = (dy * ca - dx * sa) / d.ry, q = lx * lx + ly * ly;
-    if (q >= 1.f) continue;
-    const float a = std::min(1.f, (1.f - q) * std::min(d.rx, d.ry) / (2.f * d.edge));
+    if (q >= 1.2f) continue;
+    const float lim = 0.8f + 0.4f * c.m->field().medium().at(int(x * 0.5f), int(y * 0.5f));
+    if (q >= lim) continue;
+    const float a = std::min(1.f, (lim - q) * std::min(d.rx, d.ry) / (2.f * d.edge));
     k.h += a * d.od[0], k.e += a * d.od[1], k.d += a * d.od[2], k.r += a * d.od[3];
   }
 }
@@ -144,19 +147,20 @@ void renderTile(const SectionModel& m, const StainMatrix& sm, const cv::Rect& ti
       m.toBlock(float(x), float(y), bx, by, st, c.arts, c.nArts);
       Conc k;
       unsigned lumen = 0;
+      bool tissue = false;
       if (!st.white) {
-        shade(c, bx, by, k, lumen);
+        tissue = shade(c, bx, by, k, lumen);
         if (st.doubled) {
           Conc k2;
-          if (shade(c, st.x2, st.y2, k2, lumen)) k.h += k2.h, k.e += k2.e, k.d += k2.d, k.r += k2.r;
+          if (shade(c, st.x2, st.y2, k2, lumen)) k.h += k2.h, k.e += k2.e, k.d += k2.d, k.r += k2.r, k.n += k2.n;
         }
         if (st.density != 1.f) {
           const float g = std::sqrt(std::max(st.density, 0.2f));
-          k.h *= g, k.e *= g, k.d *= g, k.r *= g;
+          k.h *= g, k.e *= g, k.d *= g, k.r *= g, k.n *= g;
         }
       }
-      if (c.nDeb) addDebris(c, float(x), float(y), k);
-      const float bg = sm.bg * (0.8f + 0.4f * field.fine().at(x, y));
+      if (c.nDeb && !tissue && !st.white) addDebris(c, float(x), float(y), k);  // on the glass only
+      const float bg = sm.bg * (0.8f + 0.4f * field.fine().at(x, y)) + k.n;
       for (int ch = 0; ch < 3; ++ch) {
         const float od = bg + sm.m[ch][0] * k.h + sm.m[ch][1] * k.e + sm.m[ch][2] * k.d + sm.m[ch][3] * k.r;
         out[ch] = lut[std::min(2047, int(od * 256.f))];

@@ -44,13 +44,13 @@ void TissueField::buildGrid(const TissueBlock& block, double z) {
         f.epi = smoothstep(0.55f, 0.62f, e);
         const double ang = 2 * kPi * valueNoise3(x, y, zPx, s / 3, seed + 6);
         f.phase = float((x * std::cos(ang) + y * std::sin(ang)) / fibrePeriod +
-                        4.0 * valueNoise3(x, y, zPx, 50 / mpp, seed + 8));
+                        7.0 * valueNoise3(x, y, zPx, 80 / mpp, seed + 8) + 2.0 * valueNoise3(x, y, zPx, 25 / mpp, seed + 9));
       }
   });
 }
 
 void TissueField::buildNuclei(const TissueBlock& block, double z) {
-  const double mpp = block.params().mpp, cell = 12.0 / mpp, layer = 10.0;  // µm layers in z
+  const double mpp = block.params().mpp, cell = 12.0 / mpp, layer = 8.0;  // µm layers in z
   const uint64_t seed = block.params().seed * 1000003 + 17;
   m_nx0 = m_x0, m_ny0 = m_y0, m_cellInv = float(1.0 / cell);
   m_ncx = int(std::ceil((m_nx - 1) * kGridStep / cell)) + 1;
@@ -63,12 +63,12 @@ void TissueField::buildNuclei(const TissueBlock& block, double z) {
         const float ccx = float(m_nx0 + (i + 0.5) * cell), ccy = float(m_ny0 + (j + 0.5) * cell);
         const FieldSample f = sample(ccx, ccy);
         if (f.sdf < -cell) continue;
-        const float density = 0.35f + 0.6f * f.epi;
+        const float density = 0.3f + 0.65f * f.epi;
         Nucleus best{0, 0, 0, 0};
         for (int k = k0 - 1; k <= k0 + 1; ++k) {
           const uint64_t h = hash3(i, j, k, seed);
           if (unit(h) > density) continue;
-          const double r3 = (3.0 + 3.0 * unit(mix64(h + 1))) / mpp * (f.epi > 0.5f ? 1.0 : 0.8);
+          const double r3 = (2.2 + 1.8 * unit(mix64(h + 1))) / mpp * (f.epi > 0.5f ? 1.0 : 0.8);
           const double nz = (k + unit(mix64(h + 2))) * layer, dz = (z - nz) / mpp;
           if (std::fabs(dz) >= r3) continue;
           const double r2 = r3 * r3 - dz * dz;
