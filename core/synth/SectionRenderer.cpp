@@ -72,12 +72,12 @@ inline bool shade(const TileCtx& c, float bx, float by, Conc& k, unsigned& lumen
   const float sdf = f.sdf + (med - 0.5f) * 8.f;
   if (sdf <= 0.f) return false;
   const float alpha = std::min(1.f, sdf * 0.7f);
-  k.e = 0.015f + 0.05f * f.tone + 0.03f * med + 0.015f * fine;
-  k.n = 0.04f + 0.06f * f.tone * med;
-  k.h = 0.015f + 0.02f * fine + f.epi * (0.07f + 0.07f * med);
+  k.e = 0.03f + 0.06f * f.tone + 0.03f * med + 0.015f * fine;
+  k.n = 0.015f + 0.04f * f.tone * med;
+  k.h = 0.004f + 0.012f * fine + f.epi * (0.06f + 0.06f * med);
   const float ph = f.phase - std::floor(f.phase), tri = std::fabs(ph - 0.5f) * 2.f;
-  const float fib = smoothstep(0.72f, 0.92f, tri) * (1.f - f.epi) * smoothstep(0.3f, 0.6f, 0.5f * f.tone + med);
-  k.e += 0.07f * fib, k.n += 0.04f * fib;
+  const float fib = smoothstep(0.6f, 0.9f, tri) * (1.f - f.epi) * smoothstep(0.45f, 0.7f, 0.4f * f.tone + 0.8f * med);
+  k.e += 0.12f * fib, k.n += 0.02f * fib;
   float kind = 0.f;
   const float nuc = field.nucleus(bx, by, kind);
   if (nuc > 0.f) {

@@ -30,7 +30,7 @@ void TissueField::buildGrid(const TissueBlock& block, double z) {
   m_x0 = float(o.cx - rMax), m_y0 = float(o.cy - rMax), m_inv = float(1.0 / kGridStep);
   m_nx = m_ny = int(std::ceil(2 * rMax / kGridStep)) + 2;
   m_grid.assign(size_t(m_nx) * m_ny, FieldSample{});
-  const double fibrePeriod = 14.0 / mpp, zPx = z / mpp;
+  const double fibrePeriod = 20.0 / mpp, zPx = z / mpp;
   cv::parallel_for_(cv::Range(0, m_ny), [&](const cv::Range& r) {
     for (int j = r.start; j < r.end; ++j)
       for (int i = 0; i < m_nx; ++i) {
