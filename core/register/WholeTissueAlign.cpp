@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/register/WholeTissue.h"
@@ -149,12 +150,14 @@ WholeTissueResult alignWholeTissue(const PreparedSlice& fixed, const PreparedSli
   const double sep = std::max(p.separationDeg, 2 * p.coarseAngleStepDeg) * kDeg;
 
   const Scaled coarse = makeScaled(crops, std::min(1.0, p.coarseMaxSide / longSide));
-  std::vector<Score> scan;
   const int n = int(std::ceil(360.0 / p.coarseAngleStepDeg - 1e-9));
-  for (int i = 0; i < n; ++i) {
-    progress.check();
-    scan.push_back(coarse.corr.evaluate((-180.0 + i * 360.0 / n) * kDeg));
-  }
+  std::vector<Score> scan(n);
+  // Angles are independent: OpenCV's thread pool shares them out; a cancel skips the rest.
+  cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end && !progress.cancelled(); ++i)
+      scan[i] = coarse.corr.evaluate((-180.0 + i * 360.0 / n) * kDeg);
+  });
+  progress.check();
   const double step = 360.0 / n * kDeg;
   std::vector<Score> cands = candidates(scan, p.refineCandidates, sep);
   for (Score& c : cands) c = refine(coarse.corr, c, step / 2, step / 4, false, progress);

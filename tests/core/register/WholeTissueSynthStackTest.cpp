@@ -12,14 +12,14 @@
 namespace wsi {
 namespace {
 
-void runStack(uint64_t seed, int sections, int side, const std::string& method, double* worstPx, double* worstDeg) {
+void runStack(uint64_t seed, int sections, int side, WholeTissueParams params, double* worstPx, double* worstDeg) {
   SynthParams sp = synthPreset("tiny");
   sp.seed = seed;
   sp.sections = sections;
   sp.width = sp.height = side;
   const Json gt = synthGroundTruth(sp);
-  WholeTissueParams params;
-  params.segment.method = method;
+  const std::string method = params.segment.method + " " + std::to_string(params.search.coarseMaxSide) + "/" +
+                             std::to_string(params.search.refineMaxSide);
   const double ds = side / 512.0;
   std::vector<PreparedSlice> slices;
   std::vector<Transform> blockToSection;
@@ -37,7 +37,7 @@ void runStack(uint64_t seed, int sections, int side, const std::string& method, 
     for (cv::Point2d p : {c, c + cv::Point2d(side / 6.0, 0), c - cv::Point2d(0, side / 6.0)})
       err = std::max(err, cv::norm(apply(r.movingToFixed, p) - apply(truth, p)) / ds);
     const double dAngle = std::abs(std::remainder(r.angleDeg - rotationAngle(truth) * 180 / M_PI, 360.0));
-    std::printf("  seed %llu %-12s pair %d->%d: truth %+7.1f deg, angle err %.2f deg, err %.2f analysis px, "
+    std::printf("  seed %llu %-20s pair %d->%d: truth %+7.1f deg, angle err %.2f deg, err %.2f analysis px, "
                 "confidence %.2f, prepare %.0f ms, align %.0f ms\n",
                 (unsigned long long)seed, method.c_str(), i + 1, i, rotationAngle(truth) * 180 / M_PI, dAngle, err,
                 r.confidence, slices[i + 1].seconds * 1e3, r.seconds * 1e3);
@@ -49,10 +49,14 @@ void runStack(uint64_t seed, int sections, int side, const std::string& method, 
 // Sections of the real generator differ (vessels move, artefacts), so the tolerance is looser than
 // on the warped copies of WholeTissueTest.
 TEST(WholeTissueSynthStack, DISABLED_RecoversGeneratedSectionPairs) {
-  for (const char* method : {"mumford-shah", "kmeans"}) {
+  WholeTissueParams ms, km, fast;
+  km.segment.method = "kmeans";
+  fast.search.coarseMaxSide = 128;  // a cheaper search, for comparison
+  fast.search.refineMaxSide = 384;
+  for (const WholeTissueParams& params : {ms, km, fast}) {
     for (uint64_t seed : {1, 2, 3}) {
       double px = 0, deg = 0;
-      runStack(seed, 4, 2048, method, &px, &deg);
+      runStack(seed, 4, 2048, params, &px, &deg);
       EXPECT_LT(deg, 2.0);
       EXPECT_LT(px, 4.0);
     }

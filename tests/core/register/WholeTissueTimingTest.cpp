@@ -33,7 +33,7 @@ double medianMs(int reps, F&& f, double* cpuMs) {
   return median(t);
 }
 
-void timeAt(int side, const std::string& method) {
+void timeAt(int side, const std::string& method, int coarseMaxSide = 192, int refineMaxSide = 512) {
   const double k = side / 512.0;
   const cv::Size size(side, side * 7 / 8);
   cv::Mat fixed = test::drawTissue(size, {size.width / 2.0, size.height / 2.0}, 120 * k, 11);
@@ -43,6 +43,8 @@ void timeAt(int side, const std::string& method) {
   WholeTissueParams params;
   params.analysisMaxSide = side;
   params.segment.method = method;
+  params.search.coarseMaxSide = coarseMaxSide;
+  params.search.refineMaxSide = refineMaxSide;
   const double ds = 16384.0 / side;
   const cv::Size l0(16384, 16384 * 7 / 8);
   double cpuPre = 0, cpuPrep = 0, cpuAlign = 0;
@@ -52,15 +54,18 @@ void timeAt(int side, const std::string& method) {
   m = prepareImage(moving, ds, l0, params, Progress::none());
   WholeTissueResult r;
   const double align = medianMs(5, [&] { r = alignWholeTissue(f, m, params, Progress::none()); }, &cpuAlign);
-  std::printf("  %4d px %-12s wall (cpu) ms: preprocess %5.1f (%5.1f), preprocess+segment %5.1f (%5.1f), "
+  std::printf("  %4d px %-12s coarse %d refine %d wall (cpu) ms: preprocess %5.1f (%5.1f), preprocess+segment %5.1f (%5.1f), "
               "align %5.1f (%5.1f); angle %.2f deg\n",
-              side, method.c_str(), pre, cpuPre, prep, cpuPrep, align, cpuAlign, r.angleDeg);
+              side, method.c_str(), coarseMaxSide, refineMaxSide, pre, cpuPre, prep, cpuPrep, align, cpuAlign, r.angleDeg);
   EXPECT_EQ(r.status, StageStatus::Ok);
 }
 
 TEST(WholeTissueTiming, DISABLED_MedianTimes) {
   for (int side : {512, 1024})
     for (const char* method : {"mumford-shah", "kmeans"}) timeAt(side, method);
+  timeAt(512, "mumford-shah", 192, 192);  // the cost of the coarse stage alone
+  timeAt(512, "mumford-shah", 128, 512);
+  timeAt(512, "mumford-shah", 128, 384);
 }
 
 }  // namespace
