@@ -38,6 +38,7 @@ struct TileCtx {
   int nVes = 0;
   const Debris* deb[kMaxList];
   int nDeb = 0;
+  bool glassOnly = false;  // the tile cannot touch the tissue: glass and debris only
 };
 
 TileCtx cull(const SectionModel& m, const cv::Rect& tile) {
@@ -55,6 +56,8 @@ TileCtx cull(const SectionModel& m, const cv::Rect& tile) {
     x0 = std::min(x0, bx), y0 = std::min(y0, by), x1 = std::max(x1, bx), y1 = std::max(y1, by);
   }
   const float pad = m.maxDisplacement() + 2;
+  // Outline noise adds at most 4 px and the grid is bilinear: 16 px of slack is safe.
+  c.glassOnly = m.field().maxSdfIn(x0 - pad, y0 - pad, x1 + pad, y1 + pad) < -(pad + 24.f);
   for (const VesselSlice& v : m.vessels()) {
     const float o = v.outer() + pad;
     if (v.cx + o > x0 && v.cx - o < x1 && v.cy + o > y0 && v.cy - o < y1 && c.nVes < kMaxList) c.ves[c.nVes++] = &v;
@@ -143,12 +146,12 @@ void renderTile(const SectionModel& m, const StainMatrix& sm, const cv::Rect& ti
     uint8_t* out = rgb.ptr<uint8_t>(y - origin.y) + 3 * (tile.x - origin.x);
     for (int x = tile.x; x < tile.br().x; ++x, out += 3) {
       MapState st;
-      float bx, by;
-      m.toBlock(float(x), float(y), bx, by, st, c.arts, c.nArts);
+      float bx = 0, by = 0;
+      if (!c.glassOnly) m.toBlock(float(x), float(y), bx, by, st, c.arts, c.nArts);
       Conc k;
       unsigned lumen = 0;
       bool tissue = false;
-      if (!st.white) {
+      if (!st.white && !c.glassOnly) {
         tissue = shade(c, bx, by, k, lumen);
         if (st.doubled) {
           Conc k2;

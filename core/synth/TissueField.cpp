@@ -49,6 +49,15 @@ void TissueField::buildGrid(const TissueBlock& block, double z) {
   });
 }
 
+float TissueField::maxSdfIn(float x0, float y0, float x1, float y1) const {
+  const int i0 = std::max(0, int(std::floor((x0 - m_x0) * m_inv))), i1 = std::min(m_nx - 1, int(std::ceil((x1 - m_x0) * m_inv)));
+  const int j0 = std::max(0, int(std::floor((y0 - m_y0) * m_inv))), j1 = std::min(m_ny - 1, int(std::ceil((y1 - m_y0) * m_inv)));
+  float best = -1e6f;
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) best = std::max(best, m_grid[size_t(j) * m_nx + i].sdf);
+  return best;
+}
+
 void TissueField::buildNuclei(const TissueBlock& block, double z) {
   const double mpp = block.params().mpp, cell = 12.0 / mpp, layer = 8.0;  // µm layers in z
   const uint64_t seed = block.params().seed * 1000003 + 17;

@@ -56,6 +56,9 @@ class TissueField {
     return best;
   }
 
+  // Largest signed distance to the outline over the grid nodes in a block-coordinate box.
+  float maxSdfIn(float x0, float y0, float x1, float y1) const;
+
   const NoiseTable& fine() const { return m_fine; }
   const NoiseTable& medium() const { return m_medium; }
   int fineOffsetX() const { return m_offX; }
