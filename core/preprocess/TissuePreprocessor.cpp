@@ -1,8 +1,8 @@
 #include "core/preprocess/TissuePreprocessor.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 
 #include <opencv2/imgproc.hpp>
 
@@ -132,8 +132,7 @@ PreprocessResult preprocessTissue(const cv::Mat& rgb, const PreprocessParams& pa
   const std::vector<Candidate> cand = scoreContours(contours, grey.size(), params);
   if (cand.empty()) {
     r.status = StageStatus::Failed;
-    r.message = "no tissue found (no dark region of at least " +
-                num(params.minAreaFraction * 100) + "% of the image)";
+    r.message = "no tissue found (no dark region of at least " + num(params.minAreaFraction * 100) + "% of the image)";
     return r;
   }
   std::vector<std::vector<cv::Point>> kept{contours[cand[0].index]};

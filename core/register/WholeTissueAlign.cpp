@@ -93,8 +93,7 @@ std::vector<Score> candidates(const std::vector<Score>& scan, int n, double sep)
 // Pattern search around `best`: try +-step, move to the better side and try again (at most a few
 // moves per step), else halve the step; stop below minStep. When `finish`, a parabola through the
 // last centred triple gives the sub-step angle, kept only when it is better.
-Score refine(const RotationCorrelator& corr, Score best, double step, double minStep, bool finish,
-             Progress& progress) {
+Score refine(const RotationCorrelator& corr, Score best, double step, double minStep, bool finish, Progress& progress) {
   double lastStep = 0, costMinus = 0, costPlus = 0;
   int moves = 0;
   while (step >= minStep) {
@@ -168,8 +167,8 @@ WholeTissueResult alignWholeTissue(const PreparedSlice& fixed, const PreparedSli
   const Scaled fine = makeScaled(crops, rFine);
   Score best;
   for (const Score& c : cands) {
-    const Score s = refine(fine.corr, fine.corr.evaluate(c.angleRad), step / 8, p.fineAngleStepDeg * kDeg / 2, true,
-                           progress);
+    const Score s =
+        refine(fine.corr, fine.corr.evaluate(c.angleRad), step / 8, p.fineAngleStepDeg * kDeg / 2, true, progress);
     if (s.cost < best.cost || best.cost >= 1.0) best = s;
   }
 
@@ -180,8 +179,8 @@ WholeTissueResult alignWholeTissue(const PreparedSlice& fixed, const PreparedSli
   r.movingToFixed = levelToLevel0(analysis * toFixedPixels, fixed.downsample);
   r.angleDeg = rotationAngle(r.movingToFixed) / kDeg;
   r.ssd = best.cost;
-  const auto scanBest = std::min_element(scan.begin(), scan.end(),
-                                         [](const Score& a, const Score& b) { return a.cost < b.cost; });
+  const auto scanBest =
+      std::min_element(scan.begin(), scan.end(), [](const Score& a, const Score& b) { return a.cost < b.cost; });
   r.confidence = confidenceOf(scan, *scanBest, sep);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

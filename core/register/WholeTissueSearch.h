@@ -19,8 +19,8 @@ class RotationCorrelator {
  public:
   struct Score {
     double angleRad = 0;
-    double cost = 1;         // normalised SSD at the best translation
-    cv::Point2d shift;       // canvas -> fixed translation at the optimum (sub-pixel)
+    double cost = 1;    // normalised SSD at the best translation
+    cv::Point2d shift;  // canvas -> fixed translation at the optimum (sub-pixel)
   };
 
   RotationCorrelator(const cv::Mat& fixed, const cv::Mat& moving);
@@ -34,7 +34,7 @@ class RotationCorrelator {
   cv::Mat m_fixedSpectrum;  // CCS-packed DFT of the zero-padded fixed image
   cv::Size m_dftSize;
   cv::Size m_fixedSize;
-  int m_canvas = 0;         // side of the square canvas holding the rotated moving image
+  int m_canvas = 0;  // side of the square canvas holding the rotated moving image
   double m_sumFixed2 = 0;
 };
 

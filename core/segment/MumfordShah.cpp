@@ -145,7 +145,8 @@ SegmentResult segmentMumfordShah(const cv::Mat& darkness, const cv::Mat& mask, c
   cv::Mat labels(pyr[top].d.size(), CV_8U, cv::Scalar(kOutside));
   for (int y = 0; y < labels.rows; ++y)
     for (int x = 0; x < labels.cols; ++x)
-      if (pyr[top].mask.at<uint8_t>(y, x)) labels.at<uint8_t>(y, x) = uint8_t(nearest(pyr[top].d.at<float>(y, x), means));
+      if (pyr[top].mask.at<uint8_t>(y, x))
+        labels.at<uint8_t>(y, x) = uint8_t(nearest(pyr[top].d.at<float>(y, x), means));
 
   Rng rng(params.seed);
   Sweeper sweeper{params, means, rng};

@@ -34,24 +34,24 @@ namespace wsi {
 struct SegmentParams {
   std::string method = "mumford-shah";  // "mumford-shah" | "kmeans"
   int phases = 3;
-  int levels = 4;              // pyramid levels (1 = no pyramid)
-  double mu = 600.0;           // boundary weight, in darkness^2 units (darkness 0..255)
-  double temperature = 50.0;   // Metropolis temperature at the first sweep (same units as mu)
-  double cooling = 0.7;        // temperature factor per sweep
-  int sweeps = 16;             // sweeps at the coarsest level; halved at each finer level
-  int minSweeps = 2;           // at least this many at every level
-  int neighbours = 4;          // 4 or 8
+  int levels = 4;             // pyramid levels (1 = no pyramid)
+  double mu = 600.0;          // boundary weight, in darkness^2 units (darkness 0..255)
+  double temperature = 50.0;  // Metropolis temperature at the first sweep (same units as mu)
+  double cooling = 0.7;       // temperature factor per sweep
+  int sweeps = 16;            // sweeps at the coarsest level; halved at each finer level
+  int minSweeps = 2;          // at least this many at every level
+  int neighbours = 4;         // 4 or 8
   std::uint64_t seed = 1;
-  int kmeansSamples = 20000;   // k-means fit on at most this many tissue pixels
+  int kmeansSamples = 20000;  // k-means fit on at most this many tissue pixels
   std::vector<std::string> validate() const;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SegmentParams, method, phases, levels, mu, temperature, cooling,
-                                                sweeps, minSweeps, neighbours, seed, kmeansSamples)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SegmentParams, method, phases, levels, mu, temperature, cooling, sweeps,
+                                                minSweeps, neighbours, seed, kmeansSamples)
 
 struct SegmentResult {
-  cv::Mat segmented;           // CV_32F: phase mean darkness in the tissue, 0 outside
-  cv::Mat labels;              // CV_8U: phase index (0 = lightest), 255 outside the tissue
-  std::vector<double> means;   // mean darkness per phase, increasing
+  cv::Mat segmented;          // CV_32F: phase mean darkness in the tissue, 0 outside
+  cv::Mat labels;             // CV_8U: phase index (0 = lightest), 255 outside the tissue
+  std::vector<double> means;  // mean darkness per phase, increasing
 };
 
 // `darkness` CV_32F (any range, typically 0..255), `mask` CV_8U 0/255 of the same size.

@@ -48,7 +48,7 @@ TEST(TissuePreprocessor, KeepsTwoLargePiecesUnderOneHull) {
   cv::Mat covered;
   cv::bitwise_and(r.tissueMask, both, covered);
   EXPECT_GT(double(cv::countNonZero(covered)) / cv::countNonZero(both), 0.98);
-  EXPECT_GT(iou(r.tissueMask, both), 0.85);  // the smoothed threshold grows small pieces by ~0.5 sigma
+  EXPECT_GT(iou(r.tissueMask, both), 0.85);          // the smoothed threshold grows small pieces by ~0.5 sigma
   EXPECT_EQ(r.hullMask.at<uint8_t>(200, 305), 255);  // the gap between the pieces is inside the hull
 }
 
@@ -64,7 +64,7 @@ TEST(TissuePreprocessor, DiskMorphologyMatchesOpenCv) {
   cv::Mat m = cv::Mat::zeros(120, 140, CV_8U);
   cv::rectangle(m, cv::Rect(20, 30, 40, 50), cv::Scalar(255), cv::FILLED);
   cv::rectangle(m, cv::Rect(66, 30, 40, 50), cv::Scalar(255), cv::FILLED);  // 6 px gap
-  cv::circle(m, {120, 100}, 3, cv::Scalar(255), cv::FILLED);                 // speck
+  cv::circle(m, {120, 100}, 3, cv::Scalar(255), cv::FILLED);                // speck
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {11, 11});
   cv::Mat refClose, refOpen;
   cv::morphologyEx(m, refClose, cv::MORPH_CLOSE, kernel);

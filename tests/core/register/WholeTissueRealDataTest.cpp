@@ -40,7 +40,8 @@ TEST(WholeTissueRealData, DISABLED_BirlPairs) {
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no " << dir;
   for (const char* stem : {"rat-kidney_/scale-5pc/Rat-Kidney_", "lesions_/scale-5pc/Izd2-29-041-w35_"}) {
     const std::string fixedName = std::string(stem) + "HE";
-    const std::string movingName = std::string(stem) + (std::string(stem).find("Rat") != std::string::npos ? "PanCytokeratin" : "proSPC");
+    const std::string movingName =
+        std::string(stem) + (std::string(stem).find("Rat") != std::string::npos ? "PanCytokeratin" : "proSPC");
     for (const char* method : {"mumford-shah", "kmeans"}) {
       WholeTissueParams params;
       params.segment.method = method;
@@ -50,15 +51,18 @@ TEST(WholeTissueRealData, DISABLED_BirlPairs) {
       const auto lf = readLandmarks(dir + fixedName + ".csv"), lm = readLandmarks(dir + movingName + ".csv");
       const double diag = std::hypot(f.level0Size.width, f.level0Size.height);
       const double before = meanTre(lf, lm, Transform::Identity()), after = meanTre(lf, lm, r.movingToFixed);
-      std::printf("  %-40s %-12s %dx%d: angle %+.1f deg, conf %.2f, TRE %.1f -> %.1f px (rTRE %.4f -> %.4f), "
-                  "prepare %.0f+%.0f ms, align %.0f ms\n",
-                  movingName.c_str(), method, f.level0Size.width, f.level0Size.height, r.angleDeg, r.confidence,
-                  before, after, before / diag, after / diag, f.seconds * 1e3, m.seconds * 1e3, r.seconds * 1e3);
+      std::printf(
+          "  %-40s %-12s %dx%d: angle %+.1f deg, conf %.2f, TRE %.1f -> %.1f px (rTRE %.4f -> %.4f), "
+          "prepare %.0f+%.0f ms, align %.0f ms\n",
+          movingName.c_str(), method, f.level0Size.width, f.level0Size.height, r.angleDeg, r.confidence, before, after,
+          before / diag, after / diag, f.seconds * 1e3, m.seconds * 1e3, r.seconds * 1e3);
       EXPECT_EQ(r.status, StageStatus::Ok);
       // The kidney's PanCytokeratin stain leaves the cortex almost as light as the background, so
       // thresholding and segmentation see a different shape than in the H&E: known to fail (with
       // confidence ~0); only the lesion pair is expected to improve.
-      if (movingName.find("proSPC") != std::string::npos) EXPECT_LT(after, 0.2 * before);
+      if (movingName.find("proSPC") != std::string::npos) {
+        EXPECT_LT(after, 0.2 * before);
+      }
     }
   }
 }

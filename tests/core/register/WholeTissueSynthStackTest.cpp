@@ -37,10 +37,11 @@ void runStack(uint64_t seed, int sections, int side, WholeTissueParams params, d
     for (cv::Point2d p : {c, c + cv::Point2d(side / 6.0, 0), c - cv::Point2d(0, side / 6.0)})
       err = std::max(err, cv::norm(apply(r.movingToFixed, p) - apply(truth, p)) / ds);
     const double dAngle = std::abs(std::remainder(r.angleDeg - rotationAngle(truth) * 180 / M_PI, 360.0));
-    std::printf("  seed %llu %-20s pair %d->%d: truth %+7.1f deg, angle err %.2f deg, err %.2f analysis px, "
-                "confidence %.2f, prepare %.0f ms, align %.0f ms\n",
-                (unsigned long long)seed, method.c_str(), i + 1, i, rotationAngle(truth) * 180 / M_PI, dAngle, err,
-                r.confidence, slices[i + 1].seconds * 1e3, r.seconds * 1e3);
+    std::printf(
+        "  seed %llu %-20s pair %d->%d: truth %+7.1f deg, angle err %.2f deg, err %.2f analysis px, "
+        "confidence %.2f, prepare %.0f ms, align %.0f ms\n",
+        (unsigned long long)seed, method.c_str(), i + 1, i, rotationAngle(truth) * 180 / M_PI, dAngle, err,
+        r.confidence, slices[i + 1].seconds * 1e3, r.seconds * 1e3);
     *worstPx = std::max(*worstPx, err);
     *worstDeg = std::max(*worstDeg, dAngle);
   }

@@ -59,9 +59,10 @@ void expectRecovered(double deg, double tx, double ty, const WholeTissueParams& 
   ASSERT_EQ(r.status, StageStatus::Ok) << r.message;
   const double angleErr = std::abs(wrapDeg(r.angleDeg - rotationAngle(p.truth) * 180 / M_PI));
   const double pxErr = pointErrorPx(r.movingToFixed, p.truth);
-  std::printf("  whole-tissue %s %+7.1f deg (%+5.0f,%+5.0f) x%.2f: angle err %.3f deg, point err %.2f px, "
-              "cost %.3f, confidence %.2f, %.0f ms\n",
-              params.segment.method.c_str(), deg, tx, ty, scale, angleErr, pxErr, r.ssd, r.confidence, r.seconds * 1e3);
+  std::printf(
+      "  whole-tissue %s %+7.1f deg (%+5.0f,%+5.0f) x%.2f: angle err %.3f deg, point err %.2f px, "
+      "cost %.3f, confidence %.2f, %.0f ms\n",
+      params.segment.method.c_str(), deg, tx, ty, scale, angleErr, pxErr, r.ssd, r.confidence, r.seconds * 1e3);
   EXPECT_LT(angleErr, 1.0) << "angle " << deg;
   EXPECT_LT(pxErr, 2.0) << "angle " << deg << " shift " << tx << "," << ty;
   EXPECT_GT(r.confidence, 0.0);

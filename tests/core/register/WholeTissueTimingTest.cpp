@@ -48,15 +48,19 @@ void timeAt(int side, const std::string& method, int coarseMaxSide = 192, int re
   const double ds = 16384.0 / side;
   const cv::Size l0(16384, 16384 * 7 / 8);
   double cpuPre = 0, cpuPrep = 0, cpuAlign = 0;
-  const double pre = medianMs(5, [&] { preprocessTissue(fixed, params.preprocess); }, &cpuPre);
+  const double pre = medianMs(
+      5, [&] { preprocessTissue(fixed, params.preprocess); }, &cpuPre);
   PreparedSlice f, m;
-  const double prep = medianMs(5, [&] { f = prepareImage(fixed, ds, l0, params, Progress::none()); }, &cpuPrep);
+  const double prep = medianMs(
+      5, [&] { f = prepareImage(fixed, ds, l0, params, Progress::none()); }, &cpuPrep);
   m = prepareImage(moving, ds, l0, params, Progress::none());
   WholeTissueResult r;
-  const double align = medianMs(5, [&] { r = alignWholeTissue(f, m, params, Progress::none()); }, &cpuAlign);
-  std::printf("  %4d px %-12s coarse %d refine %d wall (cpu) ms: preprocess %5.1f (%5.1f), preprocess+segment %5.1f (%5.1f), "
-              "align %5.1f (%5.1f); angle %.2f deg\n",
-              side, method.c_str(), coarseMaxSide, refineMaxSide, pre, cpuPre, prep, cpuPrep, align, cpuAlign, r.angleDeg);
+  const double align = medianMs(
+      5, [&] { r = alignWholeTissue(f, m, params, Progress::none()); }, &cpuAlign);
+  std::printf(
+      "  %4d px %-12s coarse %d refine %d wall (cpu) ms: preprocess %5.1f (%5.1f), preprocess+segment %5.1f (%5.1f), "
+      "align %5.1f (%5.1f); angle %.2f deg\n",
+      side, method.c_str(), coarseMaxSide, refineMaxSide, pre, cpuPre, prep, cpuPrep, align, cpuAlign, r.angleDeg);
   EXPECT_EQ(r.status, StageStatus::Ok);
 }
 
