@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
+#include <thread>
 
 #include <opencv2/imgproc.hpp>
 
@@ -107,6 +109,25 @@ TEST(WholeTissue, CancelStopsTheSearch) {
   token.cancel();
   Progress progress(nullptr, &token);
   EXPECT_THROW(alignWholeTissue(p.fixed, p.moving, params, progress), Cancelled);
+}
+
+TEST(WholeTissue, CancelFromAnotherThreadStopsWithinASecond) {
+  WholeTissueParams params;
+  params.search.refineMaxSide = 0;  // the slowest setting: every refinement at the analysis size
+  params.search.coarseAngleStepDeg = 1;
+  const Pair p = makePair(30, 10, 10, params);
+  CancelToken token;
+  Progress progress(nullptr, &token);
+  std::chrono::steady_clock::time_point cancelledAt;
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    cancelledAt = std::chrono::steady_clock::now();
+    token.cancel();
+  });
+  EXPECT_THROW(alignWholeTissue(p.fixed, p.moving, params, progress), Cancelled);
+  const auto stopped = std::chrono::steady_clock::now();
+  canceller.join();
+  EXPECT_LT(std::chrono::duration<double>(stopped - cancelledAt).count(), 1.0);
 }
 
 TEST(WholeTissueParams, RoundTripAndRejectBadValues) {
