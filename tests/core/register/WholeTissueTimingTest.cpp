@@ -65,6 +65,7 @@ void timeAt(int side, const std::string& method, int coarseMaxSide = 192, int re
 }
 
 TEST(WholeTissueTiming, DISABLED_MedianTimes) {
+  std::printf("  OpenCV threads: %d\n", cv::getNumThreads());
   for (int side : {512, 1024})
     for (const char* method : {"mumford-shah", "kmeans"}) timeAt(side, method);
   timeAt(512, "mumford-shah", 192, 192);  // the cost of the coarse stage alone
