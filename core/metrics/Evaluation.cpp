@@ -1,5 +1,6 @@
 #include "core/metrics/Evaluation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -32,6 +33,13 @@ std::vector<SectionMask> loadMasks(const GroundTruth& truth, const std::string& 
   return out;
 }
 
+double maxFinite(const std::vector<double>& v) {
+  double m = 0;
+  for (double t : v)
+    if (std::isfinite(t)) m = std::max(m, t);
+  return m;
+}
+
 VariantScore score(const std::vector<SectionMask>& masks, const cv::Rect& box, int ref, const NamedTransforms& nt) {
   VariantScore s;
   s.variant = nt.first;
@@ -50,14 +58,20 @@ VariantScore score(const std::vector<SectionMask>& masks, const cv::Rect& box, i
     const cv::Point2d p = apply(nt.second[i], masks[i].roiCenter);
     s.tre.push_back(cv::norm(p - masks[ref].roiCenter));
   }
+  for (size_t i = 0; i + 1 < n; ++i) {
+    const bool ok = masks[i].present && masks[i + 1].present;
+    s.pairTre.push_back(ok ? cv::norm(apply(nt.second[i + 1], masks[i + 1].roiCenter) -
+                                      apply(nt.second[i], masks[i].roiCenter))
+                           : nan);
+  }
   s.dice = meanStd(s.pairDice);
   std::vector<double> others;
   for (size_t i = 0; i < n; ++i)
     if (int(i) != ref) others.push_back(s.tre[i]);
   s.treMedian = median(others);
-  s.treMax = 0;
-  for (double t : others)
-    if (std::isfinite(t)) s.treMax = std::max(s.treMax, t);
+  s.treMax = maxFinite(others);
+  s.pairTreMedian = median(s.pairTre);
+  s.pairTreMax = maxFinite(s.pairTre);
   return s;
 }
 

@@ -50,7 +50,9 @@ Json RegistrationEvaluation::toJson() const {
     Json jv = {{"roi", v.roi}, {"vessel", v.vessel}};
     for (const auto& s : v.variants)
       jv["variants"][s.variant] = {{"dice_mean", s.dice.mean}, {"dice_std", s.dice.std}, {"pair_dice", s.pairDice},
-                                   {"tre_median_px", s.treMedian}, {"tre_max_px", s.treMax}, {"tre_px", s.tre}};
+                                   {"tre_median_px", s.treMedian}, {"tre_max_px", s.treMax}, {"tre_px", s.tre},
+                                   {"pair_tre_median_px", s.pairTreMedian}, {"pair_tre_max_px", s.pairTreMax},
+                                   {"pair_tre_px", s.pairTre}};
     out.push_back(jv);
   }
   return {{"vessels", out}};
@@ -58,12 +60,12 @@ Json RegistrationEvaluation::toJson() const {
 
 std::string RegistrationEvaluation::toCsv() const {
   std::ostringstream s;
-  s << "roi,vessel,variant,pair,dice,tre_px\n";
+  s << "roi,vessel,variant,pair,dice,pair_tre_px,tre_px\n";
   for (const auto& v : vessels)
     for (const auto& sc : v.variants)
       for (size_t i = 0; i < sc.pairDice.size(); ++i)
         s << v.roi << ',' << v.vessel << ',' << sc.variant << ',' << i << "-" << i + 1 << ',' << sc.pairDice[i] << ','
-          << sc.tre[i + 1] << '\n';
+          << sc.pairTre[i] << ',' << sc.tre[i + 1] << '\n';
   return s.str();
 }
 
@@ -73,8 +75,9 @@ std::string RegistrationEvaluation::summary() const {
     s += "ROI " + v.roi + " (vessel " + v.vessel + "):\n";
     for (const auto& sc : v.variants)
       s += "  " + sc.variant + std::string(14 - std::min<size_t>(13, sc.variant.size()), ' ') + "Dice " +
-           fmt(sc.dice.mean, "%.3f") + " ± " + fmt(sc.dice.std, "%.3f") + "   TRE median " +
-           fmt(sc.treMedian, "%.2f") + " px, max " + fmt(sc.treMax, "%.2f") + " px\n";
+           fmt(sc.dice.mean, "%.3f") + " ± " + fmt(sc.dice.std, "%.3f") + "   pair TRE median " +
+           fmt(sc.pairTreMedian, "%.2f") + " px (max " + fmt(sc.pairTreMax, "%.2f") + ")   to reference median " +
+           fmt(sc.treMedian, "%.2f") + " px (max " + fmt(sc.treMax, "%.2f") + ")\n";
   }
   return s;
 }

@@ -12,15 +12,18 @@ std::vector<std::string> RegionalParams::validate() const {
   check::range(out, "siftEdgeThreshold", siftEdgeThreshold, 1.0, 100.0);
   check::range(out, "siftSigma", siftSigma, 0.1, 10.0);
   check::range(out, "maxKeypoints", maxKeypoints, 0, 100000);
+  check::range(out, "maxRoiSide", maxRoiSide, 64, 8192);
   check::range(out, "spatialWeight", spatialWeight, 0.0, 1000.0);
   check::range(out, "ratioTest", ratioTest, 0.1, 1.0);
   check::range(out, "maxMatches", maxMatches, 3, 20);
   check::oneOf(out, "fit", fit, {"rigid", "similarity"});
   check::oneOf(out, "cost", cost, {"tissue-zssd", "ssd"});
+  check::range(out, "costMaxSide", costMaxSide, 32, 8192);
   check::range(out, "tissueThreshold", tissueThreshold, 1.0, 255.0);
   check::range(out, "distancePenalty", distancePenalty, 0.0, 10.0);
   check::range(out, "maxJumpFraction", maxJumpFraction, 0.0, 10.0);
   check::range(out, "minMatches", minMatches, 3, 20);
+  check::range(out, "inlierTolerancePx", inlierTolerancePx, 0.1, 100.0);
   return out;
 }
 

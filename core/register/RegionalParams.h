@@ -14,7 +14,13 @@ struct RegionalParams {
   double siftContrastThreshold = 0.02;
   double siftEdgeThreshold = 10.0;
   double siftSigma = 1.6;
-  int maxKeypoints = 2000;        // strongest keypoints kept per ROI (0 = all)
+  int maxKeypoints = 1000;        // strongest keypoints kept per ROI (0 = all)
+  // OpenCV's SIFT always doubles its input first (octave -1). false: SIFT sees the ROI at half
+  // size, so its first octave works at the ROI's own resolution — a quarter of the cost and memory.
+  bool siftUpsample = false;
+  // ROI boxes larger than this many px (per side, at every level) are matched on their central
+  // part of this size: cost and memory stay bounded whatever box the user draws.
+  int maxRoiSide = 768;
   // Spatial coordinates appended to the 128-d descriptor: ROI-local (x, y) in px of the current
   // level times this weight. OpenCV descriptors have L2 norm ≈ 512 and true matches are typically
   // 100-250 apart, so a weight of 4 makes a 25 px disagreement with the incoming estimate cost about
@@ -26,15 +32,20 @@ struct RegionalParams {
   // Proposal selection: mean squared difference of z-scored luminance over pixels that are tissue in
   // both ROIs ("tissue-zssd"), or the paper's plain SSD over the whole ROI ("ssd").
   std::string cost = "tissue-zssd";
+  int costMaxSide = 384;            // proposals are scored on the ROI resampled to at most this side
   double tissueThreshold = 215.0;   // luminance below this is tissue (white lumen/background above)
   double distancePenalty = 0.002;   // cost added per px (at the level) that a proposal moves the ROI centre
   double maxJumpFraction = 0.25;    // a level estimate moving the ROI centre more than this × ROI size is rejected
   int minMatches = 3;
+  // After selection, refit the chosen proposal by least squares on all matches it explains within
+  // inlierTolerancePx (px at the level). false = the paper's plain triple selection.
+  bool refineInliers = true;
+  double inlierTolerancePx = 2.0;
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegionalParams, levels, siftOctaveLayers, siftContrastThreshold,
-                                                siftEdgeThreshold, siftSigma, maxKeypoints, spatialWeight, ratioTest,
-                                                maxMatches, fit, cost, tissueThreshold, distancePenalty,
-                                                maxJumpFraction, minMatches)
+                                                siftEdgeThreshold, siftSigma, maxKeypoints, siftUpsample, maxRoiSide, spatialWeight, ratioTest,
+                                                maxMatches, fit, cost, costMaxSide, tissueThreshold, distancePenalty,
+                                                maxJumpFraction, minMatches, refineInliers, inlierTolerancePx)
 
 }  // namespace wsi

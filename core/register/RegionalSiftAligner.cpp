@@ -8,12 +8,13 @@
 
 namespace wsi {
 
-cv::Rect2d roiAtLevel(const cv::Rect& roi0, int r, cv::Size bounds0) {
+cv::Rect2d roiAtLevel(const cv::Rect& roi0, int r, cv::Size bounds0, int maxSide) {
   const double s = std::ldexp(1.0, r);
   const double cx = roi0.x + roi0.width / 2.0, cy = roi0.y + roi0.height / 2.0;
-  const double x0 = std::max(0.0, cx - roi0.width * s / 2), y0 = std::max(0.0, cy - roi0.height * s / 2);
-  const double x1 = std::min<double>(bounds0.width, cx + roi0.width * s / 2);
-  const double y1 = std::min<double>(bounds0.height, cy + roi0.height * s / 2);
+  const double w = std::min(roi0.width, maxSide) * s, h = std::min(roi0.height, maxSide) * s;
+  const double x0 = std::max(0.0, cx - w / 2), y0 = std::max(0.0, cy - h / 2);
+  const double x1 = std::min<double>(bounds0.width, cx + w / 2);
+  const double y1 = std::min<double>(bounds0.height, cy + h / 2);
   return {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
 }
 
@@ -37,7 +38,7 @@ RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedTo
   for (int r = params.levels - 1; r >= 0; --r) {
     progress.check();
     const double ds = std::ldexp(1.0, r);
-    const cv::Rect2d roi = roiAtLevel(roi0, r, refSize0);
+    const cv::Rect2d roi = roiAtLevel(roi0, r, refSize0, params.maxRoiSide);
     LevelResult level;
     level.level = r;
     if (roi.width < 16 * ds || roi.height < 16 * ds) {

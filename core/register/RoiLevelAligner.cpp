@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -25,7 +26,14 @@ Features detect(const cv::Mat& grey8, const RegionalParams& p) {
   auto sift = cv::SIFT::create(p.maxKeypoints, p.siftOctaveLayers, p.siftContrastThreshold, p.siftEdgeThreshold,
                                p.siftSigma);
   cv::Mat desc;
-  sift->detectAndCompute(grey8, cv::noArray(), f.keypoints, desc);
+  if (p.siftUpsample) {
+    sift->detectAndCompute(grey8, cv::noArray(), f.keypoints, desc);
+  } else {
+    cv::Mat half;
+    cv::resize(grey8, half, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+    sift->detectAndCompute(half, cv::noArray(), f.keypoints, desc);
+    for (auto& k : f.keypoints) k.pt = k.pt * 2.f + cv::Point2f(0.5f, 0.5f), k.size *= 2.f;
+  }
   if (desc.empty()) return f;
   f.descriptors.create(desc.rows, desc.cols + 2, CV_32F);
   desc.copyTo(f.descriptors.colRange(0, desc.cols));
@@ -42,8 +50,8 @@ struct Match {
 };
 
 // Ratio-tested nearest neighbours moving -> fixed on the extended descriptors; each fixed and
-// moving keypoint used at most once; sorted by distance, at most maxMatches.
-std::vector<Match> bestMatches(const Features& fixed, const Features& moving, const RegionalParams& p) {
+// moving keypoint used at most once; sorted by distance, at most `limit`.
+std::vector<Match> bestMatches(const Features& fixed, const Features& moving, const RegionalParams& p, int limit) {
   std::vector<Match> out;
   if (fixed.descriptors.rows < 2 || moving.descriptors.rows < 1) return out;
   cv::BFMatcher matcher(cv::NORM_L2);
@@ -63,7 +71,7 @@ std::vector<Match> bestMatches(const Features& fixed, const Features& moving, co
     if (duplicate) continue;
     usedFixed[m.trainIdx] = 1;
     out.push_back({pf, pm, m.distance});
-    if (int(out.size()) >= p.maxMatches) break;
+    if (int(out.size()) >= limit) break;
   }
   return out;
 }
@@ -77,6 +85,17 @@ std::vector<Transform> proposalsFrom(const std::vector<Match>& matches, const Re
     if (auto fit = fitRigid(from, to, withScale)) out.push_back(*fit);
   }
   return out;
+}
+
+// Least-squares refit of the chosen proposal on every match it explains within `tolerance` px
+// (a local-optimisation step on top of the paper's triple selection).
+std::optional<Transform> refitOnInliers(const Transform& chosen, const std::vector<Match>& all, double tolerance,
+                                        bool withScale) {
+  std::vector<cv::Point2d> from, to;
+  for (const auto& m : all)
+    if (cv::norm(apply(chosen, m.moving) - m.fixed) < tolerance) from.push_back(m.moving), to.push_back(m.fixed);
+  if (from.size() < 4) return std::nullopt;
+  return fitRigid(from, to, withScale);
 }
 
 cv::Mat toGrey8(const cv::Mat& rgb) {
@@ -98,7 +117,8 @@ LevelResult alignRoiLevel(const cv::Mat& fixedRgb, const cv::Mat& movingRgb, con
   progress.check();
   r.keypointsFixed = int(ff.keypoints.size());
   r.keypointsMoving = int(fm.keypoints.size());
-  const std::vector<Match> matches = bestMatches(ff, fm, params);
+  const std::vector<Match> all = bestMatches(ff, fm, params, params.refineInliers ? 500 : params.maxMatches);
+  const std::vector<Match> matches(all.begin(), all.begin() + std::min<size_t>(all.size(), params.maxMatches));
   r.matches = int(matches.size());
 
   const RoiCost cost(fixedGrey, movingGrey, params);
@@ -116,6 +136,13 @@ LevelResult alignRoiLevel(const cv::Mat& fixedRgb, const cv::Mat& movingRgb, con
     r.chosen = sel.index;
     r.costAfter = sel.cost;
     r.estimate = proposals[sel.index];
+    if (params.refineInliers) {
+      const auto refit = refitOnInliers(r.estimate, all, params.inlierTolerancePx, params.fit == "similarity");
+      if (refit && cost.evaluate(*refit) <= r.costAfter * 1.02 + 1e-9) {
+        r.estimate = *refit;
+        r.costAfter = std::min(r.costAfter, cost.evaluate(*refit));
+      }
+    }
   }
   if (sel.rejectedJump) {
     r.status = StageStatus::Fallback;

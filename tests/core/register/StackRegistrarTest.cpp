@@ -5,6 +5,8 @@
 #include <fstream>
 #include <thread>
 
+#include <unistd.h>
+
 #include "core/common/Error.h"
 #include "core/metrics/GroundTruth.h"
 #include "core/metrics/RegistrationEvaluation.h"
@@ -23,8 +25,12 @@ class StackRegistrarTest : public ::testing::Test {
   static void SetUpTestSuite() {
     s_dir = std::string(WSI_TEST_TMP_DIR) + "/registrar-tiny";
     if (!fs::exists(s_dir + "/ground_truth.json")) {
-      fs::remove_all(s_dir);
-      generateStack(synthPreset("tiny"), s_dir, Progress::none());
+      // ctest runs tests in parallel processes: generate privately, then rename into place once.
+      const std::string mine = s_dir + ".tmp" + std::to_string(::getpid());
+      generateStack(synthPreset("tiny"), mine, Progress::none());
+      std::error_code ec;
+      fs::rename(mine, s_dir, ec);
+      if (ec) fs::remove_all(mine);
     }
     s_truth = readGroundTruth(s_dir);
   }
