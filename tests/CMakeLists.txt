@@ -15,8 +15,14 @@ gtest_discover_tests(wsistack_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT
 
 # End-to-end CLI tests: shell scripts in tests/cli, each a ctest.
 file(GLOB WSI_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+list(FILTER WSI_CLI_TESTS EXCLUDE REGEX "/lib\\.sh$")
 foreach(script ${WSI_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:wsistack-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli-${name})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 900 LABELS cli)
 endforeach()
+
+# Qt tests of the desktop application (one executable per tests/ui/*Test.cpp).
+if(WSI_BUILD_GUI)
+  add_subdirectory(ui)
+endif()

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Ctrl+C during a registration: exit code 3 within a second, and nothing (partial) written.
+source "$(dirname "$0")/lib.sh"
+stack=$(tiny_stack)
+"$CLI" register --stack "$stack" --rois-from "$stack" --fine --out "$WORK/out" -q >/dev/null 2>"$WORK/err.txt" &
+pid=$!
+sleep 0.5
+kill -INT $pid
+start=$(date +%s.%N)
+wait $pid
+code=$?
+elapsed=$(echo "$(date +%s.%N) - $start" | bc 2>/dev/null || echo 0)
+[[ $code == 3 ]] || fail "exit code $code after SIGINT, expected 3 ($(cat "$WORK/err.txt"))"
+awk -v e="$elapsed" 'BEGIN { exit !(e < 1.5) }' || fail "took ${elapsed}s to stop"
+[[ -z $(ls -A "$WORK/out" 2>/dev/null) ]] || fail "files left after cancel: $(ls "$WORK/out")"
+finish

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# End to end: synth → info → register (with Dice against the ground truth) → evaluate.
+source "$(dirname "$0")/lib.sh"
+stack=$(tiny_stack)
+
+"$CLI" info "$stack/section-01.tif" >"$WORK/info.txt" || fail "info failed"
+grep -q "vendor:  generic-tiff" "$WORK/info.txt" || fail "info: vendor"
+grep -q "level 0: 1024 x 1024" "$WORK/info.txt" || fail "info: level 0 size"
+grep -q "mpp:     0.5" "$WORK/info.txt" || fail "info: mpp"
+
+"$CLI" register --stack "$stack" --rois-from "$stack" --masks "$stack" --out "$WORK/out" -q >"$WORK/summary.txt" ||
+  fail "register failed: $(cat "$WORK/summary.txt")"
+for f in transforms.json params.json report.csv report.json evaluation.csv evaluation.json; do
+  [[ -s $WORK/out/$f ]] || fail "missing $f"
+done
+ls "$WORK/out" | grep -q '\.part$' && fail "a .part file was left behind"
+grep -q "registered 4 slices" "$WORK/summary.txt" || fail "summary line missing"
+
+# Dice of the regional stage against the ground-truth ceiling, per ROI, from evaluation.csv:
+# roi,vessel,variant,pair,dice,pair_tre_px,tre_px. Threshold from the benchmark: ≥ 0.9 × ceiling.
+awk -F, 'NR > 1 && $5 == $5 + 0 { s[$1 "," $3] += $5; n[$1 "," $3]++ }
+  END { bad = 0
+        for (k in s) { split(k, a, ","); if (a[2] == "regional") { r = s[k] / n[k]; t = s[a[1] ",truth"] / n[a[1] ",truth"]
+              printf "%s regional %.3f truth %.3f\n", a[1], r, t; if (r < 0.9 * t) bad = 1 } }
+        exit bad }' "$WORK/out/evaluation.csv" || fail "regional Dice below 0.9 x ceiling"
+
+# evaluate re-scores the same result identically.
+cp "$WORK/out/evaluation.csv" "$WORK/first.csv"
+"$CLI" evaluate --stack "$stack" --out "$WORK/out" >/dev/null || fail "evaluate failed"
+cmp -s "$WORK/first.csv" "$WORK/out/evaluation.csv" || fail "evaluate differs from register --masks"
+
+# A second run into the same folder needs --force; the first result stays intact.
+sum=$(md5sum <"$WORK/out/transforms.json")
+expect_exit 2 "not empty.*--force" -- "$CLI" register --stack "$stack" --roi 100,100,200,200 --out "$WORK/out"
+[[ $(md5sum <"$WORK/out/transforms.json") == "$sum" ]] || fail "refused run changed the earlier result"
+
+# Parameters round-trip: the written params.json is accepted back.
+"$CLI" register --stack "$stack" --rois-from "$stack" --params "$WORK/out/params.json" --whole-only \
+  --out "$WORK/whole" -q >/dev/null || fail "register with params.json failed"
+finish
