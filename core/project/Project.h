@@ -1,0 +1,76 @@
+#pragma once
+// The project file (JSON) that the GUI and the CLI both read: the stack (files in order, excluded
+// flags), the reference slice, the ROIs with their colours, the registration parameters and the
+// last registration result (the content of transforms.json and report.json, embedded).
+//
+//   { "format": "wsistack-project", "format_version": 1,
+//     "slices": [ {"file": "...", "excluded": false}, ... ],
+//     "reference": 0,                     // index into "slices" (all of them, excluded included)
+//     "rois": [ {"name": "v1", "box": [x, y, w, h], "colour": "#rrggbb"}, ... ],
+//     "params": { RegistrationParams },   // params.reference is derived from "reference" on load
+//     "result": { "transforms": {...}, "report": {...} }   // optional
+//   }
+// Relative slice paths are resolved against the project file's folder on load.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/Json.h"
+#include "core/project/TransformsJson.h"
+#include "core/register/StackRegistrar.h"
+
+namespace wsi {
+
+struct ProjectSlice {
+  std::string file;
+  bool excluded = false;
+};
+
+struct ProjectRoi {
+  std::string name;
+  cv::Rect box0;                   // level-0 px of the reference slice
+  std::string colour = "#ff0000";  // "#rrggbb"
+};
+
+struct ProjectResult {
+  Json transforms;            // exactly what transformsToJson wrote
+  Json report;                // exactly what reportToJson wrote (may be null)
+  LoadedTransforms loaded;    // `transforms` parsed back
+};
+
+struct Project {
+  static constexpr int kFormatVersion = 1;
+
+  std::vector<ProjectSlice> slices;
+  int reference = 0;  // index into `slices`; must not be excluded
+  std::vector<ProjectRoi> rois;
+  RegistrationParams params;
+  std::optional<ProjectResult> result;
+
+  // Files of the slices not excluded, in order.
+  std::vector<std::string> activeFiles() const;
+  // What registerStack needs: params with `reference` mapped to the active index.
+  RegistrationParams registrationParams() const;
+  std::vector<RoiSpec> roiSpecs() const;
+  // Stores the result of a registration run (transforms.json + report.json content).
+  void setResult(const StackRegistration& reg);
+
+  // Human-readable problems ("rois[1].colour: must be \"#rrggbb\", got \"red\""); empty = valid.
+  std::vector<std::string> validate() const;
+};
+
+Json projectToJson(const Project& p);
+// `subject` names the source in errors (normally the file). `baseDir` resolves relative paths
+// (empty: keep them as they are). Throws IoError(subject, "<field>: <problem>").
+Project projectFromJson(const Json& j, const std::string& subject, const std::string& baseDir = {});
+
+// Atomic (".part" then rename). Throws UsageError(path, …) for an invalid project, IoError on write.
+void saveProject(const std::string& path, const Project& p);
+// Throws IoError naming the file and the field for a missing, truncated or malformed file, NaN/inf,
+// wrong types, unknown keys and an unknown format_version.
+Project loadProject(const std::string& path);
+
+// "#rrggbb" with hexadecimal digits.
+bool isColourHex(const std::string& s);
+
+}  // namespace wsi

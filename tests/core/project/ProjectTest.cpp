@@ -1,0 +1,236 @@
+#include "core/project/Project.h"
+
+#include <filesystem>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "core/common/Error.h"
+#include "core/project/JsonShape.h"
+
+namespace wsi {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string tmpDir() {
+  const fs::path d = fs::path(WSI_TEST_TMP_DIR) / ("project-" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d.string();
+}
+
+StackRegistration fakeRegistration(const std::vector<std::string>& files, const std::vector<RoiSpec>& rois) {
+  StackRegistration reg;
+  reg.reference = 1;
+  reg.files = files;
+  reg.rois = rois;
+  reg.sizes0.assign(files.size(), cv::Size(1024, 1024));
+  reg.sliceStatus.assign(files.size(), StageStatus::Ok);
+  for (size_t i = 0; i < files.size(); ++i) reg.wholeToRef.push_back(rigid(0.1 * double(i), 3.0 * i, -2.0));
+  reg.regionalToRef.assign(rois.size(), reg.wholeToRef);
+  reg.finalToRef.assign(rois.size(), reg.wholeToRef);
+  for (auto& t : reg.finalToRef[0]) t(0, 2) += 0.25;
+  for (int m : {0}) {
+    PairReport p;
+    p.fixed = 1;
+    p.moving = m;
+    p.regional.resize(rois.size());
+    p.fine.resize(rois.size());
+    reg.pairs.push_back(p);
+  }
+  reg.seconds = 1.5;
+  return reg;
+}
+
+Project sampleProject() {
+  Project p;
+  p.slices = {{"/data/a.tif", false}, {"/data/b.tif", true}, {"/data/c.tif", false}, {"/data/d.tif", false}};
+  p.reference = 2;  // active index 1
+  p.rois = {{"vessel 1", {100, 200, 300, 400}, "#12ab9F"}, {"v2", {5, 6, 7, 8}, "#000000"}};
+  p.params.regional.levels = 3;
+  p.params.regional.fit = "similarity";
+  p.params.regional.ratioTest = 0.7;
+  p.params.fine.enabled = true;
+  p.params.wholeTissue.search.coarseAngleStepDeg = 4.5;
+  p.setResult(fakeRegistration(p.activeFiles(), p.roiSpecs()));
+  return p;
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// Loads a file whose JSON is `j` with `edit` applied; returns the IoError message.
+std::string loadError(const std::string& text) {
+  const std::string path = tmpDir() + "/bad.wsiproj";
+  writeText(path, text);
+  try {
+    loadProject(path);
+  } catch (const IoError& e) {
+    EXPECT_EQ(e.subject(), path);
+    return e.what();
+  }
+  ADD_FAILURE() << "no IoError for: " << text.substr(0, 200);
+  return {};
+}
+
+std::string editedError(const std::function<void(Json&)>& edit) {
+  Json j = projectToJson(sampleProject());
+  edit(j);
+  return loadError(j.dump(2));
+}
+
+TEST(Project, RoundTripKeepsEverything) {
+  const Project p = sampleProject();
+  const std::string path = tmpDir() + "/round.wsiproj";
+  saveProject(path, p);
+  EXPECT_FALSE(fs::exists(path + ".part"));
+  const Project q = loadProject(path);
+  ASSERT_EQ(q.slices.size(), 4u);
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(q.slices[i].file, p.slices[i].file);
+    EXPECT_EQ(q.slices[i].excluded, p.slices[i].excluded);
+  }
+  EXPECT_EQ(q.reference, 2);
+  EXPECT_EQ(q.registrationParams().reference, 1);
+  ASSERT_EQ(q.rois.size(), 2u);
+  EXPECT_EQ(q.rois[0].name, "vessel 1");
+  EXPECT_EQ(q.rois[0].box0, cv::Rect(100, 200, 300, 400));
+  EXPECT_EQ(q.rois[0].colour, "#12ab9F");
+  EXPECT_EQ(q.params.regional.levels, 3);
+  EXPECT_EQ(q.params.regional.fit, "similarity");
+  EXPECT_DOUBLE_EQ(q.params.regional.ratioTest, 0.7);
+  EXPECT_TRUE(q.params.fine.enabled);
+  EXPECT_DOUBLE_EQ(q.params.wholeTissue.search.coarseAngleStepDeg, 4.5);
+  ASSERT_TRUE(q.result.has_value());
+  EXPECT_EQ(q.result->transforms, p.result->transforms);
+  EXPECT_EQ(q.result->report, p.result->report);
+  const LoadedTransforms& t = q.result->loaded;
+  EXPECT_EQ(t.reference, 1);
+  ASSERT_EQ(t.files.size(), 3u);
+  EXPECT_EQ(t.files[2], "/data/d.tif");
+  ASSERT_EQ(t.finalToRef.size(), 2u);
+  EXPECT_NEAR(t.finalToRef[0][2](0, 2), p.result->loaded.finalToRef[0][2](0, 2), 1e-12);
+  EXPECT_NEAR(t.finalToRef[0][2](0, 2) - t.regionalToRef[0][2](0, 2), 0.25, 1e-12);
+  // Saving the loaded project again gives the same file.
+  EXPECT_EQ(projectToJson(q), projectToJson(p));
+}
+
+TEST(Project, RelativePathsResolveAgainstTheProjectFolder) {
+  Project p;
+  p.slices = {{"slides/a.tif", false}, {"/abs/b.tif", false}};
+  const std::string path = tmpDir() + "/rel.wsiproj";
+  saveProject(path, p);
+  const Project q = loadProject(path);
+  EXPECT_EQ(q.slices[0].file, (fs::path(tmpDir()) / "slides/a.tif").string());
+  EXPECT_EQ(q.slices[1].file, "/abs/b.tif");
+  EXPECT_FALSE(q.result.has_value());
+}
+
+TEST(Project, SaveRefusesAnInvalidProject) {
+  Project p = sampleProject();
+  p.rois[1].colour = "blue";
+  EXPECT_THROW(saveProject(tmpDir() + "/invalid.wsiproj", p), UsageError);
+  p.rois[1].colour = "#00ff00";
+  p.reference = 1;  // excluded
+  EXPECT_THROW(saveProject(tmpDir() + "/invalid.wsiproj", p), UsageError);
+}
+
+TEST(Project, MissingAndTruncatedFiles) {
+  EXPECT_THROW(loadProject(tmpDir() + "/nope.wsiproj"), IoError);
+  const std::string full = projectToJson(sampleProject()).dump(2);
+  EXPECT_NE(loadError(full.substr(0, full.size() / 2)).find("not valid JSON"), std::string::npos);
+  EXPECT_NE(loadError("").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(loadError("[1, 2]").find("must be a JSON object"), std::string::npos);
+}
+
+TEST(Project, NonFiniteNumbersAreRejected) {
+  EXPECT_NE(loadError(R"({"format": "wsistack-project", "format_version": 1, "slices": [], "reference": NaN})")
+                .find("not valid JSON"),
+            std::string::npos);
+  // JSON has no NaN/inf literal; an overflowing number is refused by the parser. 123456.5 marks the spot.
+  Json j = projectToJson(sampleProject());
+  j["params"]["regional"]["ratioTest"] = 123456.5;
+  std::string text = j.dump();
+  text.replace(text.find("123456.5"), 8, "1e999");
+  const std::string msg = loadError(text);
+  EXPECT_NE(msg.find("not valid JSON"), std::string::npos) << msg;
+  // NaN written by a careless writer becomes null: a type error naming the field.
+  const std::string msg2 = editedError([](Json& k) { k["params"]["fine"]["stepA"] = std::nan(""); });
+  EXPECT_NE(msg2.find("params.fine.stepA: must be a number, got null"), std::string::npos) << msg2;
+  // In memory (projectFromJson) non-finite values are caught in parameters and transforms.
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto fromJsonError = [](const Json& k) {
+    try {
+      projectFromJson(k, "mem");
+    } catch (const IoError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  Json a = projectToJson(sampleProject());
+  a["params"]["regional"]["siftSigma"] = inf;
+  EXPECT_NE(fromJsonError(a).find("mem: params.regional.siftSigma: must be a finite number"), std::string::npos)
+      << fromJsonError(a);
+  Json b = projectToJson(sampleProject());
+  b["result"]["transforms"]["slices"][0]["whole_tissue"][0][0] = inf;
+  EXPECT_NE(fromJsonError(b).find("result.transforms: transform holds a non-finite number"), std::string::npos)
+      << fromJsonError(b);
+}
+
+TEST(Project, WrongTypesNameTheField) {
+  struct Case {
+    std::function<void(Json&)> edit;
+    std::string field;
+  };
+  const std::vector<Case> cases = {
+      {[](Json& j) { j["reference"] = "0"; }, "reference: must be a whole number"},
+      {[](Json& j) { j["slices"] = Json::object(); }, "slices: must be a list"},
+      {[](Json& j) { j["slices"][1]["excluded"] = 1; }, "slices[1].excluded: must be true or false"},
+      {[](Json& j) { j["slices"][0].erase("file"); }, "slices[0].file: missing"},
+      {[](Json& j) { j["rois"][1]["box"] = {1, 2, "3", 4}; }, "rois[1].box"},
+      {[](Json& j) { j["rois"][0]["colour"] = "red"; }, "rois[0].colour: must be \"#rrggbb\""},
+      {[](Json& j) { j["rois"][0]["name"] = 7; }, "rois[0].name: must be a string"},
+      {[](Json& j) { j["params"]["regional"]["levels"] = 2.5; }, "params.regional.levels: must be a whole number"},
+      {[](Json& j) { j["params"]["regional"]["levels"] = 0; }, "params.regional.levels: must be in"},
+      {[](Json& j) { j["params"]["fine"]["enabled"] = "yes"; }, "params.fine.enabled: must be true/false"},
+      {[](Json& j) { j["params"]["regional"]["levls"] = 3; }, "params.regional.levls: unknown key"},
+      {[](Json& j) { j["params"]["regional"]["fit"] = "affine"; }, "params.regional.fit: must be one of"},
+      {[](Json& j) { j["reference"] = 1; }, "reference: slice 1 is excluded"},
+      {[](Json& j) { j["reference"] = 9; }, "reference: must index a slice"},
+      {[](Json& j) { j["extra"] = 1; }, "extra: unknown key"},
+      {[](Json& j) { j["result"]["transforms"]["slices"][0]["rois"].erase(1); }, "different number of ROIs"},
+      {[](Json& j) { j["result"].erase("transforms"); }, "result.transforms: missing"},
+  };
+  for (const auto& c : cases) {
+    const std::string msg = editedError(c.edit);
+    EXPECT_NE(msg.find(c.field), std::string::npos) << "expected \"" << c.field << "\" in: " << msg;
+    EXPECT_NE(msg.find("bad.wsiproj"), std::string::npos) << msg;
+  }
+}
+
+TEST(Project, UnknownFormatVersionAndFormat) {
+  const std::string v = editedError([](Json& j) { j["format_version"] = 2; });
+  EXPECT_NE(v.find("format_version: unknown version 2"), std::string::npos) << v;
+  const std::string f = editedError([](Json& j) { j["format"] = "wsistack-transforms"; });
+  EXPECT_NE(f.find("format: must be \"wsistack-project\""), std::string::npos) << f;
+  const std::string m = editedError([](Json& j) { j.erase("format_version"); });
+  EXPECT_NE(m.find("format_version: missing"), std::string::npos) << m;
+}
+
+TEST(JsonShape, ReportsTypeMismatchesAndUnknownKeys) {
+  const Json defaults = {{"a", 1}, {"b", 0.5}, {"c", {{"d", true}}}};
+  EXPECT_TRUE(checkJsonShape(defaults, {{"a", 2}, {"b", 3}}, "p").empty());
+  const auto problems = checkJsonShape(defaults, {{"a", 2.5}, {"c", {{"d", 1}, {"e", 0}}}}, "p");
+  ASSERT_EQ(problems.size(), 3u);
+  EXPECT_EQ(problems[0], "p.a: must be a whole number, got 2.5");
+  EXPECT_EQ(problems[1], "p.c.d: must be true/false, got 1");
+  EXPECT_EQ(problems[2], "p.c.e: unknown key");
+}
+
+}  // namespace
+}  // namespace wsi
