@@ -7,6 +7,7 @@ namespace wsi {
 
 void ConsoleProgress::report(const std::string& stage, int done, int total, const std::string& detail) {
   if (m_quiet) return;
+  const std::lock_guard lock(m_mutex);
   using Clock = std::chrono::steady_clock;
   const double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
   const bool boundary = stage != m_lastStage || done == total || done == 0;

@@ -3,6 +3,7 @@
 // Qt one in ui/. Core functions take a Progress& and call check() between tiles, levels, slices.
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "core/common/Error.h"
@@ -18,6 +19,7 @@ class CancelToken {
   std::atomic<bool> m_cancelled{false};
 };
 
+// Sinks may be called from several worker threads at once and must be thread-safe.
 class ProgressSink {
  public:
   virtual ~ProgressSink() = default;
@@ -58,6 +60,7 @@ class ConsoleProgress : public ProgressSink {
 
  private:
   bool m_quiet;
+  std::mutex m_mutex;
   std::string m_lastStage;
   double m_lastTime = 0;
 };

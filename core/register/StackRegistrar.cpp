@@ -1,6 +1,9 @@
 #include "core/register/StackRegistrar.h"
 
 #include <chrono>
+#include <exception>
+
+#include <opencv2/core/utility.hpp>
 
 #include "core/common/Error.h"
 #include "core/common/Validate.h"
@@ -91,23 +94,40 @@ class Chain {
     const Transform w = pair.whole.status == StageStatus::Failed ? Transform::Identity() : pair.whole.movingToFixed;
     pair.status = pair.whole.status == StageStatus::Failed ? StageStatus::Fallback : pair.whole.status;
     m_out.wholeToRef[m] = compose(m_out.wholeToRef[f], w);
-    const cv::Size refSize = m_out.sizes0[m_out.reference];
-    for (size_t r = 0; r < m_out.rois.size(); ++r) {
-      const Transform incoming = compose(m_out.finalToRef[r][f], w);
-      Transform regional = incoming;
-      if (m_params.regionalEnabled) {
-        pair.regional.push_back(registerRegion(*fixed.slide, m_out.finalToRef[r][f], *moving.slide, incoming,
-                                               m_out.rois[r].box0, refSize, m_params.regional, m_progress));
-        regional = pair.regional.back().movingToRef;
-        pair.status = worst(pair.status, pair.regional.back().status);
+    const size_t rois = m_out.rois.size();
+    pair.regional.resize(m_params.regionalEnabled ? rois : 0);
+    pair.fine.resize(rois);
+    // ROIs are independent: registered in parallel (OpenCV runs the stages' own loops serially then).
+    std::vector<std::exception_ptr> errors(rois);
+    cv::parallel_for_(cv::Range(0, int(rois)), [&](const cv::Range& range) {
+      for (int r = range.start; r < range.end; ++r) {
+        try {
+          registerRoi(fixed, moving, w, size_t(r), pair);
+        } catch (...) {
+          errors[r] = std::current_exception();
+        }
       }
-      m_out.regionalToRef[r][m] = regional;
-      pair.fine.push_back(runFineStage(*fixed.slide, m_out.finalToRef[r][f], *moving.slide, regional,
-                                       m_out.rois[r].box0, m_params.fine, m_progress));
-      m_out.finalToRef[r][m] = pair.fine.back().status == StageStatus::Ok
-                                   ? compose(fineToLevel0(pair.fine.back(), m_out.rois[r].box0), regional)
-                                   : regional;
+    });
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
+    for (const auto& rr : pair.regional) pair.status = worst(pair.status, rr.status);
+  }
+
+  void registerRoi(const Loaded& fixed, const Loaded& moving, const Transform& w, size_t r, PairReport& pair) {
+    const int f = fixed.index, m = moving.index;
+    const cv::Rect& box = m_out.rois[r].box0;
+    const Transform incoming = compose(m_out.finalToRef[r][f], w);
+    Transform regional = incoming;
+    if (m_params.regionalEnabled) {
+      pair.regional[r] = registerRegion(*fixed.slide, m_out.finalToRef[r][f], *moving.slide, incoming, box,
+                                        m_out.sizes0[m_out.reference], m_params.regional, m_progress);
+      regional = pair.regional[r].movingToRef;
     }
+    m_out.regionalToRef[r][m] = regional;
+    pair.fine[r] = runFineStage(*fixed.slide, m_out.finalToRef[r][f], *moving.slide, regional, box, m_params.fine,
+                                m_progress);
+    m_out.finalToRef[r][m] =
+        pair.fine[r].status == StageStatus::Ok ? compose(fineToLevel0(pair.fine[r], box), regional) : regional;
   }
 
   StackRegistration& m_out;
