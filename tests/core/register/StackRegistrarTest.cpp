@@ -7,6 +7,8 @@
 
 #include <unistd.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "core/common/Error.h"
 #include "core/metrics/GroundTruth.h"
 #include "core/metrics/RegistrationEvaluation.h"
@@ -112,6 +114,18 @@ TEST_F(StackRegistrarTest, UnreadableSliceFailsThatPairAndTheStackGoesOn) {
     }
   }
   EXPECT_EQ(failed, 1);
+}
+
+TEST_F(StackRegistrarTest, SliceWithoutTissueIsFlaggedNotFatal) {
+  auto f = files();
+  const std::string blank = std::string(WSI_TEST_TMP_DIR) + "/registrar-blank-" + std::to_string(::getpid()) + ".png";
+  cv::imwrite(blank, cv::Mat(1024, 1024, CV_8UC3, cv::Scalar::all(255)));
+  f.insert(f.begin() + 1, blank);
+  const StackRegistration reg = registerStack(f, {roi(1)}, {}, Progress::none());
+  ASSERT_EQ(reg.pairs.size(), 4u);
+  EXPECT_EQ(reg.pairs[0].whole.status, StageStatus::Failed);  // no tissue: the search has nothing to align
+  EXPECT_NE(reg.pairs[0].status, StageStatus::Ok);            // and the pair is flagged
+  std::filesystem::remove(blank);
 }
 
 TEST_F(StackRegistrarTest, CancelStopsWithinASecond) {
