@@ -1,1 +1,22 @@
-# The Qt 6 desktop application comes with the GUI issue. Qt 6 is found in cmake/Dependencies.cmake.
+# The Qt 6 desktop application: the static library wsistack_ui (all widgets, namespace wsi::ui,
+# one folder per part: main, view, roi, register, results, …) and the thin executable wsistack
+# whose main() lives in app/gui. Qt 6 is found in cmake/Dependencies.cmake; Qt 5 must never be
+# linked (no VTK Qt module, no opencv_highgui) — tests/ui checks ldd of the binary.
+file(GLOB_RECURSE WSI_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+add_library(wsistack_ui STATIC ${WSI_UI_SOURCES} ${CMAKE_SOURCE_DIR}/resources/wsistack.qrc)
+add_library(wsi::ui ALIAS wsistack_ui)
+set_target_properties(wsistack_ui PROPERTIES AUTOMOC ON AUTORCC ON)
+target_link_libraries(wsistack_ui PUBLIC wsi::core Qt6::Widgets Qt6::Gui Qt6::Core)
+if(TARGET Qt6::Charts)
+  target_link_libraries(wsistack_ui PUBLIC Qt6::Charts)
+endif()
+if(TARGET Qt6::Concurrent)
+  target_link_libraries(wsistack_ui PUBLIC Qt6::Concurrent)
+endif()
+wsi_set_warnings(wsistack_ui)
+
+file(GLOB WSI_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/gui/*.cpp)
+add_executable(wsistack ${WSI_GUI_SOURCES})
+target_link_libraries(wsistack PRIVATE wsi::ui)
+wsi_set_warnings(wsistack)
+install(TARGETS wsistack RUNTIME DESTINATION bin)

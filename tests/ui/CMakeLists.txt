@@ -1,0 +1,20 @@
+# Qt Test executables, one per tests/ui/*Test.cpp, run offscreen (no GL needed for issue 4).
+# Screenshots go to the build's tests/ui/screenshots/ folder.
+file(GLOB WSI_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
+set(WSI_UI_SCREENSHOT_DIR ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
+foreach(source ${WSI_UI_TESTS})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE wsi::ui Qt6::Test)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE WSI_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+                                             WSI_SCREENSHOT_DIR="${WSI_UI_SCREENSHOT_DIR}")
+  wsi_set_warnings(${name})
+  add_test(NAME ui.${name} COMMAND ${name})
+  set_tests_properties(ui.${name} PROPERTIES TIMEOUT 300 LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endforeach()
+
+# No Qt 5 library may end up in the GUI process (VTK's Qt module and opencv_highgui pull it in).
+add_test(NAME ui.LddNoQt5 COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:wsistack> -P ${CMAKE_CURRENT_SOURCE_DIR}/LddTest.cmake)
+set_tests_properties(ui.LddNoQt5 PROPERTIES LABELS ui TIMEOUT 60)

@@ -1,0 +1,15 @@
+# cmake -DBINARY=<path to wsistack> -P LddTest.cmake: fails if the binary loads any libQt5 library,
+# or if it does not load Qt 6 at all (then the check would prove nothing).
+execute_process(COMMAND ldd ${BINARY} OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ldd ${BINARY} failed (${rc}): ${err}")
+endif()
+string(REGEX MATCHALL "libQt5[A-Za-z0-9_]*" qt5 "${out}")
+if(qt5)
+  list(REMOVE_DUPLICATES qt5)
+  message(FATAL_ERROR "${BINARY} links Qt 5: ${qt5}")
+endif()
+if(NOT out MATCHES "libQt6Widgets")
+  message(FATAL_ERROR "${BINARY} does not link libQt6Widgets; ldd said:\n${out}")
+endif()
+message(STATUS "no libQt5 in ldd ${BINARY}")

@@ -1,0 +1,232 @@
+// The main window on a generated tiny stack: open, tiles arrive, draw an ROI with the mouse at low
+// zoom, flip slices and zoom by key, undo/redo, reorder/exclude, command line. Screenshots of each
+// step go to the build's tests/ui/screenshots/.
+#include <cmath>
+
+#include <QDir>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include "core/common/Progress.h"
+#include "core/synth/StackGenerator.h"
+#include "ui/main/LaunchOptions.h"
+#include "ui/main/MainActions.h"
+#include "ui/main/MainWindow.h"
+#include "ui/main/ThumbnailStrip.h"
+#include "ui/roi/RoiModel.h"
+#include "ui/view/SlideView.h"
+
+using namespace wsi;
+using namespace wsi::ui;
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+
+ private Q_SLOTS:
+  void initTestCase();
+  void opensStackAndLoadsTiles();
+  void drawsRoiAtLowZoom();
+  void movesAndResizesRoi();
+  void flipsSlicesByKey();
+  void zoomsByKey();
+  void undoRemovesRoi();
+  void reordersAndExcludes();
+  void parsesCommandLine();
+  void cleanupTestCase();
+
+ private:
+  void waitForTiles();
+  void shot(const QString& name);
+  void drag(QPointF from, QPointF to);
+
+  QTemporaryDir m_tmp{QDir::tempPath() + QStringLiteral("/wsistack-ui-XXXXXX")};
+  QString m_stackDir;
+  std::unique_ptr<MainWindow> m_window;
+  SlideView* m_view = nullptr;
+};
+
+void MainWindowTest::initTestCase() {
+  QStandardPaths::setTestModeEnabled(true);  // QSettings go to a test location
+  QCoreApplication::setOrganizationName(QStringLiteral("WSIStackTest"));
+  QCoreApplication::setApplicationName(QStringLiteral("wsistack-test"));
+  QVERIFY(m_tmp.isValid());
+  m_stackDir = m_tmp.filePath(QStringLiteral("tiny"));
+  const auto summary = generateStack(synthPreset("tiny"), m_stackDir.toStdString(), Progress::none());
+  QCOMPARE(summary.sections, 4);
+  QDir().mkpath(QStringLiteral(WSI_SCREENSHOT_DIR));
+  m_window = std::make_unique<MainWindow>();
+  m_window->resize(1200, 800);
+  m_window->show();
+  QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+  m_window->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+  m_view = m_window->slideView();
+}
+
+void MainWindowTest::cleanupTestCase() { m_window.reset(); }
+
+void MainWindowTest::waitForTiles() {
+  QTRY_VERIFY_WITH_TIMEOUT(m_view->slide() && m_view->pendingTiles() == 0, 20000);
+  QCoreApplication::processEvents();  // let the last paint happen
+}
+
+void MainWindowTest::shot(const QString& name) {
+  const QString path = QStringLiteral(WSI_SCREENSHOT_DIR "/") + name + QStringLiteral(".png");
+  QVERIFY2(m_window->grab().save(path), qPrintable(path));
+}
+
+void MainWindowTest::drag(QPointF from, QPointF to) {
+  const QPoint a = from.toPoint(), b = to.toPoint();
+  QTest::mousePress(m_view, Qt::LeftButton, Qt::NoModifier, a);
+  for (int i = 1; i <= 8; ++i) QTest::mouseMove(m_view, a + (b - a) * i / 8);
+  QTest::mouseRelease(m_view, Qt::LeftButton, Qt::NoModifier, b);
+}
+
+void MainWindowTest::opensStackAndLoadsTiles() {
+  QVERIFY(m_window->openPaths({m_stackDir}));
+  QVERIFY(m_window->stack());
+  QCOMPARE(m_window->stack()->size(), size_t(4));
+  QCOMPARE(m_window->currentSlice(), 0);
+  waitForTiles();
+  QVERIFY(m_view->viewportsReady() >= 1);
+  QVERIFY(m_view->cache().size() > 0);
+  // Fitted: the whole 1024² section inside the view.
+  QVERIFY(m_view->scale() * 1024 <= std::min(m_view->width(), m_view->height()) + 1);
+  QTRY_COMPARE_WITH_TIMEOUT(m_window->thumbnailStrip()->thumbnailsLoaded(), 4, 20000);
+  // The painted view shows tissue (not only the white background / grey canvas).
+  const QImage img = m_view->grab().toImage();
+  const QColor c = img.pixelColor(img.width() / 2, img.height() / 2);
+  QVERIFY2(c != QColor(64, 64, 68), "the slide is not painted");
+  shot(QStringLiteral("01-opened"));
+}
+
+void MainWindowTest::drawsRoiAtLowZoom() {
+  m_view->fitToWindow();
+  waitForTiles();
+  QTest::keyClick(m_window.get(), Qt::Key_R);
+  QVERIFY(m_window->actions()->roiMode->isChecked());
+  const QRectF want0(300, 250, 350, 300);
+  drag(m_view->level0ToWidget(want0.topLeft()), m_view->level0ToWidget(want0.bottomRight()));
+  QCOMPARE(m_window->rois().size(), size_t(1));
+  const cv::Rect got = m_window->rois().front().box0;
+  // Widget points are integers: one widget px is 1/scale level-0 px.
+  const double tol = 1.0 / m_view->scale() + 1.0;
+  QVERIFY2(std::abs(got.x - want0.x()) <= tol && std::abs(got.y - want0.y()) <= tol &&
+               std::abs(got.width - want0.width()) <= tol && std::abs(got.height - want0.height()) <= tol,
+           qPrintable(QStringLiteral("got %1,%2 %3x%4 (tol %5)").arg(got.x).arg(got.y).arg(got.width).arg(got.height).arg(tol)));
+  QCOMPARE(m_window->roiModel()->selected(), 0);
+  shot(QStringLiteral("02-roi-drawn"));
+}
+
+void MainWindowTest::movesAndResizesRoi() {
+  const cv::Rect before = m_window->rois().front().box0;
+  const QPointF centre = m_view->level0ToWidget(QPointF(before.x + before.width / 2.0, before.y + before.height / 2.0));
+  drag(centre, centre + QPointF(20, 10));
+  const cv::Rect moved = m_window->rois().front().box0;
+  const double tol = 1.0 / m_view->scale() + 1.0;
+  QVERIFY(std::abs(moved.x - (before.x + 20 / m_view->scale())) <= tol);
+  QVERIFY(std::abs(moved.y - (before.y + 10 / m_view->scale())) <= tol);
+  QCOMPARE(moved.size(), before.size());
+  // Bottom-right handle: only width and height change.
+  const QPointF br = m_view->level0ToWidget(QPointF(moved.x + moved.width, moved.y + moved.height));
+  drag(br, br + QPointF(30, 40));
+  const cv::Rect resized = m_window->rois().front().box0;
+  QCOMPARE(resized.tl(), moved.tl());
+  QVERIFY(std::abs(resized.width - (moved.width + 30 / m_view->scale())) <= tol);
+  QVERIFY(std::abs(resized.height - (moved.height + 40 / m_view->scale())) <= tol);
+  // Two undo steps bring the drawn box back.
+  QTest::keyClick(m_window.get(), Qt::Key_Z, Qt::ControlModifier);
+  QTest::keyClick(m_window.get(), Qt::Key_Z, Qt::ControlModifier);
+  QCOMPARE(m_window->rois().front().box0, before);
+}
+
+void MainWindowTest::flipsSlicesByKey() {
+  QTest::keyClick(m_window.get(), Qt::Key_PageDown);
+  QCOMPARE(m_window->currentSlice(), 1);
+  QTest::keyClick(m_window.get(), Qt::Key_Right);
+  QCOMPARE(m_window->currentSlice(), 2);
+  QTRY_VERIFY(m_view->slide() && m_view->slide()->path() == m_window->stack()->slice(2).path());
+  waitForTiles();
+  shot(QStringLiteral("03-slice-3"));
+  QTest::keyClick(m_window.get(), Qt::Key_PageUp);
+  QCOMPARE(m_window->currentSlice(), 1);
+  QTest::keyClick(m_window.get(), Qt::Key_Left);
+  QTest::keyClick(m_window.get(), Qt::Key_Left);  // stays at the first
+  QCOMPARE(m_window->currentSlice(), 0);
+  QTRY_VERIFY(m_view->slide()->path() == m_window->stack()->slice(0).path());
+}
+
+void MainWindowTest::zoomsByKey() {
+  const double fit = m_view->scale();
+  QTest::keyClick(m_window.get(), Qt::Key_Plus);
+  QVERIFY(std::abs(m_view->scale() - fit * 1.25) < 1e-9);
+  QTest::keyClick(m_window.get(), Qt::Key_Minus);
+  QVERIFY(std::abs(m_view->scale() - fit) < 1e-9);
+  QTest::keyClick(m_window.get(), Qt::Key_0);
+  QCOMPARE(m_view->scale(), 1.0);
+  QCOMPARE(m_view->currentLevel(), 0);
+  // 2x magnified: tiles of level 0 drawn enlarged, and the viewport completes.
+  QTest::keyClick(m_window.get(), Qt::Key_Plus);
+  QTest::keyClick(m_window.get(), Qt::Key_Plus);
+  QTest::keyClick(m_window.get(), Qt::Key_Plus);
+  QTest::keyClick(m_window.get(), Qt::Key_Plus);
+  QCOMPARE(m_view->scale(), m_view->maxScale());
+  waitForTiles();
+  shot(QStringLiteral("04-zoomed-2x"));
+  QTest::keyClick(m_window.get(), Qt::Key_F);
+  QCOMPARE(m_view->scale(), m_view->fitScale());
+  QVERIFY(m_view->currentLevel() > 0);  // a coarser pyramid level at fit
+  waitForTiles();
+}
+
+void MainWindowTest::undoRemovesRoi() {
+  QCOMPARE(m_window->rois().size(), size_t(1));
+  QTest::keyClick(m_window.get(), Qt::Key_Z, Qt::ControlModifier);
+  QCOMPARE(m_window->rois().size(), size_t(0));
+  shot(QStringLiteral("05-undone"));
+  QTest::keyClick(m_window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  QCOMPARE(m_window->rois().size(), size_t(1));
+  // A second ROI gets another colour; Delete removes the selected one.
+  const QPointF a = m_view->level0ToWidget(QPointF(100, 650)), b = m_view->level0ToWidget(QPointF(250, 800));
+  drag(a, b);
+  QCOMPARE(m_window->rois().size(), size_t(2));
+  QVERIFY(m_window->roiModel()->item(0).colour != m_window->roiModel()->item(1).colour);
+  shot(QStringLiteral("06-two-rois"));
+  QTest::keyClick(m_window.get(), Qt::Key_Delete);
+  QCOMPARE(m_window->rois().size(), size_t(1));
+}
+
+void MainWindowTest::reordersAndExcludes() {
+  const std::string first = m_window->stack()->slice(0).path();
+  m_window->thumbnailStrip()->moveSlice(0, 2);
+  QCOMPARE(m_window->stack()->slice(2).path(), first);
+  QCOMPARE(m_window->thumbnailStrip()->order().at(2).toStdString(), first);
+  const std::string newFirst = m_window->stack()->slice(0).path();
+  m_window->thumbnailStrip()->setIncluded(0, false);
+  QVERIFY(m_window->stack()->slice(0).excluded());
+  QCOMPARE(m_window->referenceSlice(), 1);
+  QCOMPARE(m_window->stack()->activeIndices().size(), size_t(3));
+  shot(QStringLiteral("07-reordered-excluded"));
+  m_window->thumbnailStrip()->setIncluded(0, true);
+  QCOMPARE(m_window->referenceSlice(), 0);
+  QCOMPARE(m_window->stack()->slice(0).path(), newFirst);
+}
+
+void MainWindowTest::parsesCommandLine() {
+  const LaunchOptions ok = parseLaunchArguments({QStringLiteral("/data/stack"), QStringLiteral("--roi"),
+                                                 QStringLiteral("10,20,300,400,vessel A"), QStringLiteral("--roi=1,2,3,4")});
+  QVERIFY(ok.error.isEmpty());
+  QCOMPARE(ok.paths, QStringList{QStringLiteral("/data/stack")});
+  QCOMPARE(ok.rois.size(), size_t(2));
+  QCOMPARE(ok.rois[0].box0, QRect(10, 20, 300, 400));
+  QCOMPARE(ok.rois[0].name, QStringLiteral("vessel A"));
+  QCOMPARE(ok.rois[1].box0, QRect(1, 2, 3, 4));
+  QVERIFY(parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral("1,2,x,4")}).error.contains(QStringLiteral("\"x\"")));
+  QVERIFY(parseLaunchArguments({QStringLiteral("--roi")}).error.contains(QStringLiteral("--roi")));
+  QVERIFY(parseLaunchArguments({QStringLiteral("--frobnicate")}).error.contains(QStringLiteral("--frobnicate")));
+}
+
+QTEST_MAIN(MainWindowTest)
+#include "MainWindowTest.moc"

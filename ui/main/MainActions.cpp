@@ -1,0 +1,101 @@
+#include "ui/main/MainActions.h"
+
+#include <QAction>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMenuBar>
+#include <QToolBar>
+#include <QUndoStack>
+
+#include "ui/main/MainWindow.h"
+#include "ui/roi/RoiModel.h"
+#include "ui/view/SlideView.h"
+
+namespace wsi::ui {
+
+MainActions::MainActions(MainWindow* window) : QObject(window), m_window(window) {
+  createFileMenu();
+  createEditMenu();
+  createViewMenu();
+  createToolBar();
+}
+
+void MainActions::createFileMenu() {
+  fileMenu = m_window->menuBar()->addMenu(tr("&File"));
+  openFolder = fileMenu->addAction(tr("Open &Folder…"), m_window, &MainWindow::openFolderDialog);
+  openFolder->setShortcut(QKeySequence::Open);
+  openFiles = fileMenu->addAction(tr("Open F&iles…"), m_window, &MainWindow::openFilesDialog);
+  recentMenu = fileMenu->addMenu(tr("&Recent Stacks"));
+  fileMenu->addSeparator();
+  quit = fileMenu->addAction(tr("&Quit"), m_window, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+}
+
+void MainActions::createEditMenu() {
+  editMenu = m_window->menuBar()->addMenu(tr("&Edit"));
+  QUndoStack* stack = m_window->roiModel()->undoStack();
+  undo = stack->createUndoAction(this, tr("&Undo"));
+  undo->setShortcuts({QKeySequence::Undo});
+  redo = stack->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  editMenu->addAction(undo);
+  editMenu->addAction(redo);
+  editMenu->addSeparator();
+  roiMode = editMenu->addAction(tr("&ROI Tool"));
+  roiMode->setCheckable(true);
+  roiMode->setShortcut(Qt::Key_R);
+  roiMode->setToolTip(tr("Draw, move and resize ROIs (R)"));
+  connect(roiMode, &QAction::toggled, m_window, &MainWindow::setRoiMode);
+  deleteRoi = editMenu->addAction(tr("&Delete ROI"), m_window, &MainWindow::deleteSelectedRoi);
+  deleteRoi->setShortcut(QKeySequence::Delete);
+}
+
+void MainActions::createViewMenu() {
+  viewMenu = m_window->menuBar()->addMenu(tr("&View"));
+  SlideView* view = m_window->slideView();
+  zoomIn = viewMenu->addAction(tr("Zoom &In"), view, &SlideView::zoomIn);
+  zoomIn->setShortcuts({QKeySequence(Qt::Key_Plus), QKeySequence(Qt::Key_Equal), QKeySequence::ZoomIn});
+  zoomOut = viewMenu->addAction(tr("Zoom &Out"), view, &SlideView::zoomOut);
+  zoomOut->setShortcuts({QKeySequence(Qt::Key_Minus), QKeySequence::ZoomOut});
+  actualSize = viewMenu->addAction(tr("&Actual Size"), view, &SlideView::actualSize);
+  actualSize->setShortcut(Qt::Key_0);
+  fit = viewMenu->addAction(tr("&Fit to Window"), view, &SlideView::fitToWindow);
+  fit->setShortcut(Qt::Key_F);
+  viewMenu->addSeparator();
+  nextSlice = viewMenu->addAction(tr("&Next Slice"), m_window, &MainWindow::nextSlice);
+  nextSlice->setShortcuts({QKeySequence(Qt::Key_PageDown), QKeySequence(Qt::Key_Right)});
+  previousSlice = viewMenu->addAction(tr("&Previous Slice"), m_window, &MainWindow::previousSlice);
+  previousSlice->setShortcuts({QKeySequence(Qt::Key_PageUp), QKeySequence(Qt::Key_Left)});
+  viewMenu->addSeparator();
+}
+
+void MainActions::createToolBar() {
+  toolBar = m_window->addToolBar(tr("Main"));
+  toolBar->setObjectName(QStringLiteral("mainToolBar"));
+  toolBar->addAction(openFolder);
+  toolBar->addSeparator();
+  toolBar->addAction(roiMode);
+  toolBar->addAction(undo);
+  toolBar->addAction(redo);
+  toolBar->addSeparator();
+  toolBar->addAction(zoomOut);
+  toolBar->addAction(zoomIn);
+  toolBar->addAction(fit);
+  toolBar->addSeparator();
+  toolBar->addAction(previousSlice);
+  toolBar->addAction(nextSlice);
+}
+
+void MainActions::setRecent(const QStringList& entries) {
+  recentMenu->clear();
+  for (const QString& entry : entries) {
+    const QStringList paths = entry.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    if (paths.isEmpty()) continue;
+    const QString label = paths.size() == 1 ? paths.front()
+                                            : tr("%1 files in %2").arg(paths.size()).arg(QFileInfo(paths.front()).path());
+    recentMenu->addAction(label, m_window, [this, paths] { m_window->openPaths(paths); });
+  }
+  recentMenu->setEnabled(!recentMenu->isEmpty());
+}
+
+}  // namespace wsi::ui

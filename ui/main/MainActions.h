@@ -1,0 +1,51 @@
+#pragma once
+// The main window's actions, menus and toolbar (File, Edit, View), with their shortcuts.
+#include <QObject>
+#include <QStringList>
+
+class QAction;
+class QMenu;
+class QToolBar;
+
+namespace wsi::ui {
+
+class MainWindow;
+
+class MainActions : public QObject {
+  Q_OBJECT
+ public:
+  explicit MainActions(MainWindow* window);
+
+  QMenu* fileMenu = nullptr;
+  QMenu* editMenu = nullptr;
+  QMenu* viewMenu = nullptr;
+  QMenu* recentMenu = nullptr;
+  QToolBar* toolBar = nullptr;
+
+  QAction* openFolder = nullptr;
+  QAction* openFiles = nullptr;
+  QAction* quit = nullptr;
+  QAction* undo = nullptr;
+  QAction* redo = nullptr;
+  QAction* roiMode = nullptr;
+  QAction* deleteRoi = nullptr;
+  QAction* zoomIn = nullptr;
+  QAction* zoomOut = nullptr;
+  QAction* actualSize = nullptr;
+  QAction* fit = nullptr;
+  QAction* nextSlice = nullptr;
+  QAction* previousSlice = nullptr;
+
+  // Recent entries: a folder, or files joined by '\n'.
+  void setRecent(const QStringList& entries);
+
+ private:
+  void createFileMenu();
+  void createEditMenu();
+  void createViewMenu();
+  void createToolBar();
+
+  MainWindow* m_window;
+};
+
+}  // namespace wsi::ui

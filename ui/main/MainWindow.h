@@ -1,0 +1,96 @@
+#pragma once
+// The application's main window: the slide view in the middle, the slice strip below, the ROI
+// list on the right, a status bar. Other panels (registration, results) add themselves as docks
+// through addDock() and read the state through stack(), currentSlice() and rois().
+#include <memory>
+#include <vector>
+
+#include <QMainWindow>
+
+#include "core/io/Stack.h"
+#include "core/register/StackRegistrar.h"
+
+class QDockWidget;
+class QLabel;
+
+namespace wsi::ui {
+
+class MainActions;
+class RoiListWidget;
+class RoiModel;
+class RoiTool;
+class SliceOpener;
+class SlideView;
+class ThumbnailStrip;
+struct RoiItem;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // --- state for the other panels ---
+  // The open stack (an immutable snapshot: reordering makes a new one); null when none.
+  std::shared_ptr<const Stack> stack() const { return m_stack; }
+  int currentSlice() const { return m_current; }  // index into stack(), -1 when none
+  int referenceSlice() const;                      // the first active slice, -1 when none
+  std::vector<RoiSpec> rois() const;               // level-0 px of the reference slice
+  RoiModel* roiModel() const { return m_rois; }
+  SlideView* slideView() const { return m_view; }
+  ThumbnailStrip* thumbnailStrip() const { return m_strip; }
+  MainActions* actions() const { return m_actions; }
+  // Adds `widget` as a dock on the right (tabbed with the ROI panel); returns the dock.
+  QDockWidget* addDock(QWidget* widget, const QString& title);
+
+  // --- commands ---
+  // Opens one folder or a list of slide files; false (with a message box) when it fails.
+  bool openPaths(const QStringList& paths);
+  void setRois(const std::vector<RoiItem>& rois);
+  void setCurrentSlice(int index);
+  void nextSlice();
+  void previousSlice();
+  void openFolderDialog();
+  void openFilesDialog();
+  void setRoiMode(bool on);
+  void deleteSelectedRoi();
+
+ Q_SIGNALS:
+  void stackChanged();  // opened, reordered, a slice excluded or included
+  void currentSliceChanged(int index);
+  void roisChanged();
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
+
+ private:
+  void createDocks();
+  void createStatusBar();
+  void applyOrder(const QStringList& paths);
+  void setIncluded(int index, bool included);
+  void updateReference();
+  void updateStatus();
+  void addRecent(const QStringList& paths);
+  void restoreSettings();
+
+  std::shared_ptr<const Stack> m_stack;
+  int m_current = -1;
+  int m_openGeneration = 0;
+  int m_referenceOpened = -1;
+  SlideView* m_view = nullptr;
+  ThumbnailStrip* m_strip = nullptr;
+  RoiModel* m_rois = nullptr;
+  RoiTool* m_roiTool = nullptr;
+  RoiListWidget* m_roiList = nullptr;
+  QDockWidget* m_roiDock = nullptr;
+  SliceOpener* m_opener = nullptr;
+  MainActions* m_actions = nullptr;
+  QLabel* m_posLabel = nullptr;
+  QLabel* m_zoomLabel = nullptr;
+  QLabel* m_mppLabel = nullptr;
+  QLabel* m_sliceLabel = nullptr;
+};
+
+}  // namespace wsi::ui

@@ -1,0 +1,156 @@
+#include "ui/main/ThumbnailStrip.h"
+
+#include <QDropEvent>
+#include <QMenu>
+#include <QPainter>
+
+#include "ui/view/TileLoader.h"
+
+namespace wsi::ui {
+namespace {
+constexpr int kPathRole = Qt::UserRole + 1;
+
+QIcon placeholderIcon() {
+  QPixmap pm(ThumbnailStrip::kThumbSide, ThumbnailStrip::kThumbSide);
+  pm.fill(QColor(235, 235, 235));
+  return QIcon(pm);
+}
+}  // namespace
+
+ThumbnailStrip::ThumbnailStrip(QWidget* parent) : QListWidget(parent) {
+  m_pool.setMaxThreadCount(1);
+  setViewMode(QListView::IconMode);
+  setFlow(QListView::LeftToRight);
+  setWrapping(false);
+  setMovement(QListView::Snap);
+  setResizeMode(QListView::Adjust);
+  setIconSize(QSize(kThumbSide, kThumbSide));
+  setGridSize(QSize(kThumbSide + 24, kThumbSide + 40));
+  setUniformItemSizes(true);
+  setDragDropMode(QAbstractItemView::InternalMove);
+  setDefaultDropAction(Qt::MoveAction);
+  setSelectionMode(QAbstractItemView::SingleSelection);
+  setContextMenuPolicy(Qt::CustomContextMenu);
+  setMinimumHeight(kThumbSide + 60);
+  connect(this, &QWidget::customContextMenuRequested, this, &ThumbnailStrip::onContextMenu);
+  connect(this, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
+    if (m_updating) return;
+    styleItem(item);
+    Q_EMIT inclusionChanged(row(item), item->checkState() == Qt::Checked);
+  });
+  connect(this, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) { Q_EMIT sliceActivated(row(item)); });
+}
+
+ThumbnailStrip::~ThumbnailStrip() {
+  // The tasks post back to this object: no task may outlive it.
+  m_pool.clear();
+  m_pool.waitForDone();
+}
+
+void ThumbnailStrip::setStack(const Stack& stack) {
+  m_pool.clear();
+  ++m_generation;
+  m_loaded = 0;
+  m_updating = true;
+  clear();
+  for (size_t i = 0; i < stack.size(); ++i) {
+    const Slice& slice = stack.slice(i);
+    auto* item = new QListWidgetItem(placeholderIcon(), QString::fromStdString(slice.name()), this);
+    item->setData(kPathRole, QString::fromStdString(slice.path()));
+    item->setToolTip(QString::fromStdString(slice.path()));
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable | Qt::ItemIsDragEnabled);
+    item->setFlags(item->flags() & ~Qt::ItemIsDropEnabled);
+    item->setCheckState(slice.excluded() ? Qt::Unchecked : Qt::Checked);
+    styleItem(item);
+    const int generation = m_generation;
+    const QString path = QString::fromStdString(slice.path());
+    m_pool.start([this, slice, generation, path] {
+      QImage image;
+      try {
+        image = TileLoader::toQImage(slice.source()->thumbnail(kThumbSide));
+      } catch (...) {
+        // Unreadable slice: the placeholder stays; the view reports the error when shown.
+      }
+      QMetaObject::invokeMethod(
+          this, [this, generation, path, image] { if (generation == m_generation) onThumbnail(path, image); },
+          Qt::QueuedConnection);
+    });
+  }
+  m_updating = false;
+}
+
+void ThumbnailStrip::onThumbnail(const QString& path, const QImage& image) {
+  ++m_loaded;
+  if (image.isNull()) return;
+  // Centre the thumbnail on a square canvas so that every item has the same size.
+  QPixmap canvas(kThumbSide, kThumbSide);
+  canvas.fill(Qt::white);
+  QPainter p(&canvas);
+  const QImage scaled = image.scaled(kThumbSide, kThumbSide, Qt::KeepAspectRatio, Qt::SmoothTransformation);
+  p.drawImage((kThumbSide - scaled.width()) / 2, (kThumbSide - scaled.height()) / 2, scaled);
+  p.end();
+  for (int i = 0; i < count(); ++i) {
+    if (item(i)->data(kPathRole).toString() == path) item(i)->setIcon(QIcon(canvas));
+  }
+}
+
+void ThumbnailStrip::styleItem(QListWidgetItem* item) {
+  const bool included = item->checkState() == Qt::Checked;
+  item->setForeground(included ? palette().text() : QBrush(Qt::gray));
+}
+
+void ThumbnailStrip::moveSlice(int from, int to) {
+  if (from < 0 || from >= count() || to < 0 || to >= count() || from == to) return;
+  m_updating = true;
+  QListWidgetItem* item = takeItem(from);
+  insertItem(to, item);
+  setCurrentRow(to);
+  m_updating = false;
+  Q_EMIT orderChanged(order());
+}
+
+void ThumbnailStrip::setIncluded(int r, bool included) {
+  if (r < 0 || r >= count()) return;
+  item(r)->setCheckState(included ? Qt::Checked : Qt::Unchecked);  // itemChanged reports it
+}
+
+bool ThumbnailStrip::isIncluded(int r) const { return item(r) && item(r)->checkState() == Qt::Checked; }
+
+QStringList ThumbnailStrip::order() const {
+  QStringList paths;
+  for (int i = 0; i < count(); ++i) paths << item(i)->data(kPathRole).toString();
+  return paths;
+}
+
+void ThumbnailStrip::dropEvent(QDropEvent* e) {
+  // Our own reordering instead of the view's (icon mode would only move the icon's position).
+  if (e->source() != this) {
+    e->ignore();
+    return;
+  }
+  const int from = currentRow();
+  QListWidgetItem* target = itemAt(e->position().toPoint());
+  int to = target ? row(target) : count() - 1;
+  if (target && e->position().x() > visualItemRect(target).center().x() && to < from) ++to;
+  if (target && e->position().x() < visualItemRect(target).center().x() && to > from) --to;
+  e->setDropAction(Qt::CopyAction);  // not Move: the view must not delete the dragged item
+  e->accept();
+  moveSlice(from, to);
+}
+
+void ThumbnailStrip::onContextMenu(const QPoint& pos) {
+  QListWidgetItem* it = itemAt(pos);
+  if (!it) return;
+  const int r = row(it);
+  QMenu menu(this);
+  if (isIncluded(r)) {
+    menu.addAction(tr("Exclude from the stack"), this, [this, r] { setIncluded(r, false); });
+  } else {
+    menu.addAction(tr("Include in the stack"), this, [this, r] { setIncluded(r, true); });
+  }
+  menu.addAction(tr("Move left"), this, [this, r] { moveSlice(r, r - 1); });
+  menu.addAction(tr("Move right"), this, [this, r] { moveSlice(r, r + 1); });
+  menu.exec(viewport()->mapToGlobal(pos));
+}
+
+}  // namespace wsi::ui

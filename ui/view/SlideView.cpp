@@ -1,0 +1,333 @@
+#include "ui/view/SlideView.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+
+#include "ui/view/TileLoader.h"
+#include "ui/view/ViewOverlay.h"
+
+namespace wsi::ui {
+namespace {
+constexpr size_t kCacheBytes = 256u * 1024u * 1024u;
+constexpr double kZoomStep = 1.25;
+}  // namespace
+
+SlideView::SlideView(QWidget* parent)
+    : QWidget(parent), m_cache(std::make_unique<TileCache>(kCacheBytes)), m_loader(new TileLoader(2, this)) {
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setMinimumSize(200, 150);
+  connect(m_loader, &TileLoader::tileLoaded, this, &SlideView::onTileLoaded);
+  connect(m_loader, &TileLoader::tileFailed, this, [this](const TileKey&, const QString& message) {
+    if (!m_errorShown) Q_EMIT tileError(message);
+    m_errorShown = true;
+  });
+}
+
+SlideView::~SlideView() = default;
+
+void SlideView::setSlide(SlidePtr slide, bool keepView) {
+  m_slide = std::move(slide);
+  m_errorShown = false;
+  if (!m_slide || !keepView) {
+    m_fitMode = true;
+    fitToWindow();
+  } else {
+    setView(m_center0, m_scale);
+  }
+  viewModified();
+}
+
+void SlideView::setOverlay(ViewOverlay* overlay) {
+  m_overlay = overlay;
+  update();
+}
+
+QPointF SlideView::widgetToLevel0(QPointF w) const {
+  const QPointF c(width() / 2.0, height() / 2.0);
+  return (w - c) / m_scale + m_center0;
+}
+
+QPointF SlideView::level0ToWidget(QPointF p) const {
+  const QPointF c(width() / 2.0, height() / 2.0);
+  return (p - m_center0) * m_scale + c;
+}
+
+QRectF SlideView::level0ToWidget(const QRectF& r) const {
+  return QRectF(level0ToWidget(r.topLeft()), level0ToWidget(r.bottomRight()));
+}
+
+double SlideView::fitScale() const {
+  if (!m_slide) return 1.0;
+  const cv::Size s = m_slide->levelSize(0);
+  if (s.width <= 0 || s.height <= 0) return 1.0;
+  return 0.97 * std::min(width() / double(s.width), height() / double(s.height));
+}
+
+double SlideView::minScale() const { return std::min(fitScale() * 0.5, 1.0); }
+double SlideView::maxScale() const { return std::max(2.0, fitScale()); }
+
+int SlideView::currentLevel() const {
+  if (!m_slide) return 0;
+  return m_slide->bestLevelForDownsample(1.0 / m_scale);
+}
+
+QPointF SlideView::clampCenter(QPointF c, double) const {
+  if (!m_slide) return c;
+  const cv::Size s = m_slide->levelSize(0);
+  return QPointF(std::clamp(c.x(), 0.0, double(s.width)), std::clamp(c.y(), 0.0, double(s.height)));
+}
+
+void SlideView::setView(QPointF center0, double scale) {
+  m_scale = std::clamp(scale, minScale(), maxScale());
+  m_center0 = clampCenter(center0, m_scale);
+  viewModified();
+}
+
+void SlideView::zoomBy(double factor, QPointF anchor) {
+  // Keep the level-0 point under `anchor` where it is.
+  const QPointF p0 = widgetToLevel0(anchor);
+  const double s = std::clamp(m_scale * factor, minScale(), maxScale());
+  const QPointF c(width() / 2.0, height() / 2.0);
+  m_fitMode = false;
+  setView(p0 - (anchor - c) / s, s);
+}
+
+void SlideView::zoomIn() { zoomBy(kZoomStep, QPointF(width() / 2.0, height() / 2.0)); }
+void SlideView::zoomOut() { zoomBy(1.0 / kZoomStep, QPointF(width() / 2.0, height() / 2.0)); }
+
+void SlideView::actualSize() {
+  m_fitMode = false;
+  setView(m_center0, 1.0);
+}
+
+void SlideView::fitToWindow() {
+  m_fitMode = true;
+  if (!m_slide) {
+    viewModified();
+    return;
+  }
+  const cv::Size s = m_slide->levelSize(0);
+  setView(QPointF(s.width / 2.0, s.height / 2.0), fitScale());
+}
+
+void SlideView::panBy(QPointF delta) {
+  m_fitMode = false;
+  setView(m_center0 - delta / m_scale, m_scale);
+}
+
+void SlideView::viewModified() {
+  m_changeTimer.start();
+  m_waitingReady = true;
+  requestTiles();
+  update();
+  Q_EMIT viewChanged();
+}
+
+SlideView::TileRange SlideView::visibleTiles(int level) const {
+  TileRange r;
+  r.level = level;
+  if (!m_slide) return r;
+  const double ds = m_slide->level(level).downsample;
+  const cv::Size ls = m_slide->levelSize(level);
+  const QPointF a = widgetToLevel0(QPointF(0, 0)) / ds;
+  const QPointF b = widgetToLevel0(QPointF(width(), height())) / ds;
+  const double x0 = std::max(0.0, a.x()), y0 = std::max(0.0, a.y());
+  const double x1 = std::min(double(ls.width), b.x()), y1 = std::min(double(ls.height), b.y());
+  if (x1 <= x0 || y1 <= y0) return r;
+  r.tx0 = int(x0 / kTileSize);
+  r.ty0 = int(y0 / kTileSize);
+  r.tx1 = int(std::ceil(x1 / kTileSize)) - 1;
+  r.ty1 = int(std::ceil(y1 / kTileSize)) - 1;
+  return r;
+}
+
+QRect SlideView::tileRectLevel(int level, int tx, int ty) const {
+  const cv::Size ls = m_slide->levelSize(level);
+  const int x = tx * kTileSize, y = ty * kTileSize;
+  return QRect(x, y, std::min(kTileSize, ls.width - x), std::min(kTileSize, ls.height - y));
+}
+
+QRect SlideView::tileTargetRect(int level, int tx, int ty) const {
+  // Round the tile's edges (not its size) so that neighbours share their edges exactly.
+  const double ds = m_slide->level(level).downsample;
+  const QRect r = tileRectLevel(level, tx, ty);
+  const QPointF a = level0ToWidget(QPointF(r.left() * ds, r.top() * ds));
+  const QPointF b = level0ToWidget(QPointF((r.left() + r.width()) * ds, (r.top() + r.height()) * ds));
+  const int l = int(std::lround(a.x())), t = int(std::lround(a.y()));
+  return QRect(l, t, std::max(1, int(std::lround(b.x())) - l), std::max(1, int(std::lround(b.y())) - t));
+}
+
+void SlideView::requestTiles() {
+  std::vector<TileRequest> wanted;
+  m_pending = 0;
+  if (!m_slide || width() <= 0 || height() <= 0) {
+    m_loader->setWanted({});
+    return;
+  }
+  const int target = currentLevel();
+  const int coarsest = m_slide->levelCount() - 1;
+  auto add = [&](int level, bool countPending) {
+    const TileRange r = visibleTiles(level);
+    std::vector<TileRequest> part;
+    for (int ty = r.ty0; ty <= r.ty1; ++ty) {
+      for (int tx = r.tx0; tx <= r.tx1; ++tx) {
+        const TileKey key{m_slide.get(), level, tx, ty};
+        if (m_cache->contains(key)) continue;
+        if (countPending) ++m_pending;
+        const QRect q = tileRectLevel(level, tx, ty);
+        part.push_back(TileRequest{key, m_slide, cv::Rect(q.x(), q.y(), q.width(), q.height())});
+      }
+    }
+    // Tiles nearest the middle of the window first.
+    const QPointF mid = m_center0 / m_slide->level(level).downsample / double(kTileSize);
+    std::sort(part.begin(), part.end(), [&](const TileRequest& p, const TileRequest& q) {
+      auto d = [&](const TileKey& k) { return std::hypot(k.tx + 0.5 - mid.x(), k.ty + 0.5 - mid.y()); };
+      return d(p.key) < d(q.key);
+    });
+    wanted.insert(wanted.end(), part.begin(), part.end());
+  };
+  // The coarsest level is cheap and covers everything while the finer tiles load.
+  if (coarsest != target) add(coarsest, false);
+  add(target, true);
+  m_loader->setWanted(std::move(wanted));
+}
+
+void SlideView::onTileLoaded(const TileKey& key, const TilePtr& tile) {
+  m_cache->put(key, tile);
+  if (!m_slide || key.slide != m_slide.get()) return;
+  const int before = m_pending;
+  const TileRange r = visibleTiles(key.level);
+  const bool visible = key.tx >= r.tx0 && key.tx <= r.tx1 && key.ty >= r.ty0 && key.ty <= r.ty1;
+  if (!visible) return;
+  if (key.level == currentLevel()) m_pending = countPending();
+  update();
+  if (before > 0 && m_pending == 0 && !isVisible() && m_waitingReady) {
+    m_waitingReady = false;
+    ++m_readyCount;
+    Q_EMIT viewportReady(m_changeTimer.nsecsElapsed() / 1e6);
+  }
+}
+
+int SlideView::countPending() const {
+  if (!m_slide) return 0;
+  int n = 0;
+  const TileRange r = visibleTiles(currentLevel());
+  for (int ty = r.ty0; ty <= r.ty1; ++ty)
+    for (int tx = r.tx0; tx <= r.tx1; ++tx) n += m_cache->contains(TileKey{m_slide.get(), r.level, tx, ty}) ? 0 : 1;
+  return n;
+}
+
+int SlideView::paintLevel(QPainter& painter, int level) {
+  int missing = 0;
+  const TileRange r = visibleTiles(level);
+  for (int ty = r.ty0; ty <= r.ty1; ++ty) {
+    for (int tx = r.tx0; tx <= r.tx1; ++tx) {
+      const TilePtr tile = m_cache->get(TileKey{m_slide.get(), level, tx, ty});
+      if (!tile) {
+        ++missing;
+        continue;
+      }
+      painter.drawImage(tileTargetRect(level, tx, ty), *tile);
+    }
+  }
+  return missing;
+}
+
+void SlideView::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.fillRect(rect(), QColor(64, 64, 68));
+  if (!m_slide) {
+    painter.setPen(QColor(220, 220, 220));
+    painter.drawText(rect(), Qt::AlignCenter, tr("Open a folder of slides (Ctrl+O) or drop slides here"));
+    return;
+  }
+  const QRectF slide0(0, 0, m_slide->levelSize(0).width, m_slide->levelSize(0).height);
+  painter.fillRect(level0ToWidget(slide0), Qt::white);
+  painter.setRenderHint(QPainter::SmoothPixmapTransform, m_scale < 1.0);
+  const int target = currentLevel();
+  // Coarser cached tiles first (coarsest at the bottom) only while the target level is incomplete.
+  if (m_pending > 0) {
+    for (int level = m_slide->levelCount() - 1; level > target; --level) paintLevel(painter, level);
+  }
+  const int missing = paintLevel(painter, target);
+  if (m_overlay) m_overlay->paintOverlay(painter, *this);
+  if (missing == 0 && m_waitingReady) {
+    m_waitingReady = false;
+    ++m_readyCount;
+    Q_EMIT viewportReady(m_changeTimer.nsecsElapsed() / 1e6);
+  }
+}
+
+void SlideView::resizeEvent(QResizeEvent*) {
+  if (m_fitMode) {
+    fitToWindow();
+  } else {
+    setView(m_center0, m_scale);
+  }
+}
+
+void SlideView::wheelEvent(QWheelEvent* e) {
+  const double notches = e->angleDelta().y() / 120.0;
+  if (notches != 0) zoomBy(std::pow(kZoomStep, notches), e->position());
+  e->accept();
+}
+
+void SlideView::mousePressEvent(QMouseEvent* e) {
+  const bool panButton = e->button() == Qt::MiddleButton || (e->button() == Qt::LeftButton && m_spaceHeld);
+  if (!panButton && m_overlay && m_overlay->mousePress(e, *this)) return;
+  if (panButton || e->button() == Qt::LeftButton) {
+    m_panning = true;
+    m_lastPan = e->position();
+    setCursor(Qt::ClosedHandCursor);
+  }
+}
+
+void SlideView::mouseMoveEvent(QMouseEvent* e) {
+  if (m_slide) {
+    const QPointF p0 = widgetToLevel0(e->position());
+    const cv::Size s = m_slide->levelSize(0);
+    Q_EMIT cursorMoved(p0, p0.x() >= 0 && p0.y() >= 0 && p0.x() < s.width && p0.y() < s.height);
+  }
+  if (m_panning) {
+    panBy(e->position() - m_lastPan);
+    m_lastPan = e->position();
+    return;
+  }
+  if (m_overlay) m_overlay->mouseMove(e, *this);
+}
+
+void SlideView::mouseReleaseEvent(QMouseEvent* e) {
+  if (m_panning) {
+    m_panning = false;
+    unsetCursor();
+    return;
+  }
+  if (m_overlay) m_overlay->mouseRelease(e, *this);
+}
+
+void SlideView::keyPressEvent(QKeyEvent* e) {
+  if (e->key() == Qt::Key_Space && !e->isAutoRepeat()) {
+    m_spaceHeld = true;
+    setCursor(Qt::OpenHandCursor);
+    return;
+  }
+  QWidget::keyPressEvent(e);
+}
+
+void SlideView::keyReleaseEvent(QKeyEvent* e) {
+  if (e->key() == Qt::Key_Space && !e->isAutoRepeat()) {
+    m_spaceHeld = false;
+    unsetCursor();
+    return;
+  }
+  QWidget::keyReleaseEvent(e);
+}
+
+}  // namespace wsi::ui

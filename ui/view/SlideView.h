@@ -1,0 +1,108 @@
+#pragma once
+// The main slide view: paints one slide from its pyramid with tiles read off the GUI thread.
+// Transform: widget = (level0 - center0) * scale + widgetCentre, scale = widget px per level-0 px.
+// The pyramid level is the finest one whose downsample does not exceed 1/scale; coarser cached
+// tiles are drawn scaled underneath while the finer ones load.
+#include <memory>
+
+#include <QElapsedTimer>
+#include <QPointF>
+#include <QRectF>
+#include <QWidget>
+
+#include "core/io/SlideSource.h"
+#include "ui/view/TileCache.h"
+
+namespace wsi::ui {
+
+class TileLoader;
+class ViewOverlay;
+
+class SlideView : public QWidget {
+  Q_OBJECT
+ public:
+  static constexpr int kTileSize = 256;
+
+  explicit SlideView(QWidget* parent = nullptr);
+  ~SlideView() override;
+
+  // Shows `slide` (null: nothing). With keepView the centre and zoom stay (flipping through a
+  // stack of similar sections); otherwise the slide is fitted to the window.
+  void setSlide(SlidePtr slide, bool keepView = false);
+  const SlidePtr& slide() const { return m_slide; }
+  void setOverlay(ViewOverlay* overlay);
+
+  double scale() const { return m_scale; }
+  QPointF center0() const { return m_center0; }
+  QPointF widgetToLevel0(QPointF widget) const;
+  QPointF level0ToWidget(QPointF level0) const;
+  QRectF level0ToWidget(const QRectF& rect0) const;
+  double fitScale() const;
+  double minScale() const;
+  double maxScale() const;
+  int currentLevel() const;
+
+  void setView(QPointF center0, double scale);
+  void zoomBy(double factor, QPointF anchorWidget);
+  void zoomIn();
+  void zoomOut();
+  void actualSize();
+  void fitToWindow();
+  void panBy(QPointF deltaWidget);
+
+  // Visible tiles of the current level not yet in the cache (0: the viewport is complete).
+  int pendingTiles() const { return m_pending; }
+  // How many times the viewport became complete after a change (for tests and benchmarks).
+  quint64 viewportsReady() const { return m_readyCount; }
+  const TileCache& cache() const { return *m_cache; }
+
+ Q_SIGNALS:
+  void viewChanged();
+  void cursorMoved(QPointF level0, bool insideSlide);
+  // Every visible tile of the current level has been painted; `ms` since the latest view change.
+  void viewportReady(double ms);
+  void tileError(QString message);
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+  void resizeEvent(QResizeEvent*) override;
+  void wheelEvent(QWheelEvent*) override;
+  void mousePressEvent(QMouseEvent*) override;
+  void mouseMoveEvent(QMouseEvent*) override;
+  void mouseReleaseEvent(QMouseEvent*) override;
+  void keyPressEvent(QKeyEvent*) override;
+  void keyReleaseEvent(QKeyEvent*) override;
+
+ private:
+  struct TileRange {
+    int level = 0;
+    int tx0 = 0, ty0 = 0, tx1 = -1, ty1 = -1;  // inclusive
+  };
+  TileRange visibleTiles(int level) const;
+  QRect tileRectLevel(int level, int tx, int ty) const;
+  QRect tileTargetRect(int level, int tx, int ty) const;
+  int paintLevel(QPainter& painter, int level);
+  int countPending() const;
+  void requestTiles();
+  void viewModified();
+  void onTileLoaded(const TileKey& key, const TilePtr& tile);
+  QPointF clampCenter(QPointF c, double scale) const;
+
+  SlidePtr m_slide;
+  std::unique_ptr<TileCache> m_cache;
+  TileLoader* m_loader = nullptr;
+  ViewOverlay* m_overlay = nullptr;
+  QPointF m_center0;
+  double m_scale = 1.0;
+  bool m_fitMode = true;
+  int m_pending = 0;
+  bool m_waitingReady = false;
+  quint64 m_readyCount = 0;
+  QElapsedTimer m_changeTimer;
+  bool m_panning = false;
+  bool m_spaceHeld = false;
+  QPointF m_lastPan;
+  bool m_errorShown = false;
+};
+
+}  // namespace wsi::ui
