@@ -18,3 +18,8 @@ endforeach()
 # No Qt 5 library may end up in the GUI process (VTK's Qt module and opencv_highgui pull it in).
 add_test(NAME ui.LddNoQt5 COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:wsistack> -P ${CMAKE_CURRENT_SOURCE_DIR}/LddTest.cmake)
 set_tests_properties(ui.LddNoQt5 PROPERTIES LABELS ui TIMEOUT 60)
+
+# The register/results widgets' tests (ui/register, ui/results) live in their own folder.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/register/CMakeLists.txt)
+  add_subdirectory(register)
+endif()

@@ -1,0 +1,193 @@
+// The tiled slide view on a synthetic in-memory pyramid: RGB conversion, the byte-bounded cache,
+// stale requests dropped, painted pixels match the slide through the view transform, wheel zoom
+// keeps the point under the cursor, drag pans, the GUI thread never waits for slow reads.
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTest>
+#include <QWheelEvent>
+
+#include "core/io/SlideSource.h"
+#include "ui/view/SlideView.h"
+#include "ui/view/TileCache.h"
+#include "ui/view/TileLoader.h"
+
+using namespace wsi;
+using namespace wsi::ui;
+
+namespace {
+// A 3-level pyramid whose colour is a gradient of the level-0 position: R = 255 x/W, G = 255 y/H.
+class GradientSlide : public SlideSource {
+ public:
+  GradientSlide(int size, int delayMs) : m_size(size), m_delayMs(delayMs) {}
+  const std::string& path() const override { return m_path; }
+  std::string vendor() const override { return "test"; }
+  int levelCount() const override { return 3; }
+  SlideLevel level(int i) const override {
+    const double ds = std::pow(4.0, i);
+    return SlideLevel{int64_t(m_size / ds), int64_t(m_size / ds), ds};
+  }
+  std::optional<double> mppX() const override { return 0.25; }
+  std::optional<double> mppY() const override { return 0.25; }
+  std::map<std::string, std::string> properties() const override { return {}; }
+  cv::Mat readRegion(int lvl, const cv::Rect& rect) const override {
+    ++reads;
+    if (m_delayMs > 0) std::this_thread::sleep_for(std::chrono::milliseconds(m_delayMs));
+    const double ds = level(lvl).downsample;
+    cv::Mat out(rect.size(), CV_8UC3);
+    for (int y = 0; y < rect.height; ++y) {
+      for (int x = 0; x < rect.width; ++x) {
+        out.at<cv::Vec3b>(y, x) = expected((rect.x + x + 0.5) * ds, (rect.y + y + 0.5) * ds);
+      }
+    }
+    return out;
+  }
+  cv::Vec3b expected(double x0, double y0) const {
+    return cv::Vec3b(cv::saturate_cast<uchar>(255.0 * x0 / m_size), cv::saturate_cast<uchar>(255.0 * y0 / m_size), 128);
+  }
+  mutable std::atomic<int> reads{0};
+
+ private:
+  int m_size, m_delayMs;
+  std::string m_path = "gradient";
+};
+
+TilePtr tileOf(int side) {
+  QImage img(side, side, QImage::Format_RGB32);
+  img.fill(Qt::red);
+  return std::make_shared<const QImage>(img);
+}
+}  // namespace
+
+class SlideViewTest : public QObject {
+  Q_OBJECT
+ private Q_SLOTS:
+  void convertsRgbInRgbOrder();
+  void cacheIsBoundedInBytesAndLru();
+  void loaderDropsStaleRequests();
+  void paintsTheSlideThroughTheTransform();
+  void wheelZoomKeepsThePointUnderTheCursor();
+  void dragPans();
+  void neverWaitsForSlowReads();
+};
+
+void SlideViewTest::convertsRgbInRgbOrder() {
+  cv::Mat big(4, 5, CV_8UC3, cv::Scalar(0, 0, 0));
+  big.at<cv::Vec3b>(1, 2) = cv::Vec3b(200, 10, 30);  // R, G, B
+  const cv::Mat view = big(cv::Rect(1, 1, 3, 2));    // not continuous: step != cols * 3
+  const QImage img = TileLoader::toQImage(view);
+  QCOMPARE(img.size(), QSize(3, 2));
+  QCOMPARE(img.pixelColor(1, 0), QColor(200, 10, 30));
+  QCOMPARE(img.pixelColor(0, 1), QColor(0, 0, 0));
+}
+
+void SlideViewTest::cacheIsBoundedInBytesAndLru() {
+  const size_t tileBytes = 64 * 64 * 4;
+  TileCache cache(tileBytes * 4 + 1000);
+  for (int i = 0; i < 4; ++i) cache.put(TileKey{nullptr, 0, i, 0}, tileOf(64));
+  QVERIFY(cache.get(TileKey{nullptr, 0, 0, 0}));  // tile 0 becomes the most recent
+  for (int i = 4; i < 10; ++i) cache.put(TileKey{nullptr, 0, i, 0}, tileOf(64));
+  QVERIFY(cache.bytes() <= cache.maxBytes());
+  QVERIFY(cache.size() >= 2 && cache.size() <= 4);
+  QVERIFY(cache.contains(TileKey{nullptr, 0, 9, 0}));
+  QVERIFY(!cache.contains(TileKey{nullptr, 0, 1, 0}));
+}
+
+void SlideViewTest::loaderDropsStaleRequests() {
+  auto slide = std::make_shared<GradientSlide>(4096, 40);
+  TileLoader loader(2);
+  QList<TileKey> got;
+  connect(&loader, &TileLoader::tileLoaded, this, [&](const TileKey& k, const TilePtr&) { got << k; });
+  std::vector<TileRequest> old, fresh;
+  for (int i = 0; i < 20; ++i) old.push_back(TileRequest{TileKey{slide.get(), 0, i, 0}, slide, cv::Rect(i * 256, 0, 256, 256)});
+  for (int i = 0; i < 3; ++i) fresh.push_back(TileRequest{TileKey{slide.get(), 0, i, 5}, slide, cv::Rect(i * 256, 1280, 256, 256)});
+  loader.setWanted(old);
+  QTest::qWait(10);
+  loader.setWanted(fresh);  // the view moved: the old queue is dropped
+  QTRY_VERIFY_WITH_TIMEOUT(std::count_if(got.begin(), got.end(), [](const TileKey& k) { return k.ty == 5; }) == 3, 5000);
+  QTest::qWait(100);
+  // At most the two reads already running when the view moved come from the old request.
+  QVERIFY2(slide->reads <= 3 + 2, qPrintable(QString::number(slide->reads)));
+  QCOMPARE(loader.queued(), 0);
+}
+
+void SlideViewTest::paintsTheSlideThroughTheTransform() {
+  auto slide = std::make_shared<GradientSlide>(4096, 0);
+  SlideView view;
+  view.resize(640, 480);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  QSignalSpy ready(&view, &SlideView::viewportReady);
+  view.setSlide(slide);
+  QTRY_VERIFY_WITH_TIMEOUT(view.pendingTiles() == 0 && ready.count() > 0, 10000);
+  QCOMPARE(view.currentLevel(), 1);  // fitted: 4096 px in ~466 px is downsample 8.8; the finest level not above is 4
+  view.setView(QPointF(1500, 2500), 0.5);
+  QTRY_VERIFY_WITH_TIMEOUT(view.pendingTiles() == 0, 10000);
+  QCOMPARE(view.currentLevel(), 0);
+  const QImage img = view.grab().toImage();
+  for (const QPoint p : {QPoint(10, 10), QPoint(320, 240), QPoint(600, 400)}) {
+    const QPointF p0 = view.widgetToLevel0(QPointF(p) + QPointF(0.5, 0.5));
+    const cv::Vec3b want = slide->expected(p0.x(), p0.y());
+    const QColor c = img.pixelColor(p);
+    QVERIFY2(std::abs(c.red() - want[0]) <= 2 && std::abs(c.green() - want[1]) <= 2 && c.blue() == 128,
+             qPrintable(QStringLiteral("at %1,%2: %3 %4 %5 want %6 %7").arg(p.x()).arg(p.y()).arg(c.red()).arg(c.green())
+                            .arg(c.blue()).arg(want[0]).arg(want[1])));
+  }
+}
+
+void SlideViewTest::wheelZoomKeepsThePointUnderTheCursor() {
+  auto slide = std::make_shared<GradientSlide>(4096, 0);
+  SlideView view;
+  view.resize(640, 480);
+  view.setSlide(slide);
+  const QPointF cursor(100, 300);
+  const QPointF before = view.widgetToLevel0(cursor);
+  const double s0 = view.scale();
+  QWheelEvent wheel(cursor, view.mapToGlobal(cursor), QPoint(), QPoint(0, 240), Qt::NoButton, Qt::NoModifier,
+                    Qt::NoScrollPhase, false);
+  QApplication::sendEvent(&view, &wheel);
+  QVERIFY(std::abs(view.scale() - s0 * 1.25 * 1.25) < 1e-9);
+  const QPointF after = view.widgetToLevel0(cursor);
+  QVERIFY(std::hypot(after.x() - before.x(), after.y() - before.y()) < 1e-6);
+}
+
+void SlideViewTest::dragPans() {
+  auto slide = std::make_shared<GradientSlide>(4096, 0);
+  SlideView view;
+  view.resize(640, 480);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  view.setSlide(slide);
+  view.setView(QPointF(2000, 2000), 0.5);
+  QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, QPoint(300, 200));
+  QTest::mouseMove(&view, QPoint(340, 230));
+  QTest::mouseMove(&view, QPoint(400, 260));
+  QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, QPoint(400, 260));
+  QVERIFY(std::abs(view.center0().x() - (2000 - 100 / 0.5)) < 1e-6);
+  QVERIFY(std::abs(view.center0().y() - (2000 - 60 / 0.5)) < 1e-6);
+}
+
+void SlideViewTest::neverWaitsForSlowReads() {
+  auto slide = std::make_shared<GradientSlide>(4096, 300);  // 300 ms per tile
+  SlideView view;
+  view.resize(640, 480);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  QElapsedTimer timer;
+  timer.start();
+  view.setSlide(slide);
+  for (int i = 0; i < 20; ++i) {
+    view.panBy(QPointF(13, 7));
+    view.repaint();  // paints only what is cached
+  }
+  QVERIFY2(timer.elapsed() < 250, qPrintable(QString::number(timer.elapsed())));
+  QVERIFY(view.pendingTiles() > 0);
+  QTRY_VERIFY_WITH_TIMEOUT(view.pendingTiles() == 0, 20000);
+}
+
+QTEST_MAIN(SlideViewTest)
+#include "SlideViewTest.moc"
