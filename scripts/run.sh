@@ -25,6 +25,14 @@ case "$mode" in
     if [[ ! -f "$demo/ground_truth.json" ]]; then
       "$cli" synth --preset demo --out "$demo" --force
     fi
+    gui="$build/ui/wsistack"
+    if [[ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" && -x "$gui" && "${CI:-}" != true ]]; then
+      # A display: open the GUI on the demo stack with the vessels' ROIs placed; press Register.
+      mapfile -t rois < <("$cli" rois "$demo")
+      args=()
+      for r in "${rois[@]}"; do args+=(--roi "$r"); done
+      exec "$gui" "$demo" "${args[@]}"
+    fi
     "$cli" register --stack "$demo" --rois-from "$demo" --masks "$demo" --out "$build/demo/result" --force -q
     echo "demo: results in $build/demo/result (transforms.json, report.csv, evaluation.csv)"
     ;;

@@ -12,6 +12,7 @@ void addInfoCommand(CLI::App& app);
 void addSynthCommand(CLI::App& app);
 void addRegisterCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
+void addRoisCommand(CLI::App& app);
 
 // Set by the subcommand callbacks; main returns it.
 int& exitCode();

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   addSynthCommand(app);
   addRegisterCommand(app);
   addEvaluateCommand(app);
+  addRoisCommand(app);
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
