@@ -1,0 +1,114 @@
+// The results panel on a hand-made registration: one table row per pair and ROI with statuses and
+// flags, one chart series per ROI with the given Dice, mean ± std, time taken.
+#include <cmath>
+#include <filesystem>
+
+#include <QChart>
+#include <QLineSeries>
+#include <QTableWidget>
+#include <QtTest>
+
+#include "ui/results/ResultsPanel.h"
+
+using namespace wsi;
+using namespace wsi::ui;
+
+namespace {
+
+std::shared_ptr<const StackRegistration> fakeRegistration(int slices, int rois) {
+  auto reg = std::make_shared<StackRegistration>();
+  reg->reference = 1;
+  for (int i = 0; i < slices; ++i) reg->files.push_back("/data/s" + std::to_string(i) + ".tif");
+  for (int r = 0; r < rois; ++r) reg->rois.push_back({"vessel " + std::to_string(r + 1), cv::Rect(10, 10, 50, 50)});
+  reg->seconds = 12.34;
+  std::vector<int> order;  // processing order as in core: up from the reference, then down
+  for (int m = reg->reference + 1; m < slices; ++m) order.push_back(m);
+  for (int m = reg->reference - 1; m >= 0; --m) order.push_back(m);
+  for (int m : order) {
+    PairReport p;
+    p.moving = m;
+    p.fixed = m < reg->reference ? m + 1 : m - 1;
+    p.whole.angleDeg = 10.0 * m;
+    for (int r = 0; r < rois; ++r) {
+      RegionalResult rr;
+      for (int l = 0; l < 3; ++l) {
+        LevelResult lv;
+        lv.level = 2 - l;
+        lv.matches = 8;
+        lv.proposals = 56;
+        rr.levels.push_back(lv);
+      }
+      p.regional.push_back(rr);
+      p.fine.push_back(FineResult{});
+    }
+    reg->pairs.push_back(p);
+  }
+  // Pair 0: too few matches at the finest level of ROI 0 → few matches + fallback.
+  PairReport& first = reg->pairs.back();  // slice 0 onto slice 1, processed last
+  auto& level = first.regional[0].levels[2];
+  level.matches = 1;
+  level.proposals = 0;
+  level.status = StageStatus::Fallback;
+  first.regional[0].status = StageStatus::Fallback;
+  first.status = StageStatus::Fallback;
+  return reg;
+}
+
+}  // namespace
+
+class ResultsPanelTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void rowsSeriesAndStats();
+  void noDiceStillShowsTheTable();
+};
+
+void ResultsPanelTest::rowsSeriesAndStats() {
+  const auto reg = fakeRegistration(5, 2);
+  const std::vector<std::vector<double>> dice = {{0.9, 0.8, 0.85, 0.95}, {0.7, std::nan(""), 0.75, 0.8}};
+  ResultsPanel panel;
+  panel.setResult(reg, dice);
+  QCOMPARE(panel.table()->rowCount(), 4 * 2);
+  QCOMPARE(panel.table()->item(0, ResultsPanel::Pair)->text(), QStringLiteral("1 → 2"));
+  QCOMPARE(panel.table()->item(0, ResultsPanel::Roi)->text(), QStringLiteral("vessel 1"));
+  QCOMPARE(panel.table()->item(0, ResultsPanel::Matches)->text(), QStringLiteral("8 | 8 | 1"));
+  QCOMPARE(panel.table()->item(0, ResultsPanel::Flags)->text(), QStringLiteral("few matches, fallback"));
+  QCOMPARE(panel.table()->item(0, ResultsPanel::Regional)->text(), QStringLiteral("fallback"));
+  QCOMPARE(panel.table()->item(1, ResultsPanel::Regional)->text(), QStringLiteral("ok"));
+  QCOMPARE(panel.table()->item(1, ResultsPanel::Status)->text(), QStringLiteral("fallback"));  // the pair's worst
+  QCOMPARE(panel.table()->item(1, ResultsPanel::Flags)->text(), QString());  // but vessel 2 itself is fine
+  QCOMPARE(panel.table()->item(7, ResultsPanel::Pair)->text(), QStringLiteral("5 → 4"));  // rows in stack order
+  QCOMPARE(panel.table()->item(2, ResultsPanel::Flags)->text(), QString());
+  QCOMPARE(panel.table()->item(2, ResultsPanel::Angle)->text(), QStringLiteral("20.0"));
+  const auto series = panel.chart()->series();
+  QCOMPARE(series.size(), 2);
+  auto* first = qobject_cast<QLineSeries*>(series[0]);
+  QVERIFY(first);
+  QCOMPARE(first->name(), QStringLiteral("vessel 1"));
+  QCOMPARE(first->count(), 4);
+  QCOMPARE(first->at(2), QPointF(3, 0.85));
+  QCOMPARE(qobject_cast<QLineSeries*>(series[1])->count(), 3);  // the NaN pair is left out
+  const QString text = panel.summaryText();
+  QVERIFY2(text.contains(QStringLiteral("vessel 1: Dice 0.875 ± 0.056 (4 pairs)")), qPrintable(text));
+  QVERIFY2(text.contains(QStringLiteral("vessel 2: Dice 0.750 ± 0.041 (3 pairs)")), qPrintable(text));
+  QVERIFY2(text.contains(QStringLiteral("12.3 s")), qPrintable(text));
+  panel.resize(820, 640);
+  panel.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&panel));
+  std::filesystem::create_directories(WSI_SCREENSHOT_DIR);
+  QVERIFY(panel.grab().save(QStringLiteral(WSI_SCREENSHOT_DIR "/results-panel-synthetic.png")));
+  panel.clear();
+  QCOMPARE(panel.table()->rowCount(), 0);
+  QCOMPARE(panel.chart()->series().size(), 0);
+}
+
+void ResultsPanelTest::noDiceStillShowsTheTable() {
+  ResultsPanel panel;
+  panel.setResult(fakeRegistration(3, 1));
+  QCOMPARE(panel.table()->rowCount(), 2);
+  QCOMPARE(panel.chart()->series().size(), 0);
+  QVERIFY(panel.summaryText().contains(QStringLiteral("no lumen masks")));
+}
+
+QTEST_MAIN(ResultsPanelTest)
+#include "ResultsPanelTest.moc"

@@ -1,0 +1,117 @@
+#include "ui/register/RegisterPanel.h"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "ui/register/ParamsDialog.h"
+#include "ui/register/RegistrationWorker.h"
+
+namespace wsi::ui {
+
+RegisterPanel::RegisterPanel(QWidget* parent)
+    : QWidget(parent), m_worker(new RegistrationWorker(this)), m_run(new QPushButton(tr("Register"))),
+      m_paramsButton(new QPushButton(tr("Parameters…"))), m_cancel(new QPushButton(tr("Cancel"))),
+      m_bar(new QProgressBar), m_state(new QLabel) {
+  m_run->setDefault(true);
+  m_run->setToolTip(tr("Register the stack around the ROIs"));
+  m_bar->setTextVisible(true);
+  m_bar->setRange(0, 1);
+  m_bar->setValue(0);
+  m_bar->setFormat(tr("Idle"));
+  m_state->setWordWrap(true);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(m_run);
+  buttons->addWidget(m_paramsButton);
+  buttons->addStretch(1);
+  buttons->addWidget(m_cancel);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(buttons);
+  layout->addWidget(m_bar);
+  layout->addWidget(m_state);
+  layout->addStretch(1);
+  connect(m_run, &QPushButton::clicked, this, &RegisterPanel::run);
+  connect(m_cancel, &QPushButton::clicked, this, &RegisterPanel::cancel);
+  connect(m_paramsButton, &QPushButton::clicked, this, &RegisterPanel::editParams);
+  connect(m_worker, &RegistrationWorker::progress, this, &RegisterPanel::onProgress);
+  connect(m_worker, &RegistrationWorker::finished, this, [this](std::shared_ptr<const StackRegistration> result) {
+    setRunning(false);
+    m_bar->setRange(0, 1);
+    m_bar->setValue(1);
+    m_bar->setFormat(tr("Done"));
+    m_state->setText(m_worker->lastDiceError().isEmpty() ? QString()
+                                                         : tr("Dice not computed: %1").arg(m_worker->lastDiceError()));
+    emit resultReady(std::move(result), m_worker->lastDice());
+  });
+  connect(m_worker, &RegistrationWorker::cancelled, this, [this] {
+    setRunning(false);
+    m_bar->setRange(0, 1);
+    m_bar->setValue(0);
+    m_bar->setFormat(tr("Cancelled"));
+  });
+  connect(m_worker, &RegistrationWorker::failed, this, &RegisterPanel::onFailed);
+  setRunning(false);
+}
+
+void RegisterPanel::setGroundTruthDir(const QString& dir) { m_worker->setGroundTruthDir(dir); }
+
+void RegisterPanel::run() {
+  if (m_worker->isRunning()) return;
+  RegistrationInput in = m_provider ? m_provider() : RegistrationInput{};
+  if (in.files.empty()) return onFailed(tr("Open a stack first."));
+  if (in.rois.empty()) return onFailed(tr("Draw an ROI on the reference slice first."));
+  RegistrationParams params = m_params;
+  params.reference = in.reference;
+  if (!m_worker->start(std::move(in.files), std::move(in.rois), params)) return;
+  m_state->clear();
+  m_bar->setRange(0, 0);  // busy until the first report
+  m_bar->setFormat(tr("Starting…"));
+  setRunning(true);
+}
+
+void RegisterPanel::cancel() {
+  if (!m_worker->isRunning()) return;
+  m_worker->cancel();
+  m_bar->setFormat(tr("Cancelling…"));
+  m_cancel->setEnabled(false);
+}
+
+void RegisterPanel::editParams() {
+  ParamsDialog dialog(m_params, this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  m_params = dialog.params();
+  emit paramsChanged(m_params);
+}
+
+void RegisterPanel::onProgress(const QString& stage, int done, int total, const QString& detail) {
+  if (!m_worker->isRunning()) return;  // a late report of a finished run
+  m_bar->setRange(0, std::max(1, total));
+  m_bar->setValue(std::clamp(done, 0, std::max(1, total)));
+  // Core reports the pair loop as stage "register" with detail "slice i of n"; inner stages
+  // (preparing, searching, …) come with their own names.
+  const QString text = detail.isEmpty() ? stage : tr("%1 — %2").arg(stage, detail);
+  m_bar->setFormat(text);
+  m_state->setText(text);
+}
+
+void RegisterPanel::setRunning(bool running) {
+  m_run->setEnabled(!running);
+  m_paramsButton->setEnabled(!running);
+  m_cancel->setEnabled(running);
+  emit runningChanged(running);
+}
+
+void RegisterPanel::onFailed(const QString& message) {
+  setRunning(false);
+  m_bar->setRange(0, 1);
+  m_bar->setValue(0);
+  m_bar->setFormat(tr("Failed"));
+  m_state->setText(message);
+  emit failed(message);
+  if (!m_quiet) QMessageBox::warning(this, tr("Registration failed"), message);
+}
+
+}  // namespace wsi::ui

@@ -1,0 +1,77 @@
+#pragma once
+// The 'Register' panel: Run, Parameters…, a progress bar with "stage — slice i of n", Cancel. Owns a
+// RegistrationWorker; the stack and ROIs come from the caller through setInput() (or a provider
+// asked at Run time), so the panel depends on core types only.
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <QWidget>
+
+#include "core/register/StackRegistrar.h"
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
+
+namespace wsi::ui {
+
+class RegistrationWorker;
+
+struct RegistrationInput {
+  std::vector<std::string> files;  // active slices, in order
+  std::vector<RoiSpec> rois;
+  int reference = 0;  // index into `files`
+};
+
+class RegisterPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit RegisterPanel(QWidget* parent = nullptr);
+
+  // Called at Run to get the current stack and ROIs (e.g. from the main window).
+  void setInputProvider(std::function<RegistrationInput()> provider) { m_provider = std::move(provider); }
+  void setParams(const RegistrationParams& params) { m_params = params; }
+  const RegistrationParams& params() const { return m_params; }
+  // Optional: a generated stack's folder; then Dice per pair comes with the result.
+  void setGroundTruthDir(const QString& dir);
+
+  RegistrationWorker* worker() const { return m_worker; }
+  QPushButton* runButton() const { return m_run; }
+  QPushButton* cancelButton() const { return m_cancel; }
+  QProgressBar* progressBar() const { return m_bar; }
+
+ public slots:
+  // Starts the registration (does nothing while one runs). Emits failed() for missing input.
+  void run();
+  void cancel();
+  void editParams();
+
+ signals:
+  void resultReady(std::shared_ptr<const wsi::StackRegistration> result,
+                   const std::vector<std::vector<double>>& dicePerRoi);
+  void failed(const QString& message);  // also shown in a message box unless quiet
+  void paramsChanged(const wsi::RegistrationParams& params);
+  void runningChanged(bool running);
+
+ public:
+  // Tests: no modal message box on failure.
+  void setQuiet(bool quiet) { m_quiet = quiet; }
+
+ private:
+  void onProgress(const QString& stage, int done, int total, const QString& detail);
+  void setRunning(bool running);
+  void onFailed(const QString& message);
+
+  std::function<RegistrationInput()> m_provider;
+  RegistrationParams m_params;
+  RegistrationWorker* m_worker;
+  QPushButton* m_run;
+  QPushButton* m_paramsButton;
+  QPushButton* m_cancel;
+  QProgressBar* m_bar;
+  QLabel* m_state;
+  bool m_quiet = false;
+};
+
+}  // namespace wsi::ui
