@@ -7,6 +7,7 @@
 
 #include "core/common/Error.h"
 #include "core/project/JsonShape.h"
+#include "core/project/ResultJson.h"
 #include "core/register/RegistrationIo.h"
 
 namespace wsi {
@@ -124,18 +125,54 @@ RegistrationParams readParams(const Reader& rd, const Json& j) {
   }
 }
 
+std::vector<std::vector<double>> readDice(const Reader& rd, const Json& r, size_t rois, size_t slices) {
+  std::vector<std::vector<double>> out;
+  if (!r.contains("dice") || r["dice"].is_null()) return out;
+  const Json& d = rd.array(r["dice"], "result.dice");
+  if (d.size() != rois) rd.fail("result.dice", "must hold one list per ROI (" + std::to_string(rois) + ")");
+  for (size_t i = 0; i < d.size(); ++i) {
+    const std::string f = "result.dice[" + std::to_string(i) + "]";
+    rd.array(d[i], f);
+    if (d[i].size() + 1 > std::max<size_t>(slices, 1)) rd.fail(f, "more values than consecutive pairs");
+    std::vector<double> values;
+    for (const Json& v : d[i]) {
+      if (v.is_null()) values.push_back(std::nan(""));
+      else if (!v.is_number() || !(v.get<double>() >= 0 && v.get<double>() <= 1))
+        rd.fail(f, "values must be numbers in [0, 1] or null, got " + v.dump());
+      else values.push_back(v.get<double>());
+    }
+    out.push_back(std::move(values));
+  }
+  return out;
+}
+
+Json diceToJson(const std::vector<std::vector<double>>& dice) {
+  Json out = Json::array();
+  for (const auto& roi : dice) {
+    Json values = Json::array();
+    for (double v : roi) values.push_back(std::isfinite(v) ? Json(v) : Json());
+    out.push_back(values);
+  }
+  return out;
+}
+
 std::optional<ProjectResult> readResult(const Reader& rd, const Json& j) {
   if (!j.contains("result") || j["result"].is_null()) return std::nullopt;
   const Json& r = j["result"];
   ProjectResult out;
   out.transforms = rd.at(r, "transforms", "result");
+  for (auto it = r.begin(); it != r.end(); ++it)
+    if (it.key() != "transforms" && it.key() != "report" && it.key() != "dice") rd.fail("result." + it.key(), "unknown key");
   out.report = r.contains("report") ? r["report"] : Json();
   if (!out.report.is_null() && !out.report.is_object()) rd.fail("result.report", "must be an object");
   try {
     out.loaded = transformsFromJson(out.transforms, rd.subject());
+    out.registration = std::make_shared<const StackRegistration>(
+        registrationFromJson(out.transforms, out.report, rd.subject()));
   } catch (const IoError& e) {
     throw IoError(rd.subject(), "result." + e.reason());
   }
+  out.dicePerRoi = readDice(rd, r, out.loaded.rois.size(), out.loaded.files.size());
   return out;
 }
 
@@ -162,11 +199,13 @@ std::vector<RoiSpec> Project::roiSpecs() const {
   return out;
 }
 
-void Project::setResult(const StackRegistration& reg) {
+void Project::setResult(const StackRegistration& reg, const std::vector<std::vector<double>>& dicePerRoi) {
   ProjectResult r;
   r.transforms = transformsToJson(reg, registrationParams());
   r.report = reportToJson(reg);
   r.loaded = transformsFromJson(r.transforms, "result");
+  r.registration = std::make_shared<const StackRegistration>(reg);
+  r.dicePerRoi = dicePerRoi;
   result = std::move(r);
 }
 
@@ -203,7 +242,10 @@ Json projectToJson(const Project& p) {
   Json j = {{"format", "wsistack-project"}, {"format_version", Project::kFormatVersion},
             {"slices", slices},             {"reference", p.reference},
             {"rois", rois},                 {"params", p.registrationParams()}};
-  if (p.result) j["result"] = {{"transforms", p.result->transforms}, {"report", p.result->report}};
+  if (p.result) {
+    j["result"] = {{"transforms", p.result->transforms}, {"report", p.result->report}};
+    if (!p.result->dicePerRoi.empty()) j["result"]["dice"] = diceToJson(p.result->dicePerRoi);
+  }
   return j;
 }
 

@@ -8,9 +8,11 @@
 //     "reference": 0,                     // index into "slices" (all of them, excluded included)
 //     "rois": [ {"name": "v1", "box": [x, y, w, h], "colour": "#rrggbb"}, ... ],
 //     "params": { RegistrationParams },   // params.reference is derived from "reference" on load
-//     "result": { "transforms": {...}, "report": {...} }   // optional
+//     "result": { "transforms": {...}, "report": {...},     // optional
+//                 "dice": [[d01, d12, ...], ...] }         // [roi][k] = Dice(slice k, k+1); null = unknown
 //   }
 // Relative slice paths are resolved against the project file's folder on load.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +38,8 @@ struct ProjectResult {
   Json transforms;            // exactly what transformsToJson wrote
   Json report;                // exactly what reportToJson wrote (may be null)
   LoadedTransforms loaded;    // `transforms` parsed back
+  std::shared_ptr<const StackRegistration> registration;  // both parsed back (see ResultJson.h)
+  std::vector<std::vector<double>> dicePerRoi;  // [roi][k] = Dice(slice k, slice k+1); NaN unknown; may be empty
 };
 
 struct Project {
@@ -52,8 +56,8 @@ struct Project {
   // What registerStack needs: params with `reference` mapped to the active index.
   RegistrationParams registrationParams() const;
   std::vector<RoiSpec> roiSpecs() const;
-  // Stores the result of a registration run (transforms.json + report.json content).
-  void setResult(const StackRegistration& reg);
+  // Stores the result of a registration run (transforms.json + report.json content, Dice if known).
+  void setResult(const StackRegistration& reg, const std::vector<std::vector<double>>& dicePerRoi = {});
 
   // Human-readable problems ("rois[1].colour: must be \"#rrggbb\", got \"red\""); empty = valid.
   std::vector<std::string> validate() const;

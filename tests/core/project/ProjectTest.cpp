@@ -34,11 +34,20 @@ StackRegistration fakeRegistration(const std::vector<std::string>& files, const 
   reg.regionalToRef.assign(rois.size(), reg.wholeToRef);
   reg.finalToRef.assign(rois.size(), reg.wholeToRef);
   for (auto& t : reg.finalToRef[0]) t(0, 2) += 0.25;
-  for (int m : {0}) {
+  for (int m : {2, 0}) {
     PairReport p;
     p.fixed = 1;
     p.moving = m;
+    p.whole.angleDeg = 12.5 * (m + 1);
+    p.whole.status = m == 0 ? StageStatus::Fallback : StageStatus::Ok;
+    p.message = "pair " + std::to_string(m);
     p.regional.resize(rois.size());
+    for (auto& rr : p.regional) {
+      rr.levels.resize(3);
+      for (size_t l = 0; l < 3; ++l) rr.levels[l].matches = int(5 + l + m);
+      rr.confidence = 0.75;
+    }
+    p.regional[0].levels[2].status = StageStatus::Fallback;
     p.fine.resize(rois.size());
     reg.pairs.push_back(p);
   }
@@ -56,7 +65,7 @@ Project sampleProject() {
   p.params.regional.ratioTest = 0.7;
   p.params.fine.enabled = true;
   p.params.wholeTissue.search.coarseAngleStepDeg = 4.5;
-  p.setResult(fakeRegistration(p.activeFiles(), p.roiSpecs()));
+  p.setResult(fakeRegistration(p.activeFiles(), p.roiSpecs()), {{0.9, std::nan("")}, {0.5, 1.0}});
   return p;
 }
 
@@ -116,6 +125,26 @@ TEST(Project, RoundTripKeepsEverything) {
   ASSERT_EQ(t.finalToRef.size(), 2u);
   EXPECT_NEAR(t.finalToRef[0][2](0, 2), p.result->loaded.finalToRef[0][2](0, 2), 1e-12);
   EXPECT_NEAR(t.finalToRef[0][2](0, 2) - t.regionalToRef[0][2](0, 2), 0.25, 1e-12);
+  // The registration itself comes back for the results panel.
+  ASSERT_TRUE(q.result->registration);
+  const StackRegistration& reg = *q.result->registration;
+  ASSERT_EQ(reg.pairs.size(), 2u);
+  EXPECT_EQ(reg.pairs[0].moving, 2);
+  EXPECT_EQ(reg.pairs[1].moving, 0);
+  EXPECT_EQ(reg.pairs[1].whole.status, StageStatus::Fallback);
+  EXPECT_DOUBLE_EQ(reg.pairs[1].whole.angleDeg, 12.5);
+  EXPECT_EQ(reg.pairs[1].message, "pair 0");
+  ASSERT_EQ(reg.pairs[0].regional.size(), 2u);
+  ASSERT_EQ(reg.pairs[0].regional[0].levels.size(), 3u);
+  EXPECT_EQ(reg.pairs[0].regional[0].levels[1].matches, 8);
+  EXPECT_EQ(reg.pairs[0].regional[0].levels[2].status, StageStatus::Fallback);
+  EXPECT_EQ(reg.pairs[0].fine.at(1).status, StageStatus::Skipped);
+  EXPECT_DOUBLE_EQ(reg.seconds, 1.5);
+  EXPECT_EQ(reg.rois.at(1).name, "v2");
+  ASSERT_EQ(q.result->dicePerRoi.size(), 2u);
+  EXPECT_DOUBLE_EQ(q.result->dicePerRoi[0][0], 0.9);
+  EXPECT_TRUE(std::isnan(q.result->dicePerRoi[0][1]));
+  EXPECT_DOUBLE_EQ(q.result->dicePerRoi[1][1], 1.0);
   // Saving the loaded project again gives the same file.
   EXPECT_EQ(projectToJson(q), projectToJson(p));
 }
@@ -205,6 +234,13 @@ TEST(Project, WrongTypesNameTheField) {
       {[](Json& j) { j["extra"] = 1; }, "extra: unknown key"},
       {[](Json& j) { j["result"]["transforms"]["slices"][0]["rois"].erase(1); }, "different number of ROIs"},
       {[](Json& j) { j["result"].erase("transforms"); }, "result.transforms: missing"},
+      {[](Json& j) { j["result"]["report"]["pairs"][0]["status"] = "great"; }, "result.report.pairs[0].status: unknown status"},
+      {[](Json& j) { j["result"]["report"]["pairs"][1]["moving"] = 7; }, "result.report.pairs[1]: slice index out of range"},
+      {[](Json& j) { j["result"]["report"]["pairs"][0].erase("whole_tissue"); }, "result.report: malformed"},
+      {[](Json& j) { j["result"]["dice"][1][0] = 1.5; }, "result.dice[1]: values must be numbers in [0, 1]"},
+      {[](Json& j) { j["result"]["dice"].erase(1); }, "result.dice: must hold one list per ROI"},
+      {[](Json& j) { j["result"]["dice"][0] = {0.1, 0.2, 0.3}; }, "result.dice[0]: more values than consecutive pairs"},
+      {[](Json& j) { j["result"]["extra"] = 0; }, "result.extra: unknown key"},
   };
   for (const auto& c : cases) {
     const std::string msg = editedError(c.edit);

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "core/metrics/GroundTruth.h"
+#include "core/project/Project.h"
 #include "core/synth/StackGenerator.h"
 #include "ui/register/RegisterPanel.h"
 #include "ui/register/RegistrationWorker.h"
@@ -169,6 +170,24 @@ void RegistrationWorkerTest::panelRunsAndFillsTheResults() {
   QVERIFY(results.grab().save(QStringLiteral(WSI_SCREENSHOT_DIR "/results-panel.png")));
   QVERIFY(panel.grab().save(QStringLiteral(WSI_SCREENSHOT_DIR "/register-panel-done.png")));
   qInfo("%s", qPrintable(results.summaryText()));
+
+  // Save the result in a project, reopen it: the results panel shows the same.
+  Project project;
+  for (const auto& f : files()) project.slices.push_back({f, false});
+  project.reference = 1;
+  for (const auto& r : reg->rois) project.rois.push_back({r.name, r.box0, "#ff0000"});
+  project.setResult(*reg, panel.worker()->lastDice());
+  const std::string path = m_dir + "/test.wsiproj";
+  saveProject(path, project);
+  const Project reopened = loadProject(path);
+  QVERIFY(reopened.result.has_value());
+  ResultsPanel again;
+  again.setResult(reopened.result->registration, reopened.result->dicePerRoi);
+  QCOMPARE(again.summaryText(), results.summaryText());
+  QCOMPARE(again.table()->rowCount(), results.table()->rowCount());
+  for (int row = 0; row < results.table()->rowCount(); ++row)
+    for (int col = 0; col < ResultsPanel::ColumnCount; ++col)
+      QCOMPARE(again.table()->item(row, col)->text(), results.table()->item(row, col)->text());
 }
 
 QTEST_MAIN(RegistrationWorkerTest)

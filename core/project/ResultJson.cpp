@@ -1,0 +1,109 @@
+#include "core/project/ResultJson.h"
+
+#include "core/common/Error.h"
+#include "core/project/TransformsJson.h"
+
+namespace wsi {
+namespace {
+
+LevelResult levelFromJson(const Json& j, const std::string& subject, const std::string& field) {
+  LevelResult l;
+  l.level = j.at("level").get<int>();
+  l.keypointsFixed = j.at("keypoints_fixed").get<int>();
+  l.keypointsMoving = j.at("keypoints_moving").get<int>();
+  l.matches = j.at("matches").get<int>();
+  l.proposals = j.at("proposals").get<int>();
+  l.chosen = j.at("chosen").get<int>();
+  l.costBefore = j.at("cost_before").get<double>();
+  l.costAfter = j.at("cost_after").get<double>();
+  l.agreement = j.at("agreement").get<double>();
+  l.status = stageStatusFromString(j.at("status").get<std::string>(), subject, field + ".status");
+  l.message = j.at("message").get<std::string>();
+  return l;
+}
+
+void roiFromJson(const Json& jr, PairReport& p, const std::string& subject, const std::string& field) {
+  if (jr.contains("regional")) {
+    const Json& g = jr["regional"];
+    RegionalResult rr;
+    rr.status = stageStatusFromString(g.at("status").get<std::string>(), subject, field + ".regional.status");
+    rr.confidence = g.at("confidence").get<double>();
+    rr.seconds = g.at("seconds").get<double>();
+    for (size_t k = 0; k < g.at("levels").size(); ++k)
+      rr.levels.push_back(levelFromJson(g["levels"][k], subject, field + ".regional.levels[" + std::to_string(k) + "]"));
+    p.regional.push_back(std::move(rr));
+  }
+  if (jr.contains("fine")) {
+    const Json& f = jr["fine"];
+    FineResult fr;
+    fr.status = stageStatusFromString(f.at("status").get<std::string>(), subject, field + ".fine.status");
+    fr.miBefore = f.at("mi_before").get<double>();
+    fr.miAfter = f.at("mi_after").get<double>();
+    fr.seconds = f.at("seconds").get<double>();
+    fr.message = f.at("message").get<std::string>();
+    p.fine.push_back(std::move(fr));
+  }
+}
+
+PairReport pairFromJson(const Json& j, const std::string& subject, const std::string& field) {
+  PairReport p;
+  p.fixed = j.at("fixed").get<int>();
+  p.moving = j.at("moving").get<int>();
+  p.status = stageStatusFromString(j.at("status").get<std::string>(), subject, field + ".status");
+  p.message = j.at("message").get<std::string>();
+  p.prepareSeconds = j.at("prepare_seconds").get<double>();
+  const Json& w = j.at("whole_tissue");
+  p.whole.status = stageStatusFromString(w.at("status").get<std::string>(), subject, field + ".whole_tissue.status");
+  p.whole.angleDeg = w.at("angle_deg").get<double>();
+  p.whole.ssd = w.at("ssd").get<double>();
+  p.whole.confidence = w.at("confidence").get<double>();
+  p.whole.seconds = w.at("seconds").get<double>();
+  p.whole.message = w.at("message").get<std::string>();
+  const Json& rois = j.at("rois");
+  for (size_t r = 0; r < rois.size(); ++r) roiFromJson(rois[r], p, subject, field + ".rois[" + std::to_string(r) + "]");
+  return p;
+}
+
+}  // namespace
+
+StageStatus stageStatusFromString(const std::string& s, const std::string& subject, const std::string& field) {
+  for (StageStatus st : {StageStatus::Ok, StageStatus::Fallback, StageStatus::Failed, StageStatus::Skipped})
+    if (s == toString(st)) return st;
+  throw IoError(subject, field + ": unknown status \"" + s + "\"");
+}
+
+StackRegistration registrationFromJson(const Json& transforms, const Json& report, const std::string& subject) {
+  const LoadedTransforms t = transformsFromJson(transforms, subject);
+  StackRegistration reg;
+  reg.reference = t.reference;
+  reg.files = t.files;
+  reg.rois = t.rois;
+  reg.wholeToRef = t.wholeToRef;
+  reg.regionalToRef = t.regionalToRef;
+  reg.finalToRef = t.finalToRef;
+  reg.sizes0.assign(t.files.size(), cv::Size());
+  reg.sliceStatus.assign(t.files.size(), StageStatus::Ok);
+  try {
+    const Json& slices = transforms.at("slices");
+    for (size_t i = 0; i < slices.size(); ++i)
+      reg.sliceStatus[i] = stageStatusFromString(slices[i].at("status").get<std::string>(), subject,
+                                                 "transforms.slices[" + std::to_string(i) + "].status");
+    if (report.is_null()) return reg;
+    reg.seconds = report.at("seconds").get<double>();
+    const Json& pairs = report.at("pairs");
+    for (size_t k = 0; k < pairs.size(); ++k) {
+      reg.pairs.push_back(pairFromJson(pairs[k], subject, "report.pairs[" + std::to_string(k) + "]"));
+      const PairReport& p = reg.pairs.back();
+      const int n = int(reg.files.size());
+      if (p.fixed < 0 || p.fixed >= n || p.moving < 0 || p.moving >= n)
+        throw IoError(subject, "report.pairs[" + std::to_string(k) + "]: slice index out of range");
+      if (p.regional.size() > reg.rois.size() || p.fine.size() > reg.rois.size())
+        throw IoError(subject, "report.pairs[" + std::to_string(k) + "]: more ROIs than the transforms list");
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError(subject, std::string("report: malformed: ") + e.what());
+  }
+  return reg;
+}
+
+}  // namespace wsi
