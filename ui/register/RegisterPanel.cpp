@@ -67,6 +67,7 @@ void RegisterPanel::run() {
   params.reference = in.reference;
   if (!m_worker->start(std::move(in.files), std::move(in.rois), params)) return;
   m_state->clear();
+  m_slice.clear();
   m_bar->setRange(0, 0);  // busy until the first report
   m_bar->setFormat(tr("Starting…"));
   setRunning(true);
@@ -86,13 +87,32 @@ void RegisterPanel::editParams() {
   emit paramsChanged(m_params);
 }
 
+namespace {
+
+// Core's stage names, translated for display; unknown stages are shown as they are.
+QString stageLabel(const QString& stage) {
+  if (stage == QLatin1String("register")) return RegisterPanel::tr("Registering");
+  if (stage == QLatin1String("fine registration")) return RegisterPanel::tr("Fine registration");
+  return stage;
+}
+
+}  // namespace
+
 void RegisterPanel::onProgress(const QString& stage, int done, int total, const QString& detail) {
   if (!m_worker->isRunning()) return;  // a late report of a finished run
-  m_bar->setRange(0, std::max(1, total));
-  m_bar->setValue(std::clamp(done, 0, std::max(1, total)));
-  // Core reports the pair loop as stage "register" with detail "slice i of n"; inner stages
-  // (preparing, searching, …) come with their own names.
-  const QString text = detail.isEmpty() ? stage : tr("%1 — %2").arg(stage, detail);
+  // The bar follows the pair loop (stage "register", detail "slice i of n"); inner stages only
+  // change the text, which keeps the slice.
+  QString text;
+  if (stage == QLatin1String("register")) {
+    m_bar->setRange(0, std::max(1, total));
+    m_bar->setValue(std::clamp(done, 0, std::max(1, total)));
+    m_slice = detail;
+    text = detail.isEmpty() ? stageLabel(stage) : tr("%1 — %2").arg(stageLabel(stage), detail);
+  } else {
+    const QString units = total > 0 ? tr("%1 of %2").arg(done).arg(total) : QString();
+    text = m_slice.isEmpty() ? tr("%1 %2").arg(stageLabel(stage), units)
+                             : tr("%1 — %2 (%3)").arg(stageLabel(stage), m_slice, units);
+  }
   m_bar->setFormat(text);
   m_state->setText(text);
 }

@@ -71,6 +71,7 @@ class RegisterPanel : public QWidget {
   QPushButton* m_cancel;
   QProgressBar* m_bar;
   QLabel* m_state;
+  QString m_slice;  // "slice i of n" of the pair being registered
   bool m_quiet = false;
 };
 

@@ -11,6 +11,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
+#include <QTimer>
 #include <QtTest>
 
 #include <unistd.h>
@@ -68,10 +69,24 @@ void RegistrationWorkerTest::finishesWithOkPairs() {
   QSignalSpy finished(&worker, &RegistrationWorker::finished);
   QSignalSpy failed(&worker, &RegistrationWorker::failed);
   QSignalSpy progress(&worker, &RegistrationWorker::progress);
+  // The GUI thread keeps processing events: the longest gap between 5 ms timer ticks.
+  QElapsedTimer clock;
+  qint64 last = 0, longest = 0;
+  QTimer ticker;
+  QObject::connect(&ticker, &QTimer::timeout, [&] {
+    longest = std::max(longest, clock.elapsed() - last);
+    last = clock.elapsed();
+  });
   QVERIFY(worker.start(files(), {roi(1)}, RegistrationParams{}));
+  clock.start();
+  ticker.start(5);
   QVERIFY(worker.isRunning());
   QVERIFY(!worker.start(files(), {roi(1)}, RegistrationParams{}));  // one run at a time
   QVERIFY2(finished.wait(240000), qPrintable(failed.isEmpty() ? QString() : failed.first().first().toString()));
+  ticker.stop();
+  qInfo("longest GUI-thread gap during the registration: %lld ms (%lld ms run)", static_cast<long long>(longest),
+        static_cast<long long>(clock.elapsed()));
+  QVERIFY2(longest < 250, qPrintable(QString::number(longest)));  // target 100 ms; loose on a shared machine
   QVERIFY(!worker.isRunning());
   QVERIFY(failed.isEmpty());
   QVERIFY(progress.count() >= 3);
@@ -149,7 +164,7 @@ void RegistrationWorkerTest::panelRunsAndFillsTheResults() {
   QVERIFY(!panel.runButton()->isEnabled());
   QVERIFY(panel.cancelButton()->isEnabled());
   // Wait for a "register — slice i of n" report and take a screenshot of the running panel.
-  QTRY_VERIFY_WITH_TIMEOUT(panel.progressBar()->format().contains(QStringLiteral("slice")), 120000);
+  QTRY_VERIFY_WITH_TIMEOUT(panel.progressBar()->format().contains(QStringLiteral("Registering — slice")), 120000);
   QVERIFY(panel.grab().save(QStringLiteral(WSI_SCREENSHOT_DIR "/register-panel-running.png")));
   QVERIFY(ready.wait(240000));
   QVERIFY(panel.runButton()->isEnabled());
