@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# The benchmark, one command:   bash bench/run.sh
+# Installs what is missing (elastix included), builds (Release) into build/bench, generates 3 seeds x
+# the bench preset (12 sections of 8192², 3 vessels), registers each with ours (whole-tissue only,
+# +regional, +regional+fine) and with elastix (1 round, 2 rounds), scores everything with
+# `wsistack-cli evaluate` and writes build/bench/results/summary.md (+ summary.csv, summary.json).
+# Restartable: every finished step (stack, run, evaluation) is kept and skipped on the next call;
+# delete a result folder to redo it. See docs/benchmark.md.
+# Environment: BUILD_DIR (default build/bench), SEEDS (default "1 2 3"), JOBS (default 2).
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$here"
+build=${BUILD_DIR:-$here/build/bench}
+seeds=${SEEDS:-1 2 3}
+jobs=${JOBS:-2}
+data=$build/data
+res=$build/results
+
+WSI_SETUP_BENCH=1 bash scripts/setup.sh
+cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWSI_BUILD_GUI=OFF -DWSI_WERROR=ON >/dev/null
+cmake --build "$build" -j "$jobs" --target wsistack-cli wsi-bench-tool
+cli=$build/app/wsistack-cli
+tool=$build/bench/wsi-bench-tool
+
+log() { echo "bench: $*" >&2; }
+
+# run_timed NAME CMD...: runs CMD under /usr/bin/time -v, keeps the report in NAME.time.txt.
+# Exit code 4 (some pairs failed) is a result, not an error.
+run_timed() {
+  local name=$1
+  shift
+  local rc=0
+  /usr/bin/time -v -o "$name.time.txt" "$@" >"$name.log" 2>&1 || rc=$?
+  if ((rc != 0 && rc != 4)); then
+    log "FAILED ($rc): $* (see $name.log)"
+    return 1
+  fi
+}
+
+for seed in $seeds; do
+  stack=$data/seed$seed
+  out=$res/seed$seed
+  mkdir -p "$out" "$data"
+  if [[ ! -f "$stack/ground_truth.json" ]]; then
+    log "seed $seed: generating $stack"
+    run_timed "$data/seed$seed.synth" "$cli" synth --preset bench --seed "$seed" --out "$stack" --force
+  fi
+  declare -A flags=([ours-whole]="--whole-only" [ours-regional]="" [ours-fine]="--fine")
+  for variant in ours-whole ours-regional ours-fine; do
+    if [[ ! -f "$out/$variant/transforms.json" ]]; then
+      log "seed $seed: $variant"
+      # shellcheck disable=SC2086
+      run_timed "$out/$variant" "$cli" register --stack "$stack" --rois-from "$stack" ${flags[$variant]} \
+        --out "$out/$variant" --force -q
+    fi
+  done
+  if [[ ! -f "$out/elastix-2/transforms.json" ]]; then
+    log "seed $seed: elastix (1 and 2 rounds)"
+    run_timed "$out/elastix" python3 bench/elastix_baseline.py --stack "$stack" \
+      --like "$out/ours-whole/transforms.json" --tool "$tool" --params-dir bench/elastix \
+      --work "$build/elastix-work/seed$seed" --out1 "$out/elastix-1" --out2 "$out/elastix-2"
+  fi
+  for variant in ours-whole ours-regional ours-fine elastix-1 elastix-2; do
+    if [[ ! "$out/$variant/evaluation.json" -nt "$out/$variant/transforms.json" ]]; then
+      "$cli" evaluate --stack "$stack" --out "$out/$variant" >"$out/$variant.evaluate.txt"
+    fi
+  done
+done
+
+# shellcheck disable=SC2086
+python3 bench/summarize.py --results "$res" --seeds $seeds
+log "summary: $res/summary.md"
