@@ -58,7 +58,9 @@ def collect_accuracy(results, seeds):
             row = {"seed": s, "roi": v["roi"], "vessel": v["vessel"], "m": {}}
             for col, run, var in METHODS:
                 sc = variant(evals[run]["vessels"][k], var)
-                row["m"][col] = {"dice": sc["pair_dice"], "pair_tre": sc["pair_tre_px"], "tre": sc["tre_px"][1:]}
+                row["m"][col] = {k: [x for x in v if x is not None]  # null: no lumen in either mask of the pair
+                                 for k, v in (("dice", sc["pair_dice"]), ("pair_tre", sc["pair_tre_px"]),
+                                              ("tre", sc["tre_px"][1:]))}
             rows.append(row)
     return rows
 
