@@ -22,6 +22,7 @@ std::vector<std::string> RegionalParams::validate() const {
   check::range(out, "tissueThreshold", tissueThreshold, 1.0, 255.0);
   check::range(out, "distancePenalty", distancePenalty, 0.0, 10.0);
   check::range(out, "maxJumpFraction", maxJumpFraction, 0.0, 10.0);
+  check::range(out, "maxPairShiftFraction", maxPairShiftFraction, 0.0, 100.0);
   check::range(out, "minMatches", minMatches, 3, 20);
   check::range(out, "inlierTolerancePx", inlierTolerancePx, 0.1, 100.0);
   return out;

@@ -36,6 +36,7 @@ struct RegionalParams {
   double tissueThreshold = 215.0;   // luminance below this is tissue (white lumen/background above)
   double distancePenalty = 0.002;   // cost added per px (at the level) that a proposal moves the ROI centre
   double maxJumpFraction = 0.25;    // a level estimate moving the ROI centre more than this × ROI size is rejected
+  double maxPairShiftFraction = 0.5;  // the whole pair's result may move the ROI centre at most this × ROI side
   int minMatches = 3;
   // After selection, refit the chosen proposal by least squares on all matches it explains within
   // inlierTolerancePx (px at the level). false = the paper's plain triple selection.
@@ -46,6 +47,6 @@ struct RegionalParams {
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegionalParams, levels, siftOctaveLayers, siftContrastThreshold,
                                                 siftEdgeThreshold, siftSigma, maxKeypoints, siftUpsample, maxRoiSide, spatialWeight, ratioTest,
                                                 maxMatches, fit, cost, costMaxSide, tissueThreshold, distancePenalty,
-                                                maxJumpFraction, minMatches, refineInliers, inlierTolerancePx)
+                                                maxJumpFraction, maxPairShiftFraction, minMatches, refineInliers, inlierTolerancePx)
 
 }  // namespace wsi

@@ -56,6 +56,21 @@ RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedTo
     confidence = std::min(confidence, level.status == StageStatus::Ok ? std::max(level.agreement, 0.05) : 0.0);
     result.levels.push_back(level);
   }
+  // A pair whose regional result moved the ROI centre far from the whole-tissue estimate most likely
+  // locked onto a look-alike structure: keep the incoming estimate, flagged (DESIGN.md, lessons).
+  const cv::Point2d c(roi0.x + roi0.width / 2.0, roi0.y + roi0.height / 2.0);
+  const double shift = cv::norm(apply(result.movingToRef, apply(Transform(movingToRef.inverse()), c)) - c);
+  if (shift > params.maxPairShiftFraction * std::max(roi0.width, roi0.height)) {
+    result.movingToRef = movingToRef;
+    result.status = StageStatus::Fallback;
+    confidence = 0;
+    LevelResult note;
+    note.level = -1;
+    note.status = StageStatus::Fallback;
+    note.message = "regional result moved the ROI centre " + std::to_string(int(shift)) +
+                   " px from the whole-tissue estimate; whole-tissue estimate kept";
+    result.levels.push_back(note);
+  }
   result.confidence = confidence;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

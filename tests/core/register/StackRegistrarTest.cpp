@@ -128,6 +128,18 @@ TEST_F(StackRegistrarTest, SliceWithoutTissueIsFlaggedNotFatal) {
   std::filesystem::remove(blank);
 }
 
+TEST_F(StackRegistrarTest, RegionalJumpFromWholeTissueFallsBackFlagged) {
+  RegistrationParams p;
+  p.regional.maxPairShiftFraction = 1e-9;  // any regional correction counts as a jump
+  const StackRegistration reg = registerStack(files(), {roi(1)}, p, Progress::none());
+  for (const auto& pair : reg.pairs) {
+    ASSERT_EQ(pair.regional.size(), 1u);
+    EXPECT_EQ(pair.regional[0].status, StageStatus::Fallback);
+    EXPECT_EQ(pair.status, StageStatus::Fallback);
+    EXPECT_TRUE(reg.regionalToRef[0][pair.moving].isApprox(reg.wholeToRef[pair.moving], 1e-9));
+  }
+}
+
 TEST_F(StackRegistrarTest, CancelStopsWithinASecond) {
   CancelToken token;
   Progress progress(nullptr, &token);
