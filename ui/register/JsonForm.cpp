@@ -1,5 +1,7 @@
 #include "ui/register/JsonForm.h"
 
+#include "ui/register/ParamLabels.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,6 +9,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLineEdit>
@@ -39,6 +42,21 @@ class NumberSpinBox : public QDoubleSpinBox {
   QString textFromValue(double value) const override { return locale().toString(value, 'g', 12); }
 };
 
+// In a scrolled form the wheel should scroll, not change the value under the cursor: editors take
+// wheel events only when focused.
+class WheelGuard : public QObject {
+ public:
+  using QObject::QObject;
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() == QEvent::Wheel)
+      if (auto* w = qobject_cast<QWidget*>(watched); w && !w->hasFocus()) {
+        event->ignore();
+        return true;
+      }
+    return QObject::eventFilter(watched, event);
+  }
+};
+
 Json::json_pointer pointerOf(const std::string& path) {
   std::string p = "/" + path;
   std::replace(p.begin(), p.end(), '.', '/');
@@ -48,7 +66,8 @@ Json::json_pointer pointerOf(const std::string& path) {
 }  // namespace
 
 JsonForm::JsonForm(const Json& shape, Options options, QWidget* parent)
-    : QWidget(parent), m_shape(shape), m_options(std::move(options)), m_hiddenValues(Json::object()) {
+    : QWidget(parent), m_shape(shape), m_options(std::move(options)), m_hiddenValues(Json::object()),
+      m_wheelGuard(new WheelGuard(this)) {
   for (const auto& path : m_options.hidden)
     if (shape.contains(pointerOf(path))) m_hiddenValues[pointerOf(path)] = shape.at(pointerOf(path));
   auto* layout = new QVBoxLayout(this);
@@ -83,15 +102,19 @@ QWidget* JsonForm::build(const Json& shape, const std::string& prefix) {
     const std::string path = prefix.empty() ? key : prefix + "." + key;
     if (isHidden(path)) continue;
     if (v.is_object()) {
-      auto* group = new QGroupBox(labelFromKey(key));
+      auto* group = new QGroupBox(translatedParamLabel(labelFromKey(key)));
       group->setObjectName(QString::fromStdString(path));
       auto* gl = new QVBoxLayout(group);
       gl->addWidget(build(v, path));
       outer->addWidget(group);
     } else if (QWidget* e = makeEditor(v, path)) {
+      if (!qobject_cast<QCheckBox*>(e) && !qobject_cast<QLineEdit*>(e)) {
+        e->setFocusPolicy(Qt::StrongFocus);
+        e->installEventFilter(m_wheelGuard);
+      }
       e->setObjectName(QString::fromStdString(path));
       e->setToolTip(QString::fromStdString(path));
-      form->addRow(labelFromKey(key), e);
+      form->addRow(translatedParamLabel(labelFromKey(key)), e);
       m_fields[path] = {v.type(), e};
     }
   }

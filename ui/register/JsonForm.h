@@ -49,6 +49,7 @@ class JsonForm : public QWidget {
   Json m_shape;
   Options m_options;
   Json m_hiddenValues;  // values of the hidden paths, by JSON pointer
+  QObject* m_wheelGuard;
   std::map<std::string, Field> m_fields;
 };
 

@@ -5,12 +5,15 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QApplication>
 #include <QLabel>
+#include <QWheelEvent>
 #include <QScrollArea>
 #include <QSpinBox>
 #include <QtTest>
 
 #include "ui/register/JsonForm.h"
+#include "ui/register/ParamLabels.h"
 #include "ui/register/ParamsDialog.h"
 
 using namespace wsi;
@@ -24,13 +27,36 @@ class ParamsDialogTest : public QObject {
   void changedValuesComeBack();
   void badValueIsRefusedWithTheMessage();
   void defaultsButtonRestores();
+  void everyLabelIsTranslatable();
 };
+
+namespace {
+void keys(const Json& j, std::vector<std::string>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    out.push_back(it.key());
+    if (it->is_object()) keys(*it, out);
+  }
+}
+}  // namespace
+
+void ParamsDialogTest::everyLabelIsTranslatable() {
+  std::vector<std::string> all;
+  keys(Json(RegistrationParams{}), all);
+  QVERIFY(all.size() > 40);
+  for (const auto& k : all) {
+    const QString label = labelFromKey(k);
+    bool listed = false;
+    for (const char* l : paramLabels()) listed = listed || label == QLatin1String(l);
+    QVERIFY2(listed, qPrintable(QStringLiteral("add \"%1\" to ui/register/ParamLabels.cpp").arg(label)));
+  }
+  QCOMPARE(labelFromKey("siftOctaveLayers"), QStringLiteral("Sift octave layers"));
+}
 
 void ParamsDialogTest::defaultsRoundTrip() {
   ParamsDialog dialog(RegistrationParams{});
   QCOMPARE(dialog.form()->value(), Json(RegistrationParams{}));
   dialog.accept();
-  QCOMPARE(dialog.result(), int(QDialog::Accepted));
+  QVERIFY2(dialog.result() == int(QDialog::Accepted), qPrintable(dialog.problemsText()));
   QCOMPARE(Json(dialog.params()), Json(RegistrationParams{}));
 }
 
@@ -48,6 +74,13 @@ void ParamsDialogTest::editorsFollowTheJsonTypes() {
   QVERIFY(ParamsDialog::stringChoices().count("regional.cost") == 1);
   QVERIFY(dialog.form()->editor("no.such") == nullptr);
   QVERIFY(dialog.form()->editor("reference") == nullptr);  // chosen in the main window, passed through
+  // The wheel over an unfocused spin box scrolls the form instead of changing the value.
+  auto* levels = qobject_cast<QSpinBox*>(dialog.form()->editor("regional.levels"));
+  const int before = levels->value();
+  QWheelEvent wheel(QPointF(5, 5), levels->mapToGlobal(QPointF(5, 5)), QPoint(), QPoint(0, 120), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(levels, &wheel);
+  QCOMPARE(levels->value(), before);
 }
 
 void ParamsDialogTest::changedValuesComeBack() {
