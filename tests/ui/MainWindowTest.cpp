@@ -15,6 +15,7 @@
 #include "ui/main/MainActions.h"
 #include "ui/main/MainWindow.h"
 #include "ui/main/ThumbnailStrip.h"
+#include "ui/roi/RoiListWidget.h"
 #include "ui/roi/RoiModel.h"
 #include "ui/view/SlideView.h"
 
@@ -34,6 +35,8 @@ class MainWindowTest : public QObject {
   void undoRemovesRoi();
   void reordersAndExcludes();
   void parsesCommandLine();
+  void renamesRoiWithUndo();
+  void opensFromCommandLineWithRois();
   void cleanupTestCase();
 
  private:
@@ -68,7 +71,12 @@ void MainWindowTest::initTestCase() {
 void MainWindowTest::cleanupTestCase() { m_window.reset(); }
 
 void MainWindowTest::waitForTiles() {
-  QTRY_VERIFY_WITH_TIMEOUT(m_view->slide() && m_view->pendingTiles() == 0, 20000);
+  // The view shows the current slice (opened off the GUI thread) and has all its visible tiles.
+  auto showsCurrent = [this] {
+    const int i = m_window->currentSlice();
+    return i >= 0 && m_view->slide() && m_view->slide() == m_window->stack()->slice(size_t(i)).source();
+  };
+  QTRY_VERIFY_WITH_TIMEOUT(showsCurrent() && m_view->pendingTiles() == 0, 20000);
   QCoreApplication::processEvents();  // let the last paint happen
 }
 
@@ -226,6 +234,48 @@ void MainWindowTest::parsesCommandLine() {
   QVERIFY(parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral("1,2,x,4")}).error.contains(QStringLiteral("\"x\"")));
   QVERIFY(parseLaunchArguments({QStringLiteral("--roi")}).error.contains(QStringLiteral("--roi")));
   QVERIFY(parseLaunchArguments({QStringLiteral("--frobnicate")}).error.contains(QStringLiteral("--frobnicate")));
+}
+
+void MainWindowTest::renamesRoiWithUndo() {
+  RoiModel* model = m_window->roiModel();
+  QCOMPARE(model->count(), 1);
+  const QString before = model->item(0).name;
+  model->rename(0, QStringLiteral("vessel A"));
+  QCOMPARE(QString::fromStdString(m_window->rois().front().name), QStringLiteral("vessel A"));
+  model->rename(0, QStringLiteral("   "));  // rejected
+  QCOMPARE(model->item(0).name, QStringLiteral("vessel A"));
+  model->undoStack()->undo();
+  QCOMPARE(model->item(0).name, before);
+  // Exact coordinates typed into the list's box column.
+  auto* list = m_window->findChild<RoiListWidget*>();
+  QVERIFY(list);
+  list->topLevelItem(0)->setText(1, QStringLiteral("x 10, y 20, 300 x 200"));
+  QTRY_COMPARE(m_window->rois().front().box0, cv::Rect(10, 20, 300, 200));
+  list->topLevelItem(0)->setText(1, QStringLiteral("nonsense"));  // ignored, the old text comes back
+  QTRY_COMPARE(list->topLevelItem(0)->text(1), model->boxText(0));
+  QCOMPARE(m_window->rois().front().box0, cv::Rect(10, 20, 300, 200));
+  model->undoStack()->undo();
+}
+
+void MainWindowTest::opensFromCommandLineWithRois() {
+  const LaunchOptions options =
+      parseLaunchArguments({m_stackDir, QStringLiteral("--roi"), QStringLiteral("400,300,200,150,vessel 1")});
+  QVERIFY(m_window->applyLaunchOptions(options));
+  QCOMPARE(m_window->stack()->size(), size_t(4));
+  QCOMPARE(m_window->rois().size(), size_t(1));
+  QCOMPARE(m_window->rois().front().name, std::string("vessel 1"));
+  QCOMPARE(m_window->rois().front().box0, cv::Rect(400, 300, 200, 150));
+  QCOMPARE(m_window->roiModel()->undoStack()->count(), 0);  // placed, not an undoable edit
+  waitForTiles();
+  // The box is painted in its colour where the view maps it.
+  const QPointF tl = m_view->level0ToWidget(QPointF(400, 300));
+  const QPointF br = m_view->level0ToWidget(QPointF(600, 450));
+  const QImage img = m_view->grab().toImage();
+  const QPoint onEdge(int((tl.x() + br.x()) / 2), int(std::lround(br.y())));
+  QColor c;
+  for (int dy = -2; dy <= 2 && c != m_window->roiModel()->item(0).colour; ++dy) c = img.pixelColor(onEdge + QPoint(0, dy));
+  QCOMPARE(c, m_window->roiModel()->item(0).colour);
+  shot(QStringLiteral("08-command-line-roi"));
 }
 
 QTEST_MAIN(MainWindowTest)

@@ -16,6 +16,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "ui/main/LaunchOptions.h"
 #include "ui/main/MainActions.h"
 #include "ui/main/SliceOpener.h"
 #include "ui/main/ThumbnailStrip.h"
@@ -130,6 +131,7 @@ bool MainWindow::openPaths(const QStringList& paths) {
     return false;
   }
   m_stack = stack;
+  m_view->setSlide(nullptr);  // until the new stack's first slice is open
   m_rois->reset();
   m_referenceOpened = -1;
   m_strip->setStack(*m_stack);
@@ -143,6 +145,17 @@ bool MainWindow::openPaths(const QStringList& paths) {
 }
 
 void MainWindow::setRois(const std::vector<RoiItem>& rois) { m_rois->reset(rois); }
+
+bool MainWindow::applyLaunchOptions(const LaunchOptions& options) {
+  if (!options.error.isEmpty()) {
+    QMessageBox::warning(this, tr("WSIStack"),
+                         tr("%1\nUsage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…").arg(options.error));
+    return false;
+  }
+  if (options.paths.isEmpty() || !openPaths(options.paths)) return false;
+  setRois(options.rois);
+  return true;
+}
 
 void MainWindow::setCurrentSlice(int index) {
   if (!m_stack || index < 0 || index >= static_cast<int>(m_stack->size())) return;

@@ -23,6 +23,7 @@ class SliceOpener;
 class SlideView;
 class ThumbnailStrip;
 struct RoiItem;
+struct LaunchOptions;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -47,6 +48,8 @@ class MainWindow : public QMainWindow {
   // Opens one folder or a list of slide files; false (with a message box) when it fails.
   bool openPaths(const QStringList& paths);
   void setRois(const std::vector<RoiItem>& rois);
+  // Opens the stack of the command line and places its ROIs; false when nothing was opened.
+  bool applyLaunchOptions(const LaunchOptions& options);
   void setCurrentSlice(int index);
   void nextSlice();
   void previousSlice();

@@ -9,6 +9,8 @@
 namespace wsi::ui {
 namespace {
 constexpr int kPathRole = Qt::UserRole + 1;
+constexpr int kThumbRole = Qt::UserRole + 2;     // the thumbnail QPixmap, when loaded
+constexpr int kIncludedRole = Qt::UserRole + 3;  // the inclusion last reported
 
 QIcon placeholderIcon() {
   QPixmap pm(ThumbnailStrip::kThumbSide, ThumbnailStrip::kThumbSide);
@@ -34,9 +36,14 @@ ThumbnailStrip::ThumbnailStrip(QWidget* parent) : QListWidget(parent) {
   setMinimumHeight(kThumbSide + 60);
   connect(this, &QWidget::customContextMenuRequested, this, &ThumbnailStrip::onContextMenu);
   connect(this, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
-    if (m_updating) return;
+    // Every data change lands here (icons, colours): report only a change of the checkbox.
+    const bool included = item->checkState() == Qt::Checked;
+    if (m_updating || item->data(kIncludedRole).toBool() == included) return;
+    m_updating = true;
+    item->setData(kIncludedRole, included);
     styleItem(item);
-    Q_EMIT inclusionChanged(row(item), item->checkState() == Qt::Checked);
+    m_updating = false;
+    Q_EMIT inclusionChanged(row(item), included);
   });
   connect(this, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) { Q_EMIT sliceActivated(row(item)); });
 }
@@ -61,6 +68,7 @@ void ThumbnailStrip::setStack(const Stack& stack) {
     item->setFlags(item->flags() | Qt::ItemIsUserCheckable | Qt::ItemIsDragEnabled);
     item->setFlags(item->flags() & ~Qt::ItemIsDropEnabled);
     item->setCheckState(slice.excluded() ? Qt::Unchecked : Qt::Checked);
+    item->setData(kIncludedRole, !slice.excluded());
     styleItem(item);
     const int generation = m_generation;
     const QString path = QString::fromStdString(slice.path());
@@ -89,14 +97,30 @@ void ThumbnailStrip::onThumbnail(const QString& path, const QImage& image) {
   const QImage scaled = image.scaled(kThumbSide, kThumbSide, Qt::KeepAspectRatio, Qt::SmoothTransformation);
   p.drawImage((kThumbSide - scaled.width()) / 2, (kThumbSide - scaled.height()) / 2, scaled);
   p.end();
+  m_updating = true;
   for (int i = 0; i < count(); ++i) {
-    if (item(i)->data(kPathRole).toString() == path) item(i)->setIcon(QIcon(canvas));
+    if (item(i)->data(kPathRole).toString() != path) continue;
+    item(i)->setData(kThumbRole, canvas);
+    styleItem(item(i));
   }
+  m_updating = false;
 }
 
 void ThumbnailStrip::styleItem(QListWidgetItem* item) {
   const bool included = item->checkState() == Qt::Checked;
   item->setForeground(included ? palette().text() : QBrush(Qt::gray));
+  const QVariant thumb = item->data(kThumbRole);
+  if (!thumb.isValid()) return;
+  QPixmap pm = thumb.value<QPixmap>();
+  if (!included) {
+    // Excluded: faded and crossed out.
+    QPainter p(&pm);
+    p.fillRect(pm.rect(), QColor(255, 255, 255, 170));
+    p.setPen(QPen(QColor(160, 40, 40), 3));
+    p.drawLine(pm.rect().topLeft(), pm.rect().bottomRight());
+    p.drawLine(pm.rect().topRight(), pm.rect().bottomLeft());
+  }
+  item->setIcon(QIcon(pm));
 }
 
 void ThumbnailStrip::moveSlice(int from, int to) {

@@ -3,6 +3,7 @@
 #include <QHeaderView>
 #include <QMenu>
 #include <QPixmap>
+#include <QRegularExpression>
 
 #include "ui/roi/RoiModel.h"
 
@@ -57,8 +58,14 @@ void RoiListWidget::rebuild() {
 }
 
 void RoiListWidget::onItemChanged(QTreeWidgetItem* item, int column) {
-  if (m_updating || column != 0) return;
+  if (m_updating || (column != 0 && column != 1)) return;
   const int index = indexOfTopLevelItem(item);
+  if (column == 1) {
+    // Typed coordinates: the first four integers are x, y, w, h (level-0 px).
+    const QString text = item->text(1);
+    QMetaObject::invokeMethod(this, [this, index, text] { applyTypedBox(index, text); }, Qt::QueuedConnection);
+    return;
+  }
   const QString name = item->text(0);
   // Rename after the editor has closed: the model rebuilds this list.
   QMetaObject::invokeMethod(
@@ -69,6 +76,16 @@ void RoiListWidget::onItemChanged(QTreeWidgetItem* item, int column) {
         if (m_model->item(index).name != name.trimmed()) rebuild();  // rejected (empty): show the old name
       },
       Qt::QueuedConnection);
+}
+
+void RoiListWidget::applyTypedBox(int index, const QString& text) {
+  if (index < 0 || index >= m_model->count()) return;
+  std::vector<int> v;
+  QRegularExpressionMatchIterator it = QRegularExpression(QStringLiteral("\\d+")).globalMatch(text);
+  while (it.hasNext() && v.size() < 4) v.push_back(it.next().captured().toInt());
+  const QRect before = m_model->item(index).box0;
+  if (v.size() == 4 && v[2] > 0 && v[3] > 0) m_model->setBox(index, QRect(v[0], v[1], v[2], v[3]));
+  if (m_model->item(index).box0 == before) rebuild();  // not a valid box: show the old one
 }
 
 void RoiListWidget::onContextMenu(const QPoint& pos) {

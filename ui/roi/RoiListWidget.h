@@ -1,6 +1,7 @@
 #pragma once
-// The ROI list of the side panel: name (editable by double-click), box in level-0 px, size in px
-// and µm, colour swatch. Selection follows the model both ways; Delete removes the selected ROI.
+// The ROI list of the side panel: name (editable by double-click), box in level-0 px (editable:
+// type exact coordinates "x, y, w, h"), size in px and µm, colour swatch. Selection follows the
+// model both ways.
 #include <QTreeWidget>
 
 namespace wsi::ui {
@@ -16,6 +17,7 @@ class RoiListWidget : public QTreeWidget {
   void rebuild();
   void onItemChanged(QTreeWidgetItem* item, int column);
   void onContextMenu(const QPoint& pos);
+  void applyTypedBox(int index, const QString& text);
 
   RoiModel* m_model;
   bool m_updating = false;
