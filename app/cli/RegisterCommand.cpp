@@ -7,6 +7,7 @@
 #include "app/cli/Commands.h"
 #include "app/cli/EvaluateSupport.h"
 #include "core/common/Error.h"
+#include "core/common/Validate.h"
 #include "core/metrics/GroundTruth.h"
 #include "core/register/RegistrationIo.h"
 
@@ -36,7 +37,7 @@ RegistrationParams collectParams(const RegisterOptions& o) {
   if (o.reference >= 0) p.reference = o.reference;
   if (o.fine) p.fine.enabled = true;
   if (o.wholeOnly) p.regionalEnabled = false;
-  if (const auto problems = p.validate(); !problems.empty()) throw UsageError("parameters", problems.front());
+  check::throwIfInvalid(p.validate(), o.paramsFile.empty() ? "parameters" : o.paramsFile);
   return p;
 }
 

@@ -3,7 +3,9 @@
 #include <iomanip>
 #include <iostream>
 
+#include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
+#include "core/common/Validate.h"
 #include "core/common/Error.h"
 #include "core/synth/StackGenerator.h"
 
@@ -28,26 +30,13 @@ SynthParams buildParams(const SynthOptions& o) {
   if (o.sections) p.sections = *o.sections;
   if (o.size) p.width = p.height = *o.size;
   if (o.vessels) p.vessels = *o.vessels;
-  const auto problems = p.validate();
-  if (!problems.empty()) {
-    std::string msg = "invalid parameters:";
-    for (const auto& pr : problems) msg += "\n  " + pr;
-    throw UsageError("synth", msg);
-  }
+  check::throwIfInvalid(p.validate(), "synth");
   return p;
-}
-
-void checkOutDir(const std::string& out, bool force) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) throw UsageError(out, "--out exists and is not a folder");
-  if (fs::is_directory(out, ec) && !fs::is_empty(out, ec) && !force)
-    throw UsageError(out, "the output folder is not empty (use --force to write into it)");
 }
 
 void run(const SynthOptions& o) {
   const SynthParams p = buildParams(o);
-  checkOutDir(o.out, o.force);
+  prepareOutputDir(o.out, o.force);
   ConsoleProgress sink;
   Progress progress(&sink, &cancelToken());
   const SynthGroundTruthSummary s = generateStack(p, o.out, progress);

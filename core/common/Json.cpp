@@ -44,7 +44,7 @@ Json readJsonFile(const std::string& path) {
   if (!in) throw IoError(path, "cannot open file");
   try {
     return Json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse errors, and numbers out of range (1e999)
     throw IoError(path, std::string("not valid JSON: ") + e.what());
   }
 }

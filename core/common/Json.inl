@@ -1,5 +1,6 @@
 #pragma once
 #include "core/common/Error.h"
+#include "core/common/Validate.h"
 
 namespace wsi {
 
@@ -11,12 +12,7 @@ T paramsFromJson(const Json& j, const std::string& subject) {
   } catch (const nlohmann::json::exception& e) {
     throw UsageError(subject, std::string("bad parameter value: ") + e.what());
   }
-  const std::vector<std::string> problems = value.validate();
-  if (!problems.empty()) {
-    std::string msg = "invalid parameters:";
-    for (const auto& p : problems) msg += "\n  " + p;
-    throw UsageError(subject, msg);
-  }
+  check::throwIfInvalid(value.validate(), subject);
   return value;
 }
 

@@ -7,6 +7,13 @@
 
 namespace wsi::check {
 
+// A number as validate() messages print it (%g).
+inline std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 template <class T>
 std::string str(const T& v) {
   std::ostringstream s;
@@ -38,5 +45,8 @@ inline void oneOf(std::vector<std::string>& out, const std::string& name, const 
 inline void nested(std::vector<std::string>& out, const std::string& prefix, const std::vector<std::string>& in) {
   for (const auto& p : in) out.push_back(prefix + "." + p);
 }
+
+// Throws UsageError(subject) listing every problem, one a line; does nothing when there are none.
+void throwIfInvalid(const std::vector<std::string>& problems, const std::string& subject);
 
 }  // namespace wsi::check

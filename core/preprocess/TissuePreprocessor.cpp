@@ -7,16 +7,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/Error.h"
+#include "core/common/Validate.h"
 
 namespace wsi {
 
-namespace {
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-}  // namespace
+using check::num;
 
 std::vector<std::string> PreprocessParams::validate() const {
   std::vector<std::string> p;

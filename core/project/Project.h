@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "core/common/Json.h"
-#include "core/project/TransformsJson.h"
+#include "core/register/RegistrationIo.h"
 #include "core/register/StackRegistrar.h"
 
 namespace wsi {

@@ -1,7 +1,7 @@
 #include "core/project/ResultJson.h"
 
 #include "core/common/Error.h"
-#include "core/project/TransformsJson.h"
+#include "core/register/RegistrationIo.h"
 
 namespace wsi {
 namespace {

@@ -23,6 +23,8 @@ struct LoadedTransforms {
 };
 // Throws IoError (file named) on malformed content, NaN/inf or inconsistent counts.
 LoadedTransforms readTransformsJson(const std::string& path);
+// The same from JSON in memory (a project file embeds transforms.json); `subject` names the source.
+LoadedTransforms transformsFromJson(const Json& j, const std::string& subject);
 
 // Writes the four files into `dir` (created if missing), each atomically.
 void writeRegistration(const std::string& dir, const StackRegistration& reg, const RegistrationParams& params);

@@ -155,7 +155,7 @@ StackRegistration registerStack(const std::vector<std::string>& files, const std
                                 const RegistrationParams& params, Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   if (files.empty()) throw UsageError("stack", "no slices to register");
-  if (const auto problems = params.validate(); !problems.empty()) throw UsageError("parameters", problems.front());
+  check::throwIfInvalid(params.validate(), "parameters");
   if (params.reference >= int(files.size()))
     throw UsageError("reference", "slice " + std::to_string(params.reference) + " does not exist (stack has " +
                                       std::to_string(files.size()) + ")");

@@ -8,16 +8,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/Error.h"
+#include "core/common/Validate.h"
 
 namespace wsi {
 
-namespace {
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-}  // namespace
+using check::num;
 
 namespace {
 void prefixed(std::vector<std::string>& out, const std::string& prefix, const std::vector<std::string>& in) {

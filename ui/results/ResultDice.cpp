@@ -1,7 +1,7 @@
 #include "ui/results/ResultDice.h"
 
 #include "core/metrics/RegistrationEvaluation.h"
-#include "core/project/TransformsJson.h"
+#include "core/register/RegistrationIo.h"
 #include "core/register/RegistrationIo.h"
 
 namespace wsi::ui {
