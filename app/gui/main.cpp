@@ -4,6 +4,7 @@
 
 #include "ui/main/LaunchOptions.h"
 #include "ui/main/MainWindow.h"
+#include "ui/main/RegistrationDocks.h"
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(QStringLiteral(WSI_VERSION));
 
   wsi::ui::MainWindow window;
+  new wsi::ui::RegistrationDocks(window);  // owned by the window
   QApplication::setWindowIcon(window.windowIcon());
   window.show();
   window.applyLaunchOptions(wsi::ui::parseLaunchArguments(QApplication::arguments().mid(1)));

@@ -1,13 +1,12 @@
 // The main window on a generated tiny stack: open, tiles arrive, draw an ROI with the mouse at low
 // zoom, flip slices and zoom by key, undo/redo, reorder/exclude, command line. Screenshots of each
 // step go to the build's tests/ui/screenshots/.
-#include <cmath>
-
 #include <QDir>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <cmath>
 
 #include "core/common/Progress.h"
 #include "core/synth/StackGenerator.h"
@@ -121,9 +120,11 @@ void MainWindowTest::drawsRoiAtLowZoom() {
   const cv::Rect got = m_window->rois().front().box0;
   // Widget points are integers: one widget px is 1/scale level-0 px.
   const double tol = 1.0 / m_view->scale() + 1.0;
-  QVERIFY2(std::abs(got.x - want0.x()) <= tol && std::abs(got.y - want0.y()) <= tol &&
-               std::abs(got.width - want0.width()) <= tol && std::abs(got.height - want0.height()) <= tol,
-           qPrintable(QStringLiteral("got %1,%2 %3x%4 (tol %5)").arg(got.x).arg(got.y).arg(got.width).arg(got.height).arg(tol)));
+  QVERIFY2(
+      std::abs(got.x - want0.x()) <= tol && std::abs(got.y - want0.y()) <= tol &&
+          std::abs(got.width - want0.width()) <= tol && std::abs(got.height - want0.height()) <= tol,
+      qPrintable(
+          QStringLiteral("got %1,%2 %3x%4 (tol %5)").arg(got.x).arg(got.y).arg(got.width).arg(got.height).arg(tol)));
   QCOMPARE(m_window->roiModel()->selected(), 0);
   shot(QStringLiteral("02-roi-drawn"));
 }
@@ -223,15 +224,17 @@ void MainWindowTest::reordersAndExcludes() {
 }
 
 void MainWindowTest::parsesCommandLine() {
-  const LaunchOptions ok = parseLaunchArguments({QStringLiteral("/data/stack"), QStringLiteral("--roi"),
-                                                 QStringLiteral("10,20,300,400,vessel A"), QStringLiteral("--roi=1,2,3,4")});
+  const LaunchOptions ok =
+      parseLaunchArguments({QStringLiteral("/data/stack"), QStringLiteral("--roi"),
+                            QStringLiteral("10,20,300,400,vessel A"), QStringLiteral("--roi=1,2,3,4")});
   QVERIFY(ok.error.isEmpty());
   QCOMPARE(ok.paths, QStringList{QStringLiteral("/data/stack")});
   QCOMPARE(ok.rois.size(), size_t(2));
   QCOMPARE(ok.rois[0].box0, QRect(10, 20, 300, 400));
   QCOMPARE(ok.rois[0].name, QStringLiteral("vessel A"));
   QCOMPARE(ok.rois[1].box0, QRect(1, 2, 3, 4));
-  QVERIFY(parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral("1,2,x,4")}).error.contains(QStringLiteral("\"x\"")));
+  QVERIFY(parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral("1,2,x,4")})
+              .error.contains(QStringLiteral("\"x\"")));
   QVERIFY(parseLaunchArguments({QStringLiteral("--roi")}).error.contains(QStringLiteral("--roi")));
   QVERIFY(parseLaunchArguments({QStringLiteral("--frobnicate")}).error.contains(QStringLiteral("--frobnicate")));
 }
@@ -273,7 +276,8 @@ void MainWindowTest::opensFromCommandLineWithRois() {
   const QImage img = m_view->grab().toImage();
   const QPoint onEdge(int((tl.x() + br.x()) / 2), int(std::lround(br.y())));
   QColor c;
-  for (int dy = -2; dy <= 2 && c != m_window->roiModel()->item(0).colour; ++dy) c = img.pixelColor(onEdge + QPoint(0, dy));
+  for (int dy = -2; dy <= 2 && c != m_window->roiModel()->item(0).colour; ++dy)
+    c = img.pixelColor(onEdge + QPoint(0, dy));
   QCOMPARE(c, m_window->roiModel()->item(0).colour);
   shot(QStringLiteral("08-command-line-roi"));
 }

@@ -1,16 +1,19 @@
 // The tiled slide view on a synthetic in-memory pyramid: RGB conversion, the byte-bounded cache,
 // stale requests dropped, painted pixels match the slide through the view transform, wheel zoom
 // keeps the point under the cursor, drag pans, the GUI thread never waits for slow reads.
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QSignalSpy>
+#include <QTest>
+#include <QTimer>
+#include <QWheelEvent>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <random>
 #include <thread>
 
-#include <QElapsedTimer>
-#include <QSignalSpy>
-#include <QTest>
-#include <QWheelEvent>
-
+#include "core/io/SlideFactory.h"
 #include "core/io/SlideSource.h"
 #include "ui/view/SlideView.h"
 #include "ui/view/TileCache.h"
@@ -73,6 +76,7 @@ class SlideViewTest : public QObject {
   void wheelZoomKeepsThePointUnderTheCursor();
   void dragPans();
   void neverWaitsForSlowReads();
+  void viewportLatency();
 };
 
 void SlideViewTest::convertsRgbInRgbOrder() {
@@ -103,12 +107,15 @@ void SlideViewTest::loaderDropsStaleRequests() {
   QList<TileKey> got;
   connect(&loader, &TileLoader::tileLoaded, this, [&](const TileKey& k, const TilePtr&) { got << k; });
   std::vector<TileRequest> old, fresh;
-  for (int i = 0; i < 20; ++i) old.push_back(TileRequest{TileKey{slide.get(), 0, i, 0}, slide, cv::Rect(i * 256, 0, 256, 256)});
-  for (int i = 0; i < 3; ++i) fresh.push_back(TileRequest{TileKey{slide.get(), 0, i, 5}, slide, cv::Rect(i * 256, 1280, 256, 256)});
+  for (int i = 0; i < 20; ++i)
+    old.push_back(TileRequest{TileKey{slide.get(), 0, i, 0}, slide, cv::Rect(i * 256, 0, 256, 256)});
+  for (int i = 0; i < 3; ++i)
+    fresh.push_back(TileRequest{TileKey{slide.get(), 0, i, 5}, slide, cv::Rect(i * 256, 1280, 256, 256)});
   loader.setWanted(old);
   QTest::qWait(10);
   loader.setWanted(fresh);  // the view moved: the old queue is dropped
-  QTRY_VERIFY_WITH_TIMEOUT(std::count_if(got.begin(), got.end(), [](const TileKey& k) { return k.ty == 5; }) == 3, 5000);
+  QTRY_VERIFY_WITH_TIMEOUT(std::count_if(got.begin(), got.end(), [](const TileKey& k) { return k.ty == 5; }) == 3,
+                           5000);
   QTest::qWait(100);
   // At most the two reads already running when the view moved come from the old request.
   QVERIFY2(slide->reads <= 3 + 2, qPrintable(QString::number(slide->reads)));
@@ -134,8 +141,14 @@ void SlideViewTest::paintsTheSlideThroughTheTransform() {
     const cv::Vec3b want = slide->expected(p0.x(), p0.y());
     const QColor c = img.pixelColor(p);
     QVERIFY2(std::abs(c.red() - want[0]) <= 2 && std::abs(c.green() - want[1]) <= 2 && c.blue() == 128,
-             qPrintable(QStringLiteral("at %1,%2: %3 %4 %5 want %6 %7").arg(p.x()).arg(p.y()).arg(c.red()).arg(c.green())
-                            .arg(c.blue()).arg(want[0]).arg(want[1])));
+             qPrintable(QStringLiteral("at %1,%2: %3 %4 %5 want %6 %7")
+                            .arg(p.x())
+                            .arg(p.y())
+                            .arg(c.red())
+                            .arg(c.green())
+                            .arg(c.blue())
+                            .arg(want[0])
+                            .arg(want[1])));
   }
 }
 
@@ -187,6 +200,53 @@ void SlideViewTest::neverWaitsForSlowReads() {
   QVERIFY2(timer.elapsed() < 250, qPrintable(QString::number(timer.elapsed())));
   QVERIFY(view.pendingTiles() > 0);
   QTRY_VERIFY_WITH_TIMEOUT(view.pendingTiles() == 0, 20000);
+}
+
+// Not a test: the pan/zoom-request → complete-viewport latency on a real slide, when
+// WSI_VIEW_BENCH_SLIDE names one (e.g. a 40000² `wsistack-cli synth --preset large` section).
+void SlideViewTest::viewportLatency() {
+  const QByteArray path = qgetenv("WSI_VIEW_BENCH_SLIDE");
+  if (path.isEmpty()) QSKIP("set WSI_VIEW_BENCH_SLIDE to a slide to measure the viewport latency");
+  const SlidePtr slide = openSlide(path.toStdString());
+  SlideView view;
+  view.resize(1200, 800);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  view.setSlide(slide);
+  QTRY_VERIFY_WITH_TIMEOUT(view.pendingTiles() == 0, 30000);
+  std::vector<double> pan, zoom;
+  double lastMs = 0;
+  connect(&view, &SlideView::viewportReady, this, [&](double ms) { lastMs = ms; });
+  const cv::Size s = slide->levelSize(0);
+  std::mt19937 rng(7);
+  for (int i = 0; i < 60; ++i) {
+    const quint64 before = view.viewportsReady();
+    if (i % 3 == 0) {  // jump somewhere and zoom to a random scale between fit and 1:1
+      const double scale = std::exp(std::uniform_real_distribution<double>(std::log(view.fitScale()), 0.0)(rng));
+      view.setView(QPointF(std::uniform_int_distribution<int>(0, s.width)(rng),
+                           std::uniform_int_distribution<int>(0, s.height)(rng)),
+                   scale);
+    } else {  // a pan step of 200-400 px as a drag does
+      view.panBy(QPointF(std::uniform_int_distribution<int>(200, 400)(rng),
+                         std::uniform_int_distribution<int>(-200, 200)(rng)));
+    }
+    // An event loop that ends with the viewport (QTRY/qWait would add their 10-50 ms sleeps).
+    if (view.viewportsReady() == before) {
+      QEventLoop loop;
+      connect(&view, &SlideView::viewportReady, &loop, &QEventLoop::quit);
+      QTimer::singleShot(30000, &loop, &QEventLoop::quit);
+      loop.exec();
+    }
+    QVERIFY(view.viewportsReady() > before);
+    (i % 3 == 0 ? zoom : pan).push_back(lastMs);
+  }
+  auto report = [](const char* what, std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    qInfo("%s: n=%zu median %.1f ms, p95 %.1f ms, max %.1f ms", what, v.size(), v[v.size() / 2],
+          v[std::min(v.size() - 1, size_t(std::ceil(0.95 * double(v.size()))) - 1)], v.back());
+  };
+  report("pan", pan);
+  report("jump+zoom", zoom);
 }
 
 QTEST_MAIN(SlideViewTest)

@@ -91,8 +91,8 @@ void MainActions::setRecent(const QStringList& entries) {
   for (const QString& entry : entries) {
     const QStringList paths = entry.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
     if (paths.isEmpty()) continue;
-    const QString label = paths.size() == 1 ? paths.front()
-                                            : tr("%1 files in %2").arg(paths.size()).arg(QFileInfo(paths.front()).path());
+    const QString label =
+        paths.size() == 1 ? paths.front() : tr("%1 files in %2").arg(paths.size()).arg(QFileInfo(paths.front()).path());
     recentMenu->addAction(label, m_window, [this, paths] { m_window->openPaths(paths); });
   }
   recentMenu->setEnabled(!recentMenu->isEmpty());

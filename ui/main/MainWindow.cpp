@@ -1,8 +1,5 @@
 #include "ui/main/MainWindow.h"
 
-#include <algorithm>
-#include <exception>
-
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -15,6 +12,8 @@
 #include <QStatusBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <exception>
 
 #include "ui/main/LaunchOptions.h"
 #include "ui/main/MainActions.h"
@@ -240,9 +239,10 @@ void MainWindow::openFolderDialog() {
 }
 
 void MainWindow::openFilesDialog() {
-  const QStringList files = QFileDialog::getOpenFileNames(
-      this, tr("Open slide files"), QString(),
-      tr("Slides (*.svs *.tif *.tiff *.ndpi *.vms *.vmu *.scn *.mrxs *.bif *.svslide *.png *.jpg *.jpeg);;All files (*)"));
+  const QStringList files =
+      QFileDialog::getOpenFileNames(this, tr("Open slide files"), QString(),
+                                    tr("Slides (*.svs *.tif *.tiff *.ndpi *.vms *.vmu *.scn *.mrxs *.bif *.svslide "
+                                       "*.png *.jpg *.jpeg);;All files (*)"));
   if (!files.isEmpty()) openPaths(files);
 }
 

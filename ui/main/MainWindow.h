@@ -2,10 +2,9 @@
 // The application's main window: the slide view in the middle, the slice strip below, the ROI
 // list on the right, a status bar. Other panels (registration, results) add themselves as docks
 // through addDock() and read the state through stack(), currentSlice() and rois().
+#include <QMainWindow>
 #include <memory>
 #include <vector>
-
-#include <QMainWindow>
 
 #include "core/io/Stack.h"
 #include "core/register/StackRegistrar.h"
@@ -35,8 +34,8 @@ class MainWindow : public QMainWindow {
   // The open stack (an immutable snapshot: reordering makes a new one); null when none.
   std::shared_ptr<const Stack> stack() const { return m_stack; }
   int currentSlice() const { return m_current; }  // index into stack(), -1 when none
-  int referenceSlice() const;                      // the first active slice, -1 when none
-  std::vector<RoiSpec> rois() const;               // level-0 px of the reference slice
+  int referenceSlice() const;                     // the first active slice, -1 when none
+  std::vector<RoiSpec> rois() const;              // level-0 px of the reference slice
   RoiModel* roiModel() const { return m_rois; }
   SlideView* slideView() const { return m_view; }
   ThumbnailStrip* thumbnailStrip() const { return m_strip; }

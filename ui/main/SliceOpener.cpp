@@ -22,7 +22,8 @@ void SliceOpener::open(const Slice& slice, Done done) {
     } catch (...) {
       error = tr("unknown error opening %1").arg(QString::fromStdString(slice.path()));
     }
-    QMetaObject::invokeMethod(this, [done, slide, error] { done(slide, error); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [done, slide, error] { done(slide, error); }, Qt::QueuedConnection);
   });
 }
 

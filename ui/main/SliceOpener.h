@@ -1,11 +1,10 @@
 #pragma once
 // Opens slides off the GUI thread (the first access reads the file header) and hands the opened
 // SlidePtr, or the error message, back on the GUI thread.
-#include <functional>
-
 #include <QObject>
 #include <QString>
 #include <QThreadPool>
+#include <functional>
 
 #include "core/io/Stack.h"
 

@@ -80,7 +80,10 @@ void ThumbnailStrip::setStack(const Stack& stack) {
         // Unreadable slice: the placeholder stays; the view reports the error when shown.
       }
       QMetaObject::invokeMethod(
-          this, [this, generation, path, image] { if (generation == m_generation) onThumbnail(path, image); },
+          this,
+          [this, generation, path, image] {
+            if (generation == m_generation) onThumbnail(path, image);
+          },
           Qt::QueuedConnection);
     });
   }

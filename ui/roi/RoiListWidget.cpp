@@ -63,7 +63,8 @@ void RoiListWidget::onItemChanged(QTreeWidgetItem* item, int column) {
   if (column == 1) {
     // Typed coordinates: the first four integers are x, y, w, h (level-0 px).
     const QString text = item->text(1);
-    QMetaObject::invokeMethod(this, [this, index, text] { applyTypedBox(index, text); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [this, index, text] { applyTypedBox(index, text); }, Qt::QueuedConnection);
     return;
   }
   const QString name = item->text(0);

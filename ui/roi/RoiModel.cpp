@@ -1,10 +1,9 @@
 #include "ui/roi/RoiModel.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include <QUndoCommand>
 #include <QUndoStack>
+#include <algorithm>
+#include <cmath>
 
 namespace wsi::ui {
 namespace {
@@ -51,7 +50,7 @@ class EditRoiCommand : public QUndoCommand {
   RoiItem m_before, m_after;
 };
 
-const QColor kPalette[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44), QColor(214, 39, 40),
+const QColor kPalette[] = {QColor(31, 119, 180),  QColor(255, 127, 14), QColor(44, 160, 44),   QColor(214, 39, 40),
                            QColor(148, 103, 189), QColor(23, 190, 207), QColor(227, 119, 194), QColor(188, 189, 34)};
 
 }  // namespace

@@ -1,14 +1,13 @@
 #pragma once
 // The stack's ROIs: boxes in level-0 px of the reference slice, each with a name and a colour.
 // Every edit goes through the undo stack (add, delete, move/resize, rename).
-#include <optional>
-#include <vector>
-
 #include <QColor>
 #include <QObject>
 #include <QRect>
 #include <QSize>
 #include <QString>
+#include <optional>
+#include <vector>
 
 #include "core/register/StackRegistrar.h"
 

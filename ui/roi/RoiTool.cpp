@@ -1,9 +1,8 @@
 #include "ui/roi/RoiTool.h"
 
-#include <cmath>
-
 #include <QMouseEvent>
 #include <QPainter>
+#include <cmath>
 
 #include "ui/roi/RoiModel.h"
 #include "ui/view/SlideView.h"
@@ -14,14 +13,22 @@ constexpr double kHandle = 5.0;  // half size of a handle, widget px
 
 QPointF handlePoint(const QRectF& r, int h) {
   switch (h) {
-    case 0: return r.topLeft();
-    case 1: return r.topRight();
-    case 2: return r.bottomRight();
-    case 3: return r.bottomLeft();
-    case 4: return QPointF(r.center().x(), r.top());
-    case 5: return QPointF(r.right(), r.center().y());
-    case 6: return QPointF(r.center().x(), r.bottom());
-    default: return QPointF(r.left(), r.center().y());
+    case 0:
+      return r.topLeft();
+    case 1:
+      return r.topRight();
+    case 2:
+      return r.bottomRight();
+    case 3:
+      return r.bottomLeft();
+    case 4:
+      return QPointF(r.center().x(), r.top());
+    case 5:
+      return QPointF(r.right(), r.center().y());
+    case 6:
+      return QPointF(r.center().x(), r.bottom());
+    default:
+      return QPointF(r.left(), r.center().y());
   }
 }
 
@@ -112,7 +119,8 @@ bool RoiTool::mouseMove(QMouseEvent* e, SlideView& view) {
   if (!m_active) return false;
   if (m_drag == Drag::None) {
     const int sel = m_model->selected();
-    const bool onHandle = sel >= 0 && handleAt(e->position(), view.level0ToWidget(QRectF(m_model->item(sel).box0))) >= 0;
+    const bool onHandle =
+        sel >= 0 && handleAt(e->position(), view.level0ToWidget(QRectF(m_model->item(sel).box0))) >= 0;
     view.setCursor(onHandle ? Qt::SizeAllCursor : roiAt(e->position()) >= 0 ? Qt::OpenHandCursor : Qt::CrossCursor);
     return false;
   }

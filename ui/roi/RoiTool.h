@@ -41,9 +41,9 @@ class RoiTool : public QObject, public ViewOverlay {
   Drag m_drag = Drag::None;
   int m_dragIndex = -1;
   int m_handle = -1;
-  QPointF m_start0;       // level-0 point where the drag began
-  QRectF m_startBox0;     // the box when the drag began
-  QRectF m_preview0;      // the box being drawn or edited
+  QPointF m_start0;    // level-0 point where the drag began
+  QRectF m_startBox0;  // the box when the drag began
+  QRectF m_preview0;   // the box being drawn or edited
 };
 
 }  // namespace wsi::ui

@@ -1,12 +1,11 @@
 #include "ui/view/SlideView.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
 
 #include "ui/view/TileLoader.h"
 #include "ui/view/ViewOverlay.h"
@@ -130,7 +129,7 @@ void SlideView::viewModified() {
   Q_EMIT viewChanged();
 }
 
-SlideView::TileRange SlideView::visibleTiles(int level) const {
+SlideView::TileRange SlideView::visibleTiles(int level, int margin) const {
   TileRange r;
   r.level = level;
   if (!m_slide) return r;
@@ -145,6 +144,12 @@ SlideView::TileRange SlideView::visibleTiles(int level) const {
   r.ty0 = int(y0 / kTileSize);
   r.tx1 = int(std::ceil(x1 / kTileSize)) - 1;
   r.ty1 = int(std::ceil(y1 / kTileSize)) - 1;
+  if (margin > 0) {
+    r.tx0 = std::max(0, r.tx0 - margin);
+    r.ty0 = std::max(0, r.ty0 - margin);
+    r.tx1 = std::min(int(std::ceil(ls.width / double(kTileSize))) - 1, r.tx1 + margin);
+    r.ty1 = std::min(int(std::ceil(ls.height / double(kTileSize))) - 1, r.ty1 + margin);
+  }
   return r;
 }
 
@@ -173,13 +178,15 @@ void SlideView::requestTiles() {
   }
   const int target = currentLevel();
   const int coarsest = m_slide->levelCount() - 1;
-  auto add = [&](int level, bool countPending) {
-    const TileRange r = visibleTiles(level);
+  auto add = [&](int level, bool countPending, int margin) {
+    const TileRange r = visibleTiles(level, margin);
+    const TileRange inner = visibleTiles(level);
     std::vector<TileRequest> part;
     for (int ty = r.ty0; ty <= r.ty1; ++ty) {
       for (int tx = r.tx0; tx <= r.tx1; ++tx) {
         const TileKey key{m_slide.get(), level, tx, ty};
-        if (m_cache->contains(key)) continue;
+        const bool isInner = tx >= inner.tx0 && tx <= inner.tx1 && ty >= inner.ty0 && ty <= inner.ty1;
+        if (m_cache->contains(key) || (margin > 0 && isInner)) continue;
         if (countPending) ++m_pending;
         const QRect q = tileRectLevel(level, tx, ty);
         part.push_back(TileRequest{key, m_slide, cv::Rect(q.x(), q.y(), q.width(), q.height())});
@@ -194,8 +201,10 @@ void SlideView::requestTiles() {
     wanted.insert(wanted.end(), part.begin(), part.end());
   };
   // The coarsest level is cheap and covers everything while the finer tiles load.
-  if (coarsest != target) add(coarsest, false);
-  add(target, true);
+  if (coarsest != target) add(coarsest, false, 0);
+  add(target, true, 0);
+  // Then a ring of one tile around the window, so that a pan finds its new tiles ready.
+  add(target, false, 1);
   m_loader->setWanted(std::move(wanted));
 }
 

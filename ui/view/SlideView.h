@@ -3,12 +3,11 @@
 // Transform: widget = (level0 - center0) * scale + widgetCentre, scale = widget px per level-0 px.
 // The pyramid level is the finest one whose downsample does not exceed 1/scale; coarser cached
 // tiles are drawn scaled underneath while the finer ones load.
-#include <memory>
-
 #include <QElapsedTimer>
 #include <QPointF>
 #include <QRectF>
 #include <QWidget>
+#include <memory>
 
 #include "core/io/SlideSource.h"
 #include "ui/view/TileCache.h"
@@ -78,7 +77,7 @@ class SlideView : public QWidget {
     int level = 0;
     int tx0 = 0, ty0 = 0, tx1 = -1, ty1 = -1;  // inclusive
   };
-  TileRange visibleTiles(int level) const;
+  TileRange visibleTiles(int level, int margin = 0) const;  // margin: extra tiles on each side
   QRect tileRectLevel(int level, int tx, int ty) const;
   QRect tileTargetRect(int level, int tx, int ty) const;
   int paintLevel(QPainter& painter, int level);

@@ -1,13 +1,12 @@
 #pragma once
 // A least-recently-used cache of decoded tiles, bounded in bytes. GUI thread only.
+#include <QImage>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <list>
 #include <memory>
 #include <unordered_map>
-
-#include <QImage>
 
 namespace wsi::ui {
 

@@ -1,9 +1,8 @@
 #include "ui/view/TileLoader.h"
 
+#include <QMetaObject>
 #include <algorithm>
 #include <exception>
-
-#include <QMetaObject>
 
 namespace wsi::ui {
 

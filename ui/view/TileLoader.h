@@ -3,15 +3,14 @@
 // The wanted set is replaced as a whole whenever the view moves (stale requests are dropped),
 // and the most recently requested tiles are served first. Results come back on the GUI thread
 // through tileLoaded(); a failed read delivers a grey tile and the error through tileFailed().
+#include <QObject>
+#include <QString>
 #include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
 #include <thread>
 #include <vector>
-
-#include <QObject>
-#include <QString>
 
 #include "core/io/SlideSource.h"
 #include "ui/view/TileCache.h"
@@ -20,8 +19,8 @@ namespace wsi::ui {
 
 struct TileRequest {
   TileKey key;
-  SlidePtr slide;       // keeps the slide open while the read runs
-  cv::Rect rectLevel;   // in the level's own coordinates
+  SlidePtr slide;      // keeps the slide open while the read runs
+  cv::Rect rectLevel;  // in the level's own coordinates
 };
 
 class TileLoader : public QObject {
