@@ -118,12 +118,17 @@ TEST(PyramidTiffWriter, RejectsWrongBands) {
 }
 
 // Manual benchmark: ./wsistack_core_tests --gtest_also_run_disabled_tests
-//   --gtest_filter='*DISABLED_Bench*'  (env WSI_BENCH_SIDE, default 40000)
+//   --gtest_filter='*DISABLED_Bench*'  (env WSI_BENCH_SIDE, default 40000; WSI_BENCH_FILE=slide.tif
+//   reads 100 random regions from an existing slide instead of writing one)
 TEST(PyramidTiffWriter, DISABLED_BenchWriteAndRead) {
-  const int side = std::getenv("WSI_BENCH_SIDE") ? std::atoi(std::getenv("WSI_BENCH_SIDE")) : 40000;
-  const std::string path = test::scratchDir("bench") + "/io_bench_" + std::to_string(side) + ".tif";
+  const char* existing = std::getenv("WSI_BENCH_FILE");
+  int side = std::getenv("WSI_BENCH_SIDE") ? std::atoi(std::getenv("WSI_BENCH_SIDE")) : 40000;
+  const std::string path =
+      existing ? existing : test::scratchDir("bench") + "/io_bench_" + std::to_string(side) + ".tif";
   const auto t0 = std::chrono::steady_clock::now();
-  {
+  if (existing) {
+    side = openSlide(path)->levelSize(0).width;
+  } else {
     PyramidTiffWriter w(path, side, side, {});
     const cv::Mat tilePattern = test::patternImage(1024, w.bandHeight());
     cv::Mat band(w.bandHeight(), side, CV_8UC3);
@@ -151,7 +156,7 @@ TEST(PyramidTiffWriter, DISABLED_BenchWriteAndRead) {
   std::sort(ms.begin(), ms.end());
   std::printf("write %dx%d: %.1f s, file %.0f MB, levels %d; read 512x512 level 0: median %.2f ms\n", side, side,
               writeS, double(fs::file_size(path)) / 1e6, s->levelCount(), ms[50]);
-  fs::remove(path);
+  if (!existing) fs::remove(path);
 }
 
 }  // namespace

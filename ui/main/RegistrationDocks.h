@@ -1,0 +1,38 @@
+#pragma once
+// Wires the Register and Results panels into the main window: the panel registers the window's
+// active slices around its ROIs, the results dock shows what comes back, and every finished
+// registration is autosaved as a project file (nothing lost on a crash).
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <vector>
+
+#include "core/register/StackRegistrar.h"
+
+namespace wsi::ui {
+
+class MainWindow;
+class RegisterPanel;
+class ResultsPanel;
+
+class RegistrationDocks : public QObject {
+  Q_OBJECT
+ public:
+  explicit RegistrationDocks(MainWindow& window);
+
+  RegisterPanel* registerPanel() const { return m_register; }
+  ResultsPanel* resultsPanel() const { return m_results; }
+  // Where the last result was autosaved (empty before the first one).
+  const QString& autosavePath() const { return m_autosave; }
+
+ private:
+  void onStackChanged();
+  void onResult(const std::shared_ptr<const StackRegistration>& result, const std::vector<std::vector<double>>& dice);
+
+  MainWindow& m_window;
+  RegisterPanel* m_register;
+  ResultsPanel* m_results;
+  QString m_autosave;
+};
+
+}  // namespace wsi::ui
