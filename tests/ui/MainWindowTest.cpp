@@ -2,7 +2,12 @@
 // zoom, flip slices and zoom by key, undo/redo, reorder/exclude, command line. Screenshots of each
 // step go to the build's tests/ui/screenshots/.
 #include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QMenu>
+#include <QSettings>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -36,6 +41,8 @@ class MainWindowTest : public QObject {
   void parsesCommandLine();
   void renamesRoiWithUndo();
   void opensFromCommandLineWithRois();
+  void showsUnreadableSlice();
+  void remembersRecentStacksAndGeometry();
   void cleanupTestCase();
 
  private:
@@ -280,6 +287,36 @@ void MainWindowTest::opensFromCommandLineWithRois() {
     c = img.pixelColor(onEdge + QPoint(0, dy));
   QCOMPARE(c, m_window->roiModel()->item(0).colour);
   shot(QStringLiteral("08-command-line-roi"));
+}
+
+void MainWindowTest::showsUnreadableSlice() {
+  // A file with a slide extension that is not a slide: the stack opens, the slice says why not.
+  const QString bad = m_tmp.filePath(QStringLiteral("broken.tif"));
+  QFile f(bad);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.write("not a tiff");
+  f.close();
+  QVERIFY(m_window->openPaths({bad}));
+  QCOMPARE(m_window->stack()->size(), size_t(1));
+  QTRY_VERIFY(m_window->statusBar()->currentMessage().contains(QStringLiteral("broken.tif")));
+  QVERIFY(!m_view->slide());
+  shot(QStringLiteral("09-unreadable-slice"));
+  QVERIFY(m_window->openPaths({m_stackDir}));
+  waitForTiles();
+}
+
+void MainWindowTest::remembersRecentStacksAndGeometry() {
+  const QStringList recent = QSettings().value(QStringLiteral("recentStacks")).toStringList();
+  QVERIFY(!recent.isEmpty());
+  QCOMPARE(recent.front(), QFileInfo(m_stackDir).absoluteFilePath());  // the latest first, no duplicates
+  QCOMPARE(recent.count(recent.front()), 1);
+  QVERIFY(!m_window->actions()->recentMenu->actions().isEmpty());
+  m_window->resize(1100, 760);
+  QTest::qWait(50);
+  m_window->close();
+  MainWindow again;
+  QCOMPARE(again.size(), QSize(1100, 760));
+  QCOMPARE(again.actions()->recentMenu->actions().size(), recent.size());
 }
 
 QTEST_MAIN(MainWindowTest)

@@ -165,6 +165,7 @@ void MainWindow::setCurrentSlice(int index) {
   m_opener->open(m_stack->slice(static_cast<size_t>(index)), [this, generation, first](SlidePtr slide, QString error) {
     if (generation != m_openGeneration) return;  // the user has moved on
     if (!error.isEmpty()) statusBar()->showMessage(error, 10000);
+    m_view->setPlaceholderText(error.isEmpty() ? QString() : tr("Cannot open this slice:\n%1").arg(error));
     m_view->setSlide(slide, !first);
     updateStatus();
   });
@@ -225,6 +226,7 @@ void MainWindow::updateReference() {
 
 void MainWindow::updateStatus() {
   const SlidePtr& slide = m_view->slide();
+  if (!slide) m_posLabel->clear();
   m_zoomLabel->setText(slide ? tr("Zoom %1 %").arg(m_view->scale() * 100.0, 0, 'f', m_view->scale() < 0.1 ? 1 : 0)
                              : QString());
   const auto mpp = slide ? slide->mppX() : std::nullopt;

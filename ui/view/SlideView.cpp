@@ -43,6 +43,11 @@ void SlideView::setSlide(SlidePtr slide, bool keepView) {
   viewModified();
 }
 
+void SlideView::setPlaceholderText(const QString& text) {
+  m_placeholder = text;
+  update();
+}
+
 void SlideView::setOverlay(ViewOverlay* overlay) {
   m_overlay = overlay;
   update();
@@ -254,7 +259,9 @@ void SlideView::paintEvent(QPaintEvent*) {
   painter.fillRect(rect(), QColor(64, 64, 68));
   if (!m_slide) {
     painter.setPen(QColor(220, 220, 220));
-    painter.drawText(rect(), Qt::AlignCenter, tr("Open a folder of slides (Ctrl+O) or drop slides here"));
+    const QString text =
+        m_placeholder.isEmpty() ? tr("Open a folder of slides (Ctrl+O) or drop slides here") : m_placeholder;
+    painter.drawText(rect().adjusted(20, 20, -20, -20), Qt::AlignCenter | Qt::TextWordWrap, text);
     return;
   }
   const QRectF slide0(0, 0, m_slide->levelSize(0).width, m_slide->levelSize(0).height);

@@ -30,6 +30,8 @@ class SlideView : public QWidget {
   void setSlide(SlidePtr slide, bool keepView = false);
   const SlidePtr& slide() const { return m_slide; }
   void setOverlay(ViewOverlay* overlay);
+  // Text shown instead of a slide (empty: the default hint to open a stack).
+  void setPlaceholderText(const QString& text);
 
   double scale() const { return m_scale; }
   QPointF center0() const { return m_center0; }
@@ -102,6 +104,7 @@ class SlideView : public QWidget {
   bool m_spaceHeld = false;
   QPointF m_lastPan;
   bool m_errorShown = false;
+  QString m_placeholder;
 };
 
 }  // namespace wsi::ui
