@@ -8,7 +8,9 @@ foreach(source ${WSI_UI_TESTS})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE wsi::ui Qt6::Test)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+  get_filename_component(WSI_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
   target_compile_definitions(${name} PRIVATE WSI_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+                                             WSI_SHARED_DATA_DIR="${WSI_SHARED_DATA}"
                                              WSI_SCREENSHOT_DIR="${WSI_UI_SCREENSHOT_DIR}")
   wsi_set_warnings(${name})
   add_test(NAME ui.${name} COMMAND ${name})

@@ -3,6 +3,7 @@
 // keeps the point under the cursor, drag pans, the GUI thread never waits for slow reads.
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QFileInfo>
 #include <QSignalSpy>
 #include <QTest>
 #include <QTimer>
@@ -76,6 +77,7 @@ class SlideViewTest : public QObject {
   void wheelZoomKeepsThePointUnderTheCursor();
   void dragPans();
   void neverWaitsForSlowReads();
+  void paintsARealSlideInItsColours();
   void viewportLatency();
 };
 
@@ -200,6 +202,32 @@ void SlideViewTest::neverWaitsForSlowReads() {
   QVERIFY2(timer.elapsed() < 250, qPrintable(QString::number(timer.elapsed())));
   QVERIFY(view.pendingTiles() > 0);
   QTRY_VERIFY_WITH_TIMEOUT(view.pendingTiles() == 0, 20000);
+}
+
+// A real H&E slide (OpenSlide): the painted view has the colours of readRegionAt over the same
+// level-0 area (a swapped R/B would turn the pink stain blue).
+void SlideViewTest::paintsARealSlideInItsColours() {
+  const std::string path = WSI_SHARED_DATA_DIR "/slides/CMU-1-Small-Region.svs";
+  if (!QFileInfo::exists(QString::fromStdString(path))) QSKIP("shared slide data not present");
+  const SlidePtr slide = openSlide(path);
+  SlideView view;
+  view.resize(800, 600);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  view.setSlide(slide);
+  QTRY_VERIFY_WITH_TIMEOUT(view.pendingTiles() == 0, 20000);
+  const QImage img = view.grab().toImage().convertToFormat(QImage::Format_RGB888);
+  img.save(QStringLiteral(WSI_SCREENSHOT_DIR "/slideview-real-slide.png"));
+  const QRect w(300, 200, 200, 200);
+  const QPointF a = view.widgetToLevel0(w.topLeft()), b = view.widgetToLevel0(w.bottomRight() + QPoint(1, 1));
+  const cv::Rect rect0(int(a.x()), int(a.y()), int(b.x() - a.x()), int(b.y() - a.y()));
+  const cv::Scalar want = cv::mean(slide->readRegionAt(1.0 / view.scale(), rect0));
+  const cv::Mat painted(img.height(), img.width(), CV_8UC3, const_cast<uchar*>(img.constBits()),
+                        size_t(img.bytesPerLine()));
+  const cv::Scalar got = cv::mean(painted(cv::Rect(w.x(), w.y(), w.width(), w.height())));
+  for (int c = 0; c < 3; ++c)
+    QVERIFY2(std::abs(got[c] - want[c]) < 6,
+             qPrintable(QStringLiteral("channel %1: %2 vs %3").arg(c).arg(got[c]).arg(want[c])));
 }
 
 // Not a test: the pan/zoom-request → complete-viewport latency on a real slide, when
