@@ -5,12 +5,14 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QMenu>
+#include <QMimeData>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <QUrl>
 #include <cmath>
 
 #include "core/common/Progress.h"
@@ -41,6 +43,7 @@ class MainWindowTest : public QObject {
   void parsesCommandLine();
   void renamesRoiWithUndo();
   void opensFromCommandLineWithRois();
+  void opensDroppedFolder();
   void showsUnreadableSlice();
   void remembersRecentStacksAndGeometry();
   void cleanupTestCase();
@@ -287,6 +290,23 @@ void MainWindowTest::opensFromCommandLineWithRois() {
     c = img.pixelColor(onEdge + QPoint(0, dy));
   QCOMPARE(c, m_window->roiModel()->item(0).colour);
   shot(QStringLiteral("08-command-line-roi"));
+}
+
+void MainWindowTest::opensDroppedFolder() {
+  auto* mime = new QMimeData;
+  mime->setUrls({QUrl::fromLocalFile(m_stackDir)});
+  const QPoint pos = m_window->rect().center();
+  QDragEnterEvent enter(pos, Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(m_window.get(), &enter);
+  QVERIFY(enter.isAccepted());
+  QDropEvent drop(QPointF(pos), Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+  const auto before = m_window->stack();
+  QApplication::sendEvent(m_window.get(), &drop);
+  QVERIFY(m_window->stack() != before);  // a new stack object
+  QCOMPARE(m_window->stack()->size(), size_t(4));
+  QCOMPARE(m_window->rois().size(), size_t(0));  // a new stack starts without ROIs
+  waitForTiles();
+  delete mime;
 }
 
 void MainWindowTest::showsUnreadableSlice() {

@@ -227,6 +227,7 @@ void MainWindow::updateReference() {
 void MainWindow::updateStatus() {
   const SlidePtr& slide = m_view->slide();
   if (!slide) m_posLabel->clear();
+  m_roiTool->setOnReference(m_current < 0 || m_current == referenceSlice());
   m_zoomLabel->setText(slide ? tr("Zoom %1 %").arg(m_view->scale() * 100.0, 0, 'f', m_view->scale() < 0.1 ? 1 : 0)
                              : QString());
   const auto mpp = slide ? slide->mppX() : std::nullopt;

@@ -53,6 +53,11 @@ void RoiTool::setActive(bool active) {
   Q_EMIT activeChanged(active);
 }
 
+void RoiTool::setOnReference(bool onReference) {
+  m_onReference = onReference;
+  m_view->update();
+}
+
 int RoiTool::handleAt(QPointF w, const QRectF& box) const {
   for (int h = 0; h < 8; ++h) {
     const QPointF d = w - handlePoint(box, h);
@@ -159,7 +164,7 @@ void RoiTool::paintRoi(QPainter& p, const SlideView& view, int i) const {
   const bool editing = m_drag != Drag::None && m_dragIndex == i;
   const QRectF r = view.level0ToWidget(editing ? m_preview0 : QRectF(roi.box0));
   p.setBrush(Qt::NoBrush);
-  p.setPen(QPen(roi.colour, selected ? 3 : 2));
+  p.setPen(QPen(roi.colour, selected ? 3 : 2, m_onReference ? Qt::SolidLine : Qt::DashLine));
   p.drawRect(r);
   const QString label = roi.name + QStringLiteral("  ") + m_model->sizeText(i);
   const QFontMetrics fm = p.fontMetrics();

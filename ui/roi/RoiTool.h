@@ -18,6 +18,9 @@ class RoiTool : public QObject, public ViewOverlay {
 
   bool isActive() const { return m_active; }
   void setActive(bool active);
+  // False while another slice than the reference is shown: the boxes are then drawn dashed (they
+  // are the reference's coordinates, not registered onto this slice).
+  void setOnReference(bool onReference);
 
   void paintOverlay(QPainter& painter, const SlideView& view) override;
   bool mousePress(QMouseEvent* e, SlideView& view) override;
@@ -38,6 +41,7 @@ class RoiTool : public QObject, public ViewOverlay {
   RoiModel* m_model;
   SlideView* m_view;
   bool m_active = false;
+  bool m_onReference = true;
   Drag m_drag = Drag::None;
   int m_dragIndex = -1;
   int m_handle = -1;
