@@ -273,6 +273,13 @@ void SlideViewTest::viewportLatency() {
     qInfo("%s: n=%zu median %.1f ms, p95 %.1f ms, max %.1f ms", what, v.size(), v[v.size() / 2],
           v[std::min(v.size() - 1, size_t(std::ceil(0.95 * double(v.size()))) - 1)], v.back());
   };
+  // The paint alone, everything cached, at a zoom between two levels (tiles drawn scaled).
+  view.setView(QPointF(s.width / 2.0, s.height / 2.0), 0.7);
+  QTRY_VERIFY_WITH_TIMEOUT(view.pendingTiles() == 0, 30000);
+  QElapsedTimer paint;
+  paint.start();
+  for (int i = 0; i < 10; ++i) view.repaint();
+  qInfo("paint of a complete 1200x800 viewport at zoom 0.7: %.1f ms", paint.nsecsElapsed() / 1e7);
   report("pan", pan);
   report("jump+zoom", zoom);
 }

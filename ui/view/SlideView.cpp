@@ -3,6 +3,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QTimer>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -14,6 +15,7 @@ namespace wsi::ui {
 namespace {
 constexpr size_t kCacheBytes = 256u * 1024u * 1024u;
 constexpr double kZoomStep = 1.25;
+constexpr int kPartialRepaintMs = 30;
 }  // namespace
 
 SlideView::SlideView(QWidget* parent)
@@ -23,6 +25,10 @@ SlideView::SlideView(QWidget* parent)
   setAttribute(Qt::WA_OpaquePaintEvent);
   setMinimumSize(200, 150);
   connect(m_loader, &TileLoader::tileLoaded, this, &SlideView::onTileLoaded);
+  m_repaintTimer = new QTimer(this);
+  m_repaintTimer->setSingleShot(true);
+  m_repaintTimer->setInterval(kPartialRepaintMs);
+  connect(m_repaintTimer, &QTimer::timeout, this, qOverload<>(&QWidget::update));
   connect(m_loader, &TileLoader::tileFailed, this, [this](const TileKey&, const QString& message) {
     if (!m_errorShown) Q_EMIT tileError(message);
     m_errorShown = true;
@@ -221,7 +227,13 @@ void SlideView::onTileLoaded(const TileKey& key, const TilePtr& tile) {
   const bool visible = key.tx >= r.tx0 && key.tx <= r.tx1 && key.ty >= r.ty0 && key.ty <= r.ty1;
   if (!visible) return;
   if (key.level == currentLevel()) m_pending = countPending();
-  update();
+  // Partial viewports repaint at most every kPartialRepaintMs; the complete one at once.
+  if (m_pending == 0) {
+    m_repaintTimer->stop();
+    update();
+  } else if (!m_repaintTimer->isActive()) {
+    m_repaintTimer->start();
+  }
   if (before > 0 && m_pending == 0 && !isVisible() && m_waitingReady) {
     m_waitingReady = false;
     ++m_readyCount;

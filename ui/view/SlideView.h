@@ -12,6 +12,8 @@
 #include "core/io/SlideSource.h"
 #include "ui/view/TileCache.h"
 
+class QTimer;
+
 namespace wsi::ui {
 
 class TileLoader;
@@ -92,6 +94,7 @@ class SlideView : public QWidget {
   SlidePtr m_slide;
   std::unique_ptr<TileCache> m_cache;
   TileLoader* m_loader = nullptr;
+  QTimer* m_repaintTimer = nullptr;
   ViewOverlay* m_overlay = nullptr;
   QPointF m_center0;
   double m_scale = 1.0;

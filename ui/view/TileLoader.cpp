@@ -75,7 +75,7 @@ void TileLoader::run() {
     } catch (const std::exception& e) {
       error = QString::fromStdString(e.what());
     } catch (...) {
-      error = QStringLiteral("unknown error");
+      error = tr("unknown error");
     }
     if (!error.isEmpty()) {
       QImage grey(std::max(1, req.rectLevel.width), std::max(1, req.rectLevel.height), QImage::Format_RGB32);
