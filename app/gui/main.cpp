@@ -2,6 +2,7 @@
 #include <QApplication>
 #include <QIcon>
 
+#include "ui/main/Language.h"
 #include "ui/main/LaunchOptions.h"
 #include "ui/main/MainWindow.h"
 #include "ui/main/RegistrationDocks.h"
@@ -12,8 +13,11 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName(QStringLiteral("wsistack"));
   QApplication::setApplicationVersion(QStringLiteral(WSI_VERSION));
 
+  wsi::ui::installTranslations(app);
+
   wsi::ui::MainWindow window;
   new wsi::ui::RegistrationDocks(window);  // owned by the window
+  wsi::ui::addLanguageMenu(window);
   QApplication::setWindowIcon(window.windowIcon());
   window.show();
   window.applyLaunchOptions(wsi::ui::parseLaunchArguments(QApplication::arguments().mid(1)));

@@ -50,7 +50,7 @@ bool RegistrationWorker::start(std::vector<std::string> files, std::vector<RoiSp
     } catch (const std::exception& e) {
       outcome->error = QString::fromStdString(e.what());
     } catch (...) {
-      outcome->error = QStringLiteral("unknown error");
+      outcome->error = tr("unknown error");
     }
     QMetaObject::invokeMethod(this, [this, outcome] { deliver(outcome); }, Qt::QueuedConnection);
   };
