@@ -76,6 +76,27 @@ def rss_mb(path):
     return float("nan")
 
 
+def cpu_seconds(path):
+    """User + system CPU seconds from a /usr/bin/time -v report (robust to other load on the machine)."""
+    total = 0.0
+    try:
+        with open(path) as f:
+            for line in f:
+                if "User time (seconds)" in line or "System time (seconds)" in line:
+                    total += float(line.split(":")[1])
+    except FileNotFoundError:
+        return float("nan")
+    return total
+
+
+def elastix_cpu(work):
+    total = 0.0
+    for root, _, files in os.walk(work):
+        if "run.log" in files and os.path.basename(root) != "low":
+            total += cpu_seconds(os.path.join(root, "run.log"))
+    return total
+
+
 def collect_times(results, seeds):
     t = {k: [] for k in ("prepare", "whole", "regional", "regional_per_roi", "fine", "ours_pwr", "ours_wall",
                          "ours_whole_wall", "ours_fine_wall", "elx1", "elx2_round2", "elx2_total")}
@@ -104,6 +125,11 @@ def collect_times(results, seeds):
             t["elx2_total"].append(e["round1"][i] + r2)
         for r in RUNS[:3]:
             rss[r].append(rss_mb(os.path.join(d, r + ".time.txt")))
+        npairs = len(e["round1"])
+        t.setdefault("cpu_ours_regional", []).append(cpu_seconds(os.path.join(d, "ours-regional.time.txt")) / npairs)
+        t.setdefault("cpu_ours_whole", []).append(cpu_seconds(os.path.join(d, "ours-whole.time.txt")) / npairs)
+        work = os.path.join(os.path.dirname(os.path.abspath(results)), "elastix-work", "seed%s" % s)
+        t.setdefault("cpu_elastix_2", []).append(elastix_cpu(work) / npairs)
         rss["elastix (per process)"].append(e["rss_kb"] / 1024.0)
     return t, rss
 
@@ -170,6 +196,10 @@ def main():
               ("elastix round 1 (whole tissue)", "elx1"), ("elastix round 2 (all ROIs)", "elx2_round2"),
               ("**elastix 2 rounds total**", "elx2_total")]
     md += ["| %s | %.3f |" % (l, med[k]) for l, k in labels]
+    md += ["", "CPU seconds (user + system) per pair, median over seeds — robust to other load on the machine: "
+           "ours whole-only %.2f, ours +regional %.2f, elastix 2 rounds %.2f (ratio %.1f×)." %
+           (med["cpu_ours_whole"], med["cpu_ours_regional"], med["cpu_elastix_2"],
+            med["cpu_elastix_2"] / med["cpu_ours_regional"])]
     md += ["", "Speed ratio elastix-2 / ours +regional (wall per pair): **%.1f×**" % (med["elx2_total"] / med["ours_wall"]),
            "", "Per-ROI stage times are wall times of ROIs registered concurrently on the 2 cores, so their sum"
            " exceeds the pair's wall time. Elastix runs one process at a time with -threads 2; its time excludes"
