@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QFile>
+#include <QLocale>
 #include <QMenu>
 #include <QRegularExpression>
 #include <QSet>
@@ -12,6 +13,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QTranslator>
 #include <QXmlStreamReader>
 
@@ -215,6 +217,17 @@ void TranslationTest::storedLanguageIsInstalled() {
   QCOMPARE(installTranslations(app), QStringLiteral("en"));
   QCOMPARE(QCoreApplication::translate("wsi::ui::MainActions", "&Quit"), QStringLiteral("&Quit"));
 
+  // "system" follows the process locale (run with LC_ALL=de_DE.UTF-8 to see German chosen).
+  setLanguageSetting(QStringLiteral("system"));
+  const QLocale locale = QLocale::system();
+  const bool chinese = locale.language() == QLocale::Chinese && locale.territory() == QLocale::China;
+  const QString expected = locale.language() == QLocale::German ? QStringLiteral("de")
+                           : chinese                            ? QStringLiteral("zh_CN")
+                                                                : QStringLiteral("en");
+  removeTranslators();
+  QCOMPARE(installTranslations(app), expected);
+  removeTranslators();
+
   setLanguageSetting(QStringLiteral("klingon"));  // an unknown stored value means "system"
   QCOMPARE(languageSetting(), QStringLiteral("system"));
   setLanguageSetting(QStringLiteral("system"));
@@ -237,6 +250,19 @@ void TranslationTest::languageMenuListsLanguages() {
   QCOMPARE(codes, availableLanguages());
   QCOMPARE(texts, (QStringList{QStringLiteral("System"), QStringLiteral("English"), QStringLiteral("Deutsch"),
                                QStringLiteral("简体中文")}));
+  // Choosing Deutsch stores it and says so in a message box (closed here as soon as it shows).
+  bool told = false;
+  QTimer::singleShot(0, this, [&told] {
+    if (QWidget* box = QApplication::activeModalWidget()) {
+      told = true;
+      box->close();
+    }
+  });
+  language->actions().at(2)->trigger();
+  QVERIFY(told);
+  QCOMPARE(languageSetting(), QStringLiteral("de"));
+  QVERIFY(language->actions().at(2)->isChecked());
+  setLanguageSetting(QStringLiteral("system"));
 }
 
 void TranslationTest::screenshots() {
