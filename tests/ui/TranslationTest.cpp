@@ -25,6 +25,7 @@
 #include "ui/main/MainWindow.h"
 #include "ui/main/RegistrationDocks.h"
 #include "ui/main/ThumbnailStrip.h"
+#include "ui/register/ParamsDialog.h"
 #include "ui/view/SlideView.h"
 
 // The .ts files are read from the source tree: tests/ui/TranslationTest.cpp → translations/.
@@ -290,6 +291,13 @@ void TranslationTest::screenshots() {
     const QString menuPath = QStringLiteral(WSI_SCREENSHOT_DIR "/view_menu_") + lang + QStringLiteral(".png");
     QVERIFY2(window.actions()->viewMenu->grab().save(menuPath), qPrintable(menuPath));
     window.actions()->viewMenu->close();
+    ParamsDialog params(RegistrationParams{}, &window);
+    params.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&params));
+    QVERIFY(params.windowTitle() != QStringLiteral("Registration parameters"));
+    const QString paramsPath = QStringLiteral(WSI_SCREENSHOT_DIR "/params_dialog_") + lang + QStringLiteral(".png");
+    QVERIFY2(params.grab().save(paramsPath), qPrintable(paramsPath));
+    params.close();
     removeTranslators();
   }
 }
