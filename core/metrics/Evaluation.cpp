@@ -45,8 +45,10 @@ VariantScore score(const std::vector<SectionMask>& masks, const cv::Rect& box, i
   s.variant = nt.first;
   const size_t n = masks.size();
   std::vector<cv::Mat> warped(n);
+  // Very large boxes are scored at a downsample (at most 4096 px a side): memory stays bounded.
+  const double ds = std::max(1.0, std::max(box.width, box.height) / 4096.0);
   for (size_t i = 0; i < n; ++i)
-    if (masks[i].present) warped[i] = renderWarpedMask(masks[i].mask, masks[i].offset, nt.second[i], 1.0, box);
+    if (masks[i].present) warped[i] = renderWarpedMask(masks[i].mask, masks[i].offset, nt.second[i], ds, box);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (size_t i = 0; i + 1 < n; ++i)
     s.pairDice.push_back(warped[i].empty() || warped[i + 1].empty() ? nan : dice(warped[i], warped[i + 1]));

@@ -18,9 +18,10 @@ struct RegionalParams {
   // OpenCV's SIFT always doubles its input first (octave -1). false: SIFT sees the ROI at half
   // size, so its first octave works at the ROI's own resolution — a quarter of the cost and memory.
   bool siftUpsample = false;
-  // ROI boxes larger than this many px (per side, at every level) are matched on their central
-  // part of this size: cost and memory stay bounded whatever box the user draws.
-  int maxRoiSide = 768;
+  // ROI boxes larger than this many px per side start at a coarser base level b (the smallest with
+  // side / 2^b <= maxRoiSide) and run levels b+levels-1 … b: the whole box is always matched, cost
+  // and memory stay bounded whatever box the user draws, precision stays a fraction of the box.
+  int maxRoiSide = 1024;
   // Spatial coordinates appended to the 128-d descriptor: ROI-local (x, y) in px of the current
   // level times this weight. OpenCV descriptors have L2 norm ≈ 512 and true matches are typically
   // 100-250 apart, so a weight of 4 makes a 25 px disagreement with the incoming estimate cost about

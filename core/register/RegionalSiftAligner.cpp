@@ -8,10 +8,16 @@
 
 namespace wsi {
 
-cv::Rect2d roiAtLevel(const cv::Rect& roi0, int r, cv::Size bounds0, int maxSide) {
+int roiBaseLevel(const cv::Rect& roi0, int maxSide) {
+  int b = 0;
+  while (std::max(roi0.width, roi0.height) > std::ldexp(double(maxSide), b)) ++b;
+  return b;
+}
+
+cv::Rect2d roiAtLevel(const cv::Rect& roi0, int r, cv::Size bounds0) {
   const double s = std::ldexp(1.0, r);
   const double cx = roi0.x + roi0.width / 2.0, cy = roi0.y + roi0.height / 2.0;
-  const double w = std::min(roi0.width, maxSide) * s, h = std::min(roi0.height, maxSide) * s;
+  const double w = roi0.width * s, h = roi0.height * s;
   const double x0 = std::max(0.0, cx - w / 2), y0 = std::max(0.0, cy - h / 2);
   const double x1 = std::min<double>(bounds0.width, cx + w / 2);
   const double y1 = std::min<double>(bounds0.height, cy + h / 2);
@@ -19,6 +25,11 @@ cv::Rect2d roiAtLevel(const cv::Rect& roi0, int r, cv::Size bounds0, int maxSide
 }
 
 namespace {
+
+cv::Rect centralCrop(const cv::Rect& roi0, int maxSide) {
+  const int w = std::min(roi0.width, maxSide), h = std::min(roi0.height, maxSide);
+  return {roi0.x + (roi0.width - w) / 2, roi0.y + (roi0.height - h) / 2, w, h};
+}
 
 // F_r found in level-r ROI-local px -> level-0 reference px: shift by the ROI origin, scale by 2^r.
 Transform roiLocalToLevel0(const Transform& f, const cv::Rect2d& roi, double ds) {
@@ -35,10 +46,16 @@ RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedTo
   RegionalResult result;
   result.movingToRef = movingToRef;
   double confidence = 1.0;
-  for (int r = params.levels - 1; r >= 0; --r) {
+  // A box larger than maxRoiSide runs the paper's levels from a coarser base level b, then refines
+  // at levels b-1 … 0 on the central maxRoiSide px (which may lie inside a huge lumen: those
+  // refinement levels are kept only when they find enough matches, and never flag the pair).
+  const int base = roiBaseLevel(roi0, params.maxRoiSide);
+  for (int r = base + params.levels - 1; r >= 0; --r) {
     progress.check();
     const double ds = std::ldexp(1.0, r);
-    const cv::Rect2d roi = roiAtLevel(roi0, r, refSize0, params.maxRoiSide);
+    const bool refinement = r < base;
+    const cv::Rect2d roi = refinement ? roiAtLevel(centralCrop(roi0, params.maxRoiSide), r, refSize0)
+                                      : roiAtLevel(roi0, r - base, refSize0);
     LevelResult level;
     level.level = r;
     if (roi.width < 16 * ds || roi.height < 16 * ds) {
@@ -51,6 +68,11 @@ RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedTo
       level.level = r;
       // F* = F0 · F1 · … · Fk: each finer level's estimate is applied after the coarser ones.
       result.movingToRef = compose(roiLocalToLevel0(level.estimate, roi, ds), result.movingToRef);
+    }
+    if (refinement && level.status != StageStatus::Ok) {
+      level.status = StageStatus::Skipped;  // the estimate of the coarser levels stands
+      result.levels.push_back(level);
+      continue;
     }
     if (level.status != StageStatus::Ok) result.status = StageStatus::Fallback;
     confidence = std::min(confidence, level.status == StageStatus::Ok ? std::max(level.agreement, 0.05) : 0.0);

@@ -43,9 +43,10 @@ struct RegionalResult {
 };
 
 // ROI^r for level r: centre of `roi0` and the same pixel size at level r (so 2^r × the level-0
-// size in level-0 px), at most `maxSide` px per side, clipped to `bounds0` (the reference slice's
-// level-0 extent).
-cv::Rect2d roiAtLevel(const cv::Rect& roi0, int r, cv::Size bounds0, int maxSide = 1 << 30);
+// size in level-0 px), clipped to `bounds0` (the reference slice's level-0 extent).
+cv::Rect2d roiAtLevel(const cv::Rect& roi0, int r, cv::Size bounds0);
+// The finest level used for `roi0`: the smallest b with max(side) / 2^b <= maxSide.
+int roiBaseLevel(const cv::Rect& roi0, int maxSide);
 
 // All levels for one pair. `fixedToRef` places the fixed slice (already registered) in the
 // reference frame; `movingToRef` is the incoming estimate for the moving slice (whole-tissue).

@@ -110,6 +110,8 @@ TEST(Regional, RoiAtLevelKeepsPixelSizeAndClips) {
   EXPECT_DOUBLE_EQ(r3.x, 300);
   EXPECT_DOUBLE_EQ(r3.x + r3.width, 1500);
   EXPECT_DOUBLE_EQ(r3.y, 650);
+  EXPECT_EQ(roiBaseLevel(roi0, 1024), 0);
+  EXPECT_EQ(roiBaseLevel(cv::Rect(0, 0, 3000, 900), 1024), 2);  // 3000 / 4 <= 1024 < 3000 / 2
 }
 
 TEST(Regional, ParamsJsonRoundTripAndValidation) {
