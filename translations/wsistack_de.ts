@@ -200,8 +200,8 @@
     </message>
     <message>
         <location line="+3"/>
-        <source>ROIs &amp; results</source>
-        <translation>ROIs und Ergebnisse</translation>
+        <source>ROIs</source>
+        <translation>ROIs</translation>
     </message>
     <message>
         <location line="+50"/>

@@ -200,8 +200,8 @@
     </message>
     <message>
         <location line="+3"/>
-        <source>ROIs &amp; results</source>
-        <translation>ROI 与结果</translation>
+        <source>ROIs</source>
+        <translation>ROI</translation>
     </message>
     <message>
         <location line="+50"/>

@@ -195,9 +195,6 @@ void TranslationTest::launchErrorsAreTranslated() {
   QVERIFY(translator->load(QStringLiteral(":/i18n/wsistack_de.qm")));
   QCoreApplication::installTranslator(translator);
   const LaunchOptions options = parseLaunchArguments({QStringLiteral("--bogus")});
-  // LaunchOptions.cpp translates in the context "wsi::ui::LaunchOptions" through a free tr()
-  // that lupdate files under "wsi::ui"; the German text is in the .ts but never found.
-  QEXPECT_FAIL("", "LaunchOptions' tr() context differs from the one lupdate extracts", Continue);
   QCOMPARE(options.error, QStringLiteral("unbekannte Option --bogus"));
 }
 

@@ -4,7 +4,8 @@
 
 namespace wsi::ui {
 namespace {
-QString tr(const char* s) { return QCoreApplication::translate("wsi::ui::LaunchOptions", s); }
+// The context lupdate gives a free tr() in namespace wsi::ui.
+QString tr(const char* s) { return QCoreApplication::translate("wsi::ui", s); }
 
 bool parseRoi(const QString& text, RoiItem& roi, QString& error) {
   const QStringList parts = text.split(QLatin1Char(','));

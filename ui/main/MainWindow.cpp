@@ -76,7 +76,7 @@ void MainWindow::createDocks() {
   layout->addWidget(new QLabel(tr("ROIs (level-0 px of the reference slice)"), panel));
   m_roiList = new RoiListWidget(m_rois, panel);
   layout->addWidget(m_roiList);
-  m_roiDock = new QDockWidget(tr("ROIs & results"), this);
+  m_roiDock = new QDockWidget(tr("ROIs"), this);
   m_roiDock->setObjectName(QStringLiteral("roiDock"));
   m_roiDock->setWidget(panel);
   addDockWidget(Qt::RightDockWidgetArea, m_roiDock);
@@ -98,7 +98,8 @@ void MainWindow::createStatusBar() {
 
 QDockWidget* MainWindow::addDock(QWidget* widget, const QString& title) {
   auto* dock = new QDockWidget(title, this);
-  dock->setObjectName(QStringLiteral("dock_") + title);
+  // A fixed name (not the translated title) so that the saved layout survives a language change.
+  dock->setObjectName(QStringLiteral("dock_") + QString::fromLatin1(widget->metaObject()->className()));
   dock->setWidget(widget);
   addDockWidget(Qt::RightDockWidgetArea, dock);
   tabifyDockWidget(m_roiDock, dock);
