@@ -4,7 +4,7 @@
 <context>
     <name>wsi::ui</name>
     <message>
-        <location filename="../ui/main/LaunchOptions.cpp" line="+12"/>
+        <location filename="../ui/main/LaunchOptions.cpp" line="+13"/>
         <source>--roi needs x,y,w,h[,name], got &quot;%1&quot;</source>
         <translation>--roi erwartet x,y,w,h[,Name], erhalten: „%1“</translation>
     </message>
@@ -174,12 +174,12 @@
     <name>wsi::ui::MainWindow</name>
     <message>
         <location filename="../ui/main/MainWindow.cpp" line="+37"/>
-        <location line="+113"/>
+        <location line="+114"/>
         <source>WSIStack</source>
         <translation>WSIStack</translation>
     </message>
     <message>
-        <location line="-98"/>
+        <location line="-99"/>
         <source>Cannot read tiles: %1</source>
         <translation>Kacheln können nicht gelesen werden: %1</translation>
     </message>
@@ -204,7 +204,7 @@
         <translation>ROIs</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+51"/>
         <source>Cannot open the stack</source>
         <translation>Der Stapel kann nicht geöffnet werden</translation>
     </message>
@@ -414,6 +414,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <location line="+1"/>
         <source>Min sweeps</source>
         <translation>Min. Durchläufe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Min whole tissue confidence</source>
+        <translation>Mindestkonfidenz Gesamtgewebe</translation>
     </message>
     <message>
         <location line="+1"/>

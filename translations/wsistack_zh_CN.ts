@@ -4,7 +4,7 @@
 <context>
     <name>wsi::ui</name>
     <message>
-        <location filename="../ui/main/LaunchOptions.cpp" line="+12"/>
+        <location filename="../ui/main/LaunchOptions.cpp" line="+13"/>
         <source>--roi needs x,y,w,h[,name], got &quot;%1&quot;</source>
         <translation>--roi 需要 x,y,w,h[,名称]，实际为“%1”</translation>
     </message>
@@ -174,12 +174,12 @@
     <name>wsi::ui::MainWindow</name>
     <message>
         <location filename="../ui/main/MainWindow.cpp" line="+37"/>
-        <location line="+113"/>
+        <location line="+114"/>
         <source>WSIStack</source>
         <translation>WSIStack</translation>
     </message>
     <message>
-        <location line="-98"/>
+        <location line="-99"/>
         <source>Cannot read tiles: %1</source>
         <translation>无法读取图块：%1</translation>
     </message>
@@ -204,7 +204,7 @@
         <translation>ROI</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+51"/>
         <source>Cannot open the stack</source>
         <translation>无法打开切片堆栈</translation>
     </message>
@@ -414,6 +414,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <location line="+1"/>
         <source>Min sweeps</source>
         <translation>最少扫描次数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Min whole tissue confidence</source>
+        <translation>整体组织最低置信度</translation>
     </message>
     <message>
         <location line="+1"/>

@@ -15,6 +15,7 @@ namespace wsi {
 std::vector<std::string> RegistrationParams::validate() const {
   std::vector<std::string> out;
   check::range(out, "reference", reference, 0, 1 << 20);
+  check::range(out, "minWholeTissueConfidence", minWholeTissueConfidence, 0.0, 1.0);
   check::nested(out, "wholeTissue", wholeTissue.validate());
   check::nested(out, "regional", regional.validate());
   check::nested(out, "fine", fine.validate());
@@ -93,6 +94,11 @@ class Chain {
     // A failed whole-tissue search keeps the fixed slice's placement (identity between them), flagged.
     const Transform w = pair.whole.status == StageStatus::Failed ? Transform::Identity() : pair.whole.movingToFixed;
     pair.status = pair.whole.status == StageStatus::Failed ? StageStatus::Fallback : pair.whole.status;
+    if (pair.whole.status == StageStatus::Ok && pair.whole.confidence < m_params.minWholeTissueConfidence) {
+      pair.status = StageStatus::Fallback;
+      pair.message = "low whole-tissue confidence (" + std::to_string(pair.whole.confidence) +
+                     "): no clearly best rotation; check this pair";
+    }
     m_out.wholeToRef[m] = compose(m_out.wholeToRef[f], w);
     const size_t rois = m_out.rois.size();
     pair.regional.resize(m_params.regionalEnabled ? rois : 0);

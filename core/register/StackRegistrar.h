@@ -22,13 +22,16 @@ struct RoiSpec {
 struct RegistrationParams {
   int reference = 0;            // index into the stack (active slices)
   bool regionalEnabled = true;  // false: whole-tissue only
+  // A whole-tissue result whose confidence is below this flags the pair (its estimate is kept): the
+  // rotation search found no clearly best angle, as with very different stains.
+  double minWholeTissueConfidence = 0.05;
   WholeTissueParams wholeTissue;
   RegionalParams regional;
   FineParams fine;
   std::vector<std::string> validate() const;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegistrationParams, reference, regionalEnabled, wholeTissue, regional,
-                                                fine)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegistrationParams, reference, regionalEnabled,
+                                                minWholeTissueConfidence, wholeTissue, regional, fine)
 
 // One consecutive pair: `moving` registered onto the already registered `fixed`.
 struct PairReport {

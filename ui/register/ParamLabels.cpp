@@ -38,6 +38,7 @@ const std::vector<const char*>& paramLabels() {
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Min area fraction"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Min matches"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Min sweeps"),
+      QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Min whole tissue confidence"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Mu"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Neighbours"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Phases"),
