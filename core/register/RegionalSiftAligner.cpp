@@ -47,13 +47,14 @@ RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedTo
   result.movingToRef = movingToRef;
   double confidence = 1.0;
   // A box larger than maxRoiSide runs the paper's levels from a coarser base level b, then refines
-  // at levels b-1 … 0 on the central maxRoiSide px (which may lie inside a huge lumen: those
-  // refinement levels are kept only when they find enough matches, and never flag the pair).
+  // at level 0 on the central maxRoiSide px (which may lie inside a huge lumen: that refinement is
+  // kept only when it finds enough matches, and never flags the pair).
   const int base = roiBaseLevel(roi0, params.maxRoiSide);
   for (int r = base + params.levels - 1; r >= 0; --r) {
     progress.check();
     const double ds = std::ldexp(1.0, r);
     const bool refinement = r < base;
+    if (refinement && r > 0) continue;  // one refinement at level 0 is enough after the base level
     const cv::Rect2d roi = refinement ? roiAtLevel(centralCrop(roi0, params.maxRoiSide), r, refSize0)
                                       : roiAtLevel(roi0, r - base, refSize0);
     LevelResult level;
