@@ -105,7 +105,7 @@ class Chain {
     pair.fine.resize(rois);
     // ROIs are independent: registered in parallel (OpenCV runs the stages' own loops serially then).
     std::vector<std::exception_ptr> errors(rois);
-    cv::parallel_for_(cv::Range(0, int(rois)), [&](const cv::Range& range) {
+    auto body = [&](const cv::Range& range) {
       for (int r = range.start; r < range.end; ++r) {
         try {
           registerRoi(fixed, moving, w, size_t(r), pair);
@@ -113,7 +113,10 @@ class Chain {
           errors[r] = std::current_exception();
         }
       }
-    });
+    };
+    // One ROI runs directly, so that the stages' own parallel loops (SIFT, proposals) use the cores.
+    if (rois > 1) cv::parallel_for_(cv::Range(0, int(rois)), body);
+    else body(cv::Range(0, int(rois)));
     for (const auto& e : errors)
       if (e) std::rethrow_exception(e);
     for (const auto& rr : pair.regional) pair.status = worst(pair.status, rr.status);
