@@ -41,10 +41,9 @@ double RoiCost::evaluateScaled(const Transform& t) const {
   // Outside the moving ROI is white, so it never counts as tissue.
   cv::warpAffine(m_moving, warped, toCvAffine(t), m_fixed.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
                  cv::Scalar(255));
-  const double penalty = 0;
   if (m_params.cost == "ssd") {
     cv::Mat d = warped - m_fixed;
-    return d.dot(d) / double(d.total()) + penalty;
+    return d.dot(d) / double(d.total());
   }
   const cv::Mat valid = m_fixedTissue & (warped < float(m_params.tissueThreshold));
   const int n = cv::countNonZero(valid);
@@ -56,7 +55,7 @@ double RoiCost::evaluateScaled(const Transform& t) const {
   cv::Mat zb = (warped - mb[0]) / std::max(sb[0], 1e-3);
   cv::Mat d = za - zb;
   d.setTo(0, ~valid);
-  return d.dot(d) / n + penalty;
+  return d.dot(d) / n;
 }
 
 Selection RoiCost::select(const std::vector<Transform>& proposals, Progress& progress) const {
