@@ -1,5 +1,6 @@
 # The engine: no Qt, no rendering. Sources are picked up per folder (one folder per namespace).
 file(GLOB_RECURSE WSI_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER WSI_CORE_SOURCES EXCLUDE REGEX "/core/mesh/")
 add_library(wsistack_core STATIC ${WSI_CORE_SOURCES})
 add_library(wsi::core ALIAS wsistack_core)
 target_include_directories(wsistack_core PUBLIC ${CMAKE_SOURCE_DIR})
@@ -9,3 +10,16 @@ target_link_libraries(wsistack_core
   PRIVATE PkgConfig::OPENSLIDE TIFF::TIFF)
 target_compile_definitions(wsistack_core PUBLIC WSI_VERSION="${PROJECT_VERSION}")
 wsi_set_warnings(wsistack_core)
+
+# core/mesh: masks -> volume -> surface with VTK (no rendering modules). A library of its own so
+# that only the CLI, the GUI and their tests link VTK.
+file(GLOB WSI_MESH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp)
+if(WSI_MESH_SOURCES)
+  add_library(wsistack_mesh STATIC ${WSI_MESH_SOURCES})
+  add_library(wsi::mesh ALIAS wsistack_mesh)
+  target_link_libraries(wsistack_mesh PUBLIC wsi::core
+    PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::ImagingCore
+            VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::IOGeometry VTK::IOPLY
+            VTK::IOXML)
+  wsi_set_warnings(wsistack_mesh)
+endif()
