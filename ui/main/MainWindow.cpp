@@ -47,6 +47,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createDocks();
   createStatusBar();
   connect(m_rois, &RoiModel::changed, this, &MainWindow::roisChanged);
+  // A result belongs to the stack it was computed on: a new order or selection invalidates it.
+  connect(this, &MainWindow::stackChanged, this, [this] {
+    if (m_registration) setRegistration(nullptr);
+  });
   connect(m_view, &SlideView::viewChanged, this, &MainWindow::updateStatus);
   connect(m_view, &SlideView::tileError, this, [this](const QString& message) {
     statusBar()->showMessage(tr("Cannot read tiles: %1").arg(message), 10000);
@@ -142,6 +146,18 @@ bool MainWindow::openPaths(const QStringList& paths) {
   setCurrentSlice(referenceSlice() >= 0 ? referenceSlice() : 0);
   Q_EMIT stackChanged();
   return true;
+}
+
+void MainWindow::setRegistration(std::shared_ptr<const StackRegistration> result) {
+  m_registration = std::move(result);
+  m_masks.clear();
+  Q_EMIT registrationChanged();
+  Q_EMIT lumenMasksChanged();
+}
+
+void MainWindow::setLumenMasks(std::vector<RegisteredMasks> masks) {
+  m_masks = std::move(masks);
+  Q_EMIT lumenMasksChanged();
 }
 
 void MainWindow::setRois(const std::vector<RoiItem>& rois) { m_rois->reset(rois); }

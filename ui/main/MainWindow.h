@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/io/Stack.h"
+#include "core/lumen/RegisteredMasks.h"
 #include "core/register/StackRegistrar.h"
 
 class QDockWidget;
@@ -40,6 +41,12 @@ class MainWindow : public QMainWindow {
   SlideView* slideView() const { return m_view; }
   ThumbnailStrip* thumbnailStrip() const { return m_strip; }
   MainActions* actions() const { return m_actions; }
+  // The latest registration of the open stack (null before the first one or after the stack
+  // changed) and the lumen masks per ROI that go with it (empty when none were made or imported).
+  std::shared_ptr<const StackRegistration> registration() const { return m_registration; }
+  void setRegistration(std::shared_ptr<const StackRegistration> result);
+  const std::vector<RegisteredMasks>& lumenMasks() const { return m_masks; }
+  void setLumenMasks(std::vector<RegisteredMasks> masks);
   // Adds `widget` as a dock on the right (tabbed with the ROI panel); returns the dock.
   QDockWidget* addDock(QWidget* widget, const QString& title);
 
@@ -61,6 +68,8 @@ class MainWindow : public QMainWindow {
   void stackChanged();  // opened, reordered, a slice excluded or included
   void currentSliceChanged(int index);
   void roisChanged();
+  void registrationChanged();  // a new result, or cleared
+  void lumenMasksChanged();    // made, imported or edited
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -78,6 +87,8 @@ class MainWindow : public QMainWindow {
   void restoreSettings();
 
   std::shared_ptr<const Stack> m_stack;
+  std::shared_ptr<const StackRegistration> m_registration;
+  std::vector<RegisteredMasks> m_masks;
   int m_current = -1;
   int m_openGeneration = 0;
   int m_referenceOpened = -1;

@@ -45,6 +45,7 @@ void RegistrationDocks::onStackChanged() {
 void RegistrationDocks::onResult(const std::shared_ptr<const StackRegistration>& result,
                                  const std::vector<std::vector<double>>& dice) {
   m_results->setResult(result, dice);
+  m_window.setRegistration(result);
   const auto stack = m_window.stack();
   if (!stack) return;
   Project project;
