@@ -17,8 +17,9 @@ file(GLOB WSI_MESH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.
 if(WSI_MESH_SOURCES)
   add_library(wsistack_mesh STATIC ${WSI_MESH_SOURCES})
   add_library(wsi::mesh ALIAS wsistack_mesh)
-  target_link_libraries(wsistack_mesh PUBLIC wsi::core
-    PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::ImagingCore
+  # vtkSmartPointer/vtkPolyData are in the API (VesselMesh.h): those two modules are PUBLIC.
+  target_link_libraries(wsistack_mesh PUBLIC wsi::core VTK::CommonCore VTK::CommonDataModel
+    PRIVATE VTK::CommonExecutionModel VTK::ImagingCore
             VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::IOGeometry VTK::IOPLY
             VTK::IOXML)
   wsi_set_warnings(wsistack_mesh)
