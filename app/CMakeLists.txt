@@ -1,6 +1,6 @@
 file(GLOB WSI_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(wsistack-cli ${WSI_CLI_SOURCES})
-target_link_libraries(wsistack-cli PRIVATE wsi::core CLI11::CLI11)
+target_link_libraries(wsistack-cli PRIVATE wsi::core wsi::mesh CLI11::CLI11)
 wsi_set_warnings(wsistack-cli)
 include(GNUInstallDirs)
 install(TARGETS wsistack-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,7 +4,7 @@ include(GoogleTest)
 # Core unit tests: one binary, sources mirror core/ (tests/core/<folder>/*Test.cpp).
 file(GLOB_RECURSE WSI_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(wsistack_core_tests ${WSI_CORE_TEST_SOURCES})
-target_link_libraries(wsistack_core_tests PRIVATE wsi::core GTest::gtest GTest::gtest_main TIFF::TIFF)
+target_link_libraries(wsistack_core_tests PRIVATE wsi::core wsi::mesh GTest::gtest GTest::gtest_main TIFF::TIFF)
 target_include_directories(wsistack_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Real slides live beside the checkout (../shared/data); tests skip with a message when absent.
 get_filename_component(WSI_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)

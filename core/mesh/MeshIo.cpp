@@ -115,6 +115,11 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw IoError(path, "no such mesh file");
   if (!std::ifstream(path, std::ios::binary)) throw IoError(path, "cannot open for reading");
+  // VTK's XML and PLY parsers print their own errors for non-files; a first look at the magic first.
+  std::string head(8, '\0');
+  std::ifstream(path, std::ios::binary).read(head.data(), 8);
+  if ((ext == ".vtp" && head.rfind("<", 0) != 0) || (ext == ".ply" && head.rfind("ply", 0) != 0))
+    throw IoError(path, "not a " + ext.substr(1) + " mesh file");
   if (ext == ".stl") return runReader<vtkSTLReader>(path);
   if (ext == ".ply") return runReader<vtkPLYReader>(path);
   if (ext == ".vtp") return runReader<vtkXMLPolyDataReader>(path);
