@@ -21,3 +21,15 @@ target_link_libraries(wsistack PRIVATE wsi::ui)
 wsi_set_warnings(wsistack)
 include(GNUInstallDirs)
 install(TARGETS wsistack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The 3D vessel view (ui/vessel3d): VTK's rendering modules in a QOpenGLWidget through our own
+# bridge (never VTK's GUISupportQt, which is Qt 5). vtk_module_autoinit registers the OpenGL2
+# object factories; without it the render window is silently black.
+list(TRANSFORM WSI_VTK_RENDER_COMPONENTS PREPEND "VTK::" OUTPUT_VARIABLE WSI_VTK_RENDER_TARGETS)
+target_link_libraries(wsistack_ui PUBLIC Qt6::OpenGL Qt6::OpenGLWidgets ${WSI_VTK_RENDER_TARGETS}
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore)
+vtk_module_autoinit(TARGETS wsistack_ui MODULES ${WSI_VTK_RENDER_TARGETS})
+if(TARGET wsi::mesh)
+  target_link_libraries(wsistack_ui PUBLIC wsi::mesh)
+  target_compile_definitions(wsistack_ui PUBLIC WSI_HAVE_MESH=1)
+endif()

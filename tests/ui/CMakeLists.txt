@@ -25,3 +25,6 @@ set_tests_properties(ui.LddNoQt5 PROPERTIES LABELS ui TIMEOUT 60)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/register/CMakeLists.txt)
   add_subdirectory(register)
 endif()
+
+# The 3D view's GL tests (ui/vessel3d) run under xvfb-run with the xcb platform.
+add_subdirectory(gl)
