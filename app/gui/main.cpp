@@ -2,6 +2,7 @@
 #include <QApplication>
 #include <QIcon>
 
+#include "ui/check/AlignmentCheckDock.h"
 #include "ui/main/Language.h"
 #include "ui/main/LaunchOptions.h"
 #include "ui/main/MainWindow.h"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
 
   wsi::ui::MainWindow window;
   new wsi::ui::RegistrationDocks(window);  // owned by the window
+  new wsi::ui::AlignmentCheckDock(window);  // owned by the window
   wsi::ui::addLanguageMenu(window);
   QApplication::setWindowIcon(window.windowIcon());
   window.show();

@@ -1,0 +1,207 @@
+// The alignment check on a generated tiny stack registered with its ground-truth transforms:
+// every section of the ROI is rendered in the reference frame (and registered neighbours are more
+// alike than unregistered ones), each mode draws something else, the checkerboard alternates its
+// sources, flags are listed, and the whole stack shows at low magnification. Screenshots of every
+// mode go to WSI_SCREENSHOT_DIR.
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QListWidget>
+#include <QPainter>
+#include <QtTest>
+
+#include "tests/ui/AlignmentCheckTestData.h"
+#include "ui/check/AlignmentCheckView.h"
+#include "ui/check/CheckCanvas.h"
+#include "ui/check/SectionRenderer.h"
+
+using namespace wsi;
+using namespace wsi::ui;
+using namespace wsi::test;
+
+class AlignmentCheckTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase();
+  void rendersEveryRegisteredSection();
+  void modesDrawDifferentImages();
+  void checkerboardAlternatesSources();
+  void listsFlaggedPairs();
+  void wholeStackAtLowMagnification();
+  void renderTimeAtLevel0();
+
+ private:
+  std::vector<QImage> renderAll(AlignmentCheckView& view);
+  std::unique_ptr<CheckData> m_data;
+};
+
+static void settle(AlignmentCheckView& view) { QTRY_VERIFY_WITH_TIMEOUT(view.settled(), 30000); }
+
+void AlignmentCheckTest::initTestCase() { m_data = makeCheckData(); }
+
+std::vector<QImage> AlignmentCheckTest::renderAll(AlignmentCheckView& view) {
+  std::vector<QImage> out;
+  for (int s = 0; s < view.sections(); ++s) {
+    view.setSection(s);
+    [&] { settle(view); }();
+    const auto img = view.renderer()->result(s).image;
+    out.push_back(img ? *img : QImage());
+  }
+  return out;
+}
+
+void AlignmentCheckTest::rendersEveryRegisteredSection() {
+  AlignmentCheckView view;
+  view.resize(900, 700);
+  view.show();
+  view.setRegistration(m_data->registered);
+  QCOMPARE(view.sections(), 4);
+  QCOMPARE(view.frame()->downsample, 1.0);  // a small ROI is read at level 0
+  const std::vector<QImage> reg = renderAll(view);
+  view.setRegistration(m_data->unregistered);
+  const std::vector<QImage> raw = renderAll(view);
+  const cv::Rect box = m_data->registered->rois[0].box0;
+  for (size_t s = 0; s < reg.size(); ++s) {
+    QCOMPARE(reg[s].size(), QSize(box.width, box.height));
+    const double tissue = nonWhiteFraction(reg[s]);
+    QVERIFY2(tissue > 0.3, qPrintable(QStringLiteral("section %1: %2 non-white").arg(s).arg(tissue)));
+  }
+  for (size_t s = 1; s < reg.size(); ++s) {
+    const double a = meanAbsDiff(reg[s], reg[s - 1]), b = meanAbsDiff(raw[s], raw[s - 1]);
+    qInfo() << "pair" << s << "mean abs difference registered" << a << "unregistered" << b;
+    QVERIFY2(a < 0.8 * b, qPrintable(QStringLiteral("pair %1: %2 vs %3").arg(s).arg(a).arg(b)));
+  }
+}
+
+void AlignmentCheckTest::modesDrawDifferentImages() {
+  AlignmentCheckView view;
+  view.resize(1000, 760);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  view.setRegistration(m_data->registered);
+  view.setSection(1);
+  settle(view);
+  const std::vector<std::pair<CheckMode, QString>> modes = {{CheckMode::SideBySide, QStringLiteral("side-by-side")},
+                                                            {CheckMode::Blend, QStringLiteral("blend")},
+                                                            {CheckMode::Checkerboard, QStringLiteral("checkerboard")},
+                                                            {CheckMode::Difference, QStringLiteral("difference")},
+                                                            {CheckMode::Flicker, QStringLiteral("flicker")}};
+  std::vector<QImage> shots;
+  for (const auto& [mode, name] : modes) {
+    view.setMode(mode);
+    if (mode == CheckMode::Blend) view.setBlend(0.5);
+    QTest::qWait(50);
+    shots.push_back(view.canvas()->grab().toImage());
+    saveScreenshot(view, QStringLiteral("alignment-check-%1.png").arg(name));
+  }
+  for (size_t i = 0; i < shots.size(); ++i)
+    for (size_t j = i + 1; j < shots.size(); ++j)
+      QVERIFY2(shots[i] != shots[j], qPrintable(modes[i].second + QStringLiteral(" == ") + modes[j].second));
+  // Flicker alternates between the two sections (~2 Hz).
+  const QImage first = view.canvas()->grab().toImage();
+  QTRY_VERIFY_WITH_TIMEOUT(view.canvas()->grab().toImage() != first, 2000);
+  // Keys switch modes while the view has the focus.
+  view.canvas()->setFocus();
+  QTest::keyClick(view.canvas(), Qt::Key_D);
+  QCOMPARE(view.mode(), CheckMode::Difference);
+  QTest::keyClick(view.canvas(), Qt::Key_BracketRight);
+  QCOMPARE(view.section(), 2);
+  QTest::keyClick(view.canvas(), Qt::Key_PageUp);
+  QCOMPARE(view.section(), 1);
+}
+
+void AlignmentCheckTest::checkerboardAlternatesSources() {
+  AlignmentCheckView view;
+  view.setRegistration(m_data->registered);
+  view.setSection(2);
+  settle(view);
+  view.setMode(CheckMode::Checkerboard);
+  view.setTileSize(16);
+  CheckContent c = view.canvas()->content();
+  QVERIFY(c.current && c.previous);
+  QImage out(c.imageSize, QImage::Format_RGB32);
+  {
+    QPainter p(&out);
+    paintComposite(p, c);
+  }
+  const int t = 16;
+  int checked = 0;
+  for (int ty = 0; ty * t < out.height(); ++ty)
+    for (int tx = 0; tx * t < out.width(); ++tx) {
+      const QImage& expected = (tx + ty) % 2 == 0 ? *c.current : *c.previous;
+      const QImage& other = (tx + ty) % 2 == 0 ? *c.previous : *c.current;
+      bool sameAsExpected = true, differsFromOther = false;
+      for (int y = ty * t; y < std::min(out.height(), (ty + 1) * t); ++y)
+        for (int x = tx * t; x < std::min(out.width(), (tx + 1) * t); ++x) {
+          sameAsExpected &= out.pixel(x, y) == expected.pixel(x, y);
+          differsFromOther |= out.pixel(x, y) != other.pixel(x, y);
+        }
+      QVERIFY2(sameAsExpected, qPrintable(QStringLiteral("tile %1,%2").arg(tx).arg(ty)));
+      checked += differsFromOther;
+    }
+  QVERIFY2(checked > 20, "the two sections hardly differ: the test says nothing");
+}
+
+void AlignmentCheckTest::listsFlaggedPairs() {
+  AlignmentCheckView view;
+  view.setRegistration(m_data->registered);
+  QStringList items;
+  for (int i = 0; i < view.flagList()->count(); ++i) items << view.flagList()->item(i)->text();
+  qInfo() << items;
+  QCOMPARE(items.size(), 2);
+  QVERIFY(items[0].contains(QStringLiteral("2–3")) && items[0].contains(QStringLiteral("low confidence")));
+  QVERIFY(items[1].contains(QStringLiteral("3–4")) && items[1].contains(QStringLiteral("few matches")));
+  view.setSection(1);
+  QVERIFY(view.pairFlagsLabel()->text().contains(QStringLiteral("no flags")));
+  view.setSection(3);
+  QVERIFY(view.pairFlagsLabel()->text().contains(QStringLiteral("few matches at level 0: 2")));
+  // Clicking a flag shows its pair.
+  view.setSection(0);
+  emit view.flagList()->itemClicked(view.flagList()->item(0));
+  QCOMPARE(view.section(), 2);
+}
+
+void AlignmentCheckTest::wholeStackAtLowMagnification() {
+  AlignmentCheckView view;
+  view.resize(900, 700);
+  view.show();
+  view.setRegistration(m_data->registered);
+  view.setRoi(-1);
+  QVERIFY(view.frame()->whole());
+  const std::vector<QImage> reg = renderAll(view);
+  view.setRegistration(m_data->unregistered);
+  view.setRoi(-1);
+  const std::vector<QImage> raw = renderAll(view);
+  for (size_t s = 0; s < reg.size(); ++s) {
+    QVERIFY(std::max(reg[s].width(), reg[s].height()) <= 1500);
+    QVERIFY(nonWhiteFraction(reg[s]) > 0.2);
+  }
+  for (size_t s = 1; s < reg.size(); ++s)
+    QVERIFY(meanAbsDiff(reg[s], reg[s - 1]) < meanAbsDiff(raw[s], raw[s - 1]));
+  view.setRegistration(m_data->registered);
+  view.setRoi(-1);
+  view.setSection(1);
+  view.setMode(CheckMode::Blend);
+  settle(view);
+  saveScreenshot(view, QStringLiteral("alignment-check-whole-stack.png"));
+}
+
+void AlignmentCheckTest::renderTimeAtLevel0() {
+  // The whole 1024² section as one ROI, read at level 0.
+  auto reg = std::make_shared<StackRegistration>(*m_data->registered);
+  reg->rois[0].box0 = cv::Rect(0, 0, 1024, 1024);
+  AlignmentCheckView view;
+  view.setRegistration(reg);
+  view.setResolution(1);
+  QElapsedTimer clock;
+  std::vector<double> ms;
+  for (int s = 0; s < view.sections(); ++s) {
+    view.setSection(s);
+    settle(view);
+    ms.push_back(view.renderer()->result(s).milliseconds);
+  }
+  qInfo() << "render ms per 1024² section at level 0 (worker time):" << ms;
+  QCOMPARE(view.renderer()->result(0).image->size(), QSize(1024, 1024));
+}
+
+QTEST_MAIN(AlignmentCheckTest)
+#include "AlignmentCheckTest.moc"
