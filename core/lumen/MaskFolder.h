@@ -1,0 +1,17 @@
+#pragma once
+// A folder of registered masks of one ROI, as `wsistack-cli lumen` writes it and `wsistack-cli
+// mesh` reads it: DIR/masks.json (ROI name, box, downsample, mpp, one entry per section) and
+// DIR/section-NN.png (CV_8U 0/255, registered ROI frame, NN 1-based; none for a section without mask).
+#include <string>
+#include <vector>
+
+#include "core/lumen/RegisteredMasks.h"
+
+namespace wsi {
+
+// `slides` (optional) are recorded next to each section. IoError naming the file on failure.
+void writeMaskFolder(const std::string& dir, const RegisteredMasks& masks, const std::vector<std::string>& slides = {});
+// IoError naming masks.json or a PNG when missing, malformed or of the wrong size.
+RegisteredMasks readMaskFolder(const std::string& dir);
+
+}  // namespace wsi

@@ -1,0 +1,92 @@
+#include "core/lumen/RoiFrame.h"
+
+#include <cmath>
+
+#include "core/common/Error.h"
+#include "core/io/SlideFactory.h"
+
+namespace wsi {
+namespace {
+
+double autoDownsample(const cv::Rect& box) {
+  double ds = 1;
+  while (std::max(box.width, box.height) / ds > kAutoMaskSide) ds *= 2;
+  return ds;
+}
+
+void completeFrame(RoiFrame& f, double downsample) {
+  if (f.roi.box0.width <= 0 || f.roi.box0.height <= 0)
+    throw UsageError("ROI " + f.roi.name, "empty box");
+  if (f.sizes0.size() != f.files.size()) {
+    f.sizes0.assign(f.files.size(), cv::Size());
+    for (size_t i = 0; i < f.files.size(); ++i) {
+      try {
+        f.sizes0[i] = openSlide(f.files[i])->levelSize(0);
+      } catch (const IoError&) {
+        if (int(i) == f.reference) throw;
+      }
+    }
+  }
+  const SlidePtr ref = openSlide(f.files.at(size_t(f.reference)));
+  if (f.sizes0[size_t(f.reference)].area() == 0) f.sizes0[size_t(f.reference)] = ref->levelSize(0);
+  f.mppX = ref->mppX().value_or(0);
+  f.mppY = ref->mppY().value_or(f.mppX);
+  const cv::Rect slide(cv::Point(0, 0), f.sizes0[size_t(f.reference)]);
+  if ((f.roi.box0 & slide) != f.roi.box0)
+    throw UsageError("ROI " + f.roi.name, "box " + std::to_string(f.roi.box0.x) + "," + std::to_string(f.roi.box0.y) +
+                                              "," + std::to_string(f.roi.box0.width) + "," +
+                                              std::to_string(f.roi.box0.height) + " is not inside the reference slide (" +
+                                              std::to_string(slide.width) + "x" + std::to_string(slide.height) + ")");
+  if (!std::isfinite(downsample)) throw UsageError("downsample", "must be a finite number");
+  f.downsample = downsample > 0 ? downsample : autoDownsample(f.roi.box0);
+}
+
+}  // namespace
+
+RoiFrame roiFrame(const LoadedTransforms& t, int roi, double downsample) {
+  if (roi < 0 || roi >= int(t.rois.size())) throw UsageError("roi", "no ROI " + std::to_string(roi));
+  RoiFrame f;
+  f.roi = t.rois[size_t(roi)];
+  f.reference = t.reference;
+  f.files = t.files;
+  f.toRef = t.finalToRef[size_t(roi)];
+  completeFrame(f, downsample);
+  return f;
+}
+
+RoiFrame roiFrame(const StackRegistration& reg, int roi, double downsample) {
+  if (roi < 0 || roi >= int(reg.rois.size())) throw UsageError("roi", "no ROI " + std::to_string(roi));
+  RoiFrame f;
+  f.roi = reg.rois[size_t(roi)];
+  f.reference = reg.reference;
+  f.files = reg.files;
+  f.toRef = reg.finalToRef[size_t(roi)];
+  f.sizes0 = reg.sizes0;
+  completeFrame(f, downsample);
+  return f;
+}
+
+int findRoi(const std::vector<RoiSpec>& rois, const std::string& nameOrIndex) {
+  for (size_t r = 0; r < rois.size(); ++r)
+    if (rois[r].name == nameOrIndex) return int(r);
+  if (!nameOrIndex.empty() && nameOrIndex.find_first_not_of("0123456789") == std::string::npos) {
+    const int k = std::stoi(nameOrIndex);
+    if (k < int(rois.size())) return k;
+  }
+  std::string names;
+  for (const auto& r : rois) names += (names.empty() ? "" : ", ") + r.name;
+  throw UsageError("--roi", "no ROI \"" + nameOrIndex + "\" (known: " + names + ")");
+}
+
+RegisteredMasks emptyMasks(const RoiFrame& frame) {
+  RegisteredMasks m;
+  m.roiName = frame.roi.name;
+  m.box0 = frame.roi.box0;
+  m.downsample = frame.downsample;
+  m.mppX = frame.mppX;
+  m.mppY = frame.mppY;
+  m.sections.assign(frame.files.size(), cv::Mat());
+  return m;
+}
+
+}  // namespace wsi
