@@ -7,6 +7,7 @@
 #include "ui/main/LaunchOptions.h"
 #include "ui/main/MainWindow.h"
 #include "ui/main/RegistrationDocks.h"
+#include "ui/project/ProjectController.h"
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
 
   wsi::ui::MainWindow window;
   new wsi::ui::RegistrationDocks(window);  // owned by the window
+  new wsi::ui::ProjectController(window);  // after the docks; owned by the window
   new wsi::ui::AlignmentCheckDock(window);  // owned by the window
   wsi::ui::addLanguageMenu(window);
   QApplication::setWindowIcon(window.windowIcon());

@@ -22,9 +22,13 @@ MainActions::MainActions(MainWindow* window) : QObject(window), m_window(window)
 
 void MainActions::createFileMenu() {
   fileMenu = m_window->menuBar()->addMenu(tr("&File"));
-  openFolder = fileMenu->addAction(tr("Open &Folder…"), m_window, &MainWindow::openFolderDialog);
+  openFolder = fileMenu->addAction(tr("Open &Folder…"), this, [this] {
+    if (mayOpen()) m_window->openFolderDialog();
+  });
   openFolder->setShortcut(QKeySequence::Open);
-  openFiles = fileMenu->addAction(tr("Open F&iles…"), m_window, &MainWindow::openFilesDialog);
+  openFiles = fileMenu->addAction(tr("Open F&iles…"), this, [this] {
+    if (mayOpen()) m_window->openFilesDialog();
+  });
   recentMenu = fileMenu->addMenu(tr("&Recent Stacks"));
   fileMenu->addSeparator();
   quit = fileMenu->addAction(tr("&Quit"), m_window, &QWidget::close);
@@ -93,7 +97,9 @@ void MainActions::setRecent(const QStringList& entries) {
     if (paths.isEmpty()) continue;
     const QString label =
         paths.size() == 1 ? paths.front() : tr("%1 files in %2").arg(paths.size()).arg(QFileInfo(paths.front()).path());
-    recentMenu->addAction(label, m_window, [this, paths] { m_window->openPaths(paths); });
+    recentMenu->addAction(label, m_window, [this, paths] {
+      if (mayOpen()) m_window->openPaths(paths);
+    });
   }
   recentMenu->setEnabled(!recentMenu->isEmpty());
 }

@@ -2,6 +2,7 @@
 // The main window's actions, menus and toolbar (File, Edit, View), with their shortcuts.
 #include <QObject>
 #include <QStringList>
+#include <functional>
 
 class QAction;
 class QMenu;
@@ -38,12 +39,16 @@ class MainActions : public QObject {
 
   // Recent entries: a folder, or files joined by '\n'.
   void setRecent(const QStringList& entries);
+  // Asked before File ▸ Open Folder / Open Files / a recent stack replaces the open one (e.g. the
+  // project's Save / Discard / Cancel); false cancels the command.
+  std::function<bool()> openGuard;
 
  private:
   void createFileMenu();
   void createEditMenu();
   void createViewMenu();
   void createToolBar();
+  bool mayOpen() const { return !openGuard || openGuard(); }
 
   MainWindow* m_window;
 };

@@ -3,6 +3,7 @@
 // list on the right, a status bar. Other panels (registration, results) add themselves as docks
 // through addDock() and read the state through stack(), currentSlice() and rois().
 #include <QMainWindow>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -63,6 +64,8 @@ class MainWindow : public QMainWindow {
   void openFilesDialog();
   void setRoiMode(bool on);
   void deleteSelectedRoi();
+  // Asked by closeEvent (e.g. the project's Save / Discard / Cancel): false keeps the window open.
+  void setCloseGuard(std::function<bool()> guard) { m_closeGuard = std::move(guard); }
 
  Q_SIGNALS:
   void stackChanged();  // opened, reordered, a slice excluded or included
@@ -104,6 +107,7 @@ class MainWindow : public QMainWindow {
   QLabel* m_zoomLabel = nullptr;
   QLabel* m_mppLabel = nullptr;
   QLabel* m_sliceLabel = nullptr;
+  std::function<bool()> m_closeGuard;
 };
 
 }  // namespace wsi::ui

@@ -1,0 +1,318 @@
+#include "ui/project/ProjectController.h"
+
+#include <QAction>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <algorithm>
+
+#include "core/common/Error.h"
+#include "core/io/Stack.h"
+#include "core/project/Project.h"
+#include "ui/main/MainActions.h"
+#include "ui/main/MainWindow.h"
+#include "ui/main/RegistrationDocks.h"
+#include "ui/project/ProjectState.h"
+#include "ui/register/RegisterPanel.h"
+#include "ui/register/RegistrationWorker.h"
+#include "ui/results/ResultsPanel.h"
+
+namespace wsi::ui {
+namespace {
+
+constexpr int kMaxRecent = 8;
+const QString kRecentKey = QStringLiteral("recentProjects");
+const QString kDirKey = QStringLiteral("project/lastDir");
+const QString kSuffix = QStringLiteral("wsiproj");
+
+bool sameRois(const std::vector<RoiItem>& a, const std::vector<RoiItem>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const RoiItem& x, const RoiItem& y) {
+    return x.name == y.name && x.box0 == y.box0 && x.colour == y.colour;
+  });
+}
+
+QStringList stackPaths(const MainWindow& window) {
+  QStringList out;
+  if (const auto stack = window.stack())
+    for (size_t i = 0; i < stack->size(); ++i) out << QString::fromStdString(stack->slice(i).path());
+  out.sort();
+  return out;
+}
+
+// "file: reason" of a core error, else its text.
+QString reasonOf(const std::exception& e) {
+  if (const auto* err = dynamic_cast<const Error*>(&e)) return QString::fromStdString(err->reason());
+  return QString::fromStdString(e.what());
+}
+
+}  // namespace
+
+ProjectController::ProjectController(MainWindow& window, RegistrationDocks* docks)
+    : QObject(&window), m_window(window), m_docks(docks ? docks : window.findChild<RegistrationDocks*>()) {
+  m_askSave = [this](const QString& name) {
+    QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
+                    tr("The project “%1” has unsaved changes.").arg(name),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, &m_window);
+    box.setInformativeText(tr("Do you want to save them?"));
+    box.setDefaultButton(QMessageBox::Save);
+    const int answer = box.exec();
+    return answer == QMessageBox::Save ? CloseAnswer::Save
+                                       : answer == QMessageBox::Discard ? CloseAnswer::Discard : CloseAnswer::Cancel;
+  };
+  m_showMessage = [this](const QString& title, const QString& text) { QMessageBox::warning(&m_window, title, text); };
+  const QString filter = tr("WSIStack projects (*.wsiproj);;JSON files (*.json);;All files (*)");
+  m_askPath = [this, filter](bool save, const QString& dir) {
+    return save ? QFileDialog::getSaveFileName(&m_window, tr("Save Project As"), dir, filter)
+                : QFileDialog::getOpenFileName(&m_window, tr("Open Project"), dir, filter);
+  };
+  createActions();
+  connectChanges();
+  m_window.setCloseGuard([this] { return maybeSave(); });
+  m_window.actions()->openGuard = [this] { return maybeSave(); };
+  m_stackPaths = stackPaths(m_window);
+  m_roiSnapshot = m_window.roiModel()->items();
+  updateTitle();
+}
+
+void ProjectController::createActions() {
+  MainActions* actions = m_window.actions();
+  QMenu* file = actions->fileMenu;
+  QAction* before = actions->quit;
+  m_open = new QAction(tr("Open &Project…"), this);
+  m_open->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  connect(m_open, &QAction::triggered, this, &ProjectController::openDialog);
+  m_recentMenu = new QMenu(tr("Recent Pro&jects"), &m_window);
+  m_save = new QAction(tr("&Save Project"), this);
+  m_save->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_S));
+  connect(m_save, &QAction::triggered, this, [this] { save(); });
+  m_saveAs = new QAction(tr("Save Project &As…"), this);
+  m_saveAs->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  connect(m_saveAs, &QAction::triggered, this, [this] { saveAs(); });
+  file->insertAction(before, m_open);
+  file->insertMenu(before, m_recentMenu);
+  file->insertSeparator(before);
+  file->insertAction(before, m_save);
+  file->insertAction(before, m_saveAs);
+  file->insertSeparator(before);
+  fillRecentMenu();
+}
+
+void ProjectController::connectChanges() {
+  connect(&m_window, &MainWindow::stackChanged, this, &ProjectController::onStackChanged);
+  connect(&m_window, &MainWindow::roisChanged, this, &ProjectController::onRoisChanged);
+  connect(&m_window, &MainWindow::registrationChanged, this, [this] {
+    if (m_window.registration() != m_diceFor) {  // the Dice belong to the previous result
+      m_dice.clear();
+      m_diceFor.reset();
+    }
+    if (!m_loading && m_window.registration()) setModified(true);
+  });
+  if (!m_docks) return;
+  RegisterPanel* panel = m_docks->registerPanel();
+  // Connected after RegistrationDocks: the window already holds `result` when this runs.
+  connect(panel, &RegisterPanel::resultReady, this,
+          [this](const std::shared_ptr<const StackRegistration>& result, const std::vector<std::vector<double>>& dice) {
+            m_dice = dice;
+            m_diceFor = result;
+          });
+  connect(panel, &RegisterPanel::paramsChanged, this, [this] {
+    if (!m_loading) setModified(true);
+  });
+}
+
+QString ProjectController::displayName() const {
+  if (!m_path.isEmpty()) return QFileInfo(m_path).completeBaseName();
+  const auto stack = m_window.stack();
+  if (!stack || stack->size() == 0) return {};
+  return tr("%1 (not saved as a project)")
+      .arg(QFileInfo(QString::fromStdString(stack->slice(0).path())).dir().dirName());
+}
+
+bool ProjectController::isModified() const { return m_window.isWindowModified(); }
+
+void ProjectController::setModified(bool modified) { m_window.setWindowModified(modified); }
+
+void ProjectController::updateTitle() {
+  const QString name = displayName();
+  m_window.setWindowTitle(name.isEmpty() ? tr("WSIStack[*]") : tr("WSIStack — %1[*]").arg(name));
+}
+
+void ProjectController::setPath(const QString& path) {
+  const bool changed = path != m_path;
+  m_path = path;
+  updateTitle();
+  if (changed) Q_EMIT projectPathChanged(m_path);
+}
+
+void ProjectController::markClean() {
+  m_stackPaths = stackPaths(m_window);
+  m_roiSnapshot = m_window.roiModel()->items();
+  setModified(false);
+}
+
+void ProjectController::onStackChanged() {
+  if (m_loading) return;
+  if (stackPaths(m_window) != m_stackPaths) {
+    // Another stack was opened: a new, unsaved project that holds nothing of the user's yet.
+    setPath({});
+    markClean();
+    updateTitle();
+    return;
+  }
+  setModified(true);  // reordered, a slice excluded or included
+  updateTitle();      // MainWindow may have set its own title
+}
+
+void ProjectController::onRoisChanged() {
+  if (m_loading) return;
+  const std::vector<RoiItem>& now = m_window.roiModel()->items();
+  if (sameRois(now, m_roiSnapshot)) return;  // e.g. the reference slice's size arrived
+  m_roiSnapshot = now;
+  setModified(true);
+}
+
+void ProjectController::message(const QString& title, const QString& text) {
+  m_lastMessage = text;
+  if (m_showMessage) m_showMessage(title, text);
+}
+
+void ProjectController::openDialog() {
+  const QString path = m_askPath ? m_askPath(false, startDir()) : QString();
+  if (!path.isEmpty()) openProject(path);
+}
+
+bool ProjectController::openProject(const QString& path) {
+  if (m_docks && m_docks->registerPanel()->worker()->isRunning()) {
+    message(tr("Open Project"), tr("A registration is running. Wait for it or cancel it before opening a project."));
+    return false;
+  }
+  Project project;
+  try {
+    project = loadProject(path.toStdString());
+  } catch (const std::exception& e) {
+    message(tr("Cannot open the project"),
+            tr("Cannot open the project %1:\n%2").arg(QDir::toNativeSeparators(path), reasonOf(e)));
+    return false;
+  }
+  const QStringList missing = missingSlides(project);
+  if (!missing.isEmpty()) {
+    message(tr("Slides not found"),
+            tr("The project %1 refers to %n slide file(s) that do not exist (moved or renamed?):\n%2\n\n"
+               "Put the slides back or correct their paths in the project file.",
+               nullptr, int(missing.size()))
+                .arg(QDir::toNativeSeparators(path), missing.join(QLatin1Char('\n'))));
+    return false;
+  }
+  if (!maybeSave()) return false;
+  return applyProject(path, project);
+}
+
+bool ProjectController::applyProject(const QString& path, const Project& project) {
+  m_loading = true;
+  if (!applyProjectStack(m_window, project)) {
+    m_loading = false;
+    return false;
+  }
+  m_window.setRois(roiItemsFromProject(project));
+  QString why;
+  const auto reg = registrationForStack(project, &why);
+  m_dice = reg ? project.result->dicePerRoi : std::vector<std::vector<double>>{};
+  m_diceFor = reg;
+  m_window.setRegistration(reg);
+  if (m_docks) {
+    m_docks->registerPanel()->setParams(project.params);
+    if (reg) m_docks->resultsPanel()->setResult(reg, m_dice);
+    else m_docks->resultsPanel()->clear();
+  }
+  m_loading = false;
+  setPath(QFileInfo(path).absoluteFilePath());
+  markClean();
+  rememberDir(path);
+  addRecent(m_path);
+  if (!why.isEmpty()) message(tr("Result not restored"), tr("The registration result was not restored: %1.").arg(why));
+  if (project.reference != m_window.referenceSlice())
+    m_window.statusBar()->showMessage(
+        tr("The project's reference is slice %1; this window uses the first included slice (%2) as the reference.")
+            .arg(project.reference + 1)
+            .arg(m_window.referenceSlice() + 1),
+        15000);
+  else
+    m_window.statusBar()->showMessage(tr("Opened the project %1").arg(QDir::toNativeSeparators(m_path)), 5000);
+  return true;
+}
+
+bool ProjectController::save() { return m_path.isEmpty() ? saveAs() : saveAs(m_path); }
+
+bool ProjectController::saveAs(const QString& given) {
+  if (!m_window.stack()) {
+    message(tr("Save Project"), tr("Open a stack first: a project records a stack of slides."));
+    return false;
+  }
+  QString path = given;
+  if (path.isEmpty()) path = m_askPath ? m_askPath(true, startDir()) : QString();
+  if (path.isEmpty()) return false;
+  if (QFileInfo(path).suffix().isEmpty()) path += QLatin1Char('.') + kSuffix;
+  path = QFileInfo(path).absoluteFilePath();
+  try {
+    const RegistrationParams params = m_docks ? m_docks->registerPanel()->params() : RegistrationParams{};
+    saveProject(path.toStdString(), projectFromWindow(m_window, params, m_dice, path));
+  } catch (const std::exception& e) {
+    message(tr("Cannot save the project"),
+            tr("Cannot save the project %1:\n%2").arg(QDir::toNativeSeparators(path), reasonOf(e)));
+    return false;
+  }
+  setPath(path);
+  markClean();
+  rememberDir(path);
+  addRecent(path);
+  m_window.statusBar()->showMessage(tr("Project saved to %1").arg(QDir::toNativeSeparators(path)), 5000);
+  return true;
+}
+
+bool ProjectController::maybeSave() {
+  if (!isModified()) return true;
+  const CloseAnswer answer = m_askSave ? m_askSave(displayName()) : CloseAnswer::Cancel;
+  switch (answer) {
+    case CloseAnswer::Save: return save();
+    case CloseAnswer::Discard: return true;
+    case CloseAnswer::Cancel: return false;
+  }
+  return false;
+}
+
+QString ProjectController::startDir() const {
+  const QString dir = QSettings().value(kDirKey).toString();
+  if (!dir.isEmpty() && QFileInfo(dir).isDir()) return dir;
+  if (const auto stack = m_window.stack(); stack && stack->size() > 0)
+    return QFileInfo(QString::fromStdString(stack->slice(0).path())).absolutePath();
+  return QDir::homePath();
+}
+
+void ProjectController::rememberDir(const QString& path) {
+  QSettings().setValue(kDirKey, QFileInfo(path).absolutePath());
+}
+
+void ProjectController::addRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value(kRecentKey).toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  settings.setValue(kRecentKey, recent);
+  fillRecentMenu();
+}
+
+void ProjectController::fillRecentMenu() {
+  m_recentMenu->clear();
+  for (const QString& path : QSettings().value(kRecentKey).toStringList()) {
+    QAction* a = m_recentMenu->addAction(QDir::toNativeSeparators(path));
+    connect(a, &QAction::triggered, this, [this, path] { openProject(path); });
+  }
+  m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
+}
+
+}  // namespace wsi::ui

@@ -1,0 +1,106 @@
+#pragma once
+// File ▸ Open Project… / Save Project / Save Project As… / Recent Projects for the main window.
+// A project (core/project/Project.h, a JSON file the CLI reads too) holds the stack order and
+// exclusions, the ROIs, the registration parameters and the last result. The window title shows
+// the project's name and `*` while it has unsaved changes (ROIs, order/exclusions, a new result,
+// parameters); closing a modified project asks Save / Discard / Cancel.
+//
+// Created in app/gui/main.cpp after RegistrationDocks (whose Register and Results panels it
+// reads and fills); owned by the window.
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/register/StackRegistrar.h"
+#include "ui/roi/RoiModel.h"
+
+class QAction;
+class QMenu;
+
+namespace wsi {
+struct Project;
+}
+
+namespace wsi::ui {
+
+class MainWindow;
+class RegistrationDocks;
+
+class ProjectController : public QObject {
+  Q_OBJECT
+ public:
+  enum class CloseAnswer { Save, Discard, Cancel };
+  // Asked when unsaved changes would be lost; `name` is the project's display name.
+  using AskSave = std::function<CloseAnswer(const QString& name)>;
+  // Shows an error or a notice (default: a message box).
+  using ShowMessage = std::function<void(const QString& title, const QString& text)>;
+  // Asks for a file name (default: a file dialog); empty = cancelled.
+  using AskPath = std::function<QString(bool save, const QString& startDir)>;
+
+  // `docks` null: looked up among the window's children.
+  explicit ProjectController(MainWindow& window, RegistrationDocks* docks = nullptr);
+
+  const QString& projectPath() const { return m_path; }  // empty: never saved
+  QString displayName() const;
+  bool isModified() const;
+
+  // Loads `path` and replaces the session (asking first when it has unsaved changes). On any
+  // error the session is left as it was and a message names the file and the field.
+  bool openProject(const QString& path);
+  bool save();                              // Save As when the project has no file yet
+  bool saveAs(const QString& path = {});    // empty: ask for a name
+  // True when the caller may go on (saved, discarded or nothing to save); false = cancelled.
+  bool maybeSave();
+
+  void setAskSave(AskSave f) { m_askSave = std::move(f); }
+  void setShowMessage(ShowMessage f) { m_showMessage = std::move(f); }
+  void setAskPath(AskPath f) { m_askPath = std::move(f); }
+  const QString& lastMessage() const { return m_lastMessage; }  // the last one shown (tests)
+
+  QAction* openAction() const { return m_open; }
+  QAction* saveAction() const { return m_save; }
+  QAction* saveAsAction() const { return m_saveAs; }
+  QMenu* recentMenu() const { return m_recentMenu; }
+
+ Q_SIGNALS:
+  void projectPathChanged(const QString& path);
+
+ private:
+  void createActions();
+  void connectChanges();
+  void openDialog();
+  void setModified(bool modified);
+  void setPath(const QString& path);
+  void updateTitle();
+  void markClean();
+  void onStackChanged();
+  void onRoisChanged();
+  void message(const QString& title, const QString& text);
+  void addRecent(const QString& path);
+  void fillRecentMenu();
+  QString startDir() const;
+  void rememberDir(const QString& path);
+  bool applyProject(const QString& path, const Project& project);
+
+  MainWindow& m_window;
+  RegistrationDocks* m_docks;
+  QString m_path;
+  QStringList m_stackPaths;               // the set of slide files of the open stack (sorted)
+  std::vector<RoiItem> m_roiSnapshot;     // the ROIs last seen (a changed() without a change is ignored)
+  std::vector<std::vector<double>> m_dice;  // Dice of the window's registration, when known
+  std::shared_ptr<const StackRegistration> m_diceFor;
+  bool m_loading = false;
+  AskSave m_askSave;
+  ShowMessage m_showMessage;
+  AskPath m_askPath;
+  QString m_lastMessage;
+  QAction* m_open = nullptr;
+  QAction* m_save = nullptr;
+  QAction* m_saveAs = nullptr;
+  QMenu* m_recentMenu = nullptr;
+};
+
+}  // namespace wsi::ui
