@@ -15,10 +15,15 @@ Transform rigidAbout(double theta, double cx, double cy, double tx, double ty) {
   return rigid(0, cx + tx, cy + ty) * rigid(theta, 0, 0) * rigid(0, -cx, -cy);
 }
 
+Transform pixelScale(double s) {
+  Transform t = Transform::Identity();
+  t(0, 0) = t(1, 1) = s;
+  t(0, 2) = t(1, 2) = 0.5 * (s - 1.0);
+  return t;
+}
+
 Transform levelToLevel0(const Transform& atLevel, double downsample) {
-  Transform s = Transform::Identity();
-  s(0, 0) = s(1, 1) = downsample;
-  return s * atLevel * s.inverse();
+  return pixelScale(downsample) * atLevel * pixelScale(1.0 / downsample);
 }
 
 Transform level0ToLevel(const Transform& atLevel0, double downsample) {

@@ -17,8 +17,13 @@ Transform rigid(double theta, double tx, double ty);
 // Rotation by theta about the point (cx, cy), then translation by (tx, ty).
 Transform rigidAbout(double theta, double cx, double cy, double tx, double ty);
 
+// Pixel centres: pixel j of an image sampled every `s` px of a finer grid (pixel 0 covering the
+// fine px [0, s)) is centred on the fine coordinate s·j + (s − 1)/2. pixelScale(s) maps coarse px
+// to fine px; pixelScale(1/s) = pixelScale(s)⁻¹ (the direction cv::resize by a factor uses).
+Transform pixelScale(double s);
+
 // A transform expressed at one level (pixel size `downsample` level-0 px) to level 0 and back:
-// T0 = S · T · S⁻¹ with S = diag(ds, ds, 1).
+// T0 = S · T · S⁻¹ with S = pixelScale(downsample).
 Transform levelToLevel0(const Transform& atLevel, double downsample);
 Transform level0ToLevel(const Transform& atLevel0, double downsample);
 

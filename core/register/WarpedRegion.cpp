@@ -12,13 +12,10 @@ cv::Size outputSize(const cv::Rect2d& r, double ds) {
   return {std::max(1, int(std::lround(r.width / ds))), std::max(1, int(std::lround(r.height / ds)))};
 }
 
-// Output pixel (u, v) -> reference level-0 point (x0 + u·ds, y0 + v·ds) -> slide level-0 point.
+// Output pixel (u, v) -> reference level-0 point (x0, y0) + pixel centre of (u, v) at `ds`
+// (Transform.h pixelScale) -> slide level-0 point.
 Transform outputToSource(const Transform& toRef, double ds, const cv::Rect2d& refRect0) {
-  Transform out = Transform::Identity();
-  out(0, 0) = out(1, 1) = ds;
-  out(0, 2) = refRect0.x;
-  out(1, 2) = refRect0.y;
-  return toRef.inverse() * out;
+  return toRef.inverse() * rigid(0, refRect0.x, refRect0.y) * pixelScale(ds);
 }
 
 // Bounding box (level-0 px of the source) of the output rectangle mapped back into the source.
@@ -41,20 +38,19 @@ cv::Mat renderWarped(const SlideSource& slide, const Transform& toRef, double do
   const cv::Size full = slide.levelSize(0);
   // Read with a margin of 2 output px for interpolation, clipped to the slide (outside is white).
   const double m = 2 * downsample;
-  const int sx0 = std::max(0, int(std::floor(b.x - m))), sy0 = std::max(0, int(std::floor(b.y - m)));
+  // The read starts on the global grid of `downsample` (multiples of it), so that neighbouring
+  // renders (bands, tiles) sample the source identically and pyramid-aligned reads stay aligned.
+  const auto snap = [downsample](double v) { return int(std::floor(std::floor(v / downsample) * downsample)); };
+  const int sx0 = std::max(0, snap(b.x - m)), sy0 = std::max(0, snap(b.y - m));
   const int sx1 = std::min(full.width, int(std::ceil(b.x + b.width + m)));
   const int sy1 = std::min(full.height, int(std::ceil(b.y + b.height + m)));
   cv::Mat out(size, CV_8UC3, cv::Scalar::all(255));
   if (sx1 <= sx0 || sy1 <= sy0) return out;
   const cv::Rect src0(sx0, sy0, sx1 - sx0, sy1 - sy0);
   const cv::Mat src = slide.readRegionAt(downsample, src0);
-  // Source image pixel (a, b) is level-0 point (sx0 + a·ds', sy0 + b·ds') with ds' = src0 / src size.
-  Transform srcPix = Transform::Identity();
-  srcPix(0, 0) = double(src.cols) / src0.width;
-  srcPix(1, 1) = double(src.rows) / src0.height;
-  srcPix(0, 2) = -sx0 * srcPix(0, 0);
-  srcPix(1, 2) = -sy0 * srcPix(1, 1);
-  const Transform outToSrcPix = srcPix * outToSrc;
+  // readRegionAt samples exactly every `downsample` level-0 px from (sx0, sy0) (its size is only
+  // rounded), so source pixel (a, b) is centred on (sx0, sy0) + pixelScale(downsample)·(a, b).
+  const Transform outToSrcPix = pixelScale(1.0 / downsample) * rigid(0, -sx0, -sy0) * outToSrc;
   cv::warpAffine(src, out, toCvAffine(outToSrcPix), size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                  cv::BORDER_CONSTANT, cv::Scalar::all(255));
   return out;

@@ -174,9 +174,8 @@ WholeTissueResult alignWholeTissue(const PreparedSlice& fixed, const PreparedSli
 
   WholeTissueResult r;
   const Transform analysis = fine.toAnalysis(best);
-  Transform toFixedPixels = Transform::Identity();  // moving analysis px at the fixed pixel size
-  toFixedPixels(0, 0) = toFixedPixels(1, 1) = fixed.downsample / moving.downsample;
-  r.movingToFixed = levelToLevel0(analysis * toFixedPixels, fixed.downsample);
+  // Moving level-0 px -> moving analysis px -> fixed analysis px -> fixed level-0 px (pixel centres).
+  r.movingToFixed = pixelScale(fixed.downsample) * analysis * pixelScale(1.0 / moving.downsample);
   r.angleDeg = rotationAngle(r.movingToFixed) / kDeg;
   r.ssd = best.cost;
   const auto scanBest =

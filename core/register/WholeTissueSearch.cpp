@@ -7,13 +7,6 @@
 
 namespace wsi {
 
-Transform pixelScale(double s) {
-  Transform t = Transform::Identity();
-  t(0, 0) = t(1, 1) = s;
-  t(0, 2) = t(1, 2) = 0.5 * (s - 1.0);
-  return t;
-}
-
 namespace {
 
 // Vertex of the parabola through (-1, a), (0, b), (1, c), clamped to [-0.5, 0.5]; `gain` receives

@@ -12,7 +12,6 @@
 namespace wsi {
 
 // Pixel-centre-exact scaling by `s` as cv::resize(fx = fy = s) does: q = s (p + 0.5) - 0.5.
-Transform pixelScale(double s);
 inline Transform translate(double tx, double ty) { return rigid(0, tx, ty); }
 
 class RotationCorrelator {

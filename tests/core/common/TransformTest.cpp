@@ -6,6 +6,8 @@
 #include "core/common/Json.h"
 #include "core/common/Transform.h"
 
+#include <opencv2/imgproc.hpp>
+
 using namespace wsi;
 
 // The composition order of the whole product, written once: F* = F0 · F1 · … · Fk applies Fk first.
@@ -19,16 +21,35 @@ TEST(Transform, CompositionAppliesRightmostFirst) {
   EXPECT_TRUE(apply(compose(turn, shift), p).isApprox(Eigen::Vector2d(0, 11)));
 }
 
-TEST(Transform, LevelScalingIsConjugationByDownsample) {
+TEST(Transform, LevelScalingIsConjugationByPixelCentres) {
   const Transform atLevel3 = rigid(0.3, 5, -2);  // in level-3 px (downsample 8)
   const Transform t0 = levelToLevel0(atLevel3, 8.0);
   EXPECT_NEAR(rotationAngle(t0), 0.3, 1e-12);  // rotation unchanged
-  EXPECT_NEAR(t0(0, 2), 40, 1e-12);            // translation scaled by 8
-  EXPECT_NEAR(t0(1, 2), -16, 1e-12);
-  // A level-3 point maps consistently: scale up, apply t0 == apply at level 3, scale up.
+  // A pure shift scales by the downsample.
+  EXPECT_TRUE(levelToLevel0(rigid(0, 5, -2), 8.0).isApprox(rigid(0, 40, -16)));
+  // Level-3 pixel j is centred on level-0 8·j + 3.5: mapping its centre up, applying t0, equals
+  // applying the level transform and mapping up.
   const Eigen::Vector2d p3(12.5, 7.25);
-  EXPECT_TRUE(apply(t0, p3 * 8.0).isApprox(apply(atLevel3, p3) * 8.0));
+  const auto up = [](const Eigen::Vector2d& p) { return Eigen::Vector2d(8 * p.x() + 3.5, 8 * p.y() + 3.5); };
+  EXPECT_LT((apply(t0, up(p3)) - up(apply(atLevel3, p3))).norm(), 1e-9);
   EXPECT_TRUE(level0ToLevel(t0, 8.0).isApprox(atLevel3));
+  EXPECT_TRUE((pixelScale(8.0) * pixelScale(1.0 / 8.0)).isApprox(Transform::Identity()));
+}
+
+// The pixel-centre convention is the one of area downsampling: a bright square whose level-0
+// centre is known is found, after an 8x area reduction, at the level-3 position that pixelScale
+// maps back onto that centre (a plain ×8 scaling would be 3.5 px off).
+TEST(Transform, PixelScaleMatchesAreaDownsampling) {
+  cv::Mat level0(512, 512, CV_32F, cv::Scalar(0));
+  level0(cv::Rect(203, 301, 16, 16)).setTo(1.0f);  // centre (210.5, 308.5)
+  cv::Mat level3;
+  cv::resize(level0, level3, cv::Size(64, 64), 0, 0, cv::INTER_AREA);
+  const cv::Moments m = cv::moments(level3);
+  const Eigen::Vector2d c3(m.m10 / m.m00, m.m01 / m.m00);
+  const Eigen::Vector2d c0 = apply(pixelScale(8.0), c3);
+  EXPECT_NEAR(c0.x(), 210.5, 0.05);
+  EXPECT_NEAR(c0.y(), 308.5, 0.05);
+  EXPECT_GT(std::abs(c3.x() * 8 - 210.5), 3.0);
 }
 
 TEST(Transform, RigidAboutKeepsCentreFixedWithoutTranslation) {
