@@ -6,15 +6,19 @@
 # `wsistack-cli evaluate` and writes build/bench/results/summary.md (+ summary.csv, summary.json).
 # Restartable: every finished step (stack, run, evaluation) is kept and skipped on the next call;
 # delete a result folder to redo it. See docs/benchmark.md.
-# Environment: BUILD_DIR (default build/bench), SEEDS (default "1 2 3"), JOBS (default 2).
+# Environment: BUILD_DIR (default build/bench), SEEDS (default "1 2 3"), JOBS (default 2),
+# MAX_ROTATION_DEG (default 180 = the full circle; e.g. 15 for the small-rotation variant in which
+# elastix's centre-of-gravity initialisation is in its comfort zone — results go to results-rot15/).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 build=${BUILD_DIR:-$here/build/bench}
 seeds=${SEEDS:-1 2 3}
 jobs=${JOBS:-2}
-data=$build/data
-res=$build/results
+rot=${MAX_ROTATION_DEG:-180}
+suffix=$([[ "$rot" == 180 ]] && echo "" || echo "-rot$rot")
+data=$build/data$suffix
+res=$build/results$suffix
 
 WSI_SETUP_BENCH=1 bash scripts/setup.sh
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWSI_BUILD_GUI=OFF -DWSI_WERROR=ON >/dev/null
@@ -43,7 +47,9 @@ for seed in $seeds; do
   mkdir -p "$out" "$data"
   if [[ ! -f "$stack/ground_truth.json" ]]; then
     log "seed $seed: generating $stack"
-    run_timed "$data/seed$seed.synth" "$cli" synth --preset bench --seed "$seed" --out "$stack" --force
+    echo "{\"maxRotationDeg\": $rot}" >"$data/synth-params.json"
+    run_timed "$data/seed$seed.synth" "$cli" synth --preset bench --seed "$seed" --out "$stack" --force \
+      --params "$data/synth-params.json"
   fi
   declare -A flags=([ours-whole]="--whole-only" [ours-regional]="" [ours-fine]="--fine")
   for variant in ours-whole ours-regional ours-fine; do

@@ -41,7 +41,8 @@ void SectionModel::makeRigid(std::mt19937_64& rng) {
   const TissueOutline& o = m_block->outline();
   const double s = m_block->side(), margin = 0.015 * s + p.warpAmplitude * s / 4096;
   for (int attempt = 0; attempt < 300; ++attempt) {
-    const double theta = p.rotate ? uni(rng, 0, 2 * kPi) : 0.0;
+    const double maxRad = p.maxRotationDeg * kPi / 180;
+    const double theta = !p.rotate ? 0.0 : p.maxRotationDeg >= 180 ? uni(rng, 0, 2 * kPi) : uni(rng, -maxRad, maxRad);
     const double shrink = attempt < 200 ? 1.0 : 0.0;
     const double tx = shrink * uni(rng, -1, 1) * p.maxTranslationFraction * s;
     const double ty = shrink * uni(rng, -1, 1) * p.maxTranslationFraction * s;

@@ -26,6 +26,7 @@ std::vector<std::string> SynthParams::validate() const {
        "artefactsMin/Max: need 0 <= min <= max <= 8");
   need(debrisPerSection >= 0 && debrisPerSection <= 200, "debrisPerSection: must be in 0..200");
   need(maxTranslationFraction >= 0 && maxTranslationFraction <= 0.3, "maxTranslationFraction: must be in 0..0.3");
+  need(maxRotationDeg >= 0 && maxRotationDeg <= 180, "maxRotationDeg: must be in 0..180");
   need(warpAmplitude >= 0 && warpAmplitude <= 50, "warpAmplitude: must be in 0..50");
   need(stainVariation >= 0 && stainVariation <= 0.5, "stainVariation: must be in 0..0.5");
   return p;

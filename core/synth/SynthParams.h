@@ -29,7 +29,8 @@ struct SynthParams {
   int artefactsMax = 3;
   int debrisPerSection = 12;       // debris and stain blobs outside the tissue
   double maxTranslationFraction = 0.15;  // of the side
-  bool rotate = true;              // rotation uniform over the full circle
+  bool rotate = true;              // rotation uniform over the full circle…
+  double maxRotationDeg = 180.0;   // …or, when below 180, uniform in ±this (a small-rotation stack)
   double warpAmplitude = 3.0;      // px at level 0 per 4096 px of side
   double stainVariation = 0.15;    // relative spread of the per-section stain concentrations
   std::vector<std::string> validate() const;
@@ -38,6 +39,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SynthParams, preset, seed, secti
                                                 mpp, sectionThicknessUm, tileSize, jpegQuality, tissueFraction,
                                                 lumenRadiusMin, lumenRadiusMax, maxTiltDeg, artefactsMin,
                                                 artefactsMax, debrisPerSection, maxTranslationFraction, rotate,
+                                                maxRotationDeg,
                                                 warpAmplitude, stainVariation)
 
 // "demo" (8 x 4096², 3 vessels, seed 1), "bench" (12 x 8192²), "large" (1 x 40000²), "tiny" (4 x 1024²).
