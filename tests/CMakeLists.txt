@@ -22,6 +22,9 @@ foreach(script ${WSI_CLI_TESTS})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 900 LABELS cli)
 endforeach()
 
+# Robustness: bad-input corpus, fault injection (issue 7).
+add_subdirectory(robust)
+
 # Qt tests of the desktop application (one executable per tests/ui/*Test.cpp).
 if(WSI_BUILD_GUI)
   add_subdirectory(ui)
