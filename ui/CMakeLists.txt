@@ -29,7 +29,4 @@ list(TRANSFORM WSI_VTK_RENDER_COMPONENTS PREPEND "VTK::" OUTPUT_VARIABLE WSI_VTK
 target_link_libraries(wsistack_ui PUBLIC Qt6::OpenGL Qt6::OpenGLWidgets ${WSI_VTK_RENDER_TARGETS}
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore)
 vtk_module_autoinit(TARGETS wsistack_ui MODULES ${WSI_VTK_RENDER_TARGETS})
-if(TARGET wsi::mesh)
-  target_link_libraries(wsistack_ui PUBLIC wsi::mesh)
-  target_compile_definitions(wsistack_ui PUBLIC WSI_HAVE_MESH=1)
-endif()
+target_link_libraries(wsistack_ui PUBLIC wsi::mesh)  # the surfaces are built by core/mesh

@@ -1,0 +1,173 @@
+// The 3D vessel panel with real core/mesh surfaces: masks in -> surfaces built on a worker ->
+// shown, before/after from the registration's transforms, export round trip, the undo of a
+// registration (unregisteredMasks) moves the lumen back, and the view survives a floating dock
+// (Qt makes a new GL context).
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QMainWindow>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+#include <vtkPolyData.h>
+
+#include "core/mesh/VesselMesh.h"
+#include "ui/vessel3d/VesselDock.h"
+#include "ui/vessel3d/VesselMeshJob.h"
+#include "ui/vessel3d/VesselView.h"
+#include "ui/vessel3d/VtkOpenGLBridge.h"
+
+using namespace wsi;
+using namespace wsi::ui;
+
+namespace {
+
+constexpr int kSections = 12;
+
+// A lumen (disk, radius 30 mask px) that wanders in x through the sections; mask px = 2 level-0 px.
+RegisteredMasks wanderingLumen(const std::string& name, int wobble) {
+  RegisteredMasks m;
+  m.roiName = name;
+  m.box0 = {1000, 2000, 400, 400};
+  m.downsample = 2;
+  m.mppX = m.mppY = 0.5;
+  for (int k = 0; k < kSections; ++k) {
+    cv::Mat mask(m.maskSize(), CV_8UC1, cv::Scalar(0));
+    cv::circle(mask, {100 + (k % 2 ? wobble : -wobble), 100}, 30, cv::Scalar(255), cv::FILLED);
+    m.sections.push_back(mask);
+  }
+  return m;
+}
+
+Transform shiftX(double dx) {
+  Transform t = Transform::Identity();
+  t(0, 2) = dx;
+  return t;
+}
+
+double centroidX(const cv::Mat& mask) {
+  const cv::Moments mo = cv::moments(mask, true);
+  return mo.m10 / mo.m00;
+}
+
+void save(const QImage& image, const QString& name) {
+  QDir().mkpath(QStringLiteral(WSI_SCREENSHOT_DIR));
+  image.save(QStringLiteral(WSI_SCREENSHOT_DIR "/") + name + QStringLiteral(".png"));
+}
+
+}  // namespace
+
+class Vessel3DDockTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void unregisteredMasksUndoTheTransform() {
+    RegisteredMasks m = wanderingLumen("v", 0);
+    std::vector<Transform> toRef(kSections, Transform::Identity());
+    toRef[3] = shiftX(20);  // slice 3 -> reference moves +20 level-0 px = +10 mask px
+    const RegisteredMasks u = unregisteredMasks(m, toRef);
+    QCOMPARE(u.sections.size(), m.sections.size());
+    QVERIFY(std::abs(centroidX(u.sections[0]) - centroidX(m.sections[0])) < 0.01);
+    // U(p) = M(A p), A shifts by +10 px: the lumen appears 10 px further left before registration.
+    QVERIFY2(std::abs(centroidX(u.sections[3]) - (centroidX(m.sections[3]) - 10)) < 0.5,
+             qPrintable(QString::number(centroidX(u.sections[3]))));
+  }
+
+  void buildsShowsAndExports() {
+    auto registration = std::make_shared<StackRegistration>();
+    registration->rois = {{"vessel A", {1000, 2000, 400, 400}}};
+    registration->finalToRef.resize(1);
+    for (int k = 0; k < kSections; ++k) registration->finalToRef[0].push_back(shiftX(k % 2 ? 40 : -40));
+
+    VesselDock dock;
+    dock.resize(900, 600);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    QSignalSpy ready(&dock, &VesselDock::meshesReady);
+    dock.setInputs({wanderingLumen("vessel A", 0)}, registration, {{"vessel A", QColor(80, 160, 230)}});
+    QVERIFY(ready.wait(60000));
+    QVERIFY(dock.meshes());
+    QVERIFY2(dock.meshes()->error.empty(), dock.meshes()->error.c_str());
+    QCOMPARE(dock.meshes()->registered.size(), size_t(1));
+    QCOMPARE(dock.meshes()->unregistered.size(), size_t(1));
+    const MeshStats& s = dock.meshes()->registered[0].stats;
+    QVERIFY(s.triangles > 100);
+    // A straight cylinder: radius 30 mask px = 30 µm, 12 sections × 4 µm.
+    const double expected = M_PI * 30 * 30 * kSections * 4;
+    QVERIFY2(std::abs(s.volumeUm3 - expected) < 0.15 * expected, qPrintable(QString::number(s.volumeUm3)));
+    // Unregistered, the lumen jumps ±20 µm from section to section: the surface is wider in x.
+    double rb[6], ub[6];
+    dock.meshes()->registered[0].mesh->GetBounds(rb);
+    dock.meshes()->unregistered[0].mesh->GetBounds(ub);
+    QVERIFY2(ub[1] - ub[0] > rb[1] - rb[0] + 20, qPrintable(QString("%1 vs %2").arg(ub[1] - ub[0]).arg(rb[1] - rb[0])));
+
+    dock.view()->setBeforeAfter(true);
+    QTRY_VERIFY(dock.view()->unregisteredView()->isVisible());
+    save(dock.view()->grabImage(), QStringLiteral("vessel3d_dock_before_after"));
+    save(dock.grab().toImage(), QStringLiteral("vessel3d_dock_widget"));
+
+    const QString dir = QStringLiteral(WSI_TEST_TMP_DIR "/vessel3d_dock");
+    QDir().mkpath(dir);
+    for (const QString& ext : {QStringLiteral("stl"), QStringLiteral("vtp")}) {
+      const QStringList files = dock.exportMeshes(dir + QStringLiteral("/vessel.") + ext);
+      QCOMPARE(files.size(), 1);
+      const auto back = readMesh(files[0].toStdString());
+      QCOMPARE(back->GetNumberOfPolys(), dock.meshes()->registered[0].mesh->GetNumberOfPolys());
+    }
+  }
+
+  void thicknessRebuilds() {
+    VesselDock dock;
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    QSignalSpy ready(&dock, &VesselDock::meshesReady);
+    dock.setInputs({wanderingLumen("v", 0)}, nullptr);
+    QVERIFY(ready.wait(60000));
+    const double v4 = dock.meshes()->registered[0].stats.volumeUm3;
+    QVERIFY(dock.meshes()->unregistered.empty());  // no registration, no before/after
+    dock.setSectionThickness(8);
+    QVERIFY(ready.wait(60000));
+    const double v8 = dock.meshes()->registered[0].stats.volumeUm3;
+    QVERIFY2(std::abs(v8 / v4 - 2) < 0.1, qPrintable(QString::number(v8 / v4)));
+  }
+
+  void survivesFloatingDock() {
+    QMainWindow window;
+    auto* view = new VesselView;
+    auto* dockWidget = new QDockWidget(QStringLiteral("3D"));
+    dockWidget->setWidget(view);
+    window.addDockWidget(Qt::RightDockWidgetArea, dockWidget);
+    window.resize(900, 600);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    view->setSurfaces({{QStringLiteral("v"), QColor(230, 90, 70),
+                        buildVesselSurface(wanderingLumen("v", 0), MeshParams{}, Progress::none())}});
+    const QImage docked = view->grabImage();
+    dockWidget->setFloating(true);  // a new top-level window: Qt recreates the GL context
+    QTest::qWait(200);
+    QTRY_VERIFY(view->isVisible());
+    const QImage floating = view->grabImage();
+    save(floating, QStringLiteral("vessel3d_floating"));
+    QVERIFY(!floating.isNull());
+    // The surface colour is still there after the context change (not a black or empty frame).
+    long red = 0;
+    for (int y = 0; y < floating.height(); ++y)
+      for (int x = 0; x < floating.width(); ++x) {
+        const QRgb p = floating.pixel(x, y);
+        if (qRed(p) > 120 && qRed(p) > qBlue(p) + 40) ++red;
+      }
+    QVERIFY2(red > floating.width() * floating.height() / 50, qPrintable(QString::number(red)));
+    Q_UNUSED(docked);
+  }
+};
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(VtkOpenGLBridge::defaultFormat());
+  QApplication app(argc, argv);
+  Vessel3DDockTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "Vessel3DDockTest.moc"

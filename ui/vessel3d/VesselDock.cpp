@@ -1,0 +1,243 @@
+#include "ui/vessel3d/VesselDock.h"
+
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "core/common/Progress.h"
+#include "ui/register/QtProgressSink.h"
+#include "ui/vessel3d/VesselView.h"
+
+namespace wsi::ui {
+
+namespace {
+
+const QColor kPalette[] = {QColor(230, 90, 70), QColor(80, 160, 230), QColor(110, 200, 100), QColor(240, 190, 60),
+                           QColor(190, 110, 220), QColor(60, 200, 200)};
+
+QString safeName(const std::string& roi) {
+  QString s = QString::fromStdString(roi);
+  for (QChar& c : s)
+    if (!c.isLetterOrNumber() && c != QLatin1Char('-')) c = QLatin1Char('_');
+  return s.isEmpty() ? QStringLiteral("roi") : s;
+}
+
+}  // namespace
+
+VesselDock::VesselDock(QWidget* parent)
+    : QWidget(parent), m_view(new VesselView), m_debounce(new QTimer(this)), m_sink(new QtProgressSink(100, this)) {
+  m_debounce->setSingleShot(true);
+  m_debounce->setInterval(300);
+  connect(m_debounce, &QTimer::timeout, this, &VesselDock::startBuild);
+  connect(m_sink, &QtProgressSink::progress, this, &VesselDock::onProgress);
+  connect(&m_watcher, &QFutureWatcher<std::shared_ptr<const VesselMeshes>>::finished, this, &VesselDock::onBuilt);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  layout->addWidget(m_view, 1);
+  layout->addWidget(createControls());
+  updateState();
+}
+
+VesselDock::~VesselDock() {
+  if (m_building) {
+    m_cancel->cancel();
+    m_watcher.waitForFinished();
+  }
+}
+
+QWidget* VesselDock::createControls() {
+  auto* w = new QWidget;
+  auto* l = new QHBoxLayout(w);
+  l->setContentsMargins(0, 0, 0, 0);
+  m_thickness = new QDoubleSpinBox;
+  m_thickness->setRange(0.1, 1000);
+  m_thickness->setDecimals(1);
+  m_thickness->setValue(MeshParams{}.sectionThicknessUm);
+  m_thickness->setSuffix(tr(" µm"));
+  m_thickness->setToolTip(tr("Distance between consecutive sections"));
+  connect(m_thickness, &QDoubleSpinBox::valueChanged, this, &VesselDock::scheduleBuild);
+  m_export = new QPushButton(tr("Export mesh…"));
+  connect(m_export, &QPushButton::clicked, this, &VesselDock::exportDialog);
+  m_segment = new QPushButton(tr("Segment lumen"));
+  m_segment->setToolTip(tr("Find the lumen in every registered section (semi-automatic)"));
+  connect(m_segment, &QPushButton::clicked, this, &VesselDock::segmentRequested);
+  m_progress = new QProgressBar;
+  m_progress->setMaximumWidth(140);
+  m_status = new QLabel;
+  m_status->setWordWrap(true);
+  m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  l->addWidget(new QLabel(tr("Section thickness")));
+  l->addWidget(m_thickness);
+  l->addWidget(m_segment);
+  l->addWidget(m_export);
+  l->addWidget(m_progress);
+  l->addWidget(m_status, 1);
+  return w;
+}
+
+void VesselDock::setInputs(std::vector<RegisteredMasks> masks, std::shared_ptr<const StackRegistration> registration,
+                           std::vector<std::pair<std::string, QColor>> colours) {
+  m_masks = std::move(masks);
+  m_registration = std::move(registration);
+  m_colours = std::move(colours);
+  scheduleBuild();
+}
+
+void VesselDock::setSectionThickness(double um) { m_thickness->setValue(um); }
+double VesselDock::sectionThickness() const { return m_thickness->value(); }
+
+void VesselDock::setSegmentationAvailable(bool on) {
+  m_segmentAvailable = on;
+  updateState();
+}
+
+void VesselDock::scheduleBuild() {
+  m_debounce->start();
+  updateState();
+}
+
+void VesselDock::startBuild() {
+  if (m_building) {  // cancel the running build; onBuilt starts the new one
+    m_cancel->cancel();
+    m_pending = true;
+    return;
+  }
+  if (m_masks.empty()) {
+    m_meshes.reset();
+    m_view->setSurfaces({}, {});
+    updateState();
+    Q_EMIT meshesReady();
+    return;
+  }
+  std::vector<std::string> names;
+  std::vector<std::vector<Transform>> toRef;
+  if (m_registration) {
+    for (const auto& roi : m_registration->rois) names.push_back(roi.name);
+    toRef = m_registration->finalToRef;
+  }
+  MeshParams params;
+  params.sectionThicknessUm = m_thickness->value();
+  VesselMeshInput input = makeMeshInput(m_masks, names, toRef, params);
+  m_cancel = std::make_shared<CancelToken>();
+  m_sink->reset();
+  m_building = true;
+  m_progress->setRange(0, 0);
+  m_status->setText(tr("Building the 3D surface…"));
+  m_watcher.setFuture(QtConcurrent::run([input = std::move(input), cancel = m_cancel, sink = m_sink] {
+    Progress progress(sink, cancel.get());
+    return buildVesselMeshes(input, progress);
+  }));
+  updateState();
+}
+
+void VesselDock::onBuilt() {
+  const auto result = m_watcher.result();
+  m_building = false;
+  if (m_pending) {
+    m_pending = false;
+    startBuild();
+    return;
+  }
+  if (!result->cancelled) {
+    m_meshes = result;
+    showMeshes();
+  }
+  updateState();
+  Q_EMIT meshesReady();
+}
+
+void VesselDock::onProgress(const QString& stage, int done, int total, const QString& detail) {
+  if (!m_building) return;
+  if (stage == QLatin1String("mesh")) {
+    m_progress->setRange(0, std::max(1, total));
+    m_progress->setValue(done);
+    if (!detail.isEmpty()) m_status->setText(tr("Building the 3D surface of %1…").arg(detail));
+  }
+}
+
+QColor VesselDock::colourFor(const std::string& roi, size_t index) const {
+  for (const auto& [name, colour] : m_colours)
+    if (name == roi && colour.isValid()) return colour;
+  return kPalette[index % std::size(kPalette)];
+}
+
+void VesselDock::showMeshes() {
+  std::vector<VesselSurface> reg, unreg;
+  QStringList lines;
+  for (size_t i = 0; i < m_meshes->registered.size(); ++i) {
+    const RoiMesh& m = m_meshes->registered[i];
+    const QString name = QString::fromStdString(m.roiName);
+    reg.push_back({name, colourFor(m.roiName, i), m.mesh});
+    if (m.stats.triangles == 0)
+      lines << tr("%1: no lumen in the masks").arg(name);
+    else
+      lines << tr("%1: volume %2 µm³, length %3 µm, %4 triangles")
+                   .arg(name)
+                   .arg(m.stats.volumeUm3, 0, 'g', 4)
+                   .arg(m.stats.lengthUm, 0, 'f', 1)
+                   .arg(m.stats.triangles);
+  }
+  for (size_t i = 0; i < m_meshes->unregistered.size(); ++i) {
+    const RoiMesh& m = m_meshes->unregistered[i];
+    unreg.push_back({QString::fromStdString(m.roiName), colourFor(m.roiName, i), m.mesh});
+  }
+  if (!m_meshes->error.empty()) lines << tr("The 3D surface could not be built: %1").arg(QString::fromStdString(m_meshes->error));
+  m_view->setSurfaces(std::move(reg), std::move(unreg));
+  m_status->setText(lines.join(QLatin1Char('\n')));
+}
+
+void VesselDock::updateState() {
+  const bool hasMesh = m_meshes && !m_meshes->registered.empty();
+  m_export->setEnabled(hasMesh && !m_building);
+  m_progress->setVisible(m_building);
+  m_segment->setVisible(m_segmentAvailable);
+  m_segment->setEnabled(m_segmentAvailable && m_registration && m_masks.empty() && !m_building);
+  if (!m_building && m_masks.empty())
+    m_status->setText(m_registration ? tr("No lumen masks yet: segment or import them to see the vessel in 3D.")
+                                     : tr("Register the stack and add lumen masks to see the vessel in 3D."));
+}
+
+QStringList VesselDock::exportMeshes(const QString& path) const {
+  QStringList written;
+  if (!m_meshes) return written;
+  std::vector<const RoiMesh*> meshes;
+  for (const auto& m : m_meshes->registered)
+    if (m.mesh && m.mesh->GetNumberOfPoints() > 0) meshes.push_back(&m);
+  const QFileInfo info(path);
+  for (const RoiMesh* m : meshes) {
+    const QString file = meshes.size() == 1 ? path
+                                            : info.dir().filePath(info.completeBaseName() + QLatin1Char('_') +
+                                                                  safeName(m->roiName) + QLatin1Char('.') + info.suffix());
+    writeMesh(m->mesh, file.toStdString());
+    written << file;
+  }
+  return written;
+}
+
+void VesselDock::exportDialog() {
+  QString filter;
+  QString path = QFileDialog::getSaveFileName(
+      this, tr("Export mesh"), QString(),
+      tr("STL (*.stl);;PLY (*.ply);;VTK XML polydata (*.vtp);;Wavefront OBJ (*.obj)"), &filter);
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) {
+    const int star = filter.indexOf(QLatin1String("*."));
+    path += filter.mid(star + 1, filter.indexOf(QLatin1Char(')'), star) - star - 1);
+  }
+  try {
+    const QStringList files = exportMeshes(path);
+    m_status->setText(tr("Exported %n mesh file(s): %1", nullptr, static_cast<int>(files.size())).arg(files.join(QStringLiteral(", "))));
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Export mesh"), tr("The mesh could not be written: %1").arg(QString::fromUtf8(e.what())));
+  }
+}
+
+}  // namespace wsi::ui

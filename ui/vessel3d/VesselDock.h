@@ -1,0 +1,89 @@
+#pragma once
+// The "3D vessel" panel: the VesselView plus what feeds it. Given the lumen masks and the
+// registration, it builds the surfaces on a worker thread (debounced: edits in a row make one
+// rebuild, a newer request cancels the running one), shows progress and the mesh figures, and
+// exports the meshes. Section thickness is editable (default 4 µm). Knows nothing of MainWindow:
+// Vessel3DDocks wires it.
+#include <QColor>
+#include <QFutureWatcher>
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+#include "core/lumen/RegisteredMasks.h"
+#include "core/register/StackRegistrar.h"
+#include "ui/vessel3d/VesselMeshJob.h"
+
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTimer;
+
+namespace wsi {
+class CancelToken;
+}
+
+namespace wsi::ui {
+
+class QtProgressSink;
+class VesselView;
+
+class VesselDock : public QWidget {
+  Q_OBJECT
+ public:
+  explicit VesselDock(QWidget* parent = nullptr);
+  ~VesselDock() override;
+
+  // New masks and/or registration: rebuilds the surfaces shortly after (coalesced). `colours`
+  // maps ROI names to their colours (ROIs not listed get a palette colour).
+  void setInputs(std::vector<RegisteredMasks> masks, std::shared_ptr<const StackRegistration> registration,
+                 std::vector<std::pair<std::string, QColor>> colours = {});
+  void setSectionThickness(double um);
+  double sectionThickness() const;
+  // Whether the "Segment lumen" button is offered (the wiring class knows if segmentation exists).
+  void setSegmentationAvailable(bool on);
+
+  VesselView* view() const { return m_view; }
+  std::shared_ptr<const VesselMeshes> meshes() const { return m_meshes; }
+  bool isBuilding() const { return m_building; }
+  // Writes every registered mesh: `path` as given for one ROI, `name_<roi>.ext` for several.
+  // Returns the files written; throws IoError/UsageError from writeMesh.
+  QStringList exportMeshes(const QString& path) const;
+
+ Q_SIGNALS:
+  void meshesReady();        // a build finished (successfully or not) and the view shows it
+  void segmentRequested();   // the user asked for the semi-automatic lumen segmentation
+
+ private:
+  QWidget* createControls();
+  void scheduleBuild();
+  void startBuild();
+  void onBuilt();
+  void onProgress(const QString& stage, int done, int total, const QString& detail);
+  void showMeshes();
+  void updateState();
+  void exportDialog();
+  QColor colourFor(const std::string& roi, size_t index) const;
+
+  VesselView* m_view = nullptr;
+  QDoubleSpinBox* m_thickness = nullptr;
+  QPushButton* m_export = nullptr;
+  QPushButton* m_segment = nullptr;
+  QProgressBar* m_progress = nullptr;
+  QLabel* m_status = nullptr;
+  QTimer* m_debounce = nullptr;
+  QtProgressSink* m_sink = nullptr;
+  QFutureWatcher<std::shared_ptr<const VesselMeshes>> m_watcher;
+  std::shared_ptr<CancelToken> m_cancel;
+
+  std::vector<RegisteredMasks> m_masks;
+  std::shared_ptr<const StackRegistration> m_registration;
+  std::vector<std::pair<std::string, QColor>> m_colours;
+  std::shared_ptr<const VesselMeshes> m_meshes;
+  bool m_building = false;
+  bool m_pending = false;  // inputs changed while a build was running
+  bool m_segmentAvailable = false;
+};
+
+}  // namespace wsi::ui
