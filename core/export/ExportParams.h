@@ -1,0 +1,42 @@
+#pragma once
+// What an export writes and how: the kinds (a registered stack, transforms, masks, Dice), the image
+// format and the sampling. Plain struct with JSON round trip and validate(), like every Params.
+#include <string>
+#include <vector>
+
+#include "core/common/Json.h"
+
+namespace wsi {
+
+enum class ExportKind { RoiStack, WholeStack, Transforms, Elastix, Masks, Dice };
+// ImageJ: multi-page TIFF with ImageJ's description (Fiji opens it as a stack with the spacing);
+// OmeTiff: the OME-XML in the first page's description, one plane (IFD) per section.
+enum class StackFormat { ImageJTiff, OmeTiff };
+// Physical unit of the elastix TransformParameters files: level-0 px of each slide, µm or mm
+// (ITK reads a TIFF's resolution tags as mm).
+enum class ElastixUnit { Pixel, Micrometre, Millimetre };
+
+// "roi-stack" "whole-stack" "transforms" "elastix" "masks" "dice"; UsageError on anything else.
+ExportKind exportKindFromString(const std::string& s);
+std::string toString(ExportKind k);
+StackFormat stackFormatFromString(const std::string& s);  // "tiff" | "ome-tiff"
+std::string toString(StackFormat f);
+ElastixUnit elastixUnitFromString(const std::string& s);  // "px" | "um" | "mm"
+std::string toString(ElastixUnit u);
+
+struct ExportParams {
+  std::string kind = "roi-stack";     // see ExportKind
+  std::string format = "tiff";        // see StackFormat
+  std::string roi;                    // ROI name; empty = the first ROI (every ROI for transforms/elastix)
+  double downsample = 1;              // level-0 px per output px (1 = level 0)
+  double sectionThicknessUm = 4;      // z spacing of the stacks
+  bool deflate = false;               // Deflate-compressed pages (Fiji and Bio-Formats read them)
+  std::string elastixUnit = "px";     // see ElastixUnit
+  bool force = false;                 // write into a folder that already has files
+  double bandMegabytes = 32;          // pixels rendered at once (a page is written in row bands)
+  std::vector<std::string> validate() const;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ExportParams, kind, format, roi, downsample, sectionThicknessUm,
+                                                deflate, elastixUnit, force, bandMegabytes)
+
+}  // namespace wsi
