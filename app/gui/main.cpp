@@ -1,6 +1,7 @@
 // wsistack: the desktop application. `wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…`
 #include <QApplication>
 #include <QIcon>
+#include <QSurfaceFormat>
 
 #include "ui/check/AlignmentCheckDock.h"
 #include "ui/main/Language.h"
@@ -8,8 +9,13 @@
 #include "ui/main/MainWindow.h"
 #include "ui/main/RegistrationDocks.h"
 #include "ui/project/ProjectController.h"
+#include "ui/vessel3d/Vessel3DDocks.h"
+#include "ui/vessel3d/VtkOpenGLBridge.h"
 
 int main(int argc, char** argv) {
+  // The 3D view renders VTK in Qt's GL context: OpenGL 3.2 core, no multisampling, set before
+  // the QApplication exists.
+  QSurfaceFormat::setDefaultFormat(wsi::ui::VtkOpenGLBridge::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("WSIStack"));
   QApplication::setApplicationName(QStringLiteral("wsistack"));
@@ -19,6 +25,7 @@ int main(int argc, char** argv) {
 
   wsi::ui::MainWindow window;
   new wsi::ui::RegistrationDocks(window);  // owned by the window
+  new wsi::ui::Vessel3DDocks(window);  // owned by the window
   new wsi::ui::ProjectController(window);  // after the docks; owned by the window
   new wsi::ui::AlignmentCheckDock(window);  // owned by the window
   wsi::ui::addLanguageMenu(window);
