@@ -29,15 +29,9 @@ add_custom_target(wsistack_man ALL DEPENDS ${WSI_MAN_OUTPUTS})
 install(FILES ${WSI_MAN_OUTPUTS} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 install(FILES copyright DESTINATION ${WSI_DOC_DIR})
-foreach(doc README.md docs/user-guide.md docs/cli.md docs/file-formats.md)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/${doc})
-    install(FILES ${CMAKE_SOURCE_DIR}/${doc} DESTINATION ${WSI_DOC_DIR})
-  endif()
-endforeach()
-if(EXISTS ${CMAKE_SOURCE_DIR}/docs/images)
-  install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/images DESTINATION ${WSI_DOC_DIR}
-          FILES_MATCHING PATTERN "*.png")
-endif()
+install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/docs/user-guide.md ${CMAKE_SOURCE_DIR}/docs/cli.md
+              ${CMAKE_SOURCE_DIR}/docs/file-formats.md ${CMAKE_SOURCE_DIR}/docs/benchmark.md DESTINATION ${WSI_DOC_DIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/images DESTINATION ${WSI_DOC_DIR} FILES_MATCHING PATTERN "*.png")
 
 if(WSI_BUILD_GUI)
   include(${CMAKE_CURRENT_SOURCE_DIR}/DesktopFiles.cmake)

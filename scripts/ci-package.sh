@@ -56,7 +56,8 @@ note "built $(basename "$deb") ($(du -h "$deb" | cut -f1)), GUI $gui"
 # --- contents ---------------------------------------------------------------------------------
 contents=$(dpkg-deb -c "$deb" | awk '{print $NF}')
 expect=(./usr/bin/wsistack-cli ./usr/share/man/man1/wsistack-cli.1.gz
-  ./usr/share/doc/wsistack/copyright)
+  ./usr/share/doc/wsistack/copyright ./usr/share/doc/wsistack/user-guide.md
+  ./usr/share/doc/wsistack/file-formats.md)
 if [[ $gui == ON ]]; then
   expect+=(./usr/bin/wsistack ./usr/share/man/man1/wsistack.1.gz
     "./usr/share/applications/$app_id.desktop" "./usr/share/metainfo/$app_id.metainfo.xml"
