@@ -9,6 +9,7 @@
 #include "core/export/ExportSteps.h"
 #include "core/export/TiffStack.h"
 #include "core/io/SlideFactory.h"
+#include "core/lumen/LumenDice.h"
 #include "core/register/WarpedRegion.h"
 
 namespace wsi::exportdetail {
@@ -131,6 +132,16 @@ void writeMaskStack(Context& c, const RegisteredMasks& m) {
   }
   w.close();
   c.folder.finish(fileName);
+}
+
+// dice.csv and dice.json of core/lumen's Dice report, through the export folder (atomic, undone on cancel).
+void writeDiceCsv(Context& c, const std::vector<const RegisteredMasks*>& masks) {
+  c.progress.report("export dice", 0, 1);
+  std::vector<RoiDice> dice;
+  for (const RegisteredMasks* m : masks) dice.push_back(consecutiveDice(*m));
+  c.folder.writeText("dice.csv", diceToCsv(dice));
+  c.folder.writeText("dice.json", diceToJson(dice).dump(2) + "\n");
+  c.progress.report("export dice", 1, 1);
 }
 
 }  // namespace wsi::exportdetail

@@ -147,16 +147,16 @@ TEST_F(StackExportTest, MasksAndDiceFromRegisteredMasks) {
 
   p.kind = "dice";
   const ExportResult d = runExport(in, p, outDir("dice"), Progress::none());
-  ASSERT_EQ(d.files.size(), 1u);
+  ASSERT_EQ(d.files.size(), 2u);  // dice.csv, dice.json
   const std::string csv = [&] {
     std::ifstream s(d.files[0]);
     return std::string(std::istreambuf_iterator<char>(s), {});
   }();
   // |A|=100, |B|=140, overlap 100 -> 200/240; then 140 vs 180 -> 280/320; no mask -> empty
-  EXPECT_NE(csv.find("v1,1,2,0.833333\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("v1,2,3,0.875000\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("v1,3,4,\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("v1,mean,,0.854167\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("v1,1,1,2,0.833333\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("v1,2,2,3,0.875\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("v1,3,3,4,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("v1,mean,,,0.854167\n"), std::string::npos) << csv;
 }
 
 TEST_F(StackExportTest, TransformsJsonReloadsToTheSameMatrices) {
