@@ -145,6 +145,8 @@ if [[ $gui == ON ]]; then
   fi
   if [[ -f $metainfo ]]; then
     out=$(appstreamcli validate --no-net "$metainfo" 2>&1) || fail "appstreamcli validate: $out"
+    # The installed tree as a whole: the metainfo's launchable desktop entry and icon are found.
+    out=$(appstreamcli validate-tree --no-net "$root" 2>&1) || fail "appstreamcli validate-tree: $out"
     grep -q "<release version=\"$version\"" "$metainfo" ||
       fail "the metainfo has no release entry for version $version"
     grep -q "<launchable type=\"desktop-id\">$app_id.desktop</launchable>" "$metainfo" ||
