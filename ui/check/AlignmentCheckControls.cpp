@@ -37,6 +37,7 @@ QWidget* AlignmentCheckView::buildNavigationRow() {
   auto* h = new QHBoxLayout(row);
   h->setContentsMargins(0, 0, 0, 0);
   m_roiBox = new QComboBox(row);
+  m_roiBox->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   m_roiBox->setToolTip(tr("The registered ROI to check, or the whole stack at low magnification"));
   m_prev = button(tr("◀"), tr("Previous section (PgUp or [)"), row);
   m_next = button(tr("▶"), tr("Next section (PgDn or ])"), row);
@@ -114,8 +115,10 @@ void AlignmentCheckView::buildControls() {
   auto* split = new QSplitter(Qt::Vertical, this);
   split->addWidget(m_canvas);
   split->addWidget(m_flagList);
-  split->setStretchFactor(0, 5);
-  split->setStretchFactor(1, 1);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 0);
+  split->setSizes({600, 70});
+  m_flagList->setMinimumHeight(40);
   v->addWidget(split, 1);
   v->addWidget(m_pairFlags);
   m_status = new QLabel(this);

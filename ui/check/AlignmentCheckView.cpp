@@ -47,6 +47,7 @@ AlignmentCheckView::AlignmentCheckView(QWidget* parent)
   connect(m_contours, &ContourCache::ready, this, &AlignmentCheckView::refresh);
   connect(m_editor, &MaskEditor::sectionEdited, this, &AlignmentCheckView::refresh);
   connect(m_editor, &MaskEditor::masksReset, this, &AlignmentCheckView::refresh);
+  setMode(m_mode);
   rebuildFrame();
 }
 
@@ -63,7 +64,8 @@ void AlignmentCheckView::setRegistration(std::shared_ptr<const StackRegistration
     m_roiBox->addItem(tr("Whole stack (low magnification)"), -1);
   }
   const int rois = m_registration ? int(m_registration->rois.size()) : 0;
-  m_roi = rois == 0 ? -1 : std::clamp(m_roi, -1, rois - 1);
+  // A new registration shows the first ROI unless the whole stack was chosen.
+  m_roi = rois == 0 ? -1 : (m_wantWhole ? -1 : std::clamp(m_roi, 0, rois - 1));
   m_roiBox->setCurrentIndex(std::max(0, m_roiBox->findData(m_roi)));
   m_section = m_registration ? std::clamp(m_section, 0, std::max(0, int(m_registration->files.size()) - 1)) : 0;
   rebuildFrame();
@@ -74,6 +76,7 @@ void AlignmentCheckView::setMasks(std::vector<RegisteredMasks> masks) { m_editor
 void AlignmentCheckView::setRoi(int roi) {
   if (!m_registration) return;
   m_roi = std::clamp(roi, -1, int(m_registration->rois.size()) - 1);
+  m_wantWhole = m_roi < 0;
   m_roiBox->setCurrentIndex(std::max(0, m_roiBox->findData(m_roi)));
   rebuildFrame();
 }
@@ -168,6 +171,7 @@ void AlignmentCheckView::rebuildFrame() {
   }
   m_renderer->setFrame(m_frame);
   m_edit->setEnabled(m_frame && !m_frame->whole());
+  m_resolutionBox->setEnabled(m_frame && !m_frame->whole());  // the whole stack is always fitted
   if (!m_edit->isEnabled()) setEditing(false);
   fillFlagList();
   refresh();

@@ -88,7 +88,7 @@ class AlignmentCheckView : public QWidget {
   CheckMode m_mode = CheckMode::SideBySide;
   double m_blend = 0.5, m_resolution = 0;
   int m_tile = 64, m_radius = 12;
-  bool m_eraser = false, m_flickerCurrent = true;
+  bool m_eraser = false, m_flickerCurrent = true, m_wantWhole = false;
 
   SectionRenderer* m_renderer;
   MaskEditor* m_editor;
