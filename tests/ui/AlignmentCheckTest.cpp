@@ -13,6 +13,7 @@
 #include "ui/check/AlignmentCheckView.h"
 #include "ui/check/CheckCanvas.h"
 #include "ui/check/SectionRenderer.h"
+#include "core/register/StackRegistrar.h"
 
 using namespace wsi;
 using namespace wsi::ui;
@@ -28,6 +29,8 @@ class AlignmentCheckTest : public QObject {
   void listsFlaggedPairs();
   void wholeStackAtLowMagnification();
   void renderTimeAtLevel0();
+  void staleRequestsAreDropped();
+  void realRegistrationAligns();
 
  private:
   std::vector<QImage> renderAll(AlignmentCheckView& view);
@@ -201,6 +204,42 @@ void AlignmentCheckTest::renderTimeAtLevel0() {
   }
   qInfo() << "render ms per 1024² section at level 0 (worker time):" << ms;
   QCOMPARE(view.renderer()->result(0).image->size(), QSize(1024, 1024));
+}
+
+void AlignmentCheckTest::staleRequestsAreDropped() {
+  SectionRenderer renderer;
+  renderer.setFrame(std::make_shared<CheckFrame>(roiFrame(*m_data->registered, 0)));
+  QSignalSpy ready(&renderer, &SectionRenderer::sectionReady);
+  renderer.request({0, 1, 2, 3});  // two workers: 0 and 1 start, 2 and 3 wait
+  renderer.request({3});           // the user moved on: 2 is no longer wanted
+  QTRY_VERIFY_WITH_TIMEOUT(renderer.idle(), 30000);
+  QVERIFY(renderer.result(0).image && renderer.result(1).image && renderer.result(3).image);
+  QVERIFY(!renderer.result(2).image);
+  QCOMPARE(ready.count(), 3);
+  // A new frame drops what is cached; results of the old one that arrive later are ignored.
+  renderer.request({2});
+  renderer.setFrame(std::make_shared<CheckFrame>(wholeFrame(*m_data->registered)));
+  QTRY_VERIFY_WITH_TIMEOUT(renderer.idle(), 30000);
+  QTest::qWait(50);
+  QVERIFY(!renderer.result(2).image && !renderer.result(0).image);
+}
+
+void AlignmentCheckTest::realRegistrationAligns() {
+  // The engine's own result on the same stack (about 1-2 s per pair).
+  std::vector<std::string> files;
+  for (const auto& s : m_data->truth.sections) files.push_back(s.file);
+  const auto reg = std::make_shared<StackRegistration>(
+      registerStack(files, m_data->registered->rois, RegistrationParams{}, Progress::none()));
+  AlignmentCheckView view;
+  view.setRegistration(reg);
+  const std::vector<QImage> got = renderAll(view);
+  view.setRegistration(m_data->unregistered);
+  const std::vector<QImage> raw = renderAll(view);
+  for (size_t s = 1; s < got.size(); ++s) {
+    const double a = meanAbsDiff(got[s], got[s - 1]), b = meanAbsDiff(raw[s], raw[s - 1]);
+    qInfo() << "engine registration, pair" << s << "mean abs difference" << a << "unregistered" << b;
+    QVERIFY(a < 0.8 * b);
+  }
 }
 
 QTEST_MAIN(AlignmentCheckTest)

@@ -186,6 +186,8 @@ void AlignmentCheckView::fillContours(CheckContent& c, const RoiSpec& roi) const
   const RegisteredMasks* masks = m_editor->masksFor(roi);
   if (!masks) return;
   c.maskScale = masks->downsample / m_frame->downsample;
+  c.maskOrigin = QPointF((masks->box0.x - m_frame->rect0.x) / m_frame->downsample,
+                         (masks->box0.y - m_frame->rect0.y) / m_frame->downsample);
   const cv::Mat cur = m_editor->mask(roi, m_section), prev = m_editor->mask(roi, m_section - 1);
   if (const auto* p = m_contours->get(prev)) c.contoursPrevious = *p;
   if (!m_editor->stroking()) {  // the mask being painted changes in place: outlined at the end

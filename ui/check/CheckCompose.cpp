@@ -38,7 +38,7 @@ void drawDifference(QPainter& p, const CheckContent& c) {
 
 void drawContours(QPainter& p, const CheckContent& c, QPointF origin) {
   p.save();
-  p.translate(origin);
+  p.translate(origin + c.maskOrigin);
   p.scale(c.maskScale, c.maskScale);
   p.setRenderHint(QPainter::Antialiasing, false);
   p.setBrush(Qt::NoBrush);
@@ -55,7 +55,7 @@ void drawContours(QPainter& p, const CheckContent& c, QPointF origin) {
 void drawEditMask(QPainter& p, const CheckContent& c, QPointF origin) {
   if (c.editMask.isNull()) return;
   p.save();
-  p.translate(origin);
+  p.translate(origin + c.maskOrigin);
   p.scale(c.maskScale, c.maskScale);
   p.drawImage(QPointF(0, 0), c.editMask);
   p.restore();

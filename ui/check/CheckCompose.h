@@ -21,6 +21,7 @@ struct CheckContent {
   bool flickerCurrent = true;  // Flicker mode: which one is shown now
   QVector<QPolygonF> contoursPrevious, contoursCurrent;  // in mask px
   double maskScale = 1;      // image px per mask px
+  QPointF maskOrigin;        // image px of mask px (0, 0) (masks made for another box)
   QImage editMask;           // the current section's mask while editing (Indexed8 0/255), or null
 };
 
