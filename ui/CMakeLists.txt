@@ -30,3 +30,6 @@ target_link_libraries(wsistack_ui PUBLIC Qt6::OpenGL Qt6::OpenGLWidgets ${WSI_VT
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore)
 vtk_module_autoinit(TARGETS wsistack_ui MODULES ${WSI_VTK_RENDER_TARGETS})
 target_link_libraries(wsistack_ui PUBLIC wsi::mesh)  # the surfaces are built by core/mesh
+if(WSI_BUILD_BENCH)
+  include(${CMAKE_SOURCE_DIR}/bench/Vessel3DFrameBench.cmake)  # the 3D view's frame benchmark
+endif()

@@ -1,5 +1,6 @@
 #include "ui/vessel3d/VtkOpenGLBridge.h"
 
+#include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -146,6 +147,8 @@ void VtkOpenGLBridge::resizeGL(int w, int h) {
 
 void VtkOpenGLBridge::paintGL() {
   if (!m_glReady) return;
+  QElapsedTimer timer;
+  timer.start();
   vtkOpenGLState* state = m_window->GetState();
   resetVtkState(state);
   state->Push();
@@ -156,6 +159,7 @@ void VtkOpenGLBridge::paintGL() {
   blitToWidget();
   state->Pop();
   ++m_frames;
+  m_lastPaintMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
   Q_EMIT frameRendered();
 }
 

@@ -32,6 +32,8 @@ class VtkOpenGLBridge : public QOpenGLWidget {
   void requestRender() { update(); }
   // Frames VTK rendered so far (tests and the frame benchmark count them).
   long framesRendered() const { return m_frames; }
+  // Wall time of the last paintGL (VTK render + blit), ms.
+  double lastPaintMs() const { return m_lastPaintMs; }
 
  Q_SIGNALS:
   void frameRendered();  // after each VTK render + blit, inside paintGL
@@ -64,6 +66,7 @@ class VtkOpenGLBridge : public QOpenGLWidget {
   bool m_glReady = false;
   bool m_inPaint = false;
   long m_frames = 0;
+  double m_lastPaintMs = 0;
   int m_wheelAccumulator = 0;
 };
 
