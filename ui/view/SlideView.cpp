@@ -16,6 +16,9 @@ namespace {
 constexpr size_t kCacheBytes = 256u * 1024u * 1024u;
 constexpr double kZoomStep = 1.25;
 constexpr int kPartialRepaintMs = 30;
+// A pyramid level may be drawn enlarged up to this factor: a coarser level needs far fewer tiles
+// (half the side, a quarter of the reads) for a barely visible loss of sharpness.
+constexpr double kMaxUpsample = 1.4;
 }  // namespace
 
 SlideView::SlideView(QWidget* parent)
@@ -28,7 +31,7 @@ SlideView::SlideView(QWidget* parent)
   m_repaintTimer = new QTimer(this);
   m_repaintTimer->setSingleShot(true);
   m_repaintTimer->setInterval(kPartialRepaintMs);
-  connect(m_repaintTimer, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+  connect(m_repaintTimer, &QTimer::timeout, this, &SlideView::flushDirty);
   connect(m_loader, &TileLoader::tileFailed, this, [this](const TileKey&, const QString& message) {
     if (!m_errorShown) Q_EMIT tileError(message);
     m_errorShown = true;
@@ -85,7 +88,7 @@ double SlideView::maxScale() const { return std::max(2.0, fitScale()); }
 
 int SlideView::currentLevel() const {
   if (!m_slide) return 0;
-  return m_slide->bestLevelForDownsample(1.0 / m_scale);
+  return m_slide->bestLevelForDownsample(kMaxUpsample / m_scale);
 }
 
 QPointF SlideView::clampCenter(QPointF c, double) const {
@@ -135,6 +138,7 @@ void SlideView::panBy(QPointF delta) {
 void SlideView::viewModified() {
   m_changeTimer.start();
   m_waitingReady = true;
+  m_dirty = QRegion();  // everything is repainted
   requestTiles();
   update();
   Q_EMIT viewChanged();
@@ -227,10 +231,11 @@ void SlideView::onTileLoaded(const TileKey& key, const TilePtr& tile) {
   const bool visible = key.tx >= r.tx0 && key.tx <= r.tx1 && key.ty >= r.ty0 && key.ty <= r.ty1;
   if (!visible) return;
   if (key.level == currentLevel()) m_pending = countPending();
-  // Partial viewports repaint at most every kPartialRepaintMs; the complete one at once.
+  // Only where tiles arrived; partial viewports at most every kPartialRepaintMs, the complete one at once.
+  m_dirty += tileTargetRect(key.level, key.tx, key.ty);
   if (m_pending == 0) {
     m_repaintTimer->stop();
-    update();
+    flushDirty();
   } else if (!m_repaintTimer->isActive()) {
     m_repaintTimer->start();
   }
@@ -250,23 +255,34 @@ int SlideView::countPending() const {
   return n;
 }
 
-int SlideView::paintLevel(QPainter& painter, int level) {
-  int missing = 0;
+void SlideView::flushDirty() {
+  if (!m_dirty.isEmpty()) update(m_dirty);
+  m_dirty = QRegion();
+}
+
+QRegion SlideView::paintLevel(QPainter& painter, int level, const QRegion& region) {
+  QRegion missing;
   const TileRange r = visibleTiles(level);
   for (int ty = r.ty0; ty <= r.ty1; ++ty) {
     for (int tx = r.tx0; tx <= r.tx1; ++tx) {
-      const TilePtr tile = m_cache->get(TileKey{m_slide.get(), level, tx, ty});
-      if (!tile) {
-        ++missing;
+      const QRect target = tileTargetRect(level, tx, ty);
+      const TileKey key{m_slide.get(), level, tx, ty};
+      if (!region.intersects(target)) {  // not repainted now (the rest of the window is kept)
+        if (!m_cache->contains(key)) missing += target;
         continue;
       }
-      painter.drawImage(tileTargetRect(level, tx, ty), *tile);
+      const TilePtr tile = m_cache->get(key);
+      if (!tile) {
+        missing += target;
+        continue;
+      }
+      painter.drawImage(target, *tile);
     }
   }
   return missing;
 }
 
-void SlideView::paintEvent(QPaintEvent*) {
+void SlideView::paintEvent(QPaintEvent* e) {
   QPainter painter(this);
   painter.fillRect(rect(), QColor(64, 64, 68));
   if (!m_slide) {
@@ -280,13 +296,19 @@ void SlideView::paintEvent(QPaintEvent*) {
   painter.fillRect(level0ToWidget(slide0), Qt::white);
   painter.setRenderHint(QPainter::SmoothPixmapTransform, m_scale < 1.0);
   const int target = currentLevel();
-  // Coarser cached tiles first (coarsest at the bottom) only while the target level is incomplete.
-  if (m_pending > 0) {
-    for (int level = m_slide->levelCount() - 1; level > target; --level) paintLevel(painter, level);
+  const QRegion missing = paintLevel(painter, target, e->region());
+  // Where the target level has no tile yet: cached coarser tiles, only the coarsest (always
+  // requested) and the two levels above the target (drawing every level costs a full paint each).
+  if (const QRegion gaps = missing & e->region(); !gaps.isEmpty()) {
+    painter.save();
+    painter.setClipRegion(gaps);
+    const int coarsest = m_slide->levelCount() - 1;
+    for (int level = coarsest; level > target; --level)
+      if (level == coarsest || level <= target + 2) paintLevel(painter, level, gaps);
+    painter.restore();
   }
-  const int missing = paintLevel(painter, target);
   if (m_overlay) m_overlay->paintOverlay(painter, *this);
-  if (missing == 0 && m_waitingReady) {
+  if (missing.isEmpty() && m_waitingReady) {
     m_waitingReady = false;
     ++m_readyCount;
     Q_EMIT viewportReady(m_changeTimer.nsecsElapsed() / 1e6);

@@ -1,11 +1,13 @@
 #pragma once
 // The main slide view: paints one slide from its pyramid with tiles read off the GUI thread.
 // Transform: widget = (level0 - center0) * scale + widgetCentre, scale = widget px per level-0 px.
-// The pyramid level is the finest one whose downsample does not exceed 1/scale; coarser cached
-// tiles are drawn scaled underneath while the finer ones load.
+// The pyramid level is the coarsest one whose downsample does not exceed 1.4/scale (tiles drawn at
+// most 1.4x enlarged, so a viewport needs fewer reads); coarser cached tiles are drawn scaled
+// underneath while the finer ones load.
 #include <QElapsedTimer>
 #include <QPointF>
 #include <QRectF>
+#include <QRegion>
 #include <QWidget>
 #include <memory>
 
@@ -84,7 +86,9 @@ class SlideView : public QWidget {
   TileRange visibleTiles(int level, int margin = 0) const;  // margin: extra tiles on each side
   QRect tileRectLevel(int level, int tx, int ty) const;
   QRect tileTargetRect(int level, int tx, int ty) const;
-  int paintLevel(QPainter& painter, int level);
+  // Draws the cached tiles of `level` that meet `region`; returns where visible tiles are missing.
+  QRegion paintLevel(QPainter& painter, int level, const QRegion& region);
+  void flushDirty();
   int countPending() const;
   void requestTiles();
   void viewModified();
@@ -95,6 +99,7 @@ class SlideView : public QWidget {
   std::unique_ptr<TileCache> m_cache;
   TileLoader* m_loader = nullptr;
   QTimer* m_repaintTimer = nullptr;
+  QRegion m_dirty;  // where tiles arrived since the last repaint
   ViewOverlay* m_overlay = nullptr;
   QPointF m_center0;
   double m_scale = 1.0;
