@@ -13,6 +13,7 @@ void addSynthCommand(CLI::App& app);
 void addRegisterCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
 void addRoisCommand(CLI::App& app);
+void addExportCommand(CLI::App& app);
 
 // Set by the subcommand callbacks; main returns it.
 int& exitCode();

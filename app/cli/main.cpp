@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   addRegisterCommand(app);
   addEvaluateCommand(app);
   addRoisCommand(app);
+  addExportCommand(app);
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
