@@ -6,6 +6,13 @@ set(CPACK_PACKAGE_VENDOR "WSIStack developers")
 set(CPACK_PACKAGE_CONTACT "${WSI_PACKAGE_MAINTAINER}")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "regional registration of serial whole-slide image stacks")
+if(WSI_BUILD_GUI)
+  set(WSI_DEB_CONTENTS "This package contains the desktop application (wsistack) and the\n\
+command-line program (wsistack-cli) for batch work.")
+else()
+  set(WSI_DEB_CONTENTS "This package contains the command-line program (wsistack-cli) only\n\
+(built without the desktop application).")
+endif()
 set(CPACK_PACKAGE_DESCRIPTION
   "WSIStack aligns a stack of consecutive whole-slide images (serial tissue\n\
 sections) around a region of interest, typically one blood vessel: a rigid\n\
@@ -15,8 +22,7 @@ optional affine mutual-information refinement. It reports the alignment\n\
 quality, stacks the lumen masks into a 3D vessel surface and exports the\n\
 registered stacks (TIFF, OME-TIFF), the transforms and the meshes.\n\
 .\n\
-This package contains the desktop application (wsistack) and the\n\
-command-line program (wsistack-cli) for batch work.")
+${WSI_DEB_CONTENTS}")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 

@@ -115,6 +115,12 @@ if [[ -x $cli ]]; then
     for c in info synth register evaluate rois; do
       grep -q "^  $c " <<<"$out" || fail "wsistack-cli --help does not list the subcommand $c"
     done
+    # The man page is written by hand: every subcommand the program has must have its section.
+    man_src=$(gzip -dc "$root/usr/share/man/man1/wsistack-cli.1.gz" 2>/dev/null)
+    for c in $(sed -n '/^Subcommands:/,$s/^  \([a-z][a-z0-9-]*\) .*/\1/p' <<<"$out"); do
+      grep -q "^\.SS $c\b" <<<"$man_src" ||
+        fail "the man page wsistack-cli.1 has no section for the subcommand $c (packaging/man)"
+    done
   else
     fail "the extracted wsistack-cli --help failed: $out"
   fi
