@@ -30,6 +30,7 @@ class AlignmentCheckTest : public QObject {
   void wholeStackAtLowMagnification();
   void renderTimeAtLevel0();
   void staleRequestsAreDropped();
+  void hiddenViewRendersNothing();
   void realRegistrationAligns();
 
  private:
@@ -114,6 +115,7 @@ void AlignmentCheckTest::modesDrawDifferentImages() {
 
 void AlignmentCheckTest::checkerboardAlternatesSources() {
   AlignmentCheckView view;
+  view.show();
   view.setRegistration(m_data->registered);
   view.setSection(2);
   settle(view);
@@ -146,6 +148,7 @@ void AlignmentCheckTest::checkerboardAlternatesSources() {
 
 void AlignmentCheckTest::listsFlaggedPairs() {
   AlignmentCheckView view;
+  view.show();
   view.setRegistration(m_data->registered);
   QStringList items;
   for (int i = 0; i < view.flagList()->count(); ++i) items << view.flagList()->item(i)->text();
@@ -193,6 +196,7 @@ void AlignmentCheckTest::renderTimeAtLevel0() {
   auto reg = std::make_shared<StackRegistration>(*m_data->registered);
   reg->rois[0].box0 = cv::Rect(0, 0, 1024, 1024);
   AlignmentCheckView view;
+  view.show();
   view.setRegistration(reg);
   view.setResolution(1);
   QElapsedTimer clock;
@@ -224,6 +228,16 @@ void AlignmentCheckTest::staleRequestsAreDropped() {
   QVERIFY(!renderer.result(2).image && !renderer.result(0).image);
 }
 
+void AlignmentCheckTest::hiddenViewRendersNothing() {
+  AlignmentCheckView view;
+  view.setRegistration(m_data->registered);
+  QTest::qWait(300);
+  QVERIFY(view.renderer()->idle() && !view.renderer()->result(0).image);
+  view.show();
+  settle(view);
+  QVERIFY(view.renderer()->result(0).image);
+}
+
 void AlignmentCheckTest::realRegistrationAligns() {
   // The engine's own result on the same stack (about 1-2 s per pair).
   std::vector<std::string> files;
@@ -231,6 +245,7 @@ void AlignmentCheckTest::realRegistrationAligns() {
   const auto reg = std::make_shared<StackRegistration>(
       registerStack(files, m_data->registered->rois, RegistrationParams{}, Progress::none()));
   AlignmentCheckView view;
+  view.show();
   view.setRegistration(reg);
   const std::vector<QImage> got = renderAll(view);
   view.setRegistration(m_data->unregistered);

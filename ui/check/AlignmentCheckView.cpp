@@ -98,7 +98,7 @@ void AlignmentCheckView::setMode(CheckMode mode) {
   m_modeBox->setCurrentIndex(m_modeBox->findData(int(mode)));
   m_blendSlider->setVisible(mode == CheckMode::Blend);
   m_tileSpin->setVisible(mode == CheckMode::Checkerboard);
-  if (mode == CheckMode::Flicker) m_flicker->start();
+  if (mode == CheckMode::Flicker && isVisible()) m_flicker->start();
   else m_flicker->stop();
   m_flickerCurrent = true;
   refresh();
@@ -154,6 +154,17 @@ void AlignmentCheckView::redo() {
   if (!m_editor->stroking()) m_editor->undoStack()->redo();
 }
 
+void AlignmentCheckView::showEvent(QShowEvent* e) {
+  QWidget::showEvent(e);
+  if (m_mode == CheckMode::Flicker) m_flicker->start();
+  refresh();
+}
+
+void AlignmentCheckView::hideEvent(QHideEvent* e) {
+  QWidget::hideEvent(e);
+  m_flicker->stop();
+}
+
 const RoiSpec* AlignmentCheckView::currentRoi() const {
   if (!m_registration || !m_frame || m_frame->whole()) return nullptr;
   return &m_registration->rois.at(static_cast<size_t>(m_frame->roi));
@@ -202,7 +213,7 @@ void AlignmentCheckView::refresh() {
     m_canvas->setContent({});
     return;
   }
-  requestRenders();
+  if (isVisible()) requestRenders();  // a hidden dock costs nothing
   CheckContent c;
   const cv::Size size = m_frame->imageSize();
   c.imageSize = QSize(size.width, size.height);

@@ -5,6 +5,7 @@
 // see the lumen-mask outlines (previous section blue, this one green) and the pair's flags, and
 // edit the masks with a brush and an eraser (undo/redo). Knows nothing of MainWindow: the
 // registration and masks come in through setters, edited masks go out through the editor's sink.
+// Sections are rendered only while the view is visible.
 #include <QWidget>
 #include <memory>
 #include <vector>
@@ -66,6 +67,10 @@ class AlignmentCheckView : public QWidget {
 
  Q_SIGNALS:
   void sectionChanged(int section);
+
+ protected:
+  void showEvent(QShowEvent* e) override;
+  void hideEvent(QHideEvent* e) override;
 
  private:
   void buildControls();
