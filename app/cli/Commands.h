@@ -14,6 +14,8 @@ void addRegisterCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
 void addRoisCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
+void addLumenCommand(CLI::App& app);
+void addMeshCommand(CLI::App& app);
 
 // Set by the subcommand callbacks; main returns it.
 int& exitCode();

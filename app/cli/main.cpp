@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
   addEvaluateCommand(app);
   addRoisCommand(app);
   addExportCommand(app);
+  addLumenCommand(app);
+  addMeshCommand(app);
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);

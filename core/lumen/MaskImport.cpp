@@ -156,8 +156,10 @@ RegisteredMasks importMasks(const RoiFrame& frame, MaskImportReport& report, con
   RegisteredMasks out = emptyMasks(frame);
   for (auto& m : report.sections) {
     if (m.maskFile.empty()) continue;
-    cv::Mat placed = maskToFrame(frame, m.section, readBinaryMask(m.maskFile), params, m.maskFile);
-    if (cv::countNonZero(placed) == 0) m.note = "empty mask";
+    const cv::Mat mask = readBinaryMask(m.maskFile);
+    cv::Mat placed = maskToFrame(frame, m.section, mask, params, m.maskFile);
+    if (cv::countNonZero(mask) == 0) m.note = "empty mask";
+    else if (cv::countNonZero(placed) == 0) m.note = "no lumen inside the ROI";
     out.sections[size_t(m.section)] = placed;
   }
   return out;

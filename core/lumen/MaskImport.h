@@ -30,7 +30,9 @@ struct MaskMatch {
   int section = 0;
   std::string slide;     // slide file
   std::string maskFile;  // matched mask file, empty when none
-  std::string note;      // "matched", "no file <name>", "empty mask" (a warning, not an error)
+  // "matched", "no file <name>", and the warnings (not errors) "empty mask" (all zero) and "no lumen
+  // inside the ROI" (the mask has lumen, none of it in the ROI).
+  std::string note;
 };
 
 struct MaskImportReport {

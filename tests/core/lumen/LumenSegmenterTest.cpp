@@ -48,5 +48,58 @@ TEST(LumenSegmenter, TinyStackReachesDiceAgainstTheTruthLumen) {
   EXPECT_GE(*mn, 0.85);
 }
 
+// Pink tissue, a darker wall ring, a white lumen with a dark debris blob inside; a second white
+// lumen elsewhere that the seed must not pick.
+cv::Mat drawnRoi(cv::Mat* truth) {
+  cv::Mat rgb(200, 200, CV_8UC3, cv::Scalar(200, 120, 190));
+  cv::circle(rgb, {100, 100}, 45, cv::Scalar(150, 60, 120), cv::FILLED);
+  cv::circle(rgb, {100, 100}, 35, cv::Scalar(245, 240, 243), cv::FILLED);
+  cv::circle(rgb, {110, 95}, 6, cv::Scalar(90, 40, 110), cv::FILLED);
+  cv::circle(rgb, {25, 25}, 15, cv::Scalar(250, 250, 250), cv::FILLED);
+  *truth = cv::Mat::zeros(rgb.size(), CV_8UC1);
+  cv::circle(*truth, {100, 100}, 35, cv::Scalar(255), cv::FILLED);
+  return rgb;
+}
+
+TEST(LumenSegmenter, SectionFromSeedFillsHolesAndIgnoresOtherLumens) {
+  cv::Mat truth;
+  const cv::Mat rgb = drawnRoi(&truth);
+  const SectionLumen r = segmentSection(rgb, {100, 100}, cv::Mat(), LumenParams{});
+  EXPECT_EQ(r.note, "seed");
+  EXPECT_GE(dice(r.mask, truth), 0.97);
+  EXPECT_EQ(r.mask.at<uchar>(95, 110), 255);  // the debris blob is a filled hole
+  EXPECT_EQ(r.mask.at<uchar>(25, 25), 0);
+  // Seeded on the wall (not bright): the nearest component is still the lumen.
+  EXPECT_GE(dice(segmentSection(rgb, {100, 142}, cv::Mat(), LumenParams{}).mask, truth), 0.97);
+  // A neighbour's lumen overlapping the other bright blob wins over the seed.
+  cv::Mat prev = cv::Mat::zeros(rgb.size(), CV_8UC1);
+  cv::circle(prev, {27, 27}, 14, cv::Scalar(255), cv::FILLED);
+  const SectionLumen o = segmentSection(rgb, {100, 100}, prev, LumenParams{});
+  EXPECT_EQ(o.note, "overlap");
+  EXPECT_EQ(o.mask.at<uchar>(25, 25), 255);
+  // Nothing bright near the seed: no mask.
+  const cv::Mat flat(200, 200, CV_8UC3, cv::Scalar(200, 120, 190));
+  EXPECT_TRUE(segmentSection(flat, {100, 100}, cv::Mat(), LumenParams{}).mask.empty());
+}
+
+TEST(LumenSegmenter, SeedOutsideTheRoiAndBadParamsAreRefused) {
+  const GroundTruth truth = readGroundTruth(test::tinyStackDir());
+  RoiFrame f = test::truthFrame(truth, 0, 0, 2.0);
+  const cv::Rect b = f.roi.box0;
+  try {
+    segmentLumen(f, LumenParams{}, Progress::none(), cv::Point2d(b.x - 10, b.y));
+    FAIL() << "seed outside accepted";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the ROI"), std::string::npos) << e.what();
+  }
+  LumenParams bad;
+  bad.minAreaFraction = 0.6;
+  EXPECT_THROW(segmentLumen(f, bad, Progress::none()), UsageError);
+  const LumenParams p = Json::parse(R"({"smoothRadiusPx": 4})").get<LumenParams>();
+  EXPECT_EQ(p.smoothRadiusPx, 4);
+  EXPECT_DOUBLE_EQ(p.saturationWeight, 1.0);
+  EXPECT_TRUE(p.validate().empty());
+}
+
 }  // namespace
 }  // namespace wsi

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -17,10 +19,17 @@ namespace wsi::test {
 
 inline const std::string& tinyStackDir() {
   static const std::string dir = [] {
-    const std::string d = (std::filesystem::path(WSI_TEST_TMP_DIR) / "lumen" / "tiny").string();
-    std::filesystem::remove_all(d);
-    generateStack(synthPreset("tiny"), d, Progress::none());
-    return d;
+    // ctest runs tests in parallel processes: generate privately, then rename into place once.
+    namespace fs = std::filesystem;
+    const fs::path d = fs::path(WSI_TEST_TMP_DIR) / "lumen" / "tiny";
+    if (fs::is_regular_file(d / "ground_truth.json")) return d.string();
+    const fs::path mine = d.string() + ".tmp" + std::to_string(::getpid());
+    fs::remove_all(mine);
+    generateStack(synthPreset("tiny"), mine.string(), Progress::none());
+    std::error_code ec;
+    fs::rename(mine, d, ec);
+    if (ec) fs::remove_all(mine);
+    return d.string();
   }();
   return dir;
 }
