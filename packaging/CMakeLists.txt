@@ -31,6 +31,12 @@ install(FILES ${WSI_MAN_OUTPUTS} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES copyright DESTINATION ${WSI_DOC_DIR})
 install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/docs/user-guide.md ${CMAKE_SOURCE_DIR}/docs/cli.md
               ${CMAKE_SOURCE_DIR}/docs/file-formats.md ${CMAKE_SOURCE_DIR}/docs/benchmark.md DESTINATION ${WSI_DOC_DIR})
+# Pages written by other parts of the project, installed once they exist (checked at configure time).
+foreach(doc export.md lumen-and-mesh.md)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/docs/${doc})
+    install(FILES ${CMAKE_SOURCE_DIR}/docs/${doc} DESTINATION ${WSI_DOC_DIR})
+  endif()
+endforeach()
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/images DESTINATION ${WSI_DOC_DIR} FILES_MATCHING PATTERN "*.png")
 
 if(WSI_BUILD_GUI)
