@@ -3,6 +3,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QThread>
 #include <QTimer>
 #include <QWheelEvent>
 #include <algorithm>
@@ -19,10 +20,12 @@ constexpr int kPartialRepaintMs = 30;
 // A pyramid level may be drawn enlarged up to this factor: a coarser level needs far fewer tiles
 // (half the side, a quarter of the reads) for a barely visible loss of sharpness.
 constexpr double kMaxUpsample = 1.4;
+// Tile decoding is CPU-bound: one reader per core, at least 2 (IO waits), at most 4.
+int loaderThreads() { return std::clamp(QThread::idealThreadCount(), 2, 4); }
 }  // namespace
 
 SlideView::SlideView(QWidget* parent)
-    : QWidget(parent), m_cache(std::make_unique<TileCache>(kCacheBytes)), m_loader(new TileLoader(2, this)) {
+    : QWidget(parent), m_cache(std::make_unique<TileCache>(kCacheBytes)), m_loader(new TileLoader(loaderThreads(), this)) {
   setMouseTracking(true);
   setFocusPolicy(Qt::StrongFocus);
   setAttribute(Qt::WA_OpaquePaintEvent);
