@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPainter>
+#include <QTimer>
 #include <QtTest>
 
 #include "tests/ui/AlignmentCheckTestData.h"
@@ -192,22 +193,40 @@ void AlignmentCheckTest::wholeStackAtLowMagnification() {
 }
 
 void AlignmentCheckTest::renderTimeAtLevel0() {
-  // The whole 1024² section as one ROI, read at level 0.
+  // The whole 1024² section as one ROI, read at level 0; the event loop keeps turning meanwhile
+  // (the bound is loose like WorkflowTest's: the test machine is shared and often overloaded).
   auto reg = std::make_shared<StackRegistration>(*m_data->registered);
   reg->rois[0].box0 = cv::Rect(0, 0, 1024, 1024);
   AlignmentCheckView view;
+  view.resize(1000, 760);
   view.show();
   view.setRegistration(reg);
   view.setResolution(1);
-  QElapsedTimer clock;
+  QElapsedTimer gap;
+  qint64 longestGap = 0;
+  QTimer tick;
+  QObject::connect(&tick, &QTimer::timeout, [&] { longestGap = std::max(longestGap, gap.restart()); });
+  tick.start(5);
+  gap.start();
   std::vector<double> ms;
   for (int s = 0; s < view.sections(); ++s) {
     view.setSection(s);
     settle(view);
     ms.push_back(view.renderer()->result(s).milliseconds);
   }
-  qInfo() << "render ms per 1024² section at level 0 (worker time):" << ms;
+  tick.stop();
+  QElapsedTimer paint;
+  paint.start();
+  for (int i = 0; i < 5; ++i) view.canvas()->grab();
+  qInfo() << "render ms per 1024² section at level 0 (worker time):" << ms << "; longest GUI gap" << longestGap
+          << "ms; canvas paint" << paint.elapsed() / 5.0 << "ms";
   QCOMPARE(view.renderer()->result(0).image->size(), QSize(1024, 1024));
+  QVERIFY2(longestGap < 250, "the GUI thread stalled while sections were rendered");
+  // Big ROIs are rendered at a power-of-two downsample that keeps them within 2048 px.
+  reg->rois[0].box0 = cv::Rect(0, 0, 5000, 3000);
+  QCOMPARE(roiFrame(*reg, 0).downsample, 4.0);
+  QCOMPARE(roiFrame(*reg, 0).imageSize(), cv::Size(1250, 750));
+  QCOMPARE(roiFrame(*reg, 0, 2).downsample, 2.0);
 }
 
 void AlignmentCheckTest::staleRequestsAreDropped() {
