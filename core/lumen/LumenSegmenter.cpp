@@ -133,7 +133,7 @@ namespace {
 // Section k of the stack rendered into the frame; empty when the slide cannot be read.
 cv::Mat renderSection(const RoiFrame& f, int k) {
   try {
-    return renderWarped(*openSlide(f.files[size_t(k)]), f.toRef[size_t(k)], f.downsample, cv::Rect2d(f.roi.box0));
+    return renderWarped(*openSlide(f.files[size_t(k)]), f.toRef[size_t(k)], f.downsample, frameRect(f));
   } catch (const IoError&) {
     if (k == f.reference) throw;
     return {};

@@ -128,7 +128,7 @@ void checkAspect(const cv::Size& mask, const cv::Size& target, double tol, const
 
 cv::Mat maskToFrame(const RoiFrame& frame, int k, const cv::Mat& mask, const MaskImportParams& params,
                     const std::string& file) {
-  const cv::Size out(cvRound(frame.roi.box0.width / frame.downsample), cvRound(frame.roi.box0.height / frame.downsample));
+  const cv::Size out = frameSize(frame);
   if (params.frame == "roi") {
     checkAspect(mask.size(), frame.roi.box0.size(), params.maxAspectMismatch, file, "ROI box");
     cv::Mat r;
@@ -145,7 +145,7 @@ cv::Mat maskToFrame(const RoiFrame& frame, int k, const cv::Mat& mask, const Mas
   // Mask pixel j is centred on level-0 sx·j + (sx − 1)/2 (the pyramid's pixel-centre convention).
   Transform m = Transform::Identity();
   m(0, 0) = sx, m(1, 1) = sy, m(0, 2) = 0.5 * (sx - 1), m(1, 2) = 0.5 * (sy - 1);
-  return renderWarpedMask(mask, {0, 0}, frame.toRef.at(size_t(k)) * m, frame.downsample, cv::Rect2d(frame.roi.box0));
+  return renderWarpedMask(mask, {0, 0}, frame.toRef.at(size_t(k)) * m, frame.downsample, frameRect(frame));
 }
 
 RegisteredMasks importMasks(const RoiFrame& frame, MaskImportReport& report, const MaskImportParams& params) {

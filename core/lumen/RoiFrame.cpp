@@ -78,6 +78,15 @@ int findRoi(const std::vector<RoiSpec>& rois, const std::string& nameOrIndex) {
   throw UsageError("--roi", "no ROI \"" + nameOrIndex + "\" (known: " + names + ")");
 }
 
+cv::Size frameSize(const RoiFrame& frame) {
+  return {cvRound(frame.roi.box0.width / frame.downsample), cvRound(frame.roi.box0.height / frame.downsample)};
+}
+
+cv::Rect2d frameRect(const RoiFrame& frame) {
+  const cv::Size s = frameSize(frame);
+  return {double(frame.roi.box0.x), double(frame.roi.box0.y), s.width * frame.downsample, s.height * frame.downsample};
+}
+
 RegisteredMasks emptyMasks(const RoiFrame& frame) {
   RegisteredMasks m;
   m.roiName = frame.roi.name;

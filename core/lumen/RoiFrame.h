@@ -34,6 +34,12 @@ RoiFrame roiFrame(const StackRegistration& reg, int roi, double downsample);
 // The ROI index of `nameOrIndex` ("v1", or "0"/"1"… as 0-based index); UsageError listing the ROIs.
 int findRoi(const std::vector<RoiSpec>& rois, const std::string& nameOrIndex);
 
+// The mask size (RegisteredMasks::maskSize, cvRound of box / downsample) and the reference level-0
+// rectangle to render so that renderWarped/renderWarpedMask (which round with lround) produce exactly
+// that size: the ROI box's origin, maskSize × downsample (pixel centres as for the box itself).
+cv::Size frameSize(const RoiFrame& frame);
+cv::Rect2d frameRect(const RoiFrame& frame);
+
 // RegisteredMasks with the frame's name, box, downsample and mpp, one empty Mat per section.
 RegisteredMasks emptyMasks(const RoiFrame& frame);
 

@@ -82,6 +82,14 @@ TEST(LumenSegmenter, SectionFromSeedFillsHolesAndIgnoresOtherLumens) {
   EXPECT_TRUE(segmentSection(flat, {100, 100}, cv::Mat(), LumenParams{}).mask.empty());
 }
 
+TEST(LumenSegmenter, MasksHaveTheContractSizeWhenTheBoxDoesNotDivide) {
+  const GroundTruth truth = readGroundTruth(test::tinyStackDir());
+  RoiFrame f = test::truthFrame(truth, 0, 0, 2.0);
+  f.roi.box0 = cv::Rect(f.roi.box0.x, f.roi.box0.y, 301, 297);  // 150.5 x 148.5 mask px: cvRound != lround
+  const RegisteredMasks m = segmentLumen(f, LumenParams{}, Progress::none());
+  for (const auto& s : m.sections) EXPECT_EQ(s.size(), m.maskSize());
+}
+
 TEST(LumenSegmenter, SeedOutsideTheRoiAndBadParamsAreRefused) {
   const GroundTruth truth = readGroundTruth(test::tinyStackDir());
   RoiFrame f = test::truthFrame(truth, 0, 0, 2.0);

@@ -52,7 +52,7 @@ inline RoiFrame truthFrame(const GroundTruth& truth, int v, int ref, double down
 // vessel's truth lumen restricted to the connected parts that touch vessel `id`'s lumen (what the
 // image shows when two lumens touch: one bright region).
 inline cv::Mat truthMask(const GroundTruth& truth, const RoiFrame& f, size_t k, const std::string& id, bool merged) {
-  const cv::Rect2d box(f.roi.box0);
+  const cv::Rect2d box = frameRect(f);
   cv::Mat own, all;
   for (const auto& v : truth.sections[k].vessels) {
     const cv::Mat m = cv::imread(v.maskPath, cv::IMREAD_GRAYSCALE);
