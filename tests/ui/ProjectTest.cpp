@@ -5,6 +5,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QMenu>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -118,6 +119,7 @@ class ProjectTest : public QObject {
   void malformedProjectLeavesSessionAlone();
   void movedProjectWithSlidesReopens();
   void missingSlidesAreListed();
+  void fileMenuHasTheProjectEntries();
 
  private:
   void waitForTiles(Session& s);
@@ -357,6 +359,27 @@ void ProjectTest::missingSlidesAreListed() {
            qPrintable(text));
   QVERIFY2(!text.contains(QStringLiteral("section-02")) && !text.contains(QStringLiteral("section-03")), qPrintable(text));
   QCOMPARE(s.order(), order);
+}
+
+void ProjectTest::fileMenuHasTheProjectEntries() {
+  Session& s = *m_saved;
+  QCOMPARE(s.project->openAction()->shortcut(), QKeySequence(QStringLiteral("Ctrl+Shift+O")));
+  QCOMPARE(s.project->saveAction()->shortcut(), QKeySequence(QStringLiteral("Ctrl+S")));
+  QCOMPARE(s.project->saveAsAction()->shortcut(), QKeySequence(QStringLiteral("Ctrl+Shift+S")));
+  QMenu* file = s.window.actions()->fileMenu;
+  const QList<QAction*> entries = file->actions();
+  const auto at = [&](QAction* a) { return entries.indexOf(a); };
+  QVERIFY(at(s.project->openAction()) > at(s.window.actions()->openFiles));
+  QVERIFY(at(s.project->saveAsAction()) > at(s.project->saveAction()));
+  QVERIFY(at(s.window.actions()->quit) > at(s.project->saveAsAction()));
+  // Recent projects: the files saved above, newest first.
+  const QList<QAction*> recent = s.project->recentMenu()->actions();
+  QVERIFY(recent.size() >= 2);
+  QCOMPARE(recent.front()->text(), QDir::toNativeSeparators(m_stackDir + QStringLiteral("/stack.wsiproj")));
+  file->popup(s.window.mapToGlobal(QPoint(0, 0)));
+  QVERIFY(QTest::qWaitForWindowExposed(file));
+  QVERIFY(file->grab().save(QStringLiteral(WSI_SCREENSHOT_DIR "/project-03-file-menu.png")));
+  file->hide();
 }
 
 QTEST_MAIN(ProjectTest)
