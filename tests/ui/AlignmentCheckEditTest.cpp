@@ -139,6 +139,14 @@ void AlignmentCheckEditTest::dockWritesMasksBack() {
   QVERIFY(cv::countNonZero(m.sections[1]) > 0);
   QTest::keyClick(view.canvas(), Qt::Key_Z, Qt::ControlModifier);
   QTRY_VERIFY_WITH_TIMEOUT(window.lumenMasks()[0].sections[1].empty(), 3000);
+  // A stroke just before the dock is hidden (or the window closed) is written at once.
+  view.editor()->setCommitDelay(60000);
+  stroke(view.canvas(), {30, 30}, {60, 30});
+  QVERIFY(window.lumenMasks()[0].sections[1].empty());
+  dock->dock()->hide();
+  QVERIFY(cv::countNonZero(window.lumenMasks()[0].sections[1]) > 0);
+  dock->dock()->show();
+  dock->dock()->raise();
   // Masks from elsewhere replace the edited ones and the history.
   window.setLumenMasks({truthMasks(*m_data, view.frame()->downsample)});
   QVERIFY(!view.editor()->undoStack()->canUndo());

@@ -163,6 +163,8 @@ void AlignmentCheckView::showEvent(QShowEvent* e) {
 void AlignmentCheckView::hideEvent(QHideEvent* e) {
   QWidget::hideEvent(e);
   m_flicker->stop();
+  if (m_editor->stroking()) m_editor->endStroke();
+  if (m_editor->commitPending()) m_editor->commitNow();  // closing the window does not lose the last stroke
 }
 
 const RoiSpec* AlignmentCheckView::currentRoi() const {
