@@ -4,6 +4,8 @@
 #include <vector>
 
 #include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkMassProperties.h>
 #include <vtkPoints.h>
 #include <vtkTriangle.h>
@@ -39,15 +41,15 @@ std::vector<Facet> facets(vtkPolyData* mesh) {
   return out;
 }
 
-// The vessel's centre line through z: the surface is cut into slabs along z (about three triangle
-// sizes thick), the area-weighted centroid of each slab's facets is a centre-line point, the line
+// The vessel's centre line through z: the surface is cut into slabs along z (one section thick when
+// the mesh carries kSectionSpacingArray, else max(extent/32, three triangle sizes)), the area-weighted centroid of each slab's facets is a centre-line point, the line
 // runs from the bottom plane through those points to the top plane.
-double centreLineLength(const std::vector<Facet>& fs, double zmin, double zmax) {
+double centreLineLength(const std::vector<Facet>& fs, double zmin, double zmax, double spacing) {
   const double extent = zmax - zmin;
   if (fs.empty() || !(extent > 0)) return 0;
   double area = 0;
   for (const Facet& f : fs) area += f.area;
-  const double slab = std::max(extent / 1000.0, 3.0 * std::sqrt(area / double(fs.size())));
+  const double slab = spacing > 0 ? spacing : std::max(extent / 32.0, 3.0 * std::sqrt(area / double(fs.size())));
   const int nb = std::max(1, int(extent / slab));
   std::vector<double> w(size_t(nb), 0.0), cx(w), cy(w), cz(w);
   for (const Facet& f : fs) {
@@ -83,7 +85,9 @@ MeshStats meshStats(vtkPolyData* mesh) {
   s.triangles = long(t->GetNumberOfPolys());
   double b[6];
   t->GetBounds(b);
-  s.lengthUm = centreLineLength(facets(t), b[4], b[5]);
+  auto* spacing = vtkDoubleArray::SafeDownCast(mesh->GetFieldData()->GetArray(kSectionSpacingArray));
+  const double dz = spacing && spacing->GetNumberOfTuples() > 0 ? spacing->GetValue(0) : 0.0;
+  s.lengthUm = centreLineLength(facets(t), b[4], b[5], dz);
   return s;
 }
 

@@ -7,6 +7,8 @@
 #include <opencv2/imgproc.hpp>
 #include <vtkCleanPolyData.h>
 #include <vtkDiscreteFlyingEdges3D.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkQuadricDecimation.h>
@@ -156,6 +158,10 @@ vtkSmartPointer<vtkPolyData> buildVesselSurface(const RegisteredMasks& masks, co
   surface = decimate(surface, params);
   progress.report("mesh", 4, steps, "normals");
   surface = withNormals(surface);
+  auto spacing = vtkSmartPointer<vtkDoubleArray>::New();
+  spacing->SetName(kSectionSpacingArray);
+  spacing->InsertNextValue(params.sectionThicknessUm * params.zScale);
+  surface->GetFieldData()->AddArray(spacing);
   progress.report("mesh", steps, steps);
   return surface;
 }

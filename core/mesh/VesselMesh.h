@@ -38,9 +38,13 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MeshParams, sectionThicknessUm, 
 vtkSmartPointer<vtkPolyData> buildVesselSurface(const RegisteredMasks& masks, const MeshParams& params,
                                                 Progress& progress);
 
+// Field-data array (one double) that buildVesselSurface attaches: the z distance of two sections in
+// µm (thickness × zScale). Kept by .vtp files; meshStats uses it for the centre line when present.
+constexpr const char* kSectionSpacingArray = "WsiSectionSpacingUm";
+
 struct MeshStats {
   double volumeUm3 = 0;  // enclosed volume (vtkMassProperties), µm³ (z scaled by zScale)
-  double lengthUm = 0;   // length of the centre line: area-weighted centroids of z-slabs, joined
+  double lengthUm = 0;   // centre line: area-weighted facet centroids of z-slabs (one section thick), joined
   double areaUm2 = 0;    // surface area
   long triangles = 0;
 };
