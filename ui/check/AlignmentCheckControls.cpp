@@ -62,6 +62,8 @@ QWidget* AlignmentCheckView::buildNavigationRow() {
   m_resolutionBox->addItem(tr("Auto (≤ 2048 px)"), 0.0);
   for (double ds : {1.0, 2.0, 4.0, 8.0, 16.0}) m_resolutionBox->addItem(tr("1:%1").arg(ds), ds);
   m_fit = button(tr("Fit"), tr("Fit the image to the view (wheel zooms, drag pans)"), row);
+  auto* actual = button(tr("1:1"), tr("One screen pixel per rendered pixel"), row);
+  connect(actual, &QToolButton::clicked, this, [this] { m_canvas->setZoom(1); });
   m_zoomLabel = new QLabel(row);
   m_detach = button(tr("Detach"), tr("Show the alignment check in its own large window"), row);
   h->addWidget(m_roiBox);
@@ -72,6 +74,7 @@ QWidget* AlignmentCheckView::buildNavigationRow() {
   h->addWidget(m_tileSpin);
   h->addWidget(m_resolutionBox);
   h->addWidget(m_fit);
+  h->addWidget(actual);
   h->addWidget(m_zoomLabel);
   h->addStretch(1);
   h->addWidget(m_detach);
