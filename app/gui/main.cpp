@@ -4,6 +4,7 @@
 #include <QSurfaceFormat>
 
 #include "ui/check/AlignmentCheckDock.h"
+#include "ui/export/ExportActions.h"
 #include "ui/main/Language.h"
 #include "ui/main/LaunchOptions.h"
 #include "ui/main/MainWindow.h"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
 
   wsi::ui::MainWindow window;
   new wsi::ui::RegistrationDocks(window);  // owned by the window
+  new wsi::ui::ExportActions(window);  // File > Export…; owned by the window
   new wsi::ui::Vessel3DDocks(window);  // owned by the window
   new wsi::ui::ProjectController(window);  // after the docks; owned by the window
   new wsi::ui::AlignmentCheckDock(window);  // owned by the window
