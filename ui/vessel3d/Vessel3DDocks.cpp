@@ -11,6 +11,8 @@ Vessel3DDocks::Vessel3DDocks(MainWindow& window) : QObject(&window), m_window(wi
   window.addDock(m_dock, tr("3D vessel"));
   connect(&window, &MainWindow::lumenMasksChanged, this, &Vessel3DDocks::update);
   connect(&window, &MainWindow::registrationChanged, this, &Vessel3DDocks::update);
+  connect(m_dock, &VesselDock::lumenSegmented, this,
+          [this](const std::vector<RegisteredMasks>& masks) { m_window.setLumenMasks(masks); });
   update();
 }
 

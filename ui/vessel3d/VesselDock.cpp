@@ -14,6 +14,7 @@
 
 #include "core/common/Progress.h"
 #include "ui/register/QtProgressSink.h"
+#include "ui/vessel3d/LumenSegmentRunner.h"
 #include "ui/vessel3d/VesselView.h"
 
 namespace wsi::ui {
@@ -33,11 +34,14 @@ QString safeName(const std::string& roi) {
 }  // namespace
 
 VesselDock::VesselDock(QWidget* parent)
-    : QWidget(parent), m_view(new VesselView), m_debounce(new QTimer(this)), m_sink(new QtProgressSink(100, this)) {
+    : QWidget(parent), m_view(new VesselView), m_debounce(new QTimer(this)), m_sink(new QtProgressSink(100, this)),
+      m_segmenter(new LumenSegmentRunner(this)) {
   m_debounce->setSingleShot(true);
   m_debounce->setInterval(300);
   connect(m_debounce, &QTimer::timeout, this, &VesselDock::startBuild);
   connect(m_sink, &QtProgressSink::progress, this, &VesselDock::onProgress);
+  connect(m_segmenter, &LumenSegmentRunner::progress, this, &VesselDock::onProgress);
+  connect(m_segmenter, &LumenSegmentRunner::finished, this, &VesselDock::onSegmented);
   connect(&m_watcher, &QFutureWatcher<std::shared_ptr<const VesselMeshes>>::finished, this, &VesselDock::onBuilt);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
@@ -68,19 +72,24 @@ QWidget* VesselDock::createControls() {
   connect(m_export, &QPushButton::clicked, this, &VesselDock::exportDialog);
   m_segment = new QPushButton(tr("Segment lumen"));
   m_segment->setToolTip(tr("Find the lumen in every registered section (semi-automatic)"));
-  connect(m_segment, &QPushButton::clicked, this, &VesselDock::segmentRequested);
+  connect(m_segment, &QPushButton::clicked, this, &VesselDock::segmentLumen);
   m_progress = new QProgressBar;
   m_progress->setMaximumWidth(140);
   m_status = new QLabel;
-  m_status->setWordWrap(true);
+  m_status->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // one line per ROI, never widens the dock
   m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
   l->addWidget(new QLabel(tr("Section thickness")));
   l->addWidget(m_thickness);
   l->addWidget(m_segment);
   l->addWidget(m_export);
   l->addWidget(m_progress);
-  l->addWidget(m_status, 1);
-  return w;
+  l->addStretch();
+  auto* column = new QWidget;
+  auto* v = new QVBoxLayout(column);
+  v->setContentsMargins(0, 0, 0, 0);
+  v->addWidget(w);
+  v->addWidget(m_status);
+  return column;
 }
 
 void VesselDock::setInputs(std::vector<RegisteredMasks> masks, std::shared_ptr<const StackRegistration> registration,
@@ -94,9 +103,24 @@ void VesselDock::setInputs(std::vector<RegisteredMasks> masks, std::shared_ptr<c
 void VesselDock::setSectionThickness(double um) { m_thickness->setValue(um); }
 double VesselDock::sectionThickness() const { return m_thickness->value(); }
 
-void VesselDock::setSegmentationAvailable(bool on) {
-  m_segmentAvailable = on;
+bool VesselDock::isSegmenting() const { return m_segmenter->isRunning(); }
+
+void VesselDock::segmentLumen() {
+  if (!m_registration || isSegmenting()) return;
+  m_segmenter->start(m_registration);
+  m_progress->setRange(0, 0);
+  m_status->setText(tr("Segmenting the lumen…"));
   updateState();
+}
+
+void VesselDock::onSegmented(const std::shared_ptr<const LumenSegmentResult>& result) {
+  updateState();
+  if (!result->error.empty())
+    m_status->setText(tr("The lumen could not be segmented: %1").arg(QString::fromStdString(result->error)));
+  else if (!result->cancelled)
+    m_status->setText(tr("Lumen segmented in %n ROI(s).", nullptr, static_cast<int>(result->masks.size())));
+  if (result->error.empty() && !result->cancelled) Q_EMIT lumenSegmented(result->masks);
+  Q_EMIT segmentationFinished();
 }
 
 void VesselDock::scheduleBuild() {
@@ -155,11 +179,14 @@ void VesselDock::onBuilt() {
 }
 
 void VesselDock::onProgress(const QString& stage, int done, int total, const QString& detail) {
-  if (!m_building) return;
-  if (stage == QLatin1String("mesh")) {
+  if (m_building && stage == QLatin1String("mesh")) {
     m_progress->setRange(0, std::max(1, total));
     m_progress->setValue(done);
     if (!detail.isEmpty()) m_status->setText(tr("Building the 3D surface of %1…").arg(detail));
+  } else if (isSegmenting() && total > 0) {
+    m_progress->setRange(0, total);
+    m_progress->setValue(done);
+    m_status->setText(tr("Segmenting the lumen… %1").arg(detail));
   }
 }
 
@@ -197,10 +224,11 @@ void VesselDock::showMeshes() {
 void VesselDock::updateState() {
   const bool hasMesh = m_meshes && !m_meshes->registered.empty();
   m_export->setEnabled(hasMesh && !m_building);
-  m_progress->setVisible(m_building);
-  m_segment->setVisible(m_segmentAvailable);
-  m_segment->setEnabled(m_segmentAvailable && m_registration && m_masks.empty() && !m_building);
-  if (!m_building && m_masks.empty())
+  const bool segmenting = isSegmenting();
+  m_progress->setVisible(m_building || segmenting);
+  m_segment->setVisible(m_registration && m_masks.empty());
+  m_segment->setEnabled(!m_building && !segmenting);
+  if (!m_building && !segmenting && m_masks.empty())
     m_status->setText(m_registration ? tr("No lumen masks yet: segment or import them to see the vessel in 3D.")
                                      : tr("Register the stack and add lumen masks to see the vessel in 3D."));
 }

@@ -26,8 +26,10 @@ class CancelToken;
 
 namespace wsi::ui {
 
+class LumenSegmentRunner;
 class QtProgressSink;
 class VesselView;
+struct LumenSegmentResult;
 
 class VesselDock : public QWidget {
   Q_OBJECT
@@ -41,8 +43,10 @@ class VesselDock : public QWidget {
                  std::vector<std::pair<std::string, QColor>> colours = {});
   void setSectionThickness(double um);
   double sectionThickness() const;
-  // Whether the "Segment lumen" button is offered (the wiring class knows if segmentation exists).
-  void setSegmentationAvailable(bool on);
+  // "Segment lumen" (offered with a registration and no masks): core/lumen's semi-automatic
+  // segmentation of every ROI on a worker; the result comes back through lumenSegmented().
+  void segmentLumen();
+  bool isSegmenting() const;
 
   VesselView* view() const { return m_view; }
   std::shared_ptr<const VesselMeshes> meshes() const { return m_meshes; }
@@ -53,7 +57,8 @@ class VesselDock : public QWidget {
 
  Q_SIGNALS:
   void meshesReady();        // a build finished (successfully or not) and the view shows it
-  void segmentRequested();   // the user asked for the semi-automatic lumen segmentation
+  void lumenSegmented(const std::vector<RegisteredMasks>& masks);  // for MainWindow::setLumenMasks
+  void segmentationFinished();  // also after an error or a cancel
 
  private:
   QWidget* createControls();
@@ -61,6 +66,7 @@ class VesselDock : public QWidget {
   void startBuild();
   void onBuilt();
   void onProgress(const QString& stage, int done, int total, const QString& detail);
+  void onSegmented(const std::shared_ptr<const LumenSegmentResult>& result);
   void showMeshes();
   void updateState();
   void exportDialog();
@@ -74,6 +80,7 @@ class VesselDock : public QWidget {
   QLabel* m_status = nullptr;
   QTimer* m_debounce = nullptr;
   QtProgressSink* m_sink = nullptr;
+  LumenSegmentRunner* m_segmenter = nullptr;
   QFutureWatcher<std::shared_ptr<const VesselMeshes>> m_watcher;
   std::shared_ptr<CancelToken> m_cancel;
 
@@ -83,7 +90,6 @@ class VesselDock : public QWidget {
   std::shared_ptr<const VesselMeshes> m_meshes;
   bool m_building = false;
   bool m_pending = false;  // inputs changed while a build was running
-  bool m_segmentAvailable = false;
 };
 
 }  // namespace wsi::ui

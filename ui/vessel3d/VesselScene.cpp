@@ -19,10 +19,14 @@ namespace wsi::ui {
 
 namespace {
 
-vtkSmartPointer<vtkActor> surfaceActor(const VesselSurface& s) {
+vtkSmartPointer<vtkActor> surfaceActor(const VesselSurface& s, int index) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(s.mesh);
   mapper->ScalarVisibilityOff();
+  // Overlapping ROIs often hold the same lumen: coincident surfaces would z-fight (speckles);
+  // a depth offset per ROI lets the later one win cleanly.
+  mapper->SetResolveCoincidentTopologyToPolygonOffset();
+  mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(0, -4.0 * index);
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   const QColor c = s.colour.isValid() ? s.colour : QColor(220, 80, 80);
@@ -97,7 +101,7 @@ void VesselScene::setSurfaces(const std::vector<VesselSurface>& surfaces) {
   m_surfaces.clear();
   for (const auto& s : surfaces) {
     if (!s.mesh || s.mesh->GetNumberOfPoints() == 0) continue;
-    auto actor = surfaceActor(s);
+    auto actor = surfaceActor(s, static_cast<int>(m_surfaces.size()));
     applyScale(actor);
     m_renderer->AddActor(actor);
     m_surfaces.push_back(actor);

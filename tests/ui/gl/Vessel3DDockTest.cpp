@@ -14,13 +14,17 @@
 #include <opencv2/imgproc.hpp>
 #include <vtkPolyData.h>
 
+#include "core/metrics/GroundTruth.h"
 #include "core/mesh/VesselMesh.h"
+#include "core/synth/StackGenerator.h"
 #include "ui/vessel3d/VesselDock.h"
 #include "ui/vessel3d/VesselMeshJob.h"
 #include "ui/vessel3d/VesselView.h"
 #include "ui/vessel3d/VtkOpenGLBridge.h"
 
 using namespace wsi;
+
+Q_DECLARE_METATYPE(std::vector<wsi::RegisteredMasks>)
 using namespace wsi::ui;
 
 namespace {
@@ -131,6 +135,49 @@ class Vessel3DDockTest : public QObject {
     QVERIFY(ready.wait(60000));
     const double v8 = dock.meshes()->registered[0].stats.volumeUm3;
     QVERIFY2(std::abs(v8 / v4 - 2) < 0.1, qPrintable(QString::number(v8 / v4)));
+  }
+
+  // "Segment lumen" on a generated stack with its true transforms: masks for every ROI come back
+  // (for MainWindow::setLumenMasks) and, fed back in, give one surface per ROI.
+  void segmentsThenMeshes() {
+    const QString dir = QStringLiteral(WSI_TEST_TMP_DIR "/vessel3d_segment");
+    QDir(dir).removeRecursively();
+    generateStack(synthPreset("tiny"), dir.toStdString(), Progress::none());
+    const GroundTruth truth = readGroundTruth(dir.toStdString());
+    auto reg = std::make_shared<StackRegistration>();
+    for (const auto& v : truth.vessels) reg->rois.push_back({v.id, v.roi});
+    reg->finalToRef.resize(truth.vessels.size());
+    for (size_t i = 0; i < truth.sections.size(); ++i) {
+      reg->files.push_back(truth.sections[i].file);
+      reg->wholeToRef.push_back(truth.trueToRef(int(i), 0));
+      for (auto& roi : reg->finalToRef) roi.push_back(truth.trueToRef(int(i), 0));
+    }
+    VesselDock dock;
+    dock.resize(800, 500);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    QSignalSpy ready(&dock, &VesselDock::meshesReady);
+    dock.setInputs({}, reg);
+    QVERIFY(ready.wait(10000));
+    QSignalSpy segmented(&dock, &VesselDock::lumenSegmented);
+    QSignalSpy finished(&dock, &VesselDock::segmentationFinished);
+    connect(&dock, &VesselDock::lumenSegmented, &dock,
+            [&](const std::vector<RegisteredMasks>& masks) { dock.setInputs(masks, reg); });
+    dock.segmentLumen();
+    QVERIFY(dock.isSegmenting());
+    QVERIFY(finished.wait(120000));
+    QCOMPARE(segmented.size(), 1);
+    const auto masks = segmented.at(0).at(0).value<std::vector<RegisteredMasks>>();
+    QCOMPARE(masks.size(), truth.vessels.size());
+    for (const auto& m : masks) {
+      QCOMPARE(m.sections.size(), truth.sections.size());
+      QVERIFY(cv::countNonZero(m.sections[0]) > 0);
+    }
+    QVERIFY(ready.wait(120000));
+    QCOMPARE(dock.meshes()->registered.size(), truth.vessels.size());
+    for (const auto& m : dock.meshes()->registered) QVERIFY(m.stats.triangles > 50);
+    QTest::qWait(100);  // let the layout follow the status text
+    save(dock.grab().toImage(), QStringLiteral("vessel3d_dock_segmented"));
   }
 
   void survivesFloatingDock() {

@@ -1,0 +1,54 @@
+#pragma once
+// Runs core/lumen's semi-automatic segmentation for every ROI of a registration on a worker
+// thread (seeded at each ROI's centre, propagated along the stack) and hands the masks back to
+// the GUI thread. One run at a time; cancel() stops it, the destructor waits for it.
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <vector>
+
+#include "core/lumen/RegisteredMasks.h"
+#include "core/register/StackRegistrar.h"
+
+namespace wsi {
+class CancelToken;
+}
+
+namespace wsi::ui {
+
+class QtProgressSink;
+
+struct LumenSegmentResult {
+  std::vector<RegisteredMasks> masks;  // one per ROI, in the registration's ROI order
+  std::string error;                   // empty when every ROI was segmented
+  bool cancelled = false;
+};
+
+class LumenSegmentRunner : public QObject {
+  Q_OBJECT
+ public:
+  explicit LumenSegmentRunner(QObject* parent = nullptr);
+  ~LumenSegmentRunner() override;
+
+  bool isRunning() const { return m_running; }
+  void start(std::shared_ptr<const StackRegistration> registration);
+  void cancel();
+
+ Q_SIGNALS:
+  void progress(const QString& stage, int done, int total, const QString& detail);
+  void finished(const std::shared_ptr<const LumenSegmentResult>& result);
+
+ private:
+  void onFinished();
+
+  QtProgressSink* m_sink;
+  QFutureWatcher<std::shared_ptr<const LumenSegmentResult>> m_watcher;
+  std::shared_ptr<CancelToken> m_cancel;
+  bool m_running = false;
+};
+
+// The work itself (any thread, never throws).
+std::shared_ptr<const LumenSegmentResult> segmentAllRois(const StackRegistration& registration, Progress& progress);
+
+}  // namespace wsi::ui
