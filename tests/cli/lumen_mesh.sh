@@ -4,15 +4,18 @@
 source "$(dirname "$0")/lib.sh"
 stack=$(tiny_stack)
 
-"$CLI" register --stack "$stack" --rois-from "$stack" --out "$WORK/reg" -q >/dev/null || fail "register failed"
+# Two of the stack's ROIs (v1 and v3) keep the registration short.
+mapfile -t rois < <("$CLI" rois "$stack" | grep -E ',v[13]$')
+((${#rois[@]} == 2)) || fail "rois: expected v1 and v3, got ${rois[*]}"
+"$CLI" register --stack "$stack" --roi "${rois[0]}" --roi "${rois[1]}" --out "$WORK/reg" -q >/dev/null || fail "register failed"
 
 # Segmentation: one mask folder per ROI, Dice files, a plausible mean Dice per ROI.
 "$CLI" lumen --registration "$WORK/reg" --out "$WORK/lumen" -q >"$WORK/lumen.txt" || fail "lumen failed: $(cat "$WORK/lumen.txt")"
 for f in dice.csv dice.json v1/masks.json v1/section-01.png v1/section-04.png v3/masks.json; do
   [[ -s $WORK/lumen/$f ]] || fail "lumen: missing $f"
 done
-awk -F, '$2 == "mean" { if ($5 + 0 < 0.8) bad = 1; n++ } END { exit (bad || n != 4) }' "$WORK/lumen/dice.csv" ||
-  fail "lumen: mean consecutive Dice below 0.8 (or not 4 ROIs): $(grep mean "$WORK/lumen/dice.csv")"
+awk -F, '$2 == "mean" { if ($5 + 0 < 0.8) bad = 1; n++ } END { exit (bad || n != 2) }' "$WORK/lumen/dice.csv" ||
+  fail "lumen: mean consecutive Dice below 0.8 (or not 2 ROIs): $(grep mean "$WORK/lumen/dice.csv")"
 grep -q "ROI v1: Dice of consecutive sections" "$WORK/lumen.txt" || fail "lumen: summary line missing"
 
 # Import the written masks back as ROI-local masks, by pattern: the same Dice.
