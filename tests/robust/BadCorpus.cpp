@@ -7,6 +7,7 @@
 //   json/            params, transforms and project files: valid ones and damaged copies
 //   paths/           the tiny stack under a path with spaces and one with non-UTF-8 bytes
 //   eval/            the tiny stack with a wrong-size and an empty lumen mask (evaluation)
+//   masks/<case>/    lumen mask folders for import (core/lumen/MaskImport.h) onto json/reg-valid
 #include "tests/robust/BadCorpus.h"
 
 #include <fcntl.h>
@@ -268,6 +269,33 @@ void makeOddPaths(const fs::path& tiny, const fs::path& d) {
   copyStack(tiny, d / "caf\xe9-\xff\xfe" / "stack", two);  // Latin-1 é and bytes invalid in UTF-8
 }
 
+// Lumen mask folders for the two-section registration json/reg-valid (pattern "{stem}_mask.png",
+// full-slide frame: a 256² mask = the 1024² slide at 1/4). masks/<case>/ holds section-01's good
+// mask and a bad section-02 mask.
+void makeMasks(const fs::path& d) {
+  cv::Mat good(256, 256, CV_8UC1, cv::Scalar(0));
+  cv::circle(good, {125, 125}, 20, cv::Scalar(255), cv::FILLED);
+  auto folder = [&](const std::string& name) {
+    fs::create_directories(d / name);
+    cv::imwrite((d / name / "section-01_mask.png").string(), good);
+    return d / name / "section-02_mask.png";
+  };
+  cv::imwrite(folder("good").string(), good);
+  cv::imwrite(folder("aspect").string(), cv::Mat(200, 300, CV_8UC1, cv::Scalar(255)));
+  cv::imwrite(folder("larger").string(), cv::Mat(2048, 2048, CV_8UC1, cv::Scalar(255)));
+  cv::imwrite(folder("allzero").string(), cv::Mat(256, 256, CV_8UC1, cv::Scalar(0)));
+  cv::imwrite(folder("tiny1px").string(), cv::Mat(1, 1, CV_8UC1, cv::Scalar(255)));
+  writeBytes(folder("emptyfile").string(), "");
+  const std::string png = readBytes((d / "good/section-01_mask.png").string());
+  writeBytes(folder("truncated").string(), png.substr(0, png.size() / 2));
+  writeBytes(folder("hugeclaim").string(), pngClaiming(1'000'000, 1'000'000));
+  fs::create_directories(folder("folder"));
+  folder("missing");
+  cv::Mat rgb(256, 256, CV_16UC3, cv::Scalar(0, 0, 0));
+  cv::circle(rgb, {125, 125}, 20, cv::Scalar(65535, 0, 65535), cv::FILLED);
+  cv::imwrite(folder("rgb16").string(), rgb);
+}
+
 void makeEval(const fs::path& tiny, const fs::path& d) {
   fs::copy(tiny, d, fs::copy_options::recursive);
   cv::imwrite((d / "masks/section-02_v1.png").string(), cv::Mat(3, 3, CV_8UC1, cv::Scalar(255)));
@@ -277,11 +305,11 @@ void makeEval(const fs::path& tiny, const fs::path& d) {
 }  // namespace
 
 std::string makeBadCorpus(const std::string& rootDir) {
-  const fs::path root(rootDir);
+  const fs::path root = fs::absolute(rootDir);  // the JSON files hold absolute slide paths
   fs::create_directories(root.parent_path());
   // Parallel test processes: one builds the corpus in place (paths inside it stay valid), the
   // others wait on the lock and find it complete.
-  const std::string lockPath = rootDir + ".lock";
+  const std::string lockPath = root.string() + ".lock";
   const int lock = ::open(lockPath.c_str(), O_CREAT | O_RDWR, 0644);
   if (lock < 0 || ::flock(lock, LOCK_EX) != 0) throw std::runtime_error("corpus: cannot lock " + lockPath);
   struct Unlock {
@@ -299,6 +327,7 @@ std::string makeBadCorpus(const std::string& rootDir) {
   makeRegistrationJson(root / "tiny", root / "json");
   makeOddPaths(root / "tiny", root / "paths");
   makeEval(root / "tiny", root / "eval");
+  makeMasks(root / "masks");
   writeBytes((root / ".complete").string(), "");
   return rootDir;
 }

@@ -29,7 +29,7 @@ add_test(NAME robust.core_faults COMMAND wsistack_robust_tests --gtest_filter=Fa
 set_tests_properties(robust.core_badinput robust.core_faults PROPERTIES FIXTURES_REQUIRED robust_corpus
                      LABELS "robust;sanitize" TIMEOUT 900)
 
-foreach(name cli_bad_input)
+foreach(name cli_bad_input cli_faults)
   add_test(NAME robust.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh $<TARGET_FILE:wsistack-cli>
                                        ${CMAKE_CURRENT_BINARY_DIR}/${name} ${WSI_ROBUST_CORPUS})
   set_tests_properties(robust.${name} PROPERTIES FIXTURES_REQUIRED robust_corpus LABELS "robust;sanitize" TIMEOUT 900)

@@ -127,6 +127,26 @@ check "register eval/ (3x3 and empty lumen mask)" 0 "" -- "$CLI" register --stac
 check "evaluate eval/ (empty mask file)" 1 "masks/section-03_v1.png: cannot read lumen mask" -- \
   "$CLI" evaluate --stack "$C/eval" --out "$WORK/eval"
 
+# --- lumen mask import (core/lumen) onto the two-section registration json/reg-valid ---
+M=$C/masks
+check "lumen --import-masks good" 0 "" -- "$CLI" lumen --registration "$J/reg-valid" --import-masks "$M/good" \
+  --out "$WORK/lumen-good" -q
+check "lumen --import-masks aspect (300x200)" 1 "$M/aspect/section-02_mask.png: mask is 300x200, its aspect ratio" -- \
+  "$CLI" lumen --registration "$J/reg-valid" --import-masks "$M/aspect" --out "$WORK/lumen-aspect" -q
+check "lumen --import-masks larger than the slide" 1 "$M/larger/section-02_mask.png: mask is 2048x2048, larger" -- \
+  "$CLI" lumen --registration "$J/reg-valid" --import-masks "$M/larger" --out "$WORK/lumen-larger" -q
+check "lumen --import-masks empty file" 1 "$M/emptyfile/section-02_mask.png: cannot read mask image" -- \
+  "$CLI" lumen --registration "$J/reg-valid" --import-masks "$M/emptyfile" --out "$WORK/lumen-empty" -q
+check "lumen --import-masks all-zero mask" 0 "" -- "$CLI" lumen --registration "$J/reg-valid" \
+  --import-masks "$M/allzero" --out "$WORK/lumen-zero" -q
+grep -aq "empty mask" "$WORK/out.txt" "$WORK/err.txt" "$WORK/lumen-zero"/* 2>/dev/null ||
+  fail "all-zero mask: 'empty mask' not reported"
+check "lumen --import-masks missing folder" 1 "$M/nope: mask folder does not exist" -- "$CLI" lumen \
+  --registration "$J/reg-valid" --import-masks "$M/nope" --out "$WORK/lumen-nope" -q
+for o in lumen-aspect lumen-larger lumen-empty lumen-nope; do
+  [[ -z $(find "$WORK/$o" -type f 2>/dev/null) ]] || fail "$o: files left after the error: $(find "$WORK/$o" -type f)"
+done
+
 # --- odd paths: spaces and non-UTF-8 bytes, in the input and the output folder ---
 check "register path with spaces" 0 "" -- "$CLI" register --stack "$C/paths/with space/stack dir" --roi $roi \
   --whole-only --out "$WORK/out dir with space" -q
