@@ -88,6 +88,13 @@ cv::Rect2d frameRect(const RoiFrame& frame) {
 }
 
 RegisteredMasks emptyMasks(const RoiFrame& frame) {
+  if (frame.toRef.size() != frame.files.size())
+    throw UsageError("ROI " + frame.roi.name, std::to_string(frame.toRef.size()) + " transforms for " +
+                                                  std::to_string(frame.files.size()) + " slices");
+  if (frame.reference < 0 || frame.reference >= int(frame.files.size()))
+    throw UsageError("ROI " + frame.roi.name, "reference slice out of range");
+  if (!(frame.downsample > 0) || frame.roi.box0.width <= 0 || frame.roi.box0.height <= 0)
+    throw UsageError("ROI " + frame.roi.name, "box and downsample must be positive");
   RegisteredMasks m;
   m.roiName = frame.roi.name;
   m.box0 = frame.roi.box0;

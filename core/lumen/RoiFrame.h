@@ -41,6 +41,7 @@ cv::Size frameSize(const RoiFrame& frame);
 cv::Rect2d frameRect(const RoiFrame& frame);
 
 // RegisteredMasks with the frame's name, box, downsample and mpp, one empty Mat per section.
+// UsageError for an inconsistent frame (transform count, reference, box or downsample).
 RegisteredMasks emptyMasks(const RoiFrame& frame);
 
 }  // namespace wsi

@@ -100,6 +100,9 @@ TEST(LumenSegmenter, SeedOutsideTheRoiAndBadParamsAreRefused) {
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("outside the ROI"), std::string::npos) << e.what();
   }
+  RoiFrame broken = f;
+  broken.toRef.pop_back();
+  EXPECT_THROW(segmentLumen(broken, LumenParams{}, Progress::none()), UsageError);
   LumenParams bad;
   bad.minAreaFraction = 0.6;
   EXPECT_THROW(segmentLumen(f, bad, Progress::none()), UsageError);
