@@ -42,6 +42,7 @@ VesselDock::VesselDock(QWidget* parent)
   connect(m_sink, &QtProgressSink::progress, this, &VesselDock::onProgress);
   connect(m_segmenter, &LumenSegmentRunner::progress, this, &VesselDock::onProgress);
   connect(m_segmenter, &LumenSegmentRunner::finished, this, &VesselDock::onSegmented);
+  connect(m_view, &VesselView::sectionPlanesToggled, this, &VesselDock::onPlanesToggled);
   connect(&m_watcher, &QFutureWatcher<std::shared_ptr<const VesselMeshes>>::finished, this, &VesselDock::onBuilt);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
@@ -150,6 +151,10 @@ void VesselDock::startBuild() {
   MeshParams params;
   params.sectionThicknessUm = m_thickness->value();
   VesselMeshInput input = makeMeshInput(m_masks, names, toRef, params);
+  if (m_registration && m_wantPlanes) {
+    input.files = m_registration->files;
+    input.planes = true;
+  }
   m_cancel = std::make_shared<CancelToken>();
   m_sink->reset();
   m_building = true;
@@ -183,6 +188,10 @@ void VesselDock::onProgress(const QString& stage, int done, int total, const QSt
     m_progress->setRange(0, std::max(1, total));
     m_progress->setValue(done);
     if (!detail.isEmpty()) m_status->setText(tr("Building the 3D surface of %1…").arg(detail));
+  } else if (m_building && stage == QLatin1String("sections")) {
+    m_progress->setRange(0, std::max(1, total));
+    m_progress->setValue(done);
+    m_status->setText(tr("Rendering the section images of %1…").arg(detail));
   } else if (isSegmenting() && total > 0) {
     m_progress->setRange(0, total);
     m_progress->setValue(done);
@@ -195,6 +204,27 @@ QColor VesselDock::colourFor(const std::string& roi, size_t index) const {
     if (name == roi && colour.isValid()) return colour;
   return kPalette[index % std::size(kPalette)];
 }
+
+void VesselDock::onPlanesToggled(bool on) {
+  m_wantPlanes = on;
+  const bool havePlanes = m_meshes && !m_meshes->registered.empty() && !m_meshes->registered[0].planes.empty();
+  if (on && !havePlanes && !m_masks.empty()) startBuild();
+}
+
+namespace {
+
+std::vector<SectionPlane> toSectionPlanes(const VesselMeshes& meshes) {
+  std::vector<SectionPlane> out;
+  for (const auto& m : meshes.registered)
+    for (const auto& p : m.planes) {
+      if (p.rgb.empty()) continue;
+      const QImage image(p.rgb.data, p.rgb.cols, p.rgb.rows, static_cast<qsizetype>(p.rgb.step), QImage::Format_RGB888);
+      out.push_back({image.copy(), QRectF(p.rectUm.x, p.rectUm.y, p.rectUm.width, p.rectUm.height), p.zUm});
+    }
+  return out;
+}
+
+}  // namespace
 
 void VesselDock::showMeshes() {
   std::vector<VesselSurface> reg, unreg;
@@ -218,12 +248,14 @@ void VesselDock::showMeshes() {
   }
   if (!m_meshes->error.empty()) lines << tr("The 3D surface could not be built: %1").arg(QString::fromStdString(m_meshes->error));
   m_view->setSurfaces(std::move(reg), std::move(unreg));
+  m_view->setSectionPlanes(toSectionPlanes(*m_meshes));
   m_status->setText(lines.join(QLatin1Char('\n')));
 }
 
 void VesselDock::updateState() {
   const bool hasMesh = m_meshes && !m_meshes->registered.empty();
   m_export->setEnabled(hasMesh && !m_building);
+  m_view->setSectionPlanesAvailable(hasMesh && m_registration && !m_registration->files.empty());
   const bool segmenting = isSegmenting();
   m_progress->setVisible(m_building || segmenting);
   m_segment->setVisible(m_registration && m_masks.empty());

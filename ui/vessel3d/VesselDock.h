@@ -68,6 +68,7 @@ class VesselDock : public QWidget {
   void onProgress(const QString& stage, int done, int total, const QString& detail);
   void onSegmented(const std::shared_ptr<const LumenSegmentResult>& result);
   void showMeshes();
+  void onPlanesToggled(bool on);
   void updateState();
   void exportDialog();
   QColor colourFor(const std::string& roi, size_t index) const;
@@ -90,6 +91,7 @@ class VesselDock : public QWidget {
   std::shared_ptr<const VesselMeshes> m_meshes;
   bool m_building = false;
   bool m_pending = false;  // inputs changed while a build was running
+  bool m_wantPlanes = false;  // the section planes were asked for: every build renders them
 };
 
 }  // namespace wsi::ui

@@ -6,6 +6,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/Error.h"
+#include "core/io/SlideFactory.h"
+#include "core/register/WarpedRegion.h"
 
 namespace wsi::ui {
 
@@ -68,6 +70,29 @@ RegisteredMasks unregisteredMasks(const RegisteredMasks& registered, const std::
   return out;
 }
 
+std::vector<PlaneImage> sectionPlanes(const RegisteredMasks& masks, const std::vector<Transform>& toRef,
+                                      const std::vector<std::string>& files, const MeshParams& params, int maxSide,
+                                      Progress& progress) {
+  const double mppX = masks.mppX > 0 ? masks.mppX : 1.0, mppY = masks.mppY > 0 ? masks.mppY : 1.0;
+  const cv::Rect2d box(masks.box0);
+  const double ds = std::max(1.0, std::max(box.width, box.height) / std::max(16, maxSide));
+  std::vector<PlaneImage> out;
+  const size_t n = std::min(files.size(), toRef.size());
+  for (size_t k = 0; k < n; ++k) {
+    progress.report("sections", static_cast<int>(k), static_cast<int>(n), masks.roiName);
+    PlaneImage plane;
+    plane.rectUm = {box.x * mppX, box.y * mppY, box.width * mppX, box.height * mppY};
+    plane.zUm = static_cast<double>(k) * params.sectionThicknessUm * params.zScale;  // voxel centre of section k
+    try {
+      plane.rgb = renderWarped(*openSlide(files[k]), toRef[k], ds, box);
+    } catch (const Error&) {
+      // an unreadable slice has no plane; the mesh is still shown
+    }
+    out.push_back(std::move(plane));
+  }
+  return out;
+}
+
 std::shared_ptr<const VesselMeshes> buildVesselMeshes(const VesselMeshInput& input, Progress& progress) {
   auto out = std::make_shared<VesselMeshes>();
   const auto start = std::chrono::steady_clock::now();
@@ -78,6 +103,8 @@ std::shared_ptr<const VesselMeshes> buildVesselMeshes(const VesselMeshInput& inp
       progress.report("mesh", i, total, m.roiName);
       out->registered.push_back(buildOne(m, input.params, progress));
       const auto& t = input.toRef[static_cast<size_t>(i)];
+      if (input.planes && !t.empty())
+        out->registered.back().planes = sectionPlanes(m, t, input.files, input.params, input.planeMaxSide, progress);
       if (!t.empty()) out->unregistered.push_back(buildOne(unregisteredMasks(m, t), input.params, progress));
     }
     progress.report("mesh", total, total, {});

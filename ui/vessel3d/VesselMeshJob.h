@@ -17,10 +17,18 @@
 
 namespace wsi::ui {
 
+// The registered ROI image of one section, placed where the mesh puts that section.
+struct PlaneImage {
+  cv::Mat rgb;           // RGB CV_8UC3, empty when the slide could not be read
+  cv::Rect2d rectUm;     // x/y extent in mesh coordinates (µm)
+  double zUm = 0;        // the section's height in the mesh (z-scale 1)
+};
+
 struct RoiMesh {
   std::string roiName;
   vtkSmartPointer<vtkPolyData> mesh;  // never modified after the job
   MeshStats stats;
+  std::vector<PlaneImage> planes;     // registered mesh only, when asked for
 };
 
 struct VesselMeshes {
@@ -35,6 +43,9 @@ struct VesselMeshInput {
   std::vector<RegisteredMasks> masks;              // deep copies: the GUI may edit its own
   std::vector<std::vector<Transform>> toRef;       // [i] slice -> reference of masks[i]; empty = none
   MeshParams params;
+  std::vector<std::string> files;  // the registered slices, for the section planes
+  bool planes = false;             // also render each section's registered ROI image
+  int planeMaxSide = 256;          // px of the longer side of a plane image
 };
 
 // Copies the masks and finds each ROI's transforms in the registration by name (then by order).
@@ -46,6 +57,12 @@ VesselMeshInput makeMeshInput(const std::vector<RegisteredMasks>& masks,
 // U_k(P) = M_k(T_k · P) for a reference level-0 point P (M_k is the registered mask, T_k slice k
 // -> reference). Sections without a transform or mask stay empty.
 RegisteredMasks unregisteredMasks(const RegisteredMasks& registered, const std::vector<Transform>& toRef);
+
+// Section planes of one ROI: renderWarped of every slice at a downsample that keeps the image at
+// most `maxSide` px. A slice that cannot be read gets an empty image.
+std::vector<PlaneImage> sectionPlanes(const RegisteredMasks& masks, const std::vector<Transform>& toRef,
+                                      const std::vector<std::string>& files, const MeshParams& params, int maxSide,
+                                      Progress& progress);
 
 std::shared_ptr<const VesselMeshes> buildVesselMeshes(const VesselMeshInput& input, Progress& progress);
 

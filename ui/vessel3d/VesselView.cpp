@@ -117,14 +117,22 @@ void VesselView::setSurfaces(std::vector<VesselSurface> registered, std::vector<
 
 void VesselView::setSectionPlanes(const std::vector<SectionPlane>& planes) {
   m_registered.setPlanes(planes);
-  m_planesBox->setEnabled(!planes.empty());
+  if (!planes.empty()) m_planesBox->setEnabled(true);
   m_regView->requestRender();
 }
 
+void VesselView::setSectionPlanesAvailable(bool on) { m_planesBox->setEnabled(on); }
+
+bool VesselView::sectionPlanesVisible() const { return m_planesBox->isChecked(); }
+
 void VesselView::setSectionPlanesVisible(bool on) {
-  if (m_planesBox->isChecked() != on) m_planesBox->setChecked(on);  // re-enters once
+  if (m_planesBox->isChecked() != on) {
+    m_planesBox->setChecked(on);  // toggled() comes back here
+    return;
+  }
   m_registered.setPlanesVisible(on);
   m_regView->requestRender();
+  Q_EMIT sectionPlanesToggled(on);
 }
 
 void VesselView::setBeforeAfter(bool on) {

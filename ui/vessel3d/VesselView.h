@@ -31,6 +31,8 @@ class VesselView : public QWidget {
   void setSurfaces(std::vector<VesselSurface> registered, std::vector<VesselSurface> unregistered = {});
   void setSectionPlanes(const std::vector<SectionPlane>& planes);  // registered view only
   void setSectionPlanesVisible(bool on);
+  bool sectionPlanesVisible() const;
+  void setSectionPlanesAvailable(bool on);  // enables the "Sections" box (planes may come later)
   void setBeforeAfter(bool on);
   bool beforeAfter() const { return m_beforeAfter; }
   bool hasUnregistered() const { return m_unregistered.hasSurfaces(); }
@@ -49,6 +51,7 @@ class VesselView : public QWidget {
 
  Q_SIGNALS:
   void zScaleChanged(double s);
+  void sectionPlanesToggled(bool on);  // the user asked for (or hid) the section planes
 
  private:
   QWidget* createToolBar();

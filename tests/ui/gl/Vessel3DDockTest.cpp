@@ -178,6 +178,30 @@ class Vessel3DDockTest : public QObject {
     for (const auto& m : dock.meshes()->registered) QVERIFY(m.stats.triangles > 50);
     QTest::qWait(100);  // let the layout follow the status text
     save(dock.grab().toImage(), QStringLiteral("vessel3d_dock_segmented"));
+
+    // Section planes: asking for them rebuilds with each section's registered ROI image.
+    const QImage without = dock.view()->grabImage();
+    dock.view()->setSectionPlanesVisible(true);
+    QVERIFY(ready.wait(120000));
+    const auto& planes = dock.meshes()->registered[0].planes;
+    QCOMPARE(planes.size(), truth.sections.size());
+    for (const auto& p : planes) QVERIFY(!p.rgb.empty() && p.rgb.type() == CV_8UC3);
+    QVERIFY(planes[1].zUm > planes[0].zUm);
+    const QImage with = dock.view()->grabImage();
+    save(with, QStringLiteral("vessel3d_section_planes"));
+    // The stained tissue (pink: red and blue above green) appears only with the planes.
+    const auto pink = [](const QImage& im) {
+      long n = 0;
+      for (int y = 0; y < im.height(); ++y)
+        for (int x = 0; x < im.width(); ++x) {
+          const QRgb c = im.pixel(x, y);
+          if (qRed(c) > qGreen(c) + 25 && qBlue(c) > qGreen(c) + 10) ++n;
+        }
+      return static_cast<double>(n) / (im.width() * im.height());
+    };
+    qInfo("pink pixels: %.2f %% without, %.2f %% with the planes", 100 * pink(without), 100 * pink(with));
+    QVERIFY(pink(without) < 0.005);
+    QVERIFY(pink(with) > 0.02);
   }
 
   void survivesFloatingDock() {
