@@ -17,6 +17,8 @@
 #include "core/metrics/GroundTruth.h"
 #include "core/mesh/VesselMesh.h"
 #include "core/synth/StackGenerator.h"
+#include "ui/main/MainWindow.h"
+#include "ui/vessel3d/Vessel3DDocks.h"
 #include "ui/vessel3d/VesselDock.h"
 #include "ui/vessel3d/VesselMeshJob.h"
 #include "ui/vessel3d/VesselView.h"
@@ -202,6 +204,28 @@ class Vessel3DDockTest : public QObject {
     qInfo("pink pixels: %.2f %% without, %.2f %% with the planes", 100 * pink(without), 100 * pink(with));
     QVERIFY(pink(without) < 0.005);
     QVERIFY(pink(with) > 0.02);
+  }
+
+  // The wiring: the main window's masks (made, imported or edited) reach the 3D view.
+  void followsTheMainWindowMasks() {
+    MainWindow window;
+    auto* docks = new Vessel3DDocks(window);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSignalSpy ready(docks->dock(), &VesselDock::meshesReady);
+    window.setLumenMasks({wanderingLumen("edited", 0)});
+    QVERIFY(ready.wait(60000));
+    QVERIFY(docks->dock()->meshes());
+    QCOMPARE(docks->dock()->meshes()->registered.size(), size_t(1));
+    const long before = docks->dock()->meshes()->registered[0].stats.triangles;
+    RegisteredMasks edited = wanderingLumen("edited", 0);
+    for (auto& m : edited.sections) cv::circle(m, {150, 150}, 20, cv::Scalar(255), cv::FILLED);  // a brush stroke
+    window.setLumenMasks({edited});
+    QVERIFY(ready.wait(60000));
+    QVERIFY(docks->dock()->meshes()->registered[0].stats.triangles != before);
+    window.setLumenMasks({});
+    QVERIFY(ready.wait(60000));
+    QVERIFY(!docks->dock()->meshes());
   }
 
   void survivesFloatingDock() {
