@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/common/Error.h"
+#include "core/export/ContiguousTiff.h"
 
 namespace wsi {
 namespace {
@@ -66,6 +67,7 @@ struct TiffStackWriter::Impl {
   std::string display;
   TiffStackLayout layout;
   TIFF* tif = nullptr;
+  std::unique_ptr<ContiguousTiff> contiguous;  // ImageJ, uncompressed, < 4 GB
   int page = 0, row = 0;  // current page, rows written in it
 
   [[noreturn]] void fail(const std::string& what) { throw IoError(display, what); }
@@ -107,6 +109,10 @@ TiffStackWriter::TiffStackWriter(const std::string& path, std::string displayPat
   m->layout = layout;
   if (layout.size.width < 1 || layout.size.height < 1 || layout.pages < 1 || (layout.channels != 1 && layout.channels != 3))
     throw UsageError(m->display, "bad stack layout");
+  if (layout.format == StackFormat::ImageJTiff && !layout.deflate && ContiguousTiff::fits(layout)) {
+    m->contiguous = std::make_unique<ContiguousTiff>(path, m->display, m->layout, imagejDescription(layout));
+    return;
+  }
   const double bytes = double(layout.size.area()) * layout.channels * layout.pages;
   m->tif = TIFFOpen(path.c_str(), bytes > 3.5e9 ? "w8" : "w");
   if (!m->tif) m->fail("cannot create file");
@@ -122,6 +128,12 @@ void TiffStackWriter::writeRows(const cv::Mat& band) {
     throw UsageError(m->display, "band does not match the stack layout");
   if (m->page >= l.pages) m->fail("more rows than the stack has pages");
   for (int r = 0; r < band.rows; ++r) {
+    if (m->contiguous) {
+      m->contiguous->writeRow(band.ptr(r));
+      if (++m->row == l.size.height) m->row = 0, ++m->page;
+      if (m->page == l.pages && r + 1 < band.rows) m->fail("more rows than the stack has pages");
+      continue;
+    }
     if (m->row == 0) m->setupPage();
     if (TIFFWriteScanline(m->tif, const_cast<uchar*>(band.ptr(r)), uint32_t(m->row), 0) < 0)
       m->fail("writing page " + std::to_string(m->page + 1) + " failed (disk full?)");
@@ -135,6 +147,11 @@ void TiffStackWriter::writeRows(const cv::Mat& band) {
 
 void TiffStackWriter::close() {
   if (m->page != m->layout.pages || m->row != 0) m->fail("incomplete stack: not every page was written");
+  if (m->contiguous) {
+    m->contiguous->close();
+    m->contiguous.reset();
+    return;
+  }
   TIFF* t = m->tif;
   m->tif = nullptr;
   const bool flushed = TIFFFlush(t) != 0;

@@ -71,6 +71,19 @@ TEST_F(StackExportTest, RoiStackReopensWithImageJTagsAndThePixelsOfRenderWarped)
     ASSERT_EQ(page.size(), box.size()) << k;
     EXPECT_EQ(cv::norm(page, expected, cv::NORM_INF), 0) << "section " << k;
   }
+  // ImageJ reads an uncompressed "images=N" file as N contiguous images after the first page's
+  // data (it ignores the other IFDs): the pages must be stored back to back.
+  const uint64_t pageBytes = uint64_t(box.area()) * 3;
+  TIFF* raw = TIFFOpen(r.files[0].c_str(), "rc");  // "c": no strip chopping, the file's own strips
+  ASSERT_TRUE(raw);
+  for (int k = 0; k < n; ++k) {
+    ASSERT_TRUE(TIFFSetDirectory(raw, uint16_t(k)));
+    ASSERT_EQ(TIFFNumberOfStrips(raw), 1u);
+    const uint64_t* offsets = nullptr;
+    ASSERT_TRUE(TIFFGetField(raw, TIFFTAG_STRIPOFFSETS, &offsets));
+    EXPECT_EQ(offsets[0], 8 + pageBytes * uint64_t(k)) << "page " << k;
+  }
+  TIFFClose(raw);
   TIFFSetDirectory(f.tif, 0);
   uint16_t unit = 0;
   TIFFGetField(f.tif, TIFFTAG_RESOLUTIONUNIT, &unit);
