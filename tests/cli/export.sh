@@ -24,6 +24,14 @@ run_export whole --what whole-stack --format ome-tiff --downsample 4 --deflate -
 grep -aq 'SizeZ="4"' "$WORK/whole/whole-stack.ome.tif" || fail "whole-stack: OME-XML SizeZ"
 grep -aq 'PhysicalSizeX="2"' "$WORK/whole/whole-stack.ome.tif" || fail "whole-stack: PhysicalSizeX 0.5 µm × 4"
 grep -aq 'PhysicalSizeZ="5"' "$WORK/whole/whole-stack.ome.tif" || fail "whole-stack: PhysicalSizeZ"
+if command -v xmllint >/dev/null; then  # the OME-XML is well-formed XML
+  python3 -c 'import sys; b = open(sys.argv[1], "rb").read(); i = b.find(b"<?xml"); j = b.find(b"</OME>")
+sys.stdout.buffer.write(b[i:j + 6])' "$WORK/whole/whole-stack.ome.tif" >"$WORK/ome.xml"
+  xmllint --noout "$WORK/ome.xml" 2>"$WORK/xmllint.err" || fail "OME-XML is not well-formed: $(cat "$WORK/xmllint.err")"
+  grep -c '<TiffData ' "$WORK/ome.xml" | grep -qx 4 || fail "OME-XML: 4 TiffData expected"
+else
+  echo "xmllint not installed: OME-XML well-formedness not checked"
+fi
 run_export transforms --what transforms
 cmp -s "$reg/transforms.json" "$WORK/transforms/transforms.json" || fail "transforms.json differs from the registration's"
 run_export elastix --what elastix --downsample 2
