@@ -64,6 +64,7 @@ std::vector<std::string> ExportParams::validate() const {
     problems.push_back("sectionThicknessUm: must be > 0, got " + std::to_string(sectionThicknessUm));
   if (!(std::isfinite(bandMegabytes) && bandMegabytes > 0))
     problems.push_back("bandMegabytes: must be > 0, got " + std::to_string(bandMegabytes));
+  if (blockColumns < 16) problems.push_back("blockColumns: must be >= 16, got " + std::to_string(blockColumns));
   return problems;
 }
 

@@ -34,9 +34,11 @@ struct ExportParams {
   std::string elastixUnit = "px";     // see ElastixUnit
   bool force = false;                 // write into a folder that already has files
   double bandMegabytes = 32;          // pixels rendered at once (a page is written in row bands)
+  int blockColumns = 1024;            // a band is rendered in blocks this wide (bounds a rotated source read)
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ExportParams, kind, format, roi, downsample, sectionThicknessUm,
-                                                deflate, elastixUnit, force, bandMegabytes)
+                                                deflate, elastixUnit, force, bandMegabytes,
+                                                blockColumns)
 
 }  // namespace wsi

@@ -44,13 +44,12 @@ SlidePtr openReference(const Context& c) {
 }
 
 // Output rows of `band` starting at reference level-0 point `origin0`, rendered in column blocks of
-// at most kBlockCols px: a rotated section's source region then stays small even for wide pages.
-constexpr int kBlockCols = 1024;
-void renderBand(const SlideSource& slide, const Transform& toRef, double ds, cv::Point2d origin0, cv::Mat& band,
-                const Progress& progress) {
-  for (int u = 0; u < band.cols; u += kBlockCols) {
+// at most `blockCols` px: a rotated section's source region then stays small even for wide pages.
+void renderBand(const SlideSource& slide, const Transform& toRef, double ds, cv::Point2d origin0, int blockCols,
+                cv::Mat& band, const Progress& progress) {
+  for (int u = 0; u < band.cols; u += blockCols) {
     progress.check();
-    const int cols = std::min(kBlockCols, band.cols - u);
+    const int cols = std::min(blockCols, band.cols - u);
     const cv::Rect2d r(origin0.x + u * ds, origin0.y, cols * ds, band.rows * ds);
     renderWarped(slide, toRef, ds, r).copyTo(band.colRange(u, u + cols));
   }
@@ -74,7 +73,8 @@ void writeSection(Context& c, TiffStackWriter& w, const TiffStackLayout& l, cons
     cv::Mat band(rows, l.size.width, CV_8UC3, cv::Scalar::all(255));
     if (slide) {
       try {
-        renderBand(*slide, toRef, ds, cv::Point2d(f.rect0.x, f.rect0.y + v * ds), band, c.progress);
+        renderBand(*slide, toRef, ds, cv::Point2d(f.rect0.x, f.rect0.y + v * ds), c.params.blockColumns, band,
+                   c.progress);
       } catch (const IoError& e) {
         c.result.warnings.push_back("section " + std::to_string(k + 1) + " partly white: " + e.what());
         slide.reset();

@@ -133,6 +133,31 @@ TEST_F(StackExportTest, WholeStackAsOmeTiffHasTheSizesInTheXmlAndBandedPixels) {
   }
 }
 
+// Level 0 in bands of ~100 rows and blocks of 300 columns: the same grid as one renderWarped call.
+TEST_F(StackExportTest, BandsAndBlocksSampleTheSameGridAsOneRender) {
+  const ExportInput in = input();
+  ExportParams p;
+  p.kind = "whole-stack";
+  p.bandMegabytes = 0.3;
+  p.blockColumns = 300;
+  const ExportResult r = runExport(in, p, outDir("blocks"), Progress::none());
+  TiffFile f(r.files.at(0));
+  const int k = 1;
+  const cv::Mat expected = renderWarped(*openSlide(in.transforms.files[k]), in.transforms.wholeToRef[k], 1,
+                                        cv::Rect2d(0, 0, 1024, 1024));
+  const cv::Mat page = f.page(k);
+  ASSERT_EQ(page.size(), expected.size());
+  cv::Mat diff;
+  cv::absdiff(page, expected, diff);
+  EXPECT_LT(cv::mean(diff)[0], 0.05);
+  // No seam: the rows and columns at block/band borders are no worse than the rest.
+  cv::Mat col;
+  cv::reduce(diff, col, 0, cv::REDUCE_AVG, CV_64F);  // per column (and channel)
+  double worstCol = 0;
+  cv::minMaxLoc(col.reshape(1), nullptr, &worstCol);
+  EXPECT_LT(worstCol, 0.5) << "a column (a block border?) differs much more than the mean " << cv::mean(diff)[0];
+}
+
 TEST_F(StackExportTest, MasksAndDiceFromRegisteredMasks) {
   ExportInput in = input();
   RegisteredMasks m;
