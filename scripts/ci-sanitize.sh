@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# Sanitizer and fuzz stage of CI (issue 7).
+#   scripts/ci-sanitize.sh [ASAN_BUILD_DIR] [--fuzz-dir DIR] [--fuzz-seconds N] [--no-fuzz]
+# 1. Builds core, the CLI, the core tests and the robustness tests with -DWSI_SANITIZE=ON
+#    (ASan+UBSan, cmake/Warnings.cmake) into ASAN_BUILD_DIR (default build/h-asan) and runs a
+#    labelled subset with LeakSanitizer on: the robustness tests (label "sanitize": bad-input corpus,
+#    faults), the CLI bad-input, cancel and tiny end-to-end registration tests, and the fast core
+#    unit suites. Any ASan/UBSan/LSan report fails the test that produced it.
+# 2. Builds the libFuzzer targets (fuzz/, clang, -DWSI_FUZZ=ON) into --fuzz-dir (default
+#    build/h-fuzz), seeds them from the corpus the robustness tests generated, and runs each for
+#    --fuzz-seconds (default 60). Inputs that crash are kept in DIR/findings/<target>/.
+# Exits non-zero on any test failure or fuzz finding. Uses ccache (CCACHE_DIR=/work/.ccache if unset).
+set -uo pipefail
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+ASAN_DIR=$ROOT/build/h-asan
+FUZZ_DIR=$ROOT/build/h-fuzz
+FUZZ_SECONDS=60
+FUZZ=1
+while (($#)); do
+  case $1 in
+    --fuzz-dir) FUZZ_DIR=$2; shift 2 ;;
+    --fuzz-seconds) FUZZ_SECONDS=$2; shift 2 ;;
+    --no-fuzz) FUZZ=0; shift ;;
+    -h|--help) sed -n 2,14p "$0"; exit 0 ;;
+    *) ASAN_DIR=$1; shift ;;
+  esac
+done
+export CCACHE_DIR=${CCACHE_DIR:-/work/.ccache} CCACHE_BASEDIR=$ROOT
+JOBS=${JOBS:-2}
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+t_start=$(date +%s)
+status=0
+step() { echo; echo "=== $* ($(($(date +%s) - t_start)) s) ==="; }
+
+# --- 1. ASan + UBSan build and tests ---
+step "configure $ASAN_DIR (WSI_SANITIZE=ON)"
+cmake -S "$ROOT" -B "$ASAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWSI_SANITIZE=ON -DWSI_BUILD_GUI=OFF \
+  -DWSI_BUILD_BENCH=OFF "${launcher[@]}" >"$ASAN_DIR.configure.log" 2>&1 ||
+  { cat "$ASAN_DIR.configure.log"; exit 1; }
+step "build (ASan+UBSan)"
+cmake --build "$ASAN_DIR" -j"$JOBS" --target wsistack-cli wsistack_core_tests wsistack_robust_tests wsistack_bad_corpus ||
+  exit 1
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS=${LSAN_OPTIONS:-}
+fast_core='^(Transform|SlideFactory|SlideSource|NaturalSort|Stack|Project|JsonShape|PyramidTiffWriter|MaskFolder|'
+fast_core+='ImportFixture|LumenDice|SynthParams|RigidFit|SegmentParams|WholeTissueParams|KMeans|ElastixParameters)\.'
+step "tests under ASan+UBSan+LSan: label sanitize, cli.{bad_input,cancel,register_e2e}, fast core suites"
+ctest --test-dir "$ASAN_DIR" -j"$JOBS" --output-on-failure --timeout 900 \
+  -R "^robust\.|^cli\.(bad_input|cancel|register_e2e)$|$fast_core" || status=1
+grep -aE "ERROR: (Address|Leak)Sanitizer|runtime error:" "$ASAN_DIR/Testing/Temporary/LastTest.log" | sort | uniq -c |
+  head -20
+step "sanitizer tests done (status $status)"
+
+# --- 2. fuzzing ---
+if ((FUZZ)); then
+  step "configure $FUZZ_DIR (clang, WSI_FUZZ=ON)"
+  CXX=clang++ cmake -S "$ROOT" -B "$FUZZ_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+    -DWSI_FUZZ=ON -DWSI_BUILD_GUI=OFF -DWSI_BUILD_BENCH=OFF -DWSI_BUILD_TESTS=OFF "${launcher[@]}" \
+    >"$FUZZ_DIR.configure.log" 2>&1 || { cat "$FUZZ_DIR.configure.log"; exit 1; }
+  targets=(fuzz_project fuzz_params fuzz_transforms fuzz_slide fuzz_maskimport)
+  step "build fuzz targets"
+  cmake --build "$FUZZ_DIR" -j"$JOBS" --target "${targets[@]}" || exit 1
+  corpus=$ASAN_DIR/tests/robust/bad-corpus
+  [[ -f $corpus/.complete ]] || "$ASAN_DIR/tests/robust/wsistack_bad_corpus" "$corpus" >/dev/null || exit 1
+  seed() {  # seed TARGET FILES…: copies the (small) files into DIR/seeds/TARGET
+    local d=$FUZZ_DIR/seeds/$1
+    shift
+    mkdir -p "$d"
+    for f in "$@"; do [[ -f $f && $(stat -c %s "$f") -le 300000 ]] && cp "$f" "$d/$(echo "$f" | md5sum | cut -c1-12)-$(basename "$f")"; done
+  }
+  seed fuzz_project "$corpus"/json/*.wsiproj
+  seed fuzz_params "$corpus"/json/params-*.json "$corpus"/json/reg-valid/params.json
+  seed fuzz_transforms "$corpus"/json/transforms-*.json "$corpus"/json/reg-valid/transforms.json
+  seed fuzz_slide "$corpus"/slides/*.{tif,png,jpg,svs,ndpi} "$corpus"/stacks/sizes/section-02.tif
+  for f in "$corpus"/masks/*/section-02_mask.png; do  # first byte: frame kind and transform
+    [[ -f $f ]] || continue
+    for b in 0 1 2 7; do
+      mkdir -p "$FUZZ_DIR/seeds/fuzz_maskimport"
+      { printf "\\x0$b"; cat "$f"; } >"$FUZZ_DIR/seeds/fuzz_maskimport/$b-$(basename "$(dirname "$f")").png"
+    done
+  done
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  for t in "${targets[@]}"; do
+    step "fuzz $t for ${FUZZ_SECONDS} s"
+    mkdir -p "$FUZZ_DIR/corpus/$t" "$FUZZ_DIR/findings/$t"
+    TMPDIR=$FUZZ_DIR "$FUZZ_DIR/fuzz/$t" "$FUZZ_DIR/corpus/$t" "$FUZZ_DIR/seeds/$t" -max_total_time="$FUZZ_SECONDS" \
+      -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=30 -max_len=262144 -print_final_stats=1 \
+      -artifact_prefix="$FUZZ_DIR/findings/$t/" >"$FUZZ_DIR/$t.log" 2>&1
+    code=$?
+    grep -aE "^stat::(number_of_executed_units|peak_rss_mb)|^#[0-9]+.*DONE" "$FUZZ_DIR/$t.log" | tail -3
+    rm -rf "$FUZZ_DIR"/wsi-fuzz-*
+    if ((code != 0)); then
+      status=1
+      echo "FINDING in $t (exit $code), inputs in $FUZZ_DIR/findings/$t/:"
+      grep -aE "FINDING|ERROR: |SUMMARY|runtime error|out-of-memory|timeout" "$FUZZ_DIR/$t.log" | head -8
+      ls "$FUZZ_DIR/findings/$t/" | head -5
+    fi
+  done
+fi
+step "ci-sanitize finished, status $status, total $(($(date +%s) - t_start)) s"
+exit $status
