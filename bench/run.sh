@@ -8,7 +8,8 @@
 # delete a result folder to redo it. See docs/benchmark.md.
 # Environment: BUILD_DIR (default build/bench), SEEDS (default "1 2 3"), JOBS (default 2),
 # MAX_ROTATION_DEG (default 180 = the full circle; e.g. 15 for the small-rotation variant in which
-# elastix's centre-of-gravity initialisation is in its comfort zone — results go to results-rot15/).
+# elastix's centre-of-gravity initialisation is in its comfort zone — results go to results-rot15/),
+# SKIP_FINE=1 (leave out the slow optional fine stage).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
@@ -52,7 +53,9 @@ for seed in $seeds; do
       --params "$data/synth-params.json"
   fi
   declare -A flags=([ours-whole]="--whole-only" [ours-regional]="" [ours-fine]="--fine")
-  for variant in ours-whole ours-regional ours-fine; do
+  variants="ours-whole ours-regional ours-fine"
+  [[ "${SKIP_FINE:-0}" == 1 ]] && variants="ours-whole ours-regional"
+  for variant in $variants; do
     if [[ ! -f "$out/$variant/transforms.json" ]]; then
       log "seed $seed: $variant"
       # shellcheck disable=SC2086
@@ -67,6 +70,7 @@ for seed in $seeds; do
       --work "$build/elastix-work/seed$seed" --out1 "$out/elastix-1" --out2 "$out/elastix-2"
   fi
   for variant in ours-whole ours-regional ours-fine elastix-1 elastix-2; do
+    [[ -f "$out/$variant/transforms.json" ]] || continue
     if [[ ! "$out/$variant/evaluation.json" -nt "$out/$variant/transforms.json" ]]; then
       "$cli" evaluate --stack "$stack" --out "$out/$variant" >"$out/$variant.evaluate.txt"
     fi

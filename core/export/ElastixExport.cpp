@@ -30,7 +30,10 @@ std::string elastixParameters(const Transform& sliceToRef, const ElastixGrid& gr
   const double ds = grid.downsample;
   const int w = std::max(1, int(std::lround(grid.rect0.width / ds))), h = std::max(1, int(std::lround(grid.rect0.height / ds)));
   const cv::Point2d spacing(ds * grid.unitRef.x, ds * grid.unitRef.y);
-  const cv::Point2d origin(grid.rect0.x * grid.unitRef.x, grid.rect0.y * grid.unitRef.y);
+  // Physical position of output pixel (0, 0)'s centre (Transform.h pixelScale: pixel j of a grid of
+  // step ds is centred on level-0 ds·j + (ds − 1)/2).
+  const double half = 0.5 * (ds - 1);
+  const cv::Point2d origin((grid.rect0.x + half) * grid.unitRef.x, (grid.rect0.y + half) * grid.unitRef.y);
   const cv::Point2d centre(origin.x + spacing.x * (w - 1) / 2, origin.y + spacing.y * (h - 1) / 2);
   // Fixed physical -> moving physical; elastix: T(x) = A (x - c) + t + c, so t = b + A c - c.
   const Transform m = scaling(grid.unitMoving) * sliceToRef.inverse() * scaling({1 / grid.unitRef.x, 1 / grid.unitRef.y});

@@ -11,7 +11,8 @@ foreach(source ${WSI_UI_TESTS})
   get_filename_component(WSI_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
   target_compile_definitions(${name} PRIVATE WSI_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
                                              WSI_SHARED_DATA_DIR="${WSI_SHARED_DATA}"
-                                             WSI_SCREENSHOT_DIR="${WSI_UI_SCREENSHOT_DIR}")
+                                             WSI_SCREENSHOT_DIR="${WSI_UI_SCREENSHOT_DIR}"
+                                             WSI_TRANSLATIONS_SOURCE_DIR="${CMAKE_SOURCE_DIR}/translations")
   wsi_set_warnings(${name})
   add_test(NAME ui.${name} COMMAND ${name})
   set_tests_properties(ui.${name} PROPERTIES TIMEOUT 300 LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

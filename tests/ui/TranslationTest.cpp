@@ -28,10 +28,8 @@
 #include "ui/register/ParamsDialog.h"
 #include "ui/view/SlideView.h"
 
-// The .ts files are read from the source tree: tests/ui/TranslationTest.cpp → translations/.
-#ifndef WSI_TRANSLATIONS_SOURCE_DIR
-#define WSI_TRANSLATIONS_SOURCE_DIR __FILE__ "/../../../translations"
-#endif
+// The .ts files are read from the source tree (WSI_TRANSLATIONS_SOURCE_DIR, set by tests/ui/CMakeLists.txt;
+// not derived from __FILE__, which ccache's base-dir rewriting makes relative).
 
 using namespace wsi;
 using namespace wsi::ui;

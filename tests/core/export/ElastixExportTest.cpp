@@ -30,11 +30,13 @@ std::vector<double> numbers(const std::string& text, const std::string& key) {
 }
 
 // A grey image as MetaImage with the physical spacing of the elastix export (origin 0).
-void writeMhd(const std::string& base, const cv::Mat& grey, cv::Point2d spacing) {
+// A level image sampled every `ds` level-0 px: pixel (0, 0) is centred on level-0 (ds − 1)/2.
+void writeMhd(const std::string& base, const cv::Mat& grey, double ds, double unit) {
   std::ofstream h(base + ".mhd");
+  const double origin = 0.5 * (ds - 1) * unit;
   h << "ObjectType = Image\nNDims = 2\nDimSize = " << grey.cols << ' ' << grey.rows
-    << "\nElementType = MET_UCHAR\nElementSpacing = " << spacing.x << ' ' << spacing.y
-    << "\nOffset = 0 0\nElementDataFile = " << fs::path(base).filename().string() << ".raw\n";
+    << "\nElementType = MET_UCHAR\nElementSpacing = " << ds * unit << ' ' << ds * unit
+    << "\nOffset = " << origin << ' ' << origin << "\nElementDataFile = " << fs::path(base).filename().string() << ".raw\n";
   std::ofstream raw(base + ".raw", std::ios::binary);
   for (int r = 0; r < grey.rows; ++r) raw.write(reinterpret_cast<const char*>(grey.ptr(r)), grey.cols);
 }
@@ -63,7 +65,8 @@ TEST(ElastixParameters, InvertOurMatrixAroundTheGridCentre) {
   ASSERT_EQ(c.size(), 2u);
   EXPECT_EQ(numbers(text, "Size"), (std::vector<double>{200, 150}));
   EXPECT_EQ(numbers(text, "Spacing"), (std::vector<double>{1, 1}));
-  EXPECT_EQ(numbers(text, "Origin"), (std::vector<double>{50, 100}));
+  // The centre of output pixel (0, 0): level-0 (100, 200) + (ds − 1)/2, times 0.5 units per px.
+  EXPECT_EQ(numbers(text, "Origin"), (std::vector<double>{50.25, 100.25}));
   // A fixed physical point q maps to the moving physical point of its slice pixel: q -> T⁻¹(q/0.5)·0.25.
   const cv::Point2d q(123, 165);
   const cv::Point2d moving(p[0] * (q.x - c[0]) + p[1] * (q.y - c[1]) + p[4] + c[0],
@@ -76,8 +79,7 @@ TEST(ElastixParameters, InvertOurMatrixAroundTheGridCentre) {
 // Our own warp of a whole pyramid level: output pixel u -> reference level-0 u·ds -> slice level-0 ->
 // level pixel /ds (the mapping the export describes), bilinear, white outside.
 cv::Mat directWarp(const cv::Mat& level, const Transform& toRef, double ds, cv::Size size) {
-  Transform s = Transform::Identity();
-  s(0, 0) = s(1, 1) = ds;
+  const Transform s = pixelScale(ds);
   cv::Mat out;
   cv::warpAffine(level, out, toCvAffine(Transform(s.inverse() * toRef.inverse() * s)), size,
                  cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, cv::Scalar(255));
@@ -106,7 +108,7 @@ TEST_F(ElastixExportTest, TransformixResamplesLikeOurWarp) {
     const SlidePtr slide = openSlide(in.transforms.files[k]);
     const double f = unit == "mm" ? s_truth.mpp / 1000 : 1.0;
     const cv::Mat moving = grey(slide->readRegionAt(4, {0, 0, 1024, 1024}));
-    writeMhd(out + "/moving", moving, {4 * f, 4 * f});
+    writeMhd(out + "/moving", moving, 4, f);
     const std::string tp = out + "/TransformParameters.whole." + std::to_string(k) + ".txt";
     ASSERT_TRUE(fs::exists(tp));
     const std::string cmd = "transformix -in '" + out + "/moving.mhd' -tp '" + tp + "' -out '" + out + "' > '" + out +
@@ -121,10 +123,10 @@ TEST_F(ElastixExportTest, TransformixResamplesLikeOurWarp) {
     Transform off = t;
     off(0, 2) += 2;
     EXPECT_GT(meanAbsDiff(result, directWarp(moving, off, 4, {256, 256})), 2 * d) << unit;
-    // renderWarped reads a cropped region and is up to ~half an output px off the exact mapping
-    // at this downsample (reported to the lead): a looser bound.
-    EXPECT_LT(meanAbsDiff(result, grey(renderWarped(*slide, t, 4, {0, 0, 1024, 1024}))), 2.5) << unit;
+    // Our own warp agrees with transformix as closely as the direct warp does.
+    EXPECT_LT(meanAbsDiff(result, grey(renderWarped(*slide, t, 4, {0, 0, 1024, 1024}))), 0.8) << unit;
     EXPECT_GT(meanAbsDiff(moving, cv::Mat(moving.size(), CV_8UC1, cv::Scalar(255))), 10) << "tissue in view";
-    if (::testing::Test::HasFailure()) std::cerr << "transformix vs direct warp: " << d << "\n";
+    std::cerr << "transformix vs direct warp: " << d << ", vs renderWarped: "
+              << meanAbsDiff(result, grey(renderWarped(*slide, t, 4, {0, 0, 1024, 1024}))) << " (" << unit << ")\n";
   }
 }
