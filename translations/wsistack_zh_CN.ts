@@ -40,6 +40,447 @@
     </message>
 </context>
 <context>
+    <name>wsi::ui::AlignmentCheckDock</name>
+    <message>
+        <location filename="../ui/check/AlignmentCheckDock.cpp" line="+13"/>
+        <source>Alignment check</source>
+        <translation>对齐检查</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::AlignmentCheckView</name>
+    <message>
+        <location filename="../ui/check/AlignmentCheckControls.cpp" line="+41"/>
+        <source>The registered ROI to check, or the whole stack at low magnification</source>
+        <translation>要检查的已配准 ROI，或低倍率下的整个切片堆栈</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>◀</source>
+        <translation>◀</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Previous section (PgUp or [)</source>
+        <translation>上一张切片 (PgUp 或 [)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>▶</source>
+        <translation>▶</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Next section (PgDn or ])</source>
+        <translation>下一张切片 (PgDn 或 ])</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Side by side (S)</source>
+        <translation>并排 (S)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Blend (B)</source>
+        <translation>混合 (B)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Checkerboard (C)</source>
+        <translation>棋盘格 (C)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Difference (D)</source>
+        <translation>差值 (D)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Flicker (F)</source>
+        <translation>闪烁对比 (F)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Blend: weight of this section against the previous one</source>
+        <translation>混合：此切片相对于上一张切片的权重</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+37"/>
+        <source> px</source>
+        <translation> 像素</translation>
+    </message>
+    <message>
+        <location line="-36"/>
+        <source>Checkerboard tile size (rendered px)</source>
+        <translation>棋盘格方块大小（渲染像素）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Resolution of the ROI render (level-0 px per shown px)</source>
+        <translation>ROI 渲染分辨率（每个显示像素对应的第 0 层像素数）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Auto (≤ 2048 px)</source>
+        <translation>自动（≤ 2048 像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>1:%1</source>
+        <translation>1:%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit</source>
+        <translation>适应视图</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Fit the image to the view (wheel zooms, drag pans)</source>
+        <translation>使图像适应视图（滚轮缩放，拖动平移）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>1:1</source>
+        <translation>1:1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>One screen pixel per rendered pixel</source>
+        <translation>每个渲染像素对应一个屏幕像素</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Detach</source>
+        <translation>分离</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Show the alignment check in its own large window</source>
+        <translation>在单独的大窗口中显示对齐检查</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Edit lumen</source>
+        <translation>编辑管腔</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Paint the lumen mask of this section with the brush (Shift: erase)</source>
+        <translation>用画笔绘制此切片的管腔掩膜（Shift：擦除）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Eraser</source>
+        <translation>橡皮擦</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The brush erases (the same as holding Shift)</source>
+        <translation>画笔改为擦除（与按住 Shift 相同）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>radius </source>
+        <translation>半径 </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Undo</source>
+        <translation>撤销</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Undo the last stroke (Ctrl+Z in the view)</source>
+        <translation>撤销上一笔（在视图中按 Ctrl+Z）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Redo</source>
+        <translation>重做</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Redo (Ctrl+Shift+Z or Ctrl+Y in the view)</source>
+        <translation>重做（在视图中按 Ctrl+Shift+Z 或 Ctrl+Y）</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Register the stack to check the alignment here.</source>
+        <translation>请先配准切片堆栈，然后在此检查对齐情况。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Flagged pairs; click one to show it</source>
+        <translation>已标记的切片对；单击其中一项即可显示</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location filename="../ui/check/AlignmentCheckView.cpp" line="+63"/>
+        <source>ROI %1</source>
+        <translation>ROI %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Whole stack (low magnification)</source>
+        <translation>整个切片堆栈（低倍率）</translation>
+    </message>
+    <message>
+        <location line="+165"/>
+        <source>Rendering section %1…</source>
+        <translation>正在渲染切片 %1…</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Section %1 / %2: %3 (green) over %4 (blue)</source>
+        <translation>切片 %1 / %2：%3（绿色）叠加于 %4（蓝色）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Section %1 / %2: %3 (the first: nothing to compare with)</source>
+        <translation>切片 %1 / %2：%3（第一张切片：无可比较对象）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Pair %1–%2: no flags</source>
+        <translation>切片对 %1–%2：无标记</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pair %1–%2: %3</source>
+        <translation>切片对 %1–%2：%3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Cannot render section %1: %2</source>
+        <translation>无法渲染切片 %1：%2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 × %2 px at 1:%3, rendered in %4 ms</source>
+        <translation>%1 × %2 像素，1:%3，渲染耗时 %4 毫秒</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Rendering…</source>
+        <translation>正在渲染…</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Pair %1–%2 — %3: %4</source>
+        <translation>切片对 %1–%2 — %3：%4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>No pair is flagged.</source>
+        <translation>没有被标记的切片对。</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::ExportActions</name>
+    <message>
+        <location filename="../ui/export/ExportActions.cpp" line="+19"/>
+        <source>&amp;Export…</source>
+        <translation>导出(&amp;E)…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save Screenshot of View…</source>
+        <translation>保存视图截图…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export the registered stack, transforms, masks or Dice for other tools</source>
+        <translation>导出已配准的切片堆栈、变换、掩膜或 Dice，供其他工具使用</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>Save Screenshot of View</source>
+        <translation>保存视图截图</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>PNG image (*.png)</source>
+        <translation>PNG 图像 (*.png)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Save Screenshot</source>
+        <translation>保存截图</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1: cannot write the file</source>
+        <translation>%1：无法写入文件</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::ExportDialog</name>
+    <message>
+        <location filename="../ui/export/ExportDialog.cpp" line="+29"/>
+        <location line="+2"/>
+        <location line="+46"/>
+        <location line="+10"/>
+        <source>Export</source>
+        <translation>导出</translation>
+    </message>
+    <message>
+        <location line="-55"/>
+        <source>The folder %1 already has files. Write the export into it? Files with the same names are replaced.</source>
+        <translation>文件夹 %1 中已有文件。仍要导出到该文件夹吗？同名文件将被替换。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Export failed</source>
+        <translation>导出失败</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Registered ROI stack</source>
+        <translation>已配准的 ROI 切片堆栈</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Whole registered stack</source>
+        <translation>整个已配准切片堆栈</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Transforms (transforms.json)</source>
+        <translation>变换（transforms.json）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>elastix/transformix TransformParameters</source>
+        <translation>elastix/transformix TransformParameters 文件</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Registered lumen masks</source>
+        <translation>已配准的管腔掩膜</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dice report (CSV)</source>
+        <translation>Dice 报告（CSV）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>TIFF stack (ImageJ/Fiji)</source>
+        <translation>TIFF 切片堆栈（ImageJ/Fiji）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>OME-TIFF</source>
+        <translation>OME-TIFF</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>All ROIs (elastix, masks, Dice)</source>
+        <translation>所有 ROI（elastix、掩膜、Dice）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Level-0 pixels per exported pixel (1 = full resolution)</source>
+        <translation>每个导出像素对应的第 0 层像素数（1 = 全分辨率）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> µm</source>
+        <translation> µm</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Format</source>
+        <translation>格式</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ROI</source>
+        <translation>ROI</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Downsample</source>
+        <translation>降采样倍数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Section thickness</source>
+        <translation>切片厚度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Folder</source>
+        <translation>文件夹</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>No lumen masks yet: segment or import them first.</source>
+        <translation>尚无管腔掩膜：请先分割或导入管腔掩膜。</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Export into folder</source>
+        <translation>导出到文件夹</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Exporting…</source>
+        <translation>正在导出…</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cancelling…</source>
+        <translation>正在取消…</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>Exported %n file(s) to %1 in %2 s.</source>
+        <translation>
+            <numerusform>已在 %2 秒内将 %n 个文件导出到 %1。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Cancelled; nothing was written.</source>
+        <translation>已取消；未写入任何内容。</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::ExportWorker</name>
+    <message>
+        <location filename="../ui/export/ExportWorker.cpp" line="+41"/>
+        <source>unknown error</source>
+        <translation>未知错误</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::Language</name>
     <message>
         <location filename="../ui/main/Language.cpp" line="+66"/>
@@ -80,12 +521,12 @@
         <translation>打开文件夹(&amp;F)…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Open F&amp;iles…</source>
         <translation>打开文件(&amp;I)…</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>&amp;Recent Stacks</source>
         <translation>最近的切片堆栈(&amp;R)</translation>
     </message>
@@ -174,12 +615,12 @@
     <name>wsi::ui::MainWindow</name>
     <message>
         <location filename="../ui/main/MainWindow.cpp" line="+37"/>
-        <location line="+114"/>
+        <location line="+130"/>
         <source>WSIStack</source>
         <translation>WSIStack</translation>
     </message>
     <message>
-        <location line="-99"/>
+        <location line="-111"/>
         <source>Cannot read tiles: %1</source>
         <translation>无法读取图块：%1</translation>
     </message>
@@ -214,7 +655,7 @@
         <translation>WSIStack — %1</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+26"/>
         <source>%1
 Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>%1
@@ -261,6 +702,82 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <location line="+1"/>
         <source>Slides (*.svs *.tif *.tiff *.ndpi *.vms *.vmu *.scn *.mrxs *.bif *.svslide *.png *.jpg *.jpeg);;All files (*)</source>
         <translation>切片 (*.svs *.tif *.tiff *.ndpi *.vms *.vmu *.scn *.mrxs *.bif *.svslide *.png *.jpg *.jpeg);;所有文件 (*)</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::MaskEditor</name>
+    <message>
+        <location filename="../ui/check/MaskEditor.cpp" line="+15"/>
+        <source>Erase lumen</source>
+        <translation>擦除管腔</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Paint lumen</source>
+        <translation>绘制管腔</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::PairFlags</name>
+    <message>
+        <location filename="../ui/check/PairFlags.cpp" line="+19"/>
+        <source>few matches at level %1: %2</source>
+        <translation>第 %1 层匹配过少：%2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>regional level %1 kept the incoming estimate: %2</source>
+        <translation>区域配准第 %1 层保留了输入的估计：%2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>regional stage failed</source>
+        <translation>区域配准阶段失败</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>failed: %1</source>
+        <translation>失败：%1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>low whole-tissue confidence (%1)</source>
+        <translation>全组织配准置信度低（%1）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>whole-tissue fallback: %1</source>
+        <translation>全组织配准回退：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>fallback: %1</source>
+        <translation>回退：%1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>fine stage kept the regional result: %1</source>
+        <translation>精细配准阶段保留了区域配准结果：%1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>failed</source>
+        <translation>失败</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>fallback</source>
+        <translation>回退</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>low confidence</source>
+        <translation>置信度低</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>few matches</source>
+        <translation>匹配过少</translation>
     </message>
 </context>
 <context>
@@ -600,6 +1117,167 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
 </context>
 <context>
+    <name>wsi::ui::ProjectController</name>
+    <message>
+        <location filename="../ui/project/ProjectController.cpp" line="+57"/>
+        <source>Unsaved changes</source>
+        <translation>未保存的更改</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The project “%1” has unsaved changes.</source>
+        <translation>项目“%1”有未保存的更改。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Do you want to save them?</source>
+        <translation>是否保存这些更改？</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>WSIStack projects (*.wsiproj);;JSON files (*.json);;All files (*)</source>
+        <translation>WSIStack 项目 (*.wsiproj);;JSON 文件 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save Project As</source>
+        <translation>项目另存为</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+120"/>
+        <source>Open Project</source>
+        <translation>打开项目</translation>
+    </message>
+    <message>
+        <location line="-105"/>
+        <source>Open &amp;Project…</source>
+        <translation>打开项目(&amp;P)…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Recent Pro&amp;jects</source>
+        <translation>最近的项目(&amp;J)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Save Project</source>
+        <translation>保存项目(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save Project &amp;As…</source>
+        <translation>项目另存为(&amp;A)…</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>%1 (not saved as a project)</source>
+        <translation>%1（未保存为项目）</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>WSIStack[*]</source>
+        <translation>WSIStack[*]</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>WSIStack — %1[*]</source>
+        <translation>WSIStack — %1[*]</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>A registration is running. Wait for it or cancel it before opening a project.</source>
+        <translation>正在进行配准。请等待配准完成或将其取消，然后再打开项目。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cannot open the project</source>
+        <translation>无法打开项目</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cannot open the project %1:
+%2</source>
+        <translation>无法打开项目 %1：
+%2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Slides not found</source>
+        <translation>未找到切片文件</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>The project %1 refers to %n slide file(s) that do not exist (moved or renamed?):
+%2
+
+Put the slides back or correct their paths in the project file.</source>
+        <translation>
+            <numerusform>项目 %1 引用了 %n 个不存在的切片文件（是否已被移动或重命名？）：
+%2
+
+请将切片文件放回原处，或在项目文件中更正其路径。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>Result not restored</source>
+        <translation>结果未恢复</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The registration result was not restored: %1.</source>
+        <translation>配准结果未恢复：%1。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The project&apos;s reference is slice %1; this window uses the first included slice (%2) as the reference.</source>
+        <translation>项目的参考切片为切片 %1；此窗口使用第一张加入切片堆栈的切片（%2）作为参考切片。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Opened the project %1</source>
+        <translation>已打开项目 %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Save Project</source>
+        <translation>保存项目</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Open a stack first: a project records a stack of slides.</source>
+        <translation>请先打开一个切片堆栈：项目记录的是一个切片堆栈。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Cannot save the project</source>
+        <translation>无法保存项目</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cannot save the project %1:
+%2</source>
+        <translation>无法保存项目 %1：
+%2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Project saved to %1</source>
+        <translation>项目已保存到 %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/project/ProjectState.cpp" line="+121"/>
+        <source>the saved result is for %1 slices, the project has %2 active slices</source>
+        <translation>保存的结果对应 %1 张切片，而项目中有 %2 张活动切片</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>the saved result&apos;s slice %1 is %2, the project&apos;s is %3</source>
+        <translation>切片 %1 在保存的结果中为 %2，在项目中为 %3</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::RegisterPanel</name>
     <message>
         <location filename="../ui/register/RegisterPanel.cpp" line="+16"/>
@@ -715,7 +1393,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+48"/>
         <source>Registration finished; saved to %1</source>
         <translation>配准完成；已保存到 %1</translation>
     </message>
@@ -932,6 +1610,14 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
 </context>
 <context>
+    <name>wsi::ui::SectionRenderer</name>
+    <message>
+        <location filename="../ui/check/SectionRenderer.cpp" line="+57"/>
+        <source>unknown error</source>
+        <translation>未知错误</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::SliceOpener</name>
     <message>
         <location filename="../ui/main/SliceOpener.cpp" line="+23"/>
@@ -942,7 +1628,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
 <context>
     <name>wsi::ui::SlideView</name>
     <message>
-        <location filename="../ui/view/SlideView.cpp" line="+275"/>
+        <location filename="../ui/view/SlideView.cpp" line="+294"/>
         <source>Open a folder of slides (Ctrl+O) or drop slides here</source>
         <translation>打开切片文件夹 (Ctrl+O) 或将切片拖放到此处</translation>
     </message>
@@ -976,6 +1662,216 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <location filename="../ui/view/TileLoader.cpp" line="+78"/>
         <source>unknown error</source>
         <translation>未知错误</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::Vessel3DDocks</name>
+    <message>
+        <location filename="../ui/vessel3d/Vessel3DDocks.cpp" line="+11"/>
+        <source>3D vessel</source>
+        <translation>三维血管</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::VesselDock</name>
+    <message>
+        <location filename="../ui/vessel3d/VesselDock.cpp" line="+69"/>
+        <source> µm</source>
+        <translation> µm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Distance between consecutive sections</source>
+        <translation>相邻切片之间的距离</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export mesh…</source>
+        <translation>导出网格…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Segment lumen</source>
+        <translation>分割管腔</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Find the lumen in every registered section (semi-automatic)</source>
+        <translation>在每张已配准切片中查找管腔（半自动）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Section thickness</source>
+        <translation>切片厚度</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Segmenting the lumen…</source>
+        <translation>正在分割管腔…</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The lumen could not be segmented: %1</source>
+        <translation>无法分割管腔：%1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>Lumen segmented in %n ROI(s).</source>
+        <translation>
+            <numerusform>已在 %n 个 ROI 中分割管腔。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>Building the 3D surface…</source>
+        <translation>正在构建三维表面…</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Building the 3D surface of %1…</source>
+        <translation>正在构建 %1 的三维表面…</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Rendering the section images of %1…</source>
+        <translation>正在渲染 %1 的切片图像…</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Segmenting the lumen… %1</source>
+        <translation>正在分割管腔… %1</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>%1: no lumen in the masks</source>
+        <translation>%1：掩膜中没有管腔</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: volume %2 µm³, length %3 µm, %4 triangles</source>
+        <translation>%1：体积 %2 µm³，长度 %3 µm，%4 个三角形</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The 3D surface could not be built: %1</source>
+        <translation>无法构建三维表面：%1</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>No lumen masks yet: segment or import them to see the vessel in 3D.</source>
+        <translation>尚无管腔掩膜：请分割或导入管腔掩膜，以查看三维血管。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Register the stack and add lumen masks to see the vessel in 3D.</source>
+        <translation>请配准切片堆栈并添加管腔掩膜，以查看三维血管。</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <location line="+11"/>
+        <source>Export mesh</source>
+        <translation>导出网格</translation>
+    </message>
+    <message>
+        <location line="-10"/>
+        <source>STL (*.stl);;PLY (*.ply);;VTK XML polydata (*.vtp);;Wavefront OBJ (*.obj)</source>
+        <translation>STL (*.stl);;PLY (*.ply);;VTK XML PolyData (*.vtp);;Wavefront OBJ (*.obj)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+8"/>
+        <source>Exported %n mesh file(s): %1</source>
+        <translation>
+            <numerusform>已导出 %n 个网格文件：%1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The mesh could not be written: %1</source>
+        <translation>无法写入网格：%1</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::VesselView</name>
+    <message>
+        <location filename="../ui/vessel3d/VesselView.cpp" line="+45"/>
+        <source>Registered</source>
+        <translation>已配准</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Unregistered</source>
+        <translation>未配准</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Reset camera</source>
+        <translation>重置相机</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show the whole vessel again (left drag rotates, right drag or wheel zooms, middle drag pans)</source>
+        <translation>重新显示整个血管（左键拖动旋转，右键拖动或滚轮缩放，中键拖动平移）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Screenshot…</source>
+        <translation>截图…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Before/after</source>
+        <translation>前后对比</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show the unregistered stack beside the registered one</source>
+        <translation>在已配准切片堆栈旁显示未配准的切片堆栈</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Sections</source>
+        <translation>切片</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show the registered ROI image of each section as a plane</source>
+        <translation>将每张切片的已配准 ROI 图像显示为平面</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Stretch or compress the stack in z</source>
+        <translation>沿 z 方向拉伸或压缩切片堆栈</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Z scale</source>
+        <translation>Z 缩放</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+53"/>
+        <source>×%1</source>
+        <translation>×%1</translation>
+    </message>
+    <message>
+        <location line="+70"/>
+        <source>Save 3D view</source>
+        <translation>保存三维视图</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>PNG image (*.png)</source>
+        <translation>PNG 图像 (*.png)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Screenshot</source>
+        <translation>截图</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Could not write %1.</source>
+        <translation>无法写入 %1。</translation>
     </message>
 </context>
 </TS>
