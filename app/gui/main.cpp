@@ -1,4 +1,5 @@
-// wsistack: the desktop application. `wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…`
+// wsistack: the desktop application. `wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…` or
+// `wsistack PROJECT.wsiproj`.
 #include <QApplication>
 #include <QIcon>
 #include <QSurfaceFormat>
@@ -28,11 +29,16 @@ int main(int argc, char** argv) {
   new wsi::ui::RegistrationDocks(window);  // owned by the window
   new wsi::ui::ExportActions(window);  // File > Export…; owned by the window
   new wsi::ui::Vessel3DDocks(window);  // owned by the window
-  new wsi::ui::ProjectController(window);  // after the docks; owned by the window
+  auto* projects = new wsi::ui::ProjectController(window);  // after the docks; owned by the window
   new wsi::ui::AlignmentCheckDock(window);  // owned by the window
   wsi::ui::addLanguageMenu(window);
   QApplication::setWindowIcon(window.windowIcon());
   window.show();
-  window.applyLaunchOptions(wsi::ui::parseLaunchArguments(QApplication::arguments().mid(1)));
+  const QStringList args = QApplication::arguments().mid(1);
+  if (args.size() == 1 && args.front().endsWith(QStringLiteral(".wsiproj"), Qt::CaseInsensitive)) {
+    projects->openProject(args.front());
+  } else if (window.applyLaunchOptions(wsi::ui::parseLaunchArguments(args))) {
+    projects->markClean();  // what the command line asked for is not an unsaved change
+  }
   return QApplication::exec();
 }

@@ -3,6 +3,8 @@
 // what the GUI edits, what Dice, the 3D mesh and the exports consume. All masks live in the
 // registered ROI frame (the ROI box of the reference slice's level-0 frame) sampled at
 // `downsample` level-0 px per mask px, so mask k of every section has the same size.
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -20,7 +22,9 @@ struct RegisteredMasks {
   std::vector<cv::Mat> sections;
 
   cv::Size maskSize() const {
-    return {cvRound(box0.width / downsample), cvRound(box0.height / downsample)};
+    // The rounding of core/register/WarpedRegion.h (std::lround, at least 1 px).
+    return {std::max(1, int(std::lround(box0.width / downsample))),
+            std::max(1, int(std::lround(box0.height / downsample)))};
   }
 };
 

@@ -79,7 +79,9 @@ int findRoi(const std::vector<RoiSpec>& rois, const std::string& nameOrIndex) {
 }
 
 cv::Size frameSize(const RoiFrame& frame) {
-  return {cvRound(frame.roi.box0.width / frame.downsample), cvRound(frame.roi.box0.height / frame.downsample)};
+  // The rounding of RegisteredMasks::maskSize and renderWarped (std::lround, at least 1 px).
+  return {std::max(1, int(std::lround(frame.roi.box0.width / frame.downsample))),
+          std::max(1, int(std::lround(frame.roi.box0.height / frame.downsample)))};
 }
 
 cv::Rect2d frameRect(const RoiFrame& frame) {

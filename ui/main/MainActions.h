@@ -42,13 +42,13 @@ class MainActions : public QObject {
   // Asked before File ▸ Open Folder / Open Files / a recent stack replaces the open one (e.g. the
   // project's Save / Discard / Cancel); false cancels the command.
   std::function<bool()> openGuard;
+  bool mayOpen() const { return !openGuard || openGuard(); }
 
  private:
   void createFileMenu();
   void createEditMenu();
   void createViewMenu();
   void createToolBar();
-  bool mayOpen() const { return !openGuard || openGuard(); }
 
   MainWindow* m_window;
 };

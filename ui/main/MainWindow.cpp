@@ -313,7 +313,7 @@ void MainWindow::dropEvent(QDropEvent* e) {
   for (const QUrl& url : e->mimeData()->urls()) {
     if (url.isLocalFile()) paths << url.toLocalFile();
   }
-  if (paths.isEmpty()) return;
+  if (paths.isEmpty() || !m_actions->mayOpen()) return;  // unsaved project: Save/Discard/Cancel first
   e->acceptProposedAction();
   openPaths(paths);
 }

@@ -28,6 +28,10 @@ RegistrationDocks::RegistrationDocks(MainWindow& window)
   });
   connect(&window, &MainWindow::stackChanged, this, &RegistrationDocks::onStackChanged);
   connect(m_register, &RegisterPanel::resultReady, this, &RegistrationDocks::onResult);
+  // A stack change clears the window's result: the results panel must not keep showing it.
+  connect(&window, &MainWindow::registrationChanged, this, [this] {
+    if (!m_window.registration()) m_results->clear();
+  });
   onStackChanged();
 }
 

@@ -54,6 +54,8 @@ class ProjectController : public QObject {
   bool saveAs(const QString& path = {});    // empty: ask for a name
   // True when the caller may go on (saved, discarded or nothing to save); false = cancelled.
   bool maybeSave();
+  // The session as it is now counts as unchanged (e.g. after the command line placed its ROIs).
+  void markClean();
 
   void setAskSave(AskSave f) { m_askSave = std::move(f); }
   void setShowMessage(ShowMessage f) { m_showMessage = std::move(f); }
@@ -75,7 +77,6 @@ class ProjectController : public QObject {
   void setModified(bool modified);
   void setPath(const QString& path);
   void updateTitle();
-  void markClean();
   void onStackChanged();
   void onRoisChanged();
   void message(const QString& title, const QString& text);
