@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The one entry script behind the README's two commands.
 #   scripts/run.sh demo   install what is missing, build, generate the demo stack and register it
-#   scripts/run.sh test   install what is missing, build, run the whole test suite (ctest)
-# Environment: BUILD_DIR (default build/release), JOBS (default: nproc).
+#   scripts/run.sh test   install what is missing, build, run the whole test suite (ctest), check
+#                         the Debian package, run the sanitizer build's tests and the fuzz targets
+# Environment: BUILD_DIR (default build/release), JOBS (default: nproc), WSI_FUZZ_SECONDS (per fuzz
+# target in the test run, default 30).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
@@ -33,12 +35,25 @@ case "$mode" in
       for r in "${rois[@]}"; do args+=(--roi "$r"); done
       exec "$gui" "$demo" "${args[@]}"
     fi
-    "$cli" register --stack "$demo" --rois-from "$demo" --masks "$demo" --out "$build/demo/result" --force -q
-    echo "demo: results in $build/demo/result (transforms.json, report.csv, evaluation.csv)"
+    # Headless, the main job end to end: register every vessel's ROI (scored against the ground
+    # truth), segment the lumen through the registered stack (Dice of consecutive sections), mesh
+    # the first vessel in 3D and export its registered ROI stack for Fiji.
+    out="$build/demo/result"
+    "$cli" register --stack "$demo" --rois-from "$demo" --masks "$demo" --out "$out" --force -q
+    "$cli" lumen --registration "$out" --out "$out/lumen" --force -q
+    "$cli" mesh --masks "$out/lumen" --roi v1 --out "$out/vessel-v1.stl" --force -q
+    "$cli" export --registration "$out" --what roi-stack --roi v1 --out "$out/export" --force -q
+    echo "demo: results in $out: transforms.json, report.csv, evaluation.csv (registration vs ground"
+    echo "      truth), lumen/dice.csv (Dice of consecutive lumen masks), vessel-v1.stl (3D surface),"
+    echo "      export/ (the registered ROI stack as an ImageJ TIFF)"
     ;;
   test)
     configure_and_build
     ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 900
+    # The Debian package: built, its contents and metadata checked, the extracted CLI run.
+    bash scripts/ci-package.sh "$build"
+    # ASan+UBSan build with a labelled test subset and LeakSanitizer, then the fuzz targets.
+    bash scripts/ci-sanitize.sh "$build-asan" --fuzz-dir "$build-fuzz" --fuzz-seconds "${WSI_FUZZ_SECONDS:-30}"
     ;;
   *)
     echo "usage: scripts/run.sh demo|test" >&2

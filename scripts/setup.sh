@@ -11,9 +11,15 @@ PACKAGES=(
   qt6-charts-dev libqt6opengl6-dev qt6-svg-dev
   libvtk9-dev libgl1-mesa-dri
   xvfb xauth
+  # the package check (scripts/ci-package.sh): dpkg-shlibdeps, appstreamcli, desktop-file-validate, man
+  dpkg-dev appstream desktop-file-utils man-db
+  # transformix checks the exported elastix parameters (tests/core/export)
+  elastix
+  # the libFuzzer targets and the sanitizer build (scripts/ci-sanitize.sh)
+  clang libclang-rt-14-dev
 )
-# Extra tools for the benchmark (elastix is the paper's baseline).
-if [[ "${WSI_SETUP_BENCH:-0}" == 1 ]]; then PACKAGES+=(elastix); fi
+# The benchmark needs nothing more (elastix, the paper's baseline, is above for the export test);
+# WSI_SETUP_BENCH=1 is still accepted.
 
 missing=()
 for p in "${PACKAGES[@]}"; do
