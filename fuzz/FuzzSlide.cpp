@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   wsi::fuzz::writeFile(path, data, size);
   try {
     const auto hdr = wsi::probeImageHeader(path);
-    if (hdr && hdr->width * hdr->height > 4096 * 4096) return 0;
+    if (hdr && double(hdr->width) * double(hdr->height) > 4096.0 * 4096.0) return 0;
   } catch (const wsi::Error&) {
   }
   wsi::fuzz::expectOnlyWsiErrors("openSlide+readRegion", [&] {

@@ -7,6 +7,7 @@
 #include "core/common/Json.h"
 #include "core/project/Project.h"
 #include "core/register/RegistrationIo.h"
+#include "tests/robust/BadCorpus.h"
 #include "tests/robust/RobustUtil.h"
 
 namespace wsi::robust {
@@ -64,6 +65,20 @@ TEST(BadInputJson, DISABLED_ParamsWithAMisspeltKeyAreRejected) {
   const std::string got = outcomeOf([&] { paramsFromJson<RegistrationParams>(readJsonFile(path), path); });
   recordCase("core paramsFromJson json/params-typo.json", got);
   EXPECT_NE(got.find("regionl: unknown key"), std::string::npos) << got;
+}
+
+// Found by fuzz_params (UBSan): an integer parameter given as a number too large for int, e.g.
+// {"wholeTissue": {"analysisMaxSide": 1e64}}, reaches nlohmann's get<int>() as a double: undefined
+// behaviour (from_json.hpp:356, "1.03e+64 is outside the range of representable values of type
+// 'int'"); in a release build it becomes INT_MIN and only then fails the range check with a
+// confusing "got -2147483648". Reported to the lead (paramsFromJson could run checkJsonShape first,
+// as the project reader does).
+TEST(BadInputJson, DISABLED_HugeIntegerParameterIsRejectedByName) {
+  const std::string path = scratchDir("params-huge") + "/params.json";
+  writeBytes(path, R"({"wholeTissue": {"analysisMaxSide": 1e64}})");
+  const std::string got = outcomeOf([&] { paramsFromJson<RegistrationParams>(readJsonFile(path), path); });
+  recordCase("core paramsFromJson analysisMaxSide 1e64", got);
+  EXPECT_NE(got.find("wholeTissue.analysisMaxSide: must be a whole number"), std::string::npos) << got;
 }
 
 // --- transforms.json (readTransformsJson, as the evaluator and the project) ---
