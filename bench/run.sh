@@ -67,7 +67,7 @@ for seed in $seeds; do
     log "seed $seed: elastix (1 and 2 rounds)"
     run_timed "$out/elastix" python3 bench/elastix_baseline.py --stack "$stack" \
       --like "$out/ours-whole/transforms.json" --tool "$tool" --params-dir bench/elastix \
-      --work "$build/elastix-work/seed$seed" --out1 "$out/elastix-1" --out2 "$out/elastix-2"
+      --work "$build/elastix-work$suffix/seed$seed" --out1 "$out/elastix-1" --out2 "$out/elastix-2"
   fi
   for variant in ours-whole ours-regional ours-fine elastix-1 elastix-2; do
     [[ -f "$out/$variant/transforms.json" ]] || continue

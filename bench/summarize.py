@@ -53,10 +53,14 @@ def variant(vessel, name):
 def collect_accuracy(results, seeds):
     rows = []  # one per seed and vessel: {method: {"dice": [...], "pair_tre": [...], "tre": [...]}}
     for s in seeds:
-        evals = {r: load(os.path.join(results, "seed%s" % s, r, "evaluation.json")) for r in RUNS}
+        paths = {r: os.path.join(results, "seed%s" % s, r, "evaluation.json") for r in RUNS}
+        evals = {r: load(p) for r, p in paths.items() if os.path.exists(p)}  # SKIP_FINE leaves one out
         for k, v in enumerate(evals["ours-whole"]["vessels"]):
             row = {"seed": s, "roi": v["roi"], "vessel": v["vessel"], "m": {}}
             for col, run, var in METHODS:
+                if run not in evals:  # not run: an empty column (n/a)
+                    row["m"][col] = {"dice": [], "pair_tre": [], "tre": []}
+                    continue
                 sc = variant(evals[run]["vessels"][k], var)
                 row["m"][col] = {k: [x for x in v if x is not None]  # null: no lumen in either mask of the pair
                                  for k, v in (("dice", sc["pair_dice"]), ("pair_tre", sc["pair_tre_px"]),
@@ -111,10 +115,13 @@ def collect_times(results, seeds):
             t["regional_per_roi"] += reg
             t["ours_pwr"].append(p["prepare_seconds"] + p["whole_tissue"]["seconds"] + sum(reg))
         for run, key in (("ours-regional", "ours_wall"), ("ours-whole", "ours_whole_wall"), ("ours-fine", "ours_fine_wall")):
+            if not os.path.exists(os.path.join(d, run, "report.json")):
+                continue  # SKIP_FINE
             rep = load(os.path.join(d, run, "report.json"))
             t[key] += [rep["seconds"] / len(rep["pairs"])] * len(rep["pairs"])
-        for p in load(os.path.join(d, "ours-fine", "report.json"))["pairs"]:
-            t["fine"].append(sum(r["fine"]["seconds"] for r in p["rois"] if "fine" in r))
+        if os.path.exists(os.path.join(d, "ours-fine", "report.json")):
+            for p in load(os.path.join(d, "ours-fine", "report.json"))["pairs"]:
+                t["fine"].append(sum(r["fine"]["seconds"] for r in p["rois"] if "fine" in r))
         e = load(os.path.join(d, "elastix-2", "elastix_times.json"))
         n = len(e["round1"])
         nroi = len(e["round2"]) // max(1, n)
@@ -128,7 +135,8 @@ def collect_times(results, seeds):
         npairs = len(e["round1"])
         t.setdefault("cpu_ours_regional", []).append(cpu_seconds(os.path.join(d, "ours-regional.time.txt")) / npairs)
         t.setdefault("cpu_ours_whole", []).append(cpu_seconds(os.path.join(d, "ours-whole.time.txt")) / npairs)
-        work = os.path.join(os.path.dirname(os.path.abspath(results)), "elastix-work", "seed%s" % s)
+        suffix = os.path.basename(os.path.abspath(results))[len("results"):]  # "" or "-rot15"
+        work = os.path.join(os.path.dirname(os.path.abspath(results)), "elastix-work" + suffix, "seed%s" % s)
         t.setdefault("cpu_elastix_2", []).append(elastix_cpu(work) / npairs)
         rss["elastix (per process)"].append(e["rss_kb"] / 1024.0)
     return t, rss
@@ -149,7 +157,7 @@ def accuracy_table(rows):
     for name, rs in groups:
         pooled = {c: {k: sum((r["m"][c][k] for r in rs), []) for k in ("dice", "pair_tre", "tre")} for c in cols}
         ceil = statistics.fmean(pooled["truth"]["dice"])
-        ratio = {c: statistics.fmean(pooled[c]["dice"]) / ceil for c in cols}
+        ratio = {c: (statistics.fmean(pooled[c]["dice"]) / ceil if pooled[c]["dice"] else float("nan")) for c in cols}
         tre_cols = ["whole-tissue", "+regional", "+fine", "elastix-1", "elastix-2"]
         pt = " / ".join("%.2f" % median(pooled[c]["pair_tre"]) for c in tre_cols)
         rt = " / ".join("%.1f" % median(pooled[c]["tre"]) for c in tre_cols)

@@ -1,5 +1,6 @@
 #pragma once
 #include "core/common/Error.h"
+#include "core/common/JsonShape.h"
 #include "core/common/Validate.h"
 
 namespace wsi {
@@ -7,6 +8,10 @@ namespace wsi {
 template <class T>
 T paramsFromJson(const Json& j, const std::string& subject) {
   T value{};
+  // The shape first, against the defaults: an unknown (misspelt) key or a number of the wrong kind
+  // is named here — a double too large for an int field would be undefined behaviour in get<T>().
+  if (!j.is_object()) throw UsageError(subject, "parameters must be a JSON object, got " + std::string(j.type_name()));
+  check::throwIfInvalid(checkJsonShape(Json(T{}), j, ""), subject);
   try {
     value = j.get<T>();
   } catch (const nlohmann::json::exception& e) {

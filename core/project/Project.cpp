@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "core/common/Error.h"
-#include "core/project/JsonShape.h"
+#include "core/common/JsonShape.h"
 #include "core/project/ResultJson.h"
 #include "core/register/RegistrationIo.h"
 

@@ -41,11 +41,11 @@ const JsonCase kParams[] = {
     {"params-valid.json", "ok", ""},
     {"params-inf.json", "IoError", "not valid JSON"},
     {"params-nan.json", "IoError", "not valid JSON"},
-    {"params-string.json", "UsageError", "bad parameter value"},
+    {"params-string.json", "UsageError", "regional.distancePenalty: must be a number"},
     {"params-levels0.json", "UsageError", "regional.levels: must be in [1, 8], got 0"},
     {"params-truncated.json", "IoError", "not valid JSON"},
     {"params-empty.json", "IoError", "not valid JSON"},
-    {"params-array.json", "UsageError", "bad parameter value"},
+    {"params-array.json", "UsageError", "parameters must be a JSON object"},
 };
 
 class ParamsFiles : public ::testing::TestWithParam<JsonCase> {};
@@ -60,7 +60,7 @@ INSTANTIATE_TEST_SUITE_P(BadInput, ParamsFiles, ::testing::ValuesIn(kParams),
 // A misspelt top-level key ("regionl") is silently ignored by paramsFromJson: the run uses the
 // defaults the user thought they had changed. The project reader rejects unknown keys
 // (checkJsonShape); the CLI's --params does not. Reported to the lead (core/common/Json.inl).
-TEST(BadInputJson, DISABLED_ParamsWithAMisspeltKeyAreRejected) {
+TEST(BadInputJson, ParamsWithAMisspeltKeyAreRejected) {
   const std::string path = corpusPath("json/params-typo.json");
   const std::string got = outcomeOf([&] { paramsFromJson<RegistrationParams>(readJsonFile(path), path); });
   recordCase("core paramsFromJson json/params-typo.json", got);
@@ -73,7 +73,7 @@ TEST(BadInputJson, DISABLED_ParamsWithAMisspeltKeyAreRejected) {
 // 'int'"); in a release build it becomes INT_MIN and only then fails the range check with a
 // confusing "got -2147483648". Reported to the lead (paramsFromJson could run checkJsonShape first,
 // as the project reader does).
-TEST(BadInputJson, DISABLED_HugeIntegerParameterIsRejectedByName) {
+TEST(BadInputJson, HugeIntegerParameterIsRejectedByName) {
   const std::string path = scratchDir("params-huge") + "/params.json";
   writeBytes(path, R"({"wholeTissue": {"analysisMaxSide": 1e64}})");
   const std::string got = outcomeOf([&] { paramsFromJson<RegistrationParams>(readJsonFile(path), path); });

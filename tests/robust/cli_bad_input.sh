@@ -107,7 +107,7 @@ check "register --params params-inf.json" 1 "$J/params-inf.json: not valid JSON"
   --roi $roi --params "$J/params-inf.json" --out "$WORK/p1" -q
 check "register --params params-nan.json" 1 "$J/params-nan.json: not valid JSON" -- "$CLI" register --stack "$T" \
   --roi $roi --params "$J/params-nan.json" --out "$WORK/p2" -q
-check "register --params params-string.json" 2 "$J/params-string.json: bad parameter value" -- "$CLI" register \
+check "register --params params-string.json" 2 "$J/params-string.json: invalid parameters:" -- "$CLI" register \
   --stack "$T" --roi $roi --params "$J/params-string.json" --out "$WORK/p3" -q
 check "register --params params-truncated.json" 1 "$J/params-truncated.json: not valid JSON" -- "$CLI" register \
   --stack "$T" --roi $roi --params "$J/params-truncated.json" --out "$WORK/p4" -q

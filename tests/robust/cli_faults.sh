@@ -55,19 +55,27 @@ mkdir -p "$WORK/stack"
 cp "$T"/section-0[1-4].tif "$WORK/stack/"
 "$CLI" register --stack "$WORK/stack" --roi $roi --out "$WORK/trunc" >"$WORK/trunc.out" 2>"$WORK/trunc.err" &
 pid=$!
+# Progress lines are throttled: on a fast machine the run may end before "slice 3 of 4" shows.
+# Then the case was not reached (the core FaultTest covers it deterministically): a row, no failure.
+reached=0
 for _ in $(seq 1 600); do
-  grep -q "slice 3 of 4" "$WORK/trunc.err" && break
+  if grep -q "slice 3 of 4" "$WORK/trunc.err"; then reached=1; break; fi
+  kill -0 $pid 2>/dev/null || break
   sleep 0.05
 done
-truncate -s 20000 "$WORK/stack/section-04.tif"  # loaded only when "slice 4 of 4" starts
+((reached)) && truncate -s 20000 "$WORK/stack/section-04.tif"  # loaded only when "slice 4 of 4" starts
 wait $pid
 code=$?
-[[ $code == 4 ]] || fail "truncated slice: exit $code, expected 4 ($(tail -3 "$WORK/trunc.err"))"
-grep -q "1 failed" "$WORK/trunc.out" || fail "truncated slice: summary: $(cat "$WORK/trunc.out")"
-grep -q "stack/section-04.tif: cannot read the TIFF header" "$WORK/trunc/report.json" ||
-  fail "truncated slice: report.json does not name it"
-grep -q '"status": "failed"' "$WORK/trunc/transforms.json" || fail "truncated slice: no failed status in transforms.json"
-row "slice 4 truncated during the run" "exit $code; $(tail -1 "$WORK/trunc.out")"
+if ((reached)); then
+  [[ $code == 4 ]] || fail "truncated slice: exit $code, expected 4 ($(tail -3 "$WORK/trunc.err"))"
+  grep -q "1 failed" "$WORK/trunc.out" || fail "truncated slice: summary: $(cat "$WORK/trunc.out")"
+  grep -q "stack/section-04.tif: cannot read the TIFF header" "$WORK/trunc/report.json" ||
+    fail "truncated slice: report.json does not name it"
+  grep -q '"status": "failed"' "$WORK/trunc/transforms.json" || fail "truncated slice: no failed status in transforms.json"
+  row "slice 4 truncated during the run" "exit $code; $(tail -1 "$WORK/trunc.out")"
+else
+  row "slice 4 truncated during the run" "not reached: the run ended (exit $code) before slice 3 showed"
+fi
 
 # --- a full disk under the output folder (tmpfs of 64 KiB, root only) ---
 mnt=$WORK/small

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/Error.h"
-#include "core/project/JsonShape.h"
+#include "core/common/JsonShape.h"
 
 namespace wsi {
 namespace {

@@ -6,9 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "core/common/Json.h"
+#include <nlohmann/json.hpp>
 
 namespace wsi {
+
+using Json = nlohmann::json;  // as in Json.h (which includes this header through Json.inl)
 
 // Problems as "<path>.<key>: <reason>"; empty if `given` fits. Non-finite numbers are reported.
 std::vector<std::string> checkJsonShape(const Json& defaults, const Json& given, const std::string& path);

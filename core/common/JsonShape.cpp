@@ -1,4 +1,4 @@
-#include "core/project/JsonShape.h"
+#include "core/common/JsonShape.h"
 
 #include <cmath>
 
