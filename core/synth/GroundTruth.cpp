@@ -1,6 +1,7 @@
 // Ground truth of a synthetic stack (output contract, format_version 1): per section the rigid
 // block->section transform, stain, artefacts with boxes, and per vessel a lumen mask rendered
 // through the same mapping as the image, its area and where the reference ROI centre lands.
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -29,6 +30,11 @@ SynthVesselMask lumenMask(const SectionModel& m, const synth::VesselSlice& v) {
   const cv::Rect box = cv::Rect(cv::Point(int(c.x - reach), int(c.y - reach)), cv::Point(int(c.x + reach) + 2, int(c.y + reach) + 2)) & image;
   SynthVesselMask out;
   out.id = m.block().tubes()[v.tube].id;
+  if (box.empty()) {  // the vessel has left the section: an empty 1-px mask at the nearest edge
+    out.mask = cv::Mat::zeros(1, 1, CV_8U);
+    out.offset = {std::clamp(int(c.x), 0, p.width - 1), std::clamp(int(c.y), 0, p.height - 1)};
+    return out;
+  }
   const cv::Mat full = synth::renderLumenMask(m, v.tube, box);
   const cv::Rect nz = cv::boundingRect(full);
   const int margin = 16;
