@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <random>
 #include <thread>
 
@@ -242,13 +243,21 @@ void SlideViewTest::viewportLatency() {
   QVERIFY(QTest::qWaitForWindowExposed(&view));
   view.setSlide(slide);
   QTRY_VERIFY_WITH_TIMEOUT(view.pendingTiles() == 0, 30000);
-  std::vector<double> pan, zoom;
+  std::vector<double> pan, zoom, zoomCpu;
   double lastMs = 0;
+  // CPU of the whole process (every thread) from the request to the finished viewport: the work a
+  // jump costs, which unlike the latency hardly depends on the other load of the machine.
+  auto cpuMs = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+  };
   connect(&view, &SlideView::viewportReady, this, [&](double ms) { lastMs = ms; });
   const cv::Size s = slide->levelSize(0);
   std::mt19937 rng(7);
   for (int i = 0; i < 60; ++i) {
     const quint64 before = view.viewportsReady();
+    const double cpu0 = cpuMs();
     if (i % 3 == 0) {  // jump somewhere and zoom to a random scale between fit and 1:1
       const double scale = std::exp(std::uniform_real_distribution<double>(std::log(view.fitScale()), 0.0)(rng));
       view.setView(QPointF(std::uniform_int_distribution<int>(0, s.width)(rng),
@@ -267,6 +276,7 @@ void SlideViewTest::viewportLatency() {
     }
     QVERIFY(view.viewportsReady() > before);
     (i % 3 == 0 ? zoom : pan).push_back(lastMs);
+    if (i % 3 == 0) zoomCpu.push_back(cpuMs() - cpu0);
   }
   auto report = [](const char* what, std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -282,6 +292,7 @@ void SlideViewTest::viewportLatency() {
   qInfo("paint of a complete 1200x800 viewport at zoom 0.7: %.1f ms", paint.nsecsElapsed() / 1e7);
   report("pan", pan);
   report("jump+zoom", zoom);
+  report("jump+zoom CPU time, all threads", zoomCpu);
 }
 
 QTEST_MAIN(SlideViewTest)
