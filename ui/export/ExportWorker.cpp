@@ -1,71 +1,32 @@
 #include "ui/export/ExportWorker.h"
 
-#include <QThread>
-
-#include "ui/register/QtProgressSink.h"
+#include "ui/common/CoreJob.h"
 
 namespace wsi::ui {
 
-struct ExportWorker::Outcome {
-  ExportResult result;
-  QString error;
-  bool cancelled = false;
-};
-
-ExportWorker::ExportWorker(QObject* parent) : QObject(parent), m_sink(new QtProgressSink(100, this)) {
-  connect(m_sink, &QtProgressSink::progress, this, &ExportWorker::progress);
+ExportWorker::ExportWorker(QObject* parent) : QObject(parent), m_job(new CoreJob(QStringLiteral("export"), this)) {
+  connect(m_job, &CoreJob::progress, this, &ExportWorker::progress);
+  connect(m_job, &CoreJob::failed, this, &ExportWorker::failed);
+  connect(m_job, &CoreJob::cancelled, this, &ExportWorker::cancelled);
 }
 
-ExportWorker::~ExportWorker() {
-  if (!m_thread) return;
-  m_cancel->cancel();
-  m_thread->wait();
-  delete m_thread;
-}
+ExportWorker::~ExportWorker() = default;  // m_job cancels (the export then removes its files) and waits
+
+bool ExportWorker::isRunning() const { return m_job->isRunning(); }
 
 bool ExportWorker::start(std::shared_ptr<const ExportInput> input, ExportParams params, std::string outDir) {
-  if (m_thread || !input) return false;
-  m_cancel = std::make_shared<CancelToken>();
-  m_sink->reset();
-  auto job = [this, cancel = m_cancel, sink = m_sink, input = std::move(input), params = std::move(params),
-              outDir = std::move(outDir)]() {
-    auto outcome = std::make_shared<Outcome>();
-    try {
-      Progress progress(sink, cancel.get());
-      outcome->result = runExport(*input, params, outDir, progress);
-    } catch (const Cancelled&) {
-      outcome->cancelled = true;
-    } catch (const std::exception& e) {
-      outcome->error = QString::fromStdString(e.what());
-    } catch (...) {
-      outcome->error = tr("unknown error");
-    }
-    QMetaObject::invokeMethod(this, [this, outcome] { deliver(outcome); }, Qt::QueuedConnection);
+  if (m_job->isRunning() || !input) return false;
+  auto work = [input = std::move(input), params = std::move(params), outDir = std::move(outDir)](Progress& progress) {
+    return runExport(*input, params, outDir, progress);
   };
-  m_thread = QThread::create(std::move(job));
-  m_thread->setObjectName(QStringLiteral("export"));
-  m_thread->start();
-  return true;
-}
-
-void ExportWorker::cancel() {
-  if (m_cancel) m_cancel->cancel();
-}
-
-void ExportWorker::deliver(const std::shared_ptr<Outcome>& outcome) {
-  m_thread->wait();
-  delete m_thread;
-  m_thread = nullptr;
-  if (outcome->cancelled) {
-    emit cancelled();
-  } else if (!outcome->error.isEmpty()) {
-    emit failed(outcome->error);
-  } else {
+  return m_job->start(std::move(work), [this](const ExportResult& result) {
     QStringList files, warnings;
-    for (const auto& f : outcome->result.files) files << QString::fromStdString(f);
-    for (const auto& w : outcome->result.warnings) warnings << QString::fromStdString(w);
-    emit finished(files, warnings, outcome->result.seconds);
-  }
+    for (const auto& f : result.files) files << QString::fromStdString(f);
+    for (const auto& w : result.warnings) warnings << QString::fromStdString(w);
+    emit finished(files, warnings, result.seconds);
+  });
 }
+
+void ExportWorker::cancel() { m_job->cancel(); }
 
 }  // namespace wsi::ui

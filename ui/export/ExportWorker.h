@@ -1,7 +1,7 @@
 #pragma once
-// Runs wsi::runExport on its own thread (the RegistrationWorker pattern): throttled progress queued
-// to the GUI thread, cancel() through the core CancelToken, and exactly one of finished / failed /
-// cancelled after every successful start(), on the GUI thread. No exception leaves the thread.
+// Runs wsi::runExport on its own thread (a CoreJob): throttled progress queued to the GUI thread,
+// cancel() through the core CancelToken, and exactly one of finished / failed / cancelled after
+// every successful start(), on the GUI thread. No exception leaves the thread.
 #include <memory>
 #include <string>
 
@@ -12,11 +12,9 @@
 #include "core/common/Progress.h"
 #include "core/export/Export.h"
 
-class QThread;
-
 namespace wsi::ui {
 
-class QtProgressSink;
+class CoreJob;
 
 class ExportWorker : public QObject {
   Q_OBJECT
@@ -27,7 +25,7 @@ class ExportWorker : public QObject {
   // False while an export runs.
   bool start(std::shared_ptr<const ExportInput> input, ExportParams params, std::string outDir);
   void cancel();
-  bool isRunning() const { return m_thread != nullptr; }
+  bool isRunning() const;
 
  signals:
   void progress(const QString& stage, int done, int total, const QString& detail);
@@ -36,12 +34,7 @@ class ExportWorker : public QObject {
   void cancelled();
 
  private:
-  struct Outcome;
-  void deliver(const std::shared_ptr<Outcome>& outcome);
-
-  QThread* m_thread = nullptr;
-  std::shared_ptr<CancelToken> m_cancel;
-  QtProgressSink* m_sink;
+  CoreJob* m_job;
 };
 
 }  // namespace wsi::ui

@@ -13,17 +13,15 @@
 #include "core/common/Progress.h"
 #include "core/register/StackRegistrar.h"
 
-class QThread;
-
 namespace wsi::ui {
 
-class QtProgressSink;
+class CoreJob;
 
 class RegistrationWorker : public QObject {
   Q_OBJECT
  public:
   explicit RegistrationWorker(QObject* parent = nullptr);
-  ~RegistrationWorker() override;  // cancels a running registration and waits for its thread
+  ~RegistrationWorker() override;  // cancels a running registration and waits for its thread (CoreJob)
 
   // When set, the pairwise Dice per ROI is computed from this generated stack's ground truth
   // (ground_truth.json + masks) after the registration, on the worker thread: see lastDice().
@@ -32,7 +30,7 @@ class RegistrationWorker : public QObject {
   // False (and nothing happens) while a registration runs.
   bool start(std::vector<std::string> files, std::vector<RoiSpec> rois, RegistrationParams params);
   void cancel();
-  bool isRunning() const { return m_thread != nullptr; }
+  bool isRunning() const;
   // [roi][k] = Dice(slice k, slice k+1) of the last finished run; empty without ground truth or
   // when it could not be computed (see lastDiceError()).
   const std::vector<std::vector<double>>& lastDice() const { return m_dice; }
@@ -45,12 +43,7 @@ class RegistrationWorker : public QObject {
   void cancelled();
 
  private:
-  struct Outcome;
-  void deliver(const std::shared_ptr<Outcome>& outcome);
-
-  QThread* m_thread = nullptr;
-  std::shared_ptr<CancelToken> m_cancel;
-  QtProgressSink* m_sink;
+  CoreJob* m_job;
   std::string m_truthDir;
   std::vector<std::vector<double>> m_dice;
   QString m_diceError;

@@ -1,62 +1,50 @@
 #include "ui/vessel3d/LumenSegmentRunner.h"
 
-#include <QtConcurrent/QtConcurrentRun>
-
 #include "core/common/Progress.h"
 #include "core/lumen/LumenSegmenter.h"
 #include "core/lumen/RoiFrame.h"
-#include "ui/register/QtProgressSink.h"
+#include "ui/common/CoreJob.h"
 
 namespace wsi::ui {
 
 std::shared_ptr<const LumenSegmentResult> segmentAllRois(const StackRegistration& registration, Progress& progress) {
   auto out = std::make_shared<LumenSegmentResult>();
-  try {
+  const CaughtOutcome caught = runCaught([&] {
     for (size_t roi = 0; roi < registration.rois.size(); ++roi) {
       const RoiFrame frame = roiFrame(registration, static_cast<int>(roi), 0);  // automatic mask size
       out->masks.push_back(segmentLumen(frame, LumenParams{}, progress));
     }
-  } catch (const Cancelled&) {
-    out->cancelled = true;
-  } catch (const std::exception& e) {
-    out->error = e.what();
-  } catch (...) {
-    out->error = "unknown error";
-  }
+  });
+  out->cancelled = caught.cancelled;
+  out->error = caught.message.toStdString();
   return out;
 }
 
-LumenSegmentRunner::LumenSegmentRunner(QObject* parent) : QObject(parent), m_sink(new QtProgressSink(100, this)) {
-  connect(m_sink, &QtProgressSink::progress, this, &LumenSegmentRunner::progress);
-  connect(&m_watcher, &QFutureWatcher<std::shared_ptr<const LumenSegmentResult>>::finished, this,
-          &LumenSegmentRunner::onFinished);
+LumenSegmentRunner::LumenSegmentRunner(QObject* parent)
+    : QObject(parent), m_job(new CoreJob(QStringLiteral("lumen"), this)) {
+  connect(m_job, &CoreJob::progress, this, &LumenSegmentRunner::progress);
+  // segmentAllRois reports its own errors; these only catch what escapes it (an allocation)
+  connect(m_job, &CoreJob::failed, this, [this](const QString& message) { finishWith(message, false); });
+  connect(m_job, &CoreJob::cancelled, this, [this] { finishWith({}, true); });
 }
 
-LumenSegmentRunner::~LumenSegmentRunner() {
-  if (m_running) {
-    m_cancel->cancel();
-    m_watcher.waitForFinished();
-  }
-}
+LumenSegmentRunner::~LumenSegmentRunner() = default;  // m_job cancels and waits
+
+bool LumenSegmentRunner::isRunning() const { return m_job->isRunning(); }
 
 void LumenSegmentRunner::start(std::shared_ptr<const StackRegistration> registration) {
-  if (m_running || !registration) return;
-  m_cancel = std::make_shared<CancelToken>();
-  m_sink->reset();
-  m_running = true;
-  m_watcher.setFuture(QtConcurrent::run([registration, cancel = m_cancel, sink = m_sink] {
-    Progress p(sink, cancel.get());
-    return segmentAllRois(*registration, p);
-  }));
+  if (m_job->isRunning() || !registration) return;
+  m_job->start([registration](Progress& p) { return segmentAllRois(*registration, p); },
+               [this](const std::shared_ptr<const LumenSegmentResult>& result) { Q_EMIT finished(result); });
 }
 
-void LumenSegmentRunner::cancel() {
-  if (m_running) m_cancel->cancel();
-}
+void LumenSegmentRunner::cancel() { m_job->cancel(); }
 
-void LumenSegmentRunner::onFinished() {
-  m_running = false;
-  Q_EMIT finished(m_watcher.result());
+void LumenSegmentRunner::finishWith(QString error, bool cancelled) {
+  auto result = std::make_shared<LumenSegmentResult>();
+  result->error = error.toStdString();
+  result->cancelled = cancelled;
+  Q_EMIT finished(result);
 }
 
 }  // namespace wsi::ui

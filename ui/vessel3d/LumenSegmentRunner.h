@@ -1,8 +1,7 @@
 #pragma once
 // Runs core/lumen's semi-automatic segmentation for every ROI of a registration on a worker
-// thread (seeded at each ROI's centre, propagated along the stack) and hands the masks back to
-// the GUI thread. One run at a time; cancel() stops it, the destructor waits for it.
-#include <QFutureWatcher>
+// thread (a CoreJob; seeded at each ROI's centre, propagated along the stack) and hands the masks
+// back to the GUI thread. One run at a time; cancel() stops it, the destructor waits for it.
 #include <QObject>
 #include <QString>
 #include <memory>
@@ -11,13 +10,9 @@
 #include "core/lumen/RegisteredMasks.h"
 #include "core/register/StackRegistrar.h"
 
-namespace wsi {
-class CancelToken;
-}
-
 namespace wsi::ui {
 
-class QtProgressSink;
+class CoreJob;
 
 struct LumenSegmentResult {
   std::vector<RegisteredMasks> masks;  // one per ROI, in the registration's ROI order
@@ -31,21 +26,19 @@ class LumenSegmentRunner : public QObject {
   explicit LumenSegmentRunner(QObject* parent = nullptr);
   ~LumenSegmentRunner() override;
 
-  bool isRunning() const { return m_running; }
+  bool isRunning() const;
   void start(std::shared_ptr<const StackRegistration> registration);
   void cancel();
 
  Q_SIGNALS:
   void progress(const QString& stage, int done, int total, const QString& detail);
+  // After every start() that ran, also after an error or a cancel (see the result's fields).
   void finished(const std::shared_ptr<const LumenSegmentResult>& result);
 
  private:
-  void onFinished();
+  void finishWith(QString error, bool cancelled);
 
-  QtProgressSink* m_sink;
-  QFutureWatcher<std::shared_ptr<const LumenSegmentResult>> m_watcher;
-  std::shared_ptr<CancelToken> m_cancel;
-  bool m_running = false;
+  CoreJob* m_job;
 };
 
 // The work itself (any thread, never throws).

@@ -10,10 +10,9 @@
 #include <QPushButton>
 #include <QTimer>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include "core/common/Progress.h"
-#include "ui/register/QtProgressSink.h"
+#include "ui/common/CoreJob.h"
 #include "ui/vessel3d/LumenSegmentRunner.h"
 #include "ui/vessel3d/VesselView.h"
 
@@ -34,16 +33,22 @@ QString safeName(const std::string& roi) {
 }  // namespace
 
 VesselDock::VesselDock(QWidget* parent)
-    : QWidget(parent), m_view(new VesselView), m_debounce(new QTimer(this)), m_sink(new QtProgressSink(100, this)),
+    : QWidget(parent), m_view(new VesselView), m_debounce(new QTimer(this)),
+      m_build(new CoreJob(QStringLiteral("mesh"), this)),
       m_segmenter(new LumenSegmentRunner(this)) {
   m_debounce->setSingleShot(true);
   m_debounce->setInterval(300);
   connect(m_debounce, &QTimer::timeout, this, &VesselDock::startBuild);
-  connect(m_sink, &QtProgressSink::progress, this, &VesselDock::onProgress);
+  connect(m_build, &CoreJob::progress, this, &VesselDock::onProgress);
+  // buildVesselMeshes reports its own errors and cancels; this only catches what escapes it
+  connect(m_build, &CoreJob::failed, this, [this](const QString& message) {
+    auto failed = std::make_shared<VesselMeshes>();
+    failed->error = message.toStdString();
+    onBuilt(failed);
+  });
   connect(m_segmenter, &LumenSegmentRunner::progress, this, &VesselDock::onProgress);
   connect(m_segmenter, &LumenSegmentRunner::finished, this, &VesselDock::onSegmented);
   connect(m_view, &VesselView::sectionPlanesToggled, this, &VesselDock::onPlanesToggled);
-  connect(&m_watcher, &QFutureWatcher<std::shared_ptr<const VesselMeshes>>::finished, this, &VesselDock::onBuilt);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(m_view, 1);
@@ -51,12 +56,7 @@ VesselDock::VesselDock(QWidget* parent)
   updateState();
 }
 
-VesselDock::~VesselDock() {
-  if (m_building) {
-    m_cancel->cancel();
-    m_watcher.waitForFinished();
-  }
-}
+VesselDock::~VesselDock() = default;  // m_build and m_segmenter cancel and wait
 
 QWidget* VesselDock::createControls() {
   auto* w = new QWidget;
@@ -131,7 +131,7 @@ void VesselDock::scheduleBuild() {
 
 void VesselDock::startBuild() {
   if (m_building) {  // cancel the running build; onBuilt starts the new one
-    m_cancel->cancel();
+    m_build->cancel();
     m_pending = true;
     return;
   }
@@ -155,20 +155,15 @@ void VesselDock::startBuild() {
     input.files = m_registration->files;
     input.planes = true;
   }
-  m_cancel = std::make_shared<CancelToken>();
-  m_sink->reset();
   m_building = true;
   m_progress->setRange(0, 0);
   m_status->setText(tr("Building the 3D surface…"));
-  m_watcher.setFuture(QtConcurrent::run([input = std::move(input), cancel = m_cancel, sink = m_sink] {
-    Progress progress(sink, cancel.get());
-    return buildVesselMeshes(input, progress);
-  }));
+  m_build->start([input = std::move(input)](Progress& progress) { return buildVesselMeshes(input, progress); },
+                 [this](const std::shared_ptr<const VesselMeshes>& result) { onBuilt(result); });
   updateState();
 }
 
-void VesselDock::onBuilt() {
-  const auto result = m_watcher.result();
+void VesselDock::onBuilt(const std::shared_ptr<const VesselMeshes>& result) {
   m_building = false;
   if (m_pending) {
     m_pending = false;

@@ -5,7 +5,6 @@
 // exports the meshes. Section thickness is editable (default 4 µm). Knows nothing of MainWindow:
 // Vessel3DDocks wires it.
 #include <QColor>
-#include <QFutureWatcher>
 #include <QWidget>
 #include <memory>
 #include <vector>
@@ -20,14 +19,10 @@ class QProgressBar;
 class QPushButton;
 class QTimer;
 
-namespace wsi {
-class CancelToken;
-}
-
 namespace wsi::ui {
 
+class CoreJob;
 class LumenSegmentRunner;
-class QtProgressSink;
 class VesselView;
 struct LumenSegmentResult;
 
@@ -64,7 +59,7 @@ class VesselDock : public QWidget {
   QWidget* createControls();
   void scheduleBuild();
   void startBuild();
-  void onBuilt();
+  void onBuilt(const std::shared_ptr<const VesselMeshes>& result);
   void onProgress(const QString& stage, int done, int total, const QString& detail);
   void onSegmented(const std::shared_ptr<const LumenSegmentResult>& result);
   void showMeshes();
@@ -80,10 +75,8 @@ class VesselDock : public QWidget {
   QProgressBar* m_progress = nullptr;
   QLabel* m_status = nullptr;
   QTimer* m_debounce = nullptr;
-  QtProgressSink* m_sink = nullptr;
+  CoreJob* m_build = nullptr;  // the surfaces (buildVesselMeshes)
   LumenSegmentRunner* m_segmenter = nullptr;
-  QFutureWatcher<std::shared_ptr<const VesselMeshes>> m_watcher;
-  std::shared_ptr<CancelToken> m_cancel;
 
   std::vector<RegisteredMasks> m_masks;
   std::shared_ptr<const StackRegistration> m_registration;

@@ -1,13 +1,13 @@
 #include "ui/vessel3d/VesselMeshJob.h"
 
 #include <chrono>
-#include <exception>
 
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/Error.h"
 #include "core/io/SlideFactory.h"
 #include "core/register/WarpedRegion.h"
+#include "ui/common/CoreJob.h"
 
 namespace wsi::ui {
 
@@ -96,7 +96,7 @@ std::vector<PlaneImage> sectionPlanes(const RegisteredMasks& masks, const std::v
 std::shared_ptr<const VesselMeshes> buildVesselMeshes(const VesselMeshInput& input, Progress& progress) {
   auto out = std::make_shared<VesselMeshes>();
   const auto start = std::chrono::steady_clock::now();
-  try {
+  const CaughtOutcome caught = runCaught([&] {
     const int total = static_cast<int>(input.masks.size());
     for (int i = 0; i < total; ++i) {
       const RegisteredMasks& m = input.masks[static_cast<size_t>(i)];
@@ -108,13 +108,9 @@ std::shared_ptr<const VesselMeshes> buildVesselMeshes(const VesselMeshInput& inp
       if (!t.empty()) out->unregistered.push_back(buildOne(unregisteredMasks(m, t), input.params, progress));
     }
     progress.report("mesh", total, total, {});
-  } catch (const Cancelled&) {
-    out->cancelled = true;
-  } catch (const std::exception& e) {
-    out->error = e.what();
-  } catch (...) {
-    out->error = "unknown error";
-  }
+  });
+  out->cancelled = caught.cancelled;
+  out->error = caught.message.toStdString();
   out->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

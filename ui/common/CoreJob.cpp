@@ -1,0 +1,75 @@
+#include "ui/common/CoreJob.h"
+
+#include <exception>
+
+#include <QThread>
+
+#include "core/common/Error.h"
+#include "ui/register/QtProgressSink.h"
+
+namespace wsi::ui {
+
+CaughtOutcome runCaught(const std::function<void()>& f) {
+  CaughtOutcome out;
+  try {
+    f();
+  } catch (const Cancelled&) {
+    out.cancelled = true;
+  } catch (const std::exception& e) {
+    out.failed = true;
+    out.message = QString::fromStdString(e.what());
+  } catch (...) {
+    out.failed = true;
+  }
+  if (out.failed && out.message.isEmpty()) out.message = CoreJob::tr("unknown error");
+  return out;
+}
+
+CoreJob::CoreJob(const QString& threadName, QObject* parent)
+    : QObject(parent), m_sink(new QtProgressSink(100, this)), m_threadName(threadName) {
+  connect(m_sink, &QtProgressSink::progress, this, &CoreJob::progress);
+}
+
+CoreJob::~CoreJob() {
+  if (!m_thread) return;
+  m_cancel->cancel();
+  m_thread->wait();  // the queued delivery to this object is dropped with it
+  delete m_thread;
+}
+
+bool CoreJob::startErased(std::function<void(Progress&)> work, std::function<void()> deliver) {
+  if (m_thread) return false;
+  m_cancel = std::make_shared<CancelToken>();
+  m_sink->reset();
+  auto run = [this, cancel = m_cancel, sink = m_sink, work = std::move(work), deliver = std::move(deliver)]() {
+    const CaughtOutcome outcome = runCaught([&] {
+      Progress progress(sink, cancel.get());
+      work(progress);
+    });
+    QMetaObject::invokeMethod(this, [this, outcome, deliver] { end(outcome, deliver); }, Qt::QueuedConnection);
+  };
+  m_thread = QThread::create(std::move(run));
+  m_thread->setObjectName(m_threadName);
+  m_thread->start();
+  return true;
+}
+
+void CoreJob::cancel() {
+  if (m_cancel) m_cancel->cancel();
+}
+
+void CoreJob::end(const CaughtOutcome& outcome, const std::function<void()>& deliver) {
+  m_thread->wait();  // the job has returned; this only joins
+  delete m_thread;
+  m_thread = nullptr;
+  if (outcome.cancelled || (m_cancelWins && m_cancel->cancelled() && !outcome.failed)) {
+    emit cancelled();
+  } else if (outcome.failed) {
+    emit failed(outcome.message);
+  } else {
+    deliver();
+    emit finished();
+  }
+}
+
+}  // namespace wsi::ui
