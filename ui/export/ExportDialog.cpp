@@ -26,9 +26,9 @@ bool usesDownsample(const QString& kind) { return kind == "roi-stack" || kind ==
 
 ExportDialog::ExportDialog(std::shared_ptr<const ExportInput> input, QWidget* parent)
     : QDialog(parent), m_input(std::move(input)), m_worker(new ExportWorker(this)) {
-  setWindowTitle(tr("Export"));
+  setWindowTitle(tr("Export", "window title"));
   m_confirm = [this](const QString& dir) {
-    return QMessageBox::question(this, tr("Export"),
+    return QMessageBox::question(this, tr("Export", "window title"),
                                  tr("The folder %1 already has files. Write the export into it? Files with the "
                                     "same names are replaced.")
                                      .arg(QDir::toNativeSeparators(dir))) == QMessageBox::Yes;
@@ -74,7 +74,7 @@ void ExportDialog::buildForm() {
   folderRow->addWidget(m_folder, 1);
   folderRow->addWidget(m_browse);
   auto* form = new QFormLayout;
-  form->addRow(tr("Export"), m_kind);
+  form->addRow(tr("Export", "form label: what to export"), m_kind);
   form->addRow(tr("Format"), m_format);
   form->addRow(tr("ROI"), m_roi);
   form->addRow(tr("Downsample"), m_downsample);
@@ -84,7 +84,7 @@ void ExportDialog::buildForm() {
   m_status = new QLabel(this);
   m_status->setWordWrap(true);
   m_buttons = new QDialogButtonBox(QDialogButtonBox::Cancel, this);
-  m_exportButton = m_buttons->addButton(tr("Export"), QDialogButtonBox::AcceptRole);
+  m_exportButton = m_buttons->addButton(tr("Export", "button: start the export"), QDialogButtonBox::AcceptRole);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
   layout->addWidget(m_progress);

@@ -175,18 +175,16 @@ void ResultsPanel::fillTable() {
 
 void ResultsPanel::fillSummary(const std::vector<std::vector<double>>& dice) {
   const StackRegistration& reg = *m_result;
-  m_time->setText(tr("%1 slices registered onto slice %2 in %3 s")
-                      .arg(reg.files.size())
+  m_time->setText(tr("%n slices registered onto slice %1 in %2 s", nullptr, static_cast<int>(reg.files.size()))
                       .arg(reg.reference + 1)
                       .arg(reg.seconds, 0, 'f', 1));
   QStringList lines;
   for (size_t r = 0; r < dice.size() && r < reg.rois.size(); ++r) {
     const MeanStd ms = meanStd(dice[r]);
-    lines << tr("%1: Dice %2 ± %3 (%4 pairs)")
+    lines << tr("%1: Dice %2 ± %3 (%n pairs)", nullptr, ms.count)
                  .arg(QString::fromStdString(reg.rois[r].name))
                  .arg(ms.mean, 0, 'f', 3)
-                 .arg(ms.std, 0, 'f', 3)
-                 .arg(ms.count);
+                 .arg(ms.std, 0, 'f', 3);
   }
   if (lines.isEmpty()) lines << tr("Dice: no lumen masks known for this stack.");
   m_stats->setText(lines.join(QLatin1Char('\n')));

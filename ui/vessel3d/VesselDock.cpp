@@ -231,11 +231,10 @@ void VesselDock::showMeshes() {
     if (m.stats.triangles == 0)
       lines << tr("%1: no lumen in the masks").arg(name);
     else
-      lines << tr("%1: volume %2 µm³, length %3 µm, %4 triangles")
+      lines << tr("%1: volume %2 µm³, length %3 µm, %n triangles", nullptr, static_cast<int>(m.stats.triangles))
                    .arg(name)
                    .arg(m.stats.volumeUm3, 0, 'g', 4)
-                   .arg(m.stats.lengthUm, 0, 'f', 1)
-                   .arg(m.stats.triangles);
+                   .arg(m.stats.lengthUm, 0, 'f', 1);
   }
   for (size_t i = 0; i < m_meshes->unregistered.size(); ++i) {
     const RoiMesh& m = m_meshes->unregistered[i];
