@@ -1,8 +1,11 @@
 #include "ui/check/AlignmentCheckView.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFileInfo>
+#include <QKeyEvent>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QSlider>
 #include <QSpinBox>
@@ -41,6 +44,7 @@ AlignmentCheckView::AlignmentCheckView(QWidget* parent)
       m_contours(new ContourCache(this)) {
   buildControls();
   connectControls();
+  routeKeysToCanvas();
   connect(m_renderer, &SectionRenderer::sectionReady, this, [this](int s) {
     if (s == m_section || s == m_section - 1) refresh();
   });
@@ -53,14 +57,37 @@ AlignmentCheckView::AlignmentCheckView(QWidget* parent)
 
 AlignmentCheckView::~AlignmentCheckView() = default;
 
+// The canvas's keys (sections, modes, undo/redo) work wherever the focus is inside the view: every
+// other child hands them to the canvas, before the main window's shortcuts (PgUp/PgDn, F and
+// Ctrl+Z are bound there too, so a second QShortcut would only make them ambiguous) and before the
+// child's own use of them (combo box search, spin box and list page steps). Text fields keep theirs.
+void AlignmentCheckView::routeKeysToCanvas() {
+  for (QWidget* w : findChildren<QWidget*>())
+    if (w != m_canvas) w->installEventFilter(this);
+}
+
+bool AlignmentCheckView::eventFilter(QObject* watched, QEvent* e) {
+  const bool key = e->type() == QEvent::ShortcutOverride || e->type() == QEvent::KeyPress;
+  auto* w = key ? qobject_cast<QWidget*>(watched) : nullptr;
+  if (w && w->window() == window() && !qobject_cast<QLineEdit*>(w) &&
+      m_canvas->handlesKey(static_cast<QKeyEvent*>(e))) {
+    if (e->type() == QEvent::KeyPress) QCoreApplication::sendEvent(m_canvas, e);
+    e->accept();  // a ShortcutOverride accepted here: no shortcut, the key press comes to this filter
+    return true;
+  }
+  return QWidget::eventFilter(watched, e);
+}
+
 int AlignmentCheckView::sections() const { return m_frame ? m_frame->sections() : 0; }
 
 void AlignmentCheckView::setRegistration(std::shared_ptr<const StackRegistration> registration) {
   m_registration = std::move(registration);
   m_roiBox->clear();
   if (m_registration) {
-    for (size_t i = 0; i < m_registration->rois.size(); ++i)
-      m_roiBox->addItem(tr("ROI %1").arg(QString::fromStdString(m_registration->rois[i].name)), int(i));
+    for (size_t i = 0; i < m_registration->rois.size(); ++i) {
+      const QString name = QString::fromStdString(m_registration->rois[i].name);  // already "ROI 1", "vessel 2"…
+      m_roiBox->addItem(name.isEmpty() ? tr("ROI %1").arg(i + 1) : name, int(i));
+    }
     m_roiBox->addItem(tr("Whole stack (low magnification)"), -1);
   }
   const int rois = m_registration ? int(m_registration->rois.size()) : 0;

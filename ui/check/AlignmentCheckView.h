@@ -69,6 +69,7 @@ class AlignmentCheckView : public QWidget {
   void sectionChanged(int section);
 
  protected:
+  bool eventFilter(QObject* watched, QEvent* e) override;
   void showEvent(QShowEvent* e) override;
   void hideEvent(QHideEvent* e) override;
 
@@ -77,6 +78,7 @@ class AlignmentCheckView : public QWidget {
   QWidget* buildNavigationRow();
   QWidget* buildEditRow();
   void connectControls();
+  void routeKeysToCanvas();
   void rebuildFrame();
   void refresh();
   void requestRenders();

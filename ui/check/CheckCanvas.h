@@ -51,8 +51,11 @@ class CheckCanvas : public QWidget {
   void keyPressEvent(QKeyEvent* e) override;
   void leaveEvent(QEvent*) override;
 
- private:
+ public:
+  // PgUp/PgDn, [ ], B C D F S, Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y: the keys keyPressEvent turns into signals.
   bool handlesKey(const QKeyEvent* e) const;
+
+ private:
   QPointF toCurrent(QPointF widget) const { return widgetToImage(widget) - currentPanelOrigin(m_content); }
 
   CheckContent m_content;
