@@ -221,12 +221,12 @@
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../ui/check/AlignmentCheckView.cpp" line="+63"/>
+        <location filename="../ui/check/AlignmentCheckView.cpp" line="+89"/>
         <source>ROI %1</source>
         <translation>ROI %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Whole stack (low magnification)</source>
         <translation>Gesamter Stapel (geringe Vergrößerung)</translation>
     </message>
@@ -282,6 +282,14 @@
     </message>
 </context>
 <context>
+    <name>wsi::ui::CoreJob</name>
+    <message>
+        <location filename="../ui/common/CoreJob.cpp" line="+24"/>
+        <source>unknown error</source>
+        <translation>unbekannter Fehler</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::ExportActions</name>
     <message>
         <location filename="../ui/export/ExportActions.cpp" line="+19"/>
@@ -329,13 +337,12 @@
     <message>
         <location filename="../ui/export/ExportDialog.cpp" line="+29"/>
         <location line="+2"/>
-        <location line="+46"/>
-        <location line="+10"/>
         <source>Export</source>
+        <comment>window title</comment>
         <translation>Exportieren</translation>
     </message>
     <message>
-        <location line="-55"/>
+        <location line="+1"/>
         <source>The folder %1 already has files. Write the export into it? Files with the same names are replaced.</source>
         <translation>Der Ordner %1 enthält bereits Dateien. Den Export trotzdem dorthin schreiben? Dateien mit gleichem Namen werden ersetzt.</translation>
     </message>
@@ -405,7 +412,13 @@
         <translation>Durchsuchen…</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
+        <source>Export</source>
+        <comment>form label: what to export</comment>
+        <translation>Inhalt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Format</source>
         <translation>Format</translation>
     </message>
@@ -430,7 +443,13 @@
         <translation>Ordner</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+5"/>
+        <source>Export</source>
+        <comment>button: start the export</comment>
+        <translation>Exportieren</translation>
+    </message>
+    <message>
+        <location line="+26"/>
         <source>No lumen masks yet: segment or import them first.</source>
         <translation>Noch keine Lumenmasken: Segmentieren oder importieren Sie diese zuerst.</translation>
     </message>
@@ -471,14 +490,6 @@
         <location line="+20"/>
         <source>Cancelled; nothing was written.</source>
         <translation>Abgebrochen; es wurde nichts geschrieben.</translation>
-    </message>
-</context>
-<context>
-    <name>wsi::ui::ExportWorker</name>
-    <message>
-        <location filename="../ui/export/ExportWorker.cpp" line="+41"/>
-        <source>unknown error</source>
-        <translation>unbekannter Fehler</translation>
     </message>
 </context>
 <context>
@@ -800,6 +811,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Coarse level scale</source>
+        <translation>Skalierung der groben Stufe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Cooling</source>
         <translation>Abkühlung</translation>
     </message>
@@ -1002,6 +1018,16 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <location line="+1"/>
         <source>Regional enabled</source>
         <translation>Regionale Registrierung aktiviert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reuse fixed images</source>
+        <translation>Bilder des festen Schnitts wiederverwenden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reuse max shift fraction</source>
+        <translation>Max. Verschiebungsanteil für Wiederverwendung</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1409,14 +1435,6 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
     </message>
 </context>
 <context>
-    <name>wsi::ui::RegistrationWorker</name>
-    <message>
-        <location filename="../ui/register/RegistrationWorker.cpp" line="+53"/>
-        <source>unknown error</source>
-        <translation>unbekannter Fehler</translation>
-    </message>
-</context>
-<context>
     <name>wsi::ui::ResultsPanel</name>
     <message>
         <location filename="../ui/results/ResultsPanel.cpp" line="+23"/>
@@ -1526,18 +1544,24 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <source>%1 → %2</source>
         <translation>%1 → %2</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="+23"/>
-        <source>%1 slices registered onto slice %2 in %3 s</source>
-        <translation>%1 Schnitte in %3 s auf Schnitt %2 registriert</translation>
+        <source>%n slices registered onto slice %1 in %2 s</source>
+        <translation>
+            <numerusform>%n Schnitt in %2 s auf Schnitt %1 registriert</numerusform>
+            <numerusform>%n Schnitte in %2 s auf Schnitt %1 registriert</numerusform>
+        </translation>
     </message>
-    <message>
-        <location line="+7"/>
-        <source>%1: Dice %2 ± %3 (%4 pairs)</source>
-        <translation>%1: Dice %2 ± %3 (%4 Paare)</translation>
-    </message>
-    <message>
+    <message numerus="yes">
         <location line="+6"/>
+        <source>%1: Dice %2 ± %3 (%n pairs)</source>
+        <translation>
+            <numerusform>%1: Dice %2 ± %3 (%n Paar)</numerusform>
+            <numerusform>%1: Dice %2 ± %3 (%n Paare)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Dice: no lumen masks known for this stack.</source>
         <translation>Dice: Für diesen Stapel sind keine Lumenmasken bekannt.</translation>
     </message>
@@ -1728,12 +1752,12 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         </translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+38"/>
         <source>Building the 3D surface…</source>
         <translation>3D-Oberfläche wird erstellt…</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+25"/>
         <source>Building the 3D surface of %1…</source>
         <translation>3D-Oberfläche von %1 wird erstellt…</translation>
     </message>
@@ -1752,13 +1776,16 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <source>%1: no lumen in the masks</source>
         <translation>%1: kein Lumen in den Masken</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="+2"/>
-        <source>%1: volume %2 µm³, length %3 µm, %4 triangles</source>
-        <translation>%1: Volumen %2 µm³, Länge %3 µm, %4 Dreiecke</translation>
+        <source>%1: volume %2 µm³, length %3 µm, %n triangles</source>
+        <translation>
+            <numerusform>%1: Volumen %2 µm³, Länge %3 µm, %n Dreieck</numerusform>
+            <numerusform>%1: Volumen %2 µm³, Länge %3 µm, %n Dreiecke</numerusform>
+        </translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>The 3D surface could not be built: %1</source>
         <translation>Die 3D-Oberfläche konnte nicht erstellt werden: %1</translation>
     </message>

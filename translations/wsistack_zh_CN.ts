@@ -221,12 +221,12 @@
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../ui/check/AlignmentCheckView.cpp" line="+63"/>
+        <location filename="../ui/check/AlignmentCheckView.cpp" line="+89"/>
         <source>ROI %1</source>
         <translation>ROI %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Whole stack (low magnification)</source>
         <translation>整个切片堆栈（低倍率）</translation>
     </message>
@@ -282,6 +282,14 @@
     </message>
 </context>
 <context>
+    <name>wsi::ui::CoreJob</name>
+    <message>
+        <location filename="../ui/common/CoreJob.cpp" line="+24"/>
+        <source>unknown error</source>
+        <translation>未知错误</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::ExportActions</name>
     <message>
         <location filename="../ui/export/ExportActions.cpp" line="+19"/>
@@ -329,13 +337,12 @@
     <message>
         <location filename="../ui/export/ExportDialog.cpp" line="+29"/>
         <location line="+2"/>
-        <location line="+46"/>
-        <location line="+10"/>
         <source>Export</source>
+        <comment>window title</comment>
         <translation>导出</translation>
     </message>
     <message>
-        <location line="-55"/>
+        <location line="+1"/>
         <source>The folder %1 already has files. Write the export into it? Files with the same names are replaced.</source>
         <translation>文件夹 %1 中已有文件。仍要导出到该文件夹吗？同名文件将被替换。</translation>
     </message>
@@ -405,7 +412,13 @@
         <translation>浏览…</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
+        <source>Export</source>
+        <comment>form label: what to export</comment>
+        <translation>导出内容</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Format</source>
         <translation>格式</translation>
     </message>
@@ -430,7 +443,13 @@
         <translation>文件夹</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+5"/>
+        <source>Export</source>
+        <comment>button: start the export</comment>
+        <translation>导出</translation>
+    </message>
+    <message>
+        <location line="+26"/>
         <source>No lumen masks yet: segment or import them first.</source>
         <translation>尚无管腔掩膜：请先分割或导入管腔掩膜。</translation>
     </message>
@@ -470,14 +489,6 @@
         <location line="+20"/>
         <source>Cancelled; nothing was written.</source>
         <translation>已取消；未写入任何内容。</translation>
-    </message>
-</context>
-<context>
-    <name>wsi::ui::ExportWorker</name>
-    <message>
-        <location filename="../ui/export/ExportWorker.cpp" line="+41"/>
-        <source>unknown error</source>
-        <translation>未知错误</translation>
     </message>
 </context>
 <context>
@@ -799,6 +810,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Coarse level scale</source>
+        <translation>粗略层级缩放</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Cooling</source>
         <translation>冷却系数</translation>
     </message>
@@ -1001,6 +1017,16 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <location line="+1"/>
         <source>Regional enabled</source>
         <translation>启用区域配准</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reuse fixed images</source>
+        <translation>复用固定切片的图像</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reuse max shift fraction</source>
+        <translation>复用的最大位移比例</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1404,14 +1430,6 @@ Put the slides back or correct their paths in the project file.</source>
     </message>
 </context>
 <context>
-    <name>wsi::ui::RegistrationWorker</name>
-    <message>
-        <location filename="../ui/register/RegistrationWorker.cpp" line="+53"/>
-        <source>unknown error</source>
-        <translation>未知错误</translation>
-    </message>
-</context>
-<context>
     <name>wsi::ui::ResultsPanel</name>
     <message>
         <location filename="../ui/results/ResultsPanel.cpp" line="+23"/>
@@ -1521,18 +1539,22 @@ Put the slides back or correct their paths in the project file.</source>
         <source>%1 → %2</source>
         <translation>%1 → %2</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="+23"/>
-        <source>%1 slices registered onto slice %2 in %3 s</source>
-        <translation>%1 张切片已在 %3 秒内配准到切片 %2</translation>
+        <source>%n slices registered onto slice %1 in %2 s</source>
+        <translation>
+            <numerusform>%n 张切片已在 %2 秒内配准到切片 %1</numerusform>
+        </translation>
     </message>
-    <message>
-        <location line="+7"/>
-        <source>%1: Dice %2 ± %3 (%4 pairs)</source>
-        <translation>%1：Dice %2 ± %3（%4 对）</translation>
-    </message>
-    <message>
+    <message numerus="yes">
         <location line="+6"/>
+        <source>%1: Dice %2 ± %3 (%n pairs)</source>
+        <translation>
+            <numerusform>%1：Dice %2 ± %3（%n 对）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Dice: no lumen masks known for this stack.</source>
         <translation>Dice：此切片堆栈没有已知的管腔掩膜。</translation>
     </message>
@@ -1722,12 +1744,12 @@ Put the slides back or correct their paths in the project file.</source>
         </translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+38"/>
         <source>Building the 3D surface…</source>
         <translation>正在构建三维表面…</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+25"/>
         <source>Building the 3D surface of %1…</source>
         <translation>正在构建 %1 的三维表面…</translation>
     </message>
@@ -1746,13 +1768,15 @@ Put the slides back or correct their paths in the project file.</source>
         <source>%1: no lumen in the masks</source>
         <translation>%1：掩膜中没有管腔</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="+2"/>
-        <source>%1: volume %2 µm³, length %3 µm, %4 triangles</source>
-        <translation>%1：体积 %2 µm³，长度 %3 µm，%4 个三角形</translation>
+        <source>%1: volume %2 µm³, length %3 µm, %n triangles</source>
+        <translation>
+            <numerusform>%1：体积 %2 µm³，长度 %3 µm，%n 个三角形</numerusform>
+        </translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>The 3D surface could not be built: %1</source>
         <translation>无法构建三维表面：%1</translation>
     </message>
