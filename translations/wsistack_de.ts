@@ -1297,10 +1297,22 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <source>Project saved to %1</source>
         <translation>Projekt gespeichert in %1</translation>
     </message>
-    <message>
-        <location filename="../ui/project/ProjectState.cpp" line="+121"/>
-        <source>the saved result is for %1 slices, the project has %2 active slices</source>
-        <translation>das gespeicherte Ergebnis gilt für %1 Schnitte, das Projekt hat %2 aktive Schnitte</translation>
+    <message numerus="yes">
+        <location filename="../ui/project/ProjectState.cpp" line="+124"/>
+        <source>the project has %n active slices</source>
+        <translation>
+            <numerusform>das Projekt hat %n aktiven Schnitt</numerusform>
+            <numerusform>das Projekt hat %n aktive Schnitte</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>the saved result is for %n slices, %1</source>
+        <comment>%1 is &quot;the project has … active slices&quot;</comment>
+        <translation>
+            <numerusform>das gespeicherte Ergebnis gilt für %n Schnitt, %1</numerusform>
+            <numerusform>das gespeicherte Ergebnis gilt für %n Schnitte, %1</numerusform>
+        </translation>
     </message>
     <message>
         <location line="+10"/>

@@ -1292,10 +1292,20 @@ Put the slides back or correct their paths in the project file.</source>
         <source>Project saved to %1</source>
         <translation>项目已保存到 %1</translation>
     </message>
-    <message>
-        <location filename="../ui/project/ProjectState.cpp" line="+121"/>
-        <source>the saved result is for %1 slices, the project has %2 active slices</source>
-        <translation>保存的结果对应 %1 张切片，而项目中有 %2 张活动切片</translation>
+    <message numerus="yes">
+        <location filename="../ui/project/ProjectState.cpp" line="+124"/>
+        <source>the project has %n active slices</source>
+        <translation>
+            <numerusform>而项目中有 %n 张活动切片</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>the saved result is for %n slices, %1</source>
+        <comment>%1 is &quot;the project has … active slices&quot;</comment>
+        <translation>
+            <numerusform>保存的结果对应 %n 张切片，%1</numerusform>
+        </translation>
     </message>
     <message>
         <location line="+10"/>

@@ -1,9 +1,13 @@
 // The count strings use Qt's %n plural form and the Export dialog's "Export"s are told apart by
 // their disambiguation comments: the embedded German and Chinese translations give the singular
 // and plural German forms, the one Chinese form, and a different German text for the form label.
+// The project's "result is for n slices, the project has m" message (two counts) in English and German.
 #include <QCoreApplication>
 #include <QTranslator>
 #include <QtTest>
+
+#include "core/project/Project.h"
+#include "ui/project/ProjectState.h"
 
 class PluralFormsTest : public QObject {
   Q_OBJECT
@@ -11,6 +15,7 @@ class PluralFormsTest : public QObject {
   void germanHasTwoForms();
   void chineseHasOneForm();
   void exportRolesAreTranslatedApart();
+  void projectMismatchHasTwoCounts();
 };
 
 namespace {
@@ -62,6 +67,24 @@ void PluralFormsTest::exportRolesAreTranslatedApart() {
   QCOMPARE(title, QStringLiteral("Exportieren"));
   QCOMPARE(button, QStringLiteral("Exportieren"));
   QVERIFY2(label != button && label != QStringLiteral("Export"), qPrintable(label));
+  QCoreApplication::removeTranslator(&translator);
+}
+
+void PluralFormsTest::projectMismatchHasTwoCounts() {
+  wsi::Project project;
+  project.slices = {{"/data/a.tif", false}, {"/data/b.tif", true}};  // one active slice
+  auto reg = std::make_shared<wsi::StackRegistration>();
+  reg->files = {"/data/a.tif", "/data/b.tif", "/data/c.tif"};
+  project.result = wsi::ProjectResult{};
+  project.result->registration = reg;
+  QString why;
+  QVERIFY(!wsi::ui::registrationForStack(project, &why));
+  QCOMPARE(why, QStringLiteral("the saved result is for 3 slices, the project has 1 active slices"));
+  QTranslator translator;
+  QVERIFY(translator.load(QStringLiteral(":/i18n/wsistack_de.qm")));
+  QCoreApplication::installTranslator(&translator);
+  QVERIFY(!wsi::ui::registrationForStack(project, &why));
+  QCOMPARE(why, QStringLiteral("das gespeicherte Ergebnis gilt für 3 Schnitte, das Projekt hat 1 aktiven Schnitt"));
   QCoreApplication::removeTranslator(&translator);
 }
 

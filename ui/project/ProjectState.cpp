@@ -117,11 +117,15 @@ std::shared_ptr<const StackRegistration> registrationForStack(const Project& pro
     if (why) *why = reason;
     return nullptr;
   };
-  if (stored.files.size() != active.size())
-    return fail(QCoreApplication::translate("wsi::ui::ProjectController",
-                                            "the saved result is for %1 slices, the project has %2 active slices")
-                    .arg(stored.files.size())
-                    .arg(active.size()));
+  if (stored.files.size() != active.size()) {  // two counts: two %n strings
+    const int saved = static_cast<int>(stored.files.size()), now = static_cast<int>(active.size());
+    // (lupdate does not see a translate() whose count is a static_cast: plain ints here)
+    const QString projectHas =
+        QCoreApplication::translate("wsi::ui::ProjectController", "the project has %n active slices", nullptr, now);
+    return fail(QCoreApplication::translate("wsi::ui::ProjectController", "the saved result is for %n slices, %1",
+                                            "%1 is \"the project has … active slices\"", saved)
+                    .arg(projectHas));
+  }
   // The result names the files as they were registered; the project may have moved since, so the
   // names must agree and the paths become those opened now.
   for (size_t i = 0; i < active.size(); ++i) {
