@@ -19,6 +19,11 @@ LevelResult levelFromJson(const Json& j, const std::string& subject, const std::
   l.agreement = j.at("agreement").get<double>();
   l.status = stageStatusFromString(j.at("status").get<std::string>(), subject, field + ".status");
   l.message = j.at("message").get<std::string>();
+  l.issue = levelIssueFromString(j.value("issue", std::string("none")));  // absent in older files
+  l.fixedReused = j.value("fixed_reused", false);
+  l.renderSeconds = j.value("render_seconds", 0.0);
+  l.describeSeconds = j.value("describe_seconds", 0.0);
+  l.selectSeconds = j.value("select_seconds", 0.0);
   return l;
 }
 
@@ -51,6 +56,7 @@ PairReport pairFromJson(const Json& j, const std::string& subject, const std::st
   p.moving = j.at("moving").get<int>();
   p.status = stageStatusFromString(j.at("status").get<std::string>(), subject, field + ".status");
   p.message = j.at("message").get<std::string>();
+  p.lowWholeConfidence = j.value("low_whole_confidence", false);
   p.prepareSeconds = j.at("prepare_seconds").get<double>();
   const Json& w = j.at("whole_tissue");
   p.whole.status = stageStatusFromString(w.at("status").get<std::string>(), subject, field + ".whole_tissue.status");

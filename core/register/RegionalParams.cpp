@@ -7,6 +7,7 @@ namespace wsi {
 std::vector<std::string> RegionalParams::validate() const {
   std::vector<std::string> out;
   check::range(out, "levels", levels, 1, 8);
+  check::range(out, "coarseLevelScale", coarseLevelScale, 0.125, 1.0);
   check::range(out, "siftOctaveLayers", siftOctaveLayers, 1, 20);
   check::range(out, "siftContrastThreshold", siftContrastThreshold, 0.0, 1.0);
   check::range(out, "siftEdgeThreshold", siftEdgeThreshold, 1.0, 100.0);
@@ -25,6 +26,7 @@ std::vector<std::string> RegionalParams::validate() const {
   check::range(out, "maxPairShiftFraction", maxPairShiftFraction, 0.0, 100.0);
   check::range(out, "minMatches", minMatches, 3, 20);
   check::range(out, "inlierTolerancePx", inlierTolerancePx, 0.1, 100.0);
+  check::range(out, "reuseMaxShiftFraction", reuseMaxShiftFraction, 0.0, 1.0);
   return out;
 }
 

@@ -10,6 +10,10 @@ namespace wsi {
 
 struct RegionalParams {
   int levels = 4;                 // r = levels-1 … 0; ROI^r has ROI^0's pixel size, centred at c/2^r
+  // The levels above the finest one (the base level b, see maxRoiSide) only bring the estimate
+  // within reach of the next: they analyse ROI^r at this fraction of ROI^0's pixel size (1 = the
+  // paper's scheme; 0.5 = a quarter of the pixels, SIFT and reads for those levels).
+  double coarseLevelScale = 0.5;
   int siftOctaveLayers = 10;      // paper: 10 layers per octave
   double siftContrastThreshold = 0.02;
   double siftEdgeThreshold = 10.0;
@@ -43,11 +47,17 @@ struct RegionalParams {
   // inlierTolerancePx (px at the level). false = the paper's plain triple selection.
   bool refineInliers = true;
   double inlierTolerancePx = 2.0;
+  // The fixed slice's level images (grey + SIFT) are the ones made when it was the moving slice of
+  // the previous pair, provided its final placement differs from the one they were rendered with by
+  // at most reuseMaxShiftFraction × the ROI side at the ROI centre and 2° — half the SIFT and reads.
+  bool reuseFixedImages = true;
+  double reuseMaxShiftFraction = 0.02;
   std::vector<std::string> validate() const;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegionalParams, levels, siftOctaveLayers, siftContrastThreshold,
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegionalParams, levels, coarseLevelScale, siftOctaveLayers, siftContrastThreshold,
                                                 siftEdgeThreshold, siftSigma, maxKeypoints, siftUpsample, maxRoiSide, spatialWeight, ratioTest,
                                                 maxMatches, fit, cost, costMaxSide, tissueThreshold, distancePenalty,
-                                                maxJumpFraction, maxPairShiftFraction, minMatches, refineInliers, inlierTolerancePx)
+                                                maxJumpFraction, maxPairShiftFraction, minMatches, refineInliers, inlierTolerancePx,
+                                                reuseFixedImages, reuseMaxShiftFraction)
 
 }  // namespace wsi

@@ -8,6 +8,24 @@
 
 namespace wsi {
 
+const char* toString(LevelIssue issue) {
+  switch (issue) {
+    case LevelIssue::None: return "none";
+    case LevelIssue::FewMatches: return "few-matches";
+    case LevelIssue::JumpRejected: return "jump-rejected";
+    case LevelIssue::RoiTooSmall: return "roi-too-small";
+    case LevelIssue::PairShiftTooLarge: return "pair-shift-too-large";
+  }
+  return "none";
+}
+
+LevelIssue levelIssueFromString(const std::string& s) {
+  for (LevelIssue i : {LevelIssue::FewMatches, LevelIssue::JumpRejected, LevelIssue::RoiTooSmall,
+                       LevelIssue::PairShiftTooLarge})
+    if (s == toString(i)) return i;
+  return LevelIssue::None;
+}
+
 int roiBaseLevel(const cv::Rect& roi0, int maxSide) {
   int b = 0;
   while (std::max(roi0.width, roi0.height) > std::ldexp(double(maxSide), b)) ++b;
@@ -37,14 +55,72 @@ Transform roiLocalToLevel0(const Transform& f, const cv::Rect2d& roi, double ds)
   return rigid(0, roi.x, roi.y) * local * rigid(0, -roi.x, -roi.y);
 }
 
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The fixed slice's image of level r from the previous pair, if its final placement `fixedToRef`
+// is close enough to the one it was rendered with that it shows the same part of the slice.
+const LevelImage* reusable(const LevelImages* images, int r, const cv::Rect2d& roi, const Transform& fixedToRef,
+                           const RegionalParams& p) {
+  if (!images || !p.reuseFixedImages) return nullptr;
+  for (const LevelImage& li : *images) {
+    if (li.level != r || li.rect != roi || li.image.grey.empty()) continue;
+    const Transform c = fixedToRef * li.toRef.inverse();
+    const cv::Point2d centre(roi.x + roi.width / 2, roi.y + roi.height / 2);
+    const double shift = cv::norm(apply(c, centre) - centre);
+    if (shift <= p.reuseMaxShiftFraction * std::max(roi.width, roi.height) &&
+        std::abs(rotationAngle(c)) <= 2.0 * CV_PI / 180)
+      return &li;
+  }
+  return nullptr;
+}
+
+// Level r of one pair. The match is made in the frame of the fixed image (its final frame, or the
+// frame a reused image was rendered in; `toFinal` maps that frame into the final one).
+LevelResult runLevel(const SlideSource& fixed, const Transform& fixedToRef, const SlideSource& moving,
+                            Transform& movingToRef, int r, double ds, const cv::Rect2d& roi,
+                            const RegionalParams& params, Progress& progress, const LevelImages* fixedImages,
+                            LevelImages* movingImages) {
+  auto t0 = std::chrono::steady_clock::now();
+  const LevelImage* cached = reusable(fixedImages, r, roi, fixedToRef, params);
+  const Transform toFinal = cached ? Transform(fixedToRef * cached->toRef.inverse()) : Transform::Identity();
+  const Transform movingRender = toFinal.inverse() * movingToRef;
+  cv::Mat fixedRgb;
+  if (!cached) fixedRgb = renderWarped(fixed, fixedToRef, ds, roi);
+  const cv::Mat movingRgb = renderWarped(moving, movingRender, ds, roi);
+  const double renderSeconds = since(t0);
+  t0 = std::chrono::steady_clock::now();
+  RoiImage fresh, movingImage;
+  cv::parallel_for_(cv::Range(cached ? 1 : 0, 2), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end; ++i)
+      (i == 0 ? fresh : movingImage) = describeRoi(i == 0 ? fixedRgb : movingRgb, params);
+  });
+  const double describeSeconds = since(t0);
+  progress.check();
+  t0 = std::chrono::steady_clock::now();
+  LevelResult level = alignRoiLevel(cached ? cached->image : fresh, movingImage, params, progress);
+  level.level = r;
+  level.fixedReused = cached != nullptr;
+  level.renderSeconds = renderSeconds;
+  level.describeSeconds = describeSeconds;
+  level.selectSeconds = since(t0);
+  // F* = F0 · F1 · … · Fk: each finer level's estimate is applied after the coarser ones.
+  movingToRef = toFinal * compose(roiLocalToLevel0(level.estimate, roi, ds), movingRender);
+  if (movingImages) movingImages->push_back({r, roi, movingRender, std::move(movingImage)});
+  return level;
+}
+
 }  // namespace
 
 RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedToRef, const SlideSource& moving,
                               const Transform& movingToRef, const cv::Rect& roi0, cv::Size refSize0,
-                              const RegionalParams& params, Progress& progress) {
+                              const RegionalParams& params, Progress& progress, const LevelImages* fixedImages,
+                              LevelImages* movingImages) {
   const auto start = std::chrono::steady_clock::now();
   RegionalResult result;
   result.movingToRef = movingToRef;
+  if (movingImages) movingImages->clear();
   double confidence = 1.0;
   // A box larger than maxRoiSide runs the paper's levels from a coarser base level b, then refines
   // at level 0 on the central maxRoiSide px (which may lie inside a huge lumen: that refinement is
@@ -52,8 +128,9 @@ RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedTo
   const int base = roiBaseLevel(roi0, params.maxRoiSide);
   for (int r = base + params.levels - 1; r >= 0; --r) {
     progress.check();
-    const double ds = std::ldexp(1.0, r);
     const bool refinement = r < base;
+    // Levels above the base one only steer the next: analysed at coarseLevelScale × the ROI's px size.
+    const double ds = std::ldexp(1.0, r) / (r > base ? params.coarseLevelScale : 1.0);
     if (refinement && r > 0) continue;  // one refinement at level 0 is enough after the base level
     const cv::Rect2d roi = refinement ? roiAtLevel(centralCrop(roi0, params.maxRoiSide), r, refSize0)
                                       : roiAtLevel(roi0, r - base, refSize0);
@@ -62,13 +139,10 @@ RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedTo
     if (roi.width < 16 * ds || roi.height < 16 * ds) {
       level.status = StageStatus::Fallback;
       level.message = "ROI outside the reference image or too small";
+      level.issue = LevelIssue::RoiTooSmall;
     } else {
-      const cv::Mat f = renderWarped(fixed, fixedToRef, ds, roi);
-      const cv::Mat m = renderWarped(moving, result.movingToRef, ds, roi);
-      level = alignRoiLevel(f, m, params, progress);
-      level.level = r;
-      // F* = F0 · F1 · … · Fk: each finer level's estimate is applied after the coarser ones.
-      result.movingToRef = compose(roiLocalToLevel0(level.estimate, roi, ds), result.movingToRef);
+      level = runLevel(fixed, fixedToRef, moving, result.movingToRef, r, ds, roi, params, progress, fixedImages,
+                       movingImages);
     }
     if (refinement && level.status != StageStatus::Ok) {
       level.status = StageStatus::Skipped;  // the estimate of the coarser levels stands
@@ -90,6 +164,7 @@ RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedTo
     LevelResult note;
     note.level = -1;
     note.status = StageStatus::Fallback;
+    note.issue = LevelIssue::PairShiftTooLarge;
     note.message = "regional result moved the ROI centre " + std::to_string(int(shift)) +
                    " px from the whole-tissue estimate; whole-tissue estimate kept";
     result.levels.push_back(note);

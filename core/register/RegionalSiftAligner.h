@@ -12,8 +12,14 @@
 #include "core/common/Transform.h"
 #include "core/io/SlideSource.h"
 #include "core/register/RegionalParams.h"
+#include "core/register/RoiFeatures.h"
 
 namespace wsi {
+
+// Why a level kept the incoming estimate, machine-readable (LevelResult::message says it in words).
+enum class LevelIssue { None, FewMatches, JumpRejected, RoiTooSmall, PairShiftTooLarge };
+const char* toString(LevelIssue issue);
+LevelIssue levelIssueFromString(const std::string& s);  // unknown text -> None
 
 struct LevelResult {
   int level = 0;
@@ -27,12 +33,30 @@ struct LevelResult {
   Transform estimate = Transform::Identity();  // F_r in level-r ROI-local px (moving -> fixed)
   StageStatus status = StageStatus::Ok;
   std::string message;
+  LevelIssue issue = LevelIssue::None;
+  bool fixedReused = false;  // the fixed image came from the previous pair (RegionalParams::reuseFixedImages)
+  double renderSeconds = 0, describeSeconds = 0, selectSeconds = 0;  // reading+warping, SIFT, matching+proposals
 };
 
 // One level: `fixed` and `moving` are RGB images of the same ROI, the moving one already warped by
 // the incoming estimate. Returns F_r in their pixel frame.
 LevelResult alignRoiLevel(const cv::Mat& fixedRgb, const cv::Mat& movingRgb, const RegionalParams& params,
                           Progress& progress);
+// The same on images already described (describeRoi).
+LevelResult alignRoiLevel(const RoiImage& fixed, const RoiImage& moving, const RegionalParams& params,
+                          Progress& progress);
+
+// One level's image of a slice around an ROI, kept from the pair in which the slice was the moving
+// one: the next pair, where it is the fixed one, matches against it instead of reading, warping and
+// describing the slice again. The match is then made in the frame the image was rendered in and
+// mapped into the slice's final frame, which is exact for rigid transforms.
+struct LevelImage {
+  int level = 0;
+  cv::Rect2d rect;                          // reference-frame level-0 rectangle that was rendered
+  Transform toRef = Transform::Identity();  // slice level-0 -> the frame it was rendered in
+  RoiImage image;
+};
+using LevelImages = std::vector<LevelImage>;
 
 struct RegionalResult {
   Transform movingToRef = Transform::Identity();  // level 0, moving slice -> reference frame
@@ -50,8 +74,11 @@ int roiBaseLevel(const cv::Rect& roi0, int maxSide);
 
 // All levels for one pair. `fixedToRef` places the fixed slice (already registered) in the
 // reference frame; `movingToRef` is the incoming estimate for the moving slice (whole-tissue).
+// `fixedImages`: the fixed slice's images from the previous pair (may be null or empty);
+// `movingImages`: receives the moving slice's images for the next pair (may be null).
 RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedToRef, const SlideSource& moving,
                               const Transform& movingToRef, const cv::Rect& roi0, cv::Size refSize0,
-                              const RegionalParams& params, Progress& progress);
+                              const RegionalParams& params, Progress& progress,
+                              const LevelImages* fixedImages = nullptr, LevelImages* movingImages = nullptr);
 
 }  // namespace wsi

@@ -12,7 +12,9 @@ Json levelToJson(const LevelResult& l) {
   return {{"level", l.level},       {"keypoints_fixed", l.keypointsFixed}, {"keypoints_moving", l.keypointsMoving},
           {"matches", l.matches},   {"proposals", l.proposals},            {"chosen", l.chosen},
           {"cost_before", l.costBefore}, {"cost_after", l.costAfter},      {"agreement", l.agreement},
-          {"status", toString(l.status)}, {"message", l.message}};
+          {"status", toString(l.status)}, {"message", l.message}, {"issue", toString(l.issue)},
+          {"fixed_reused", l.fixedReused},  {"render_seconds", l.renderSeconds},
+          {"describe_seconds", l.describeSeconds}, {"select_seconds", l.selectSeconds}};
 }
 
 Json pairToJson(const StackRegistration& reg, const PairReport& p) {
@@ -20,6 +22,7 @@ Json pairToJson(const StackRegistration& reg, const PairReport& p) {
             {"moving", p.moving},
             {"status", toString(p.status)},
             {"message", p.message},
+            {"low_whole_confidence", p.lowWholeConfidence},
             {"prepare_seconds", p.prepareSeconds},
             {"whole_tissue",
              {{"status", toString(p.whole.status)}, {"angle_deg", p.whole.angleDeg}, {"ssd", p.whole.ssd},

@@ -17,9 +17,9 @@ RoiCost::RoiCost(const cv::Mat& fixedGrey8, const cv::Mat& movingGrey8, const Re
     cv::resize(fixedGrey8, f, cv::Size(), m_scale, m_scale, cv::INTER_AREA);
     cv::resize(movingGrey8, m, f.size(), 0, 0, cv::INTER_AREA);
   }
-  f.convertTo(m_fixed, CV_32F);
-  m.convertTo(m_moving, CV_32F);
-  m_fixedTissue = m_fixed < float(params.tissueThreshold);
+  m_fixed = f;
+  m_moving = m;
+  m_fixedTissue = m_fixed < params.tissueThreshold;
 }
 
 double RoiCost::centreShift(const Transform& t) const {
@@ -41,28 +41,61 @@ double RoiCost::evaluateScaled(const Transform& t) const {
   // Outside the moving ROI is white, so it never counts as tissue.
   cv::warpAffine(m_moving, warped, toCvAffine(t), m_fixed.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
                  cv::Scalar(255));
-  if (m_params.cost == "ssd") {
-    cv::Mat d = warped - m_fixed;
-    return d.dot(d) / double(d.total());
+  if (m_params.cost == "ssd") return cv::norm(warped, m_fixed, cv::NORM_L2SQR) / double(m_fixed.total());
+  // Mean squared difference of the z-scored images over the common tissue, from the moments in one
+  // pass (it is evaluated for every proposal): with population standard deviations s_a, s_b it is
+  // var_a/s_a² + var_b/s_b² − 2·cov/(s_a·s_b), i.e. 2(1 − Pearson r) unless a deviation is clamped.
+  // Integer sums per row (exact; the compiler vectorises the branch-free loop).
+  const int below = int(std::ceil(m_params.tissueThreshold));  // b < threshold for 8-bit b
+  double n = 0, sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+  for (int y = 0; y < m_fixed.rows; ++y) {
+    const uchar* a = m_fixed.ptr<uchar>(y);
+    const uchar* b = warped.ptr<uchar>(y);
+    const uchar* tissue = m_fixedTissue.ptr<uchar>(y);
+    int rn = 0, ra = 0, rb = 0, raa = 0, rbb = 0, rab = 0;  // < 2^31 for rows up to 33000 px
+    for (int x = 0; x < m_fixed.cols; ++x) {
+      const int w = (tissue[x] != 0) & (b[x] < below);
+      const int wa = w * a[x], wb = w * b[x];
+      rn += w, ra += wa, rb += wb, raa += wa * a[x], rbb += wb * b[x], rab += wa * b[x];
+    }
+    n += rn, sa += ra, sb += rb, saa += raa, sbb += rbb, sab += rab;
   }
-  const cv::Mat valid = m_fixedTissue & (warped < float(m_params.tissueThreshold));
-  const int n = cv::countNonZero(valid);
   if (n < 0.1 * double(m_fixed.total())) return std::numeric_limits<double>::infinity();
-  cv::Scalar ma, sa, mb, sb;
-  cv::meanStdDev(m_fixed, ma, sa, valid);
-  cv::meanStdDev(warped, mb, sb, valid);
-  cv::Mat za = (m_fixed - ma[0]) / std::max(sa[0], 1e-3);
-  cv::Mat zb = (warped - mb[0]) / std::max(sb[0], 1e-3);
-  cv::Mat d = za - zb;
-  d.setTo(0, ~valid);
-  return d.dot(d) / n;
+  const double ma = sa / n, mb = sb / n;
+  const double va = std::max(0.0, saa / n - ma * ma), vb = std::max(0.0, sbb / n - mb * mb), cov = sab / n - ma * mb;
+  const double da = std::max(std::sqrt(va), 1e-3), db = std::max(std::sqrt(vb), 1e-3);
+  return std::max(0.0, va / (da * da) + vb / (db * db) - 2 * cov / (da * db));
+}
+
+// Proposals that move every ROI corner by less than this many px relative to an earlier one share
+// its cost: with good matches most of the 56 triples give the same transform.
+constexpr double kSameProposalPx = 0.25;
+
+double RoiCost::cornerDistance(const Transform& a, const Transform& b) const {
+  double d = 0;
+  for (const cv::Point2d c : {cv::Point2d(0, 0), cv::Point2d(m_roiSize.width, 0), cv::Point2d(0, m_roiSize.height),
+                              cv::Point2d(m_roiSize.width, m_roiSize.height)})
+    d = std::max(d, cv::norm(apply(a, c) - apply(b, c)));
+  return d;
 }
 
 Selection RoiCost::select(const std::vector<Transform>& proposals, Progress& progress) const {
+  std::vector<int> representative(proposals.size());
+  std::vector<int> distinct;
+  for (size_t i = 0; i < proposals.size(); ++i) {
+    representative[i] = int(i);
+    for (int j : distinct)
+      if (cornerDistance(proposals[i], proposals[j]) < kSameProposalPx) {
+        representative[i] = j;
+        break;
+      }
+    if (representative[i] == int(i)) distinct.push_back(int(i));
+  }
   std::vector<double> costs(proposals.size());
-  cv::parallel_for_(cv::Range(0, int(proposals.size())), [&](const cv::Range& r) {
-    for (int i = r.start; i < r.end; ++i) costs[i] = evaluate(proposals[i]);
+  cv::parallel_for_(cv::Range(0, int(distinct.size())), [&](const cv::Range& r) {
+    for (int k = r.start; k < r.end; ++k) costs[distinct[k]] = evaluate(proposals[distinct[k]]);
   });
+  for (size_t i = 0; i < proposals.size(); ++i) costs[i] = costs[representative[i]];
   progress.check();
   const double maxJump = m_params.maxJumpFraction * std::min(m_roiSize.width, m_roiSize.height);
   Selection s;

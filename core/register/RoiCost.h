@@ -32,10 +32,11 @@ class RoiCost {
 
  private:
   double centreShift(const Transform& t) const;  // in px of the full-size ROI
+  double cornerDistance(const Transform& a, const Transform& b) const;  // largest ROI-corner distance, px
   double evaluateScaled(const Transform& t) const;
   double m_scale = 1.0;         // cost image px per ROI px (<= 1)
   cv::Size m_roiSize;
-  cv::Mat m_fixed, m_moving;    // CV_32F, resampled to at most costMaxSide
+  cv::Mat m_fixed, m_moving;    // CV_8U, resampled to at most costMaxSide
   cv::Mat m_fixedTissue;        // CV_8U
   const RegionalParams& m_params;
 };

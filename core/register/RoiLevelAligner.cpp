@@ -6,7 +6,6 @@
 #include <optional>
 
 #include <opencv2/features2d.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "core/register/RegionalSiftAligner.h"
 #include "core/register/RigidFit.h"
@@ -16,34 +15,6 @@
 namespace wsi {
 namespace {
 
-struct Features {
-  std::vector<cv::KeyPoint> keypoints;
-  cv::Mat descriptors;  // CV_32F, 128 + 2 columns (spatial coordinates appended)
-};
-
-Features detect(const cv::Mat& grey8, const RegionalParams& p) {
-  Features f;
-  auto sift = cv::SIFT::create(p.maxKeypoints, p.siftOctaveLayers, p.siftContrastThreshold, p.siftEdgeThreshold,
-                               p.siftSigma);
-  cv::Mat desc;
-  if (p.siftUpsample) {
-    sift->detectAndCompute(grey8, cv::noArray(), f.keypoints, desc);
-  } else {
-    cv::Mat half;
-    cv::resize(grey8, half, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
-    sift->detectAndCompute(half, cv::noArray(), f.keypoints, desc);
-    for (auto& k : f.keypoints) k.pt = k.pt * 2.f + cv::Point2f(0.5f, 0.5f), k.size *= 2.f;
-  }
-  if (desc.empty()) return f;
-  f.descriptors.create(desc.rows, desc.cols + 2, CV_32F);
-  desc.copyTo(f.descriptors.colRange(0, desc.cols));
-  for (int i = 0; i < desc.rows; ++i) {
-    f.descriptors.at<float>(i, desc.cols) = float(p.spatialWeight * f.keypoints[i].pt.x);
-    f.descriptors.at<float>(i, desc.cols + 1) = float(p.spatialWeight * f.keypoints[i].pt.y);
-  }
-  return f;
-}
-
 struct Match {
   cv::Point2d fixed, moving;
   float distance;
@@ -51,7 +22,7 @@ struct Match {
 
 // Ratio-tested nearest neighbours moving -> fixed on the extended descriptors; each fixed and
 // moving keypoint used at most once; sorted by distance, at most `limit`.
-std::vector<Match> bestMatches(const Features& fixed, const Features& moving, const RegionalParams& p, int limit) {
+std::vector<Match> bestMatches(const RoiImage& fixed, const RoiImage& moving, const RegionalParams& p, int limit) {
   std::vector<Match> out;
   if (fixed.descriptors.rows < 2 || moving.descriptors.rows < 1) return out;
   cv::BFMatcher matcher(cv::NORM_L2);
@@ -98,23 +69,22 @@ std::optional<Transform> refitOnInliers(const Transform& chosen, const std::vect
   return fitRigid(from, to, withScale);
 }
 
-cv::Mat toGrey8(const cv::Mat& rgb) {
-  cv::Mat g;
-  cv::cvtColor(rgb, g, cv::COLOR_RGB2GRAY);
-  return g;
-}
-
 }  // namespace
 
 LevelResult alignRoiLevel(const cv::Mat& fixedRgb, const cv::Mat& movingRgb, const RegionalParams& params,
                           Progress& progress) {
-  LevelResult r;
-  const cv::Mat fixedGrey = toGrey8(fixedRgb), movingGrey = toGrey8(movingRgb);
-  Features ff, fm;
+  RoiImage fixed, moving;
   cv::parallel_for_(cv::Range(0, 2), [&](const cv::Range& range) {
-    for (int i = range.start; i < range.end; ++i) (i == 0 ? ff : fm) = detect(i == 0 ? fixedGrey : movingGrey, params);
+    for (int i = range.start; i < range.end; ++i)
+      (i == 0 ? fixed : moving) = describeRoi(i == 0 ? fixedRgb : movingRgb, params);
   });
   progress.check();
+  return alignRoiLevel(fixed, moving, params, progress);
+}
+
+LevelResult alignRoiLevel(const RoiImage& ff, const RoiImage& fm, const RegionalParams& params, Progress& progress) {
+  LevelResult r;
+  const cv::Mat &fixedGrey = ff.grey, &movingGrey = fm.grey;
   r.keypointsFixed = int(ff.keypoints.size());
   r.keypointsMoving = int(fm.keypoints.size());
   const std::vector<Match> all = bestMatches(ff, fm, params, params.refineInliers ? 500 : params.maxMatches);
@@ -126,6 +96,7 @@ LevelResult alignRoiLevel(const cv::Mat& fixedRgb, const cv::Mat& movingRgb, con
   if (r.matches < params.minMatches) {
     r.status = StageStatus::Fallback;
     r.message = "too few matches (" + std::to_string(r.matches) + ")";
+    r.issue = LevelIssue::FewMatches;
     return r;
   }
   const std::vector<Transform> proposals = proposalsFrom(matches, params);
@@ -147,6 +118,7 @@ LevelResult alignRoiLevel(const cv::Mat& fixedRgb, const cv::Mat& movingRgb, con
   if (sel.rejectedJump) {
     r.status = StageStatus::Fallback;
     r.message = "best proposal jumped too far; incoming estimate kept";
+    r.issue = LevelIssue::JumpRejected;
   }
   return r;
 }

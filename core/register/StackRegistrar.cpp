@@ -34,6 +34,7 @@ struct Loaded {
   int index = -1;
   SlidePtr slide;
   PreparedSlice prepared;
+  std::vector<LevelImages> roiImages;  // [roi] its regional level images, kept for the next pair
 };
 
 Loaded load(const StackRegistration& out, int index, const RegistrationParams& params, Progress& progress) {
@@ -88,7 +89,7 @@ class Chain {
     m_out.pairs.push_back(std::move(pair));
   }
 
-  void registerPair(const Loaded& fixed, const Loaded& moving, PairReport& pair) {
+  void registerPair(const Loaded& fixed, Loaded& moving, PairReport& pair) {
     const int f = fixed.index, m = moving.index;
     pair.whole = alignWholeTissue(fixed.prepared, moving.prepared, m_params.wholeTissue, m_progress);
     // A failed whole-tissue search keeps the fixed slice's placement (identity between them), flagged.
@@ -96,6 +97,7 @@ class Chain {
     pair.status = pair.whole.status == StageStatus::Failed ? StageStatus::Fallback : pair.whole.status;
     if (pair.whole.status == StageStatus::Ok && pair.whole.confidence < m_params.minWholeTissueConfidence) {
       pair.status = StageStatus::Fallback;
+      pair.lowWholeConfidence = true;
       pair.message = "low whole-tissue confidence (" + std::to_string(pair.whole.confidence) +
                      "): no clearly best rotation; check this pair";
     }
@@ -103,6 +105,7 @@ class Chain {
     const size_t rois = m_out.rois.size();
     pair.regional.resize(m_params.regionalEnabled ? rois : 0);
     pair.fine.resize(rois);
+    moving.roiImages.resize(rois);
     // ROIs are independent: registered in parallel (OpenCV runs the stages' own loops serially then).
     std::vector<std::exception_ptr> errors(rois);
     auto body = [&](const cv::Range& range) {
@@ -122,14 +125,16 @@ class Chain {
     for (const auto& rr : pair.regional) pair.status = worst(pair.status, rr.status);
   }
 
-  void registerRoi(const Loaded& fixed, const Loaded& moving, const Transform& w, size_t r, PairReport& pair) {
+  void registerRoi(const Loaded& fixed, Loaded& moving, const Transform& w, size_t r, PairReport& pair) {
     const int f = fixed.index, m = moving.index;
     const cv::Rect& box = m_out.rois[r].box0;
     const Transform incoming = compose(m_out.finalToRef[r][f], w);
     Transform regional = incoming;
     if (m_params.regionalEnabled) {
       pair.regional[r] = registerRegion(*fixed.slide, m_out.finalToRef[r][f], *moving.slide, incoming, box,
-                                        m_out.sizes0[m_out.reference], m_params.regional, m_progress);
+                                        m_out.sizes0[m_out.reference], m_params.regional, m_progress,
+                                        r < fixed.roiImages.size() ? &fixed.roiImages[r] : nullptr,
+                                        &moving.roiImages[r]);
       regional = pair.regional[r].movingToRef;
     }
     m_out.regionalToRef[r][m] = regional;

@@ -41,6 +41,7 @@ struct PairReport {
   std::vector<FineResult> fine;          // per ROI (status Skipped when fine is off)
   double prepareSeconds = 0;             // preparing the moving slice for whole-tissue work
   StageStatus status = StageStatus::Ok;  // worst of the stages; Failed when the slice was unreadable
+  bool lowWholeConfidence = false;       // flagged: the whole-tissue search found no clearly best angle
   std::string message;
 };
 

@@ -133,3 +133,26 @@ TEST(Regional, ParamsJsonRoundTripAndValidation) {
   }
   EXPECT_THROW(paramsFromJson<RegionalParams>(Json::parse(R"({"levels": "four"})"), "p.json"), UsageError);
 }
+
+// The one-pass tissue-zssd equals its definition: the mean squared difference of the z-scored
+// luminances over the pixels that are tissue in both images.
+TEST(Regional, TissueZssdCostMatchesItsDefinition) {
+  cv::Mat fixed, moving;
+  cv::cvtColor(texturedImage({300, 300}, 11), fixed, cv::COLOR_RGB2GRAY);
+  cv::cvtColor(warp(texturedImage({300, 300}, 11), rigidAbout(0.03, 150, 150, 2, -1)), moving, cv::COLOR_RGB2GRAY);
+  RegionalParams p;
+  p.distancePenalty = 0;
+  const RoiCost cost(fixed, moving, p);
+  cv::Mat a, b;
+  fixed.convertTo(a, CV_64F);
+  moving.convertTo(b, CV_64F);
+  const cv::Mat valid = (a < p.tissueThreshold) & (b < p.tissueThreshold);
+  cv::Scalar ma, sa, mb, sb;
+  cv::meanStdDev(a, ma, sa, valid);
+  cv::meanStdDev(b, mb, sb, valid);
+  cv::Mat d = (a - ma[0]) / sa[0] - (b - mb[0]) / sb[0];
+  d.setTo(0, ~valid);
+  const double expected = d.dot(d) / cv::countNonZero(valid);
+  EXPECT_GT(expected, 0.05);
+  EXPECT_NEAR(cost.evaluate(Transform::Identity()), expected, 1e-6 * expected);
+}

@@ -168,3 +168,25 @@ TEST_F(StackRegistrarTest, TransformsFileRoundTrips) {
   { std::ofstream(out + "/bad.json") << R"({"reference":0,"rois":[],"slices":[{"file":"a","whole_tissue":[[1,0,NaN]]}]})"; }
   EXPECT_THROW(readTransformsJson(out + "/bad.json"), IoError);
 }
+
+// Reusing the fixed slice's level images from the previous pair gives the same registration as
+// rendering and describing it again, and is used for every pair after the first.
+TEST_F(StackRegistrarTest, ReusedFixedImagesGiveTheSameResult) {
+  RegistrationParams fresh;
+  fresh.regional.reuseFixedImages = false;
+  const StackRegistration a = registerStack(files(), {roi(0)}, fresh, Progress::none());
+  const StackRegistration b = registerStack(files(), {roi(0)}, RegistrationParams{}, Progress::none());
+  ASSERT_EQ(a.pairs.size(), b.pairs.size());
+  const cv::Rect box = roi(0).box0;
+  const cv::Point2d c(box.x + box.width / 2.0, box.y + box.height / 2.0);
+  for (size_t i = 0; i < b.pairs.size(); ++i) {
+    const int m = b.pairs[i].moving;
+    const Transform ta = a.finalToRef[0][m].inverse(), tb = b.finalToRef[0][m].inverse();
+    EXPECT_LT(cv::norm(apply(ta, c) - apply(tb, c)), 1.0) << "slice " << m;
+    int reused = 0;
+    for (const auto& l : b.pairs[i].regional[0].levels) reused += l.fixedReused;
+    for (const auto& l : a.pairs[i].regional[0].levels) EXPECT_FALSE(l.fixedReused);
+    if (i == 0) EXPECT_EQ(reused, 0);  // the reference slice was never a moving one
+    else EXPECT_GT(reused, 0) << "pair " << i;
+  }
+}
