@@ -7,7 +7,7 @@ target_include_directories(wsistack_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(wsistack_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(wsistack_core
   PUBLIC ${OpenCV_LIBS} Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE PkgConfig::OPENSLIDE TIFF::TIFF)
+  PRIVATE PkgConfig::OPENSLIDE TIFF::TIFF JPEG::JPEG)
 target_compile_definitions(wsistack_core PUBLIC WSI_VERSION="${PROJECT_VERSION}")
 wsi_set_warnings(wsistack_core)
 

@@ -5,7 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   cmake ninja-build g++ pkg-config file
-  libopencv-dev libopenslide-dev libeigen3-dev libtiff-dev
+  libopencv-dev libopenslide-dev libeigen3-dev libtiff-dev libjpeg-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev
   qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-charts-dev libqt6opengl6-dev qt6-svg-dev

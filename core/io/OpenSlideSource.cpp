@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "core/common/Error.h"
+#include "core/io/JpegTiffTiles.h"
 #include "core/io/SlideFactory.h"
 
 namespace wsi {
@@ -45,7 +46,7 @@ std::optional<double> mppFromProperties(const std::map<std::string, std::string>
   return mpp;
 }
 
-OpenSlideSource::OpenSlideSource(std::string path) : m_path(std::move(path)), m_handle(std::make_unique<Handle>()) {
+OpenSlideSource::OpenSlideSource(std::string path, bool directTiles) : m_path(std::move(path)), m_handle(std::make_unique<Handle>()) {
   const char* vendor = openslide_detect_vendor(m_path.c_str());
   m_vendor = vendor ? vendor : "unknown";
   m_handle->osr = openslide_open(m_path.c_str());
@@ -53,6 +54,9 @@ OpenSlideSource::OpenSlideSource(std::string path) : m_path(std::move(path)), m_
   if (const char* err = openslide_get_error(m_handle->osr)) throw IoError(m_path, std::string("OpenSlide: ") + err);
   readLevels();
   readProperties();
+  // Formats whose levels are plain tiled TIFF directories without overlapping tiles: read their
+  // JPEG tiles directly (OpenSlide's cairo compositing costs ~4x the decode). Others: OpenSlide.
+  if (directTiles && (m_vendor == "generic-tiff" || m_vendor == "aperio")) m_tiles = JpegTiffTiles::open(m_path, m_levels);
 }
 
 OpenSlideSource::~OpenSlideSource() = default;
@@ -107,6 +111,10 @@ cv::Mat OpenSlideSource::readRegion(int lv, const cv::Rect& rect) const {
   cv::Mat out(rect.size(), CV_8UC3, cv::Scalar(255, 255, 255));
   const cv::Rect inside = rect & cv::Rect(0, 0, int(l.width), int(l.height));
   if (inside.empty()) return out;
+  if (m_tiles && m_tiles->hasLevel(lv)) {
+    cv::Mat dst = out(inside - rect.tl());
+    if (m_tiles->read(lv, inside, dst)) return out;  // else OpenSlide below reads (and reports) it
+  }
   std::vector<uint32_t> argb(size_t(inside.width) * size_t(inside.height));
   const auto x0 = int64_t(std::llround(inside.x * l.downsample));
   const auto y0 = int64_t(std::llround(inside.y * l.downsample));

@@ -11,8 +11,9 @@ namespace wsi {
 class OpenSlideSource : public SlideSource {
  public:
   // Opens `path`; throws IoError with OpenSlide's own error string when it fails, and refuses a
-  // level-0 side beyond kMaxSlideSide before anything is allocated.
-  explicit OpenSlideSource(std::string path);
+  // level-0 side beyond kMaxSlideSide before anything is allocated. With directTiles, JPEG tiles of
+  // generic-tiff and Aperio files are decoded directly (JpegTiffTiles) instead of through OpenSlide.
+  explicit OpenSlideSource(std::string path, bool directTiles = true);
   ~OpenSlideSource() override;
   OpenSlideSource(const OpenSlideSource&) = delete;
   OpenSlideSource& operator=(const OpenSlideSource&) = delete;
@@ -37,6 +38,8 @@ class OpenSlideSource : public SlideSource {
   std::string m_vendor;
   struct Handle;
   std::unique_ptr<Handle> m_handle;
+  // Direct JPEG tile reads for the levels that allow them (generic-tiff, Aperio); else null.
+  std::unique_ptr<class JpegTiffTiles> m_tiles;
   std::vector<SlideLevel> m_levels;
   std::map<std::string, std::string> m_properties;
   std::optional<double> m_mppX, m_mppY;
