@@ -24,50 +24,62 @@ QString translated(const char* context, const char* source, int n, const char* c
   return QCoreApplication::translate(context, source, comment, n);
 }
 
+QString dice(int pairs) {
+  return translated("wsi::ui::ResultsPanel", "%1: Dice %2 ± %3 (%n pairs)", pairs)
+      .arg(QStringLiteral("v1"))
+      .arg(0.9)
+      .arg(0.1);
+}
+
+// The embedded translation of `lang` (de, zh_CN) is installed while this lives.
+class Installed {
+ public:
+  explicit Installed(const QString& lang) {
+    m_ok = m_translator.load(QStringLiteral(":/i18n/wsistack_") + lang + QStringLiteral(".qm")) &&
+           QCoreApplication::installTranslator(&m_translator);
+  }
+  ~Installed() { QCoreApplication::removeTranslator(&m_translator); }
+  bool ok() const { return m_ok; }
+
+ private:
+  QTranslator m_translator;
+  bool m_ok = false;
+};
+
 }  // namespace
 
 void PluralFormsTest::germanHasTwoForms() {
-  QTranslator translator;
-  QVERIFY(translator.load(QStringLiteral(":/i18n/wsistack_de.qm")));
-  QCoreApplication::installTranslator(&translator);
-  const char* pairs = "%1: Dice %2 ± %3 (%n pairs)";
-  QCOMPARE(translated("wsi::ui::ResultsPanel", pairs, 1).arg(QStringLiteral("v1")).arg(0.9).arg(0.1),
-           QStringLiteral("v1: Dice 0.9 ± 0.1 (1 Paar)"));
-  QCOMPARE(translated("wsi::ui::ResultsPanel", pairs, 3).arg(QStringLiteral("v1")).arg(0.9).arg(0.1),
-           QStringLiteral("v1: Dice 0.9 ± 0.1 (3 Paare)"));
+  const Installed de(QStringLiteral("de"));
+  QVERIFY(de.ok());
+  QCOMPARE(dice(1), QStringLiteral("v1: Dice 0.9 ± 0.1 (1 Paar)"));
+  QCOMPARE(dice(3), QStringLiteral("v1: Dice 0.9 ± 0.1 (3 Paare)"));
   const char* slices = "%n slices registered onto slice %1 in %2 s";
-  QCOMPARE(translated("wsi::ui::ResultsPanel", slices, 1).arg(1).arg(2), QStringLiteral("1 Schnitt in 2 s auf Schnitt 1 registriert"));
-  QCOMPARE(translated("wsi::ui::ResultsPanel", slices, 4).arg(2).arg(3), QStringLiteral("4 Schnitte in 3 s auf Schnitt 2 registriert"));
+  QCOMPARE(translated("wsi::ui::ResultsPanel", slices, 1).arg(1).arg(2),
+           QStringLiteral("1 Schnitt in 2 s auf Schnitt 1 registriert"));
+  QCOMPARE(translated("wsi::ui::ResultsPanel", slices, 4).arg(2).arg(3),
+           QStringLiteral("4 Schnitte in 3 s auf Schnitt 2 registriert"));
   const char* triangles = "%1: volume %2 µm³, length %3 µm, %n triangles";
   QVERIFY(translated("wsi::ui::VesselDock", triangles, 1).endsWith(QStringLiteral(" 1 Dreieck")));
   QVERIFY(translated("wsi::ui::VesselDock", triangles, 5000).endsWith(QStringLiteral(" 5000 Dreiecke")));
   QCOMPARE(translated("wsi::ui::CoreJob", "unknown error", -1), QStringLiteral("unbekannter Fehler"));
-  QCoreApplication::removeTranslator(&translator);
 }
 
 void PluralFormsTest::chineseHasOneForm() {
-  QTranslator translator;
-  QVERIFY(translator.load(QStringLiteral(":/i18n/wsistack_zh_CN.qm")));
-  QCoreApplication::installTranslator(&translator);
-  const char* pairs = "%1: Dice %2 ± %3 (%n pairs)";
-  QCOMPARE(translated("wsi::ui::ResultsPanel", pairs, 1).arg(QStringLiteral("v1")).arg(0.9).arg(0.1),
-           QStringLiteral("v1：Dice 0.9 ± 0.1（1 对）"));
-  QCOMPARE(translated("wsi::ui::ResultsPanel", pairs, 3).arg(QStringLiteral("v1")).arg(0.9).arg(0.1),
-           QStringLiteral("v1：Dice 0.9 ± 0.1（3 对）"));
-  QCoreApplication::removeTranslator(&translator);
+  const Installed zh(QStringLiteral("zh_CN"));
+  QVERIFY(zh.ok());
+  QCOMPARE(dice(1), QStringLiteral("v1：Dice 0.9 ± 0.1（1 对）"));
+  QCOMPARE(dice(3), QStringLiteral("v1：Dice 0.9 ± 0.1（3 对）"));
 }
 
 void PluralFormsTest::exportRolesAreTranslatedApart() {
-  QTranslator translator;
-  QVERIFY(translator.load(QStringLiteral(":/i18n/wsistack_de.qm")));
-  QCoreApplication::installTranslator(&translator);
+  const Installed de(QStringLiteral("de"));
+  QVERIFY(de.ok());
   const QString title = translated("wsi::ui::ExportDialog", "Export", -1, "window title");
   const QString label = translated("wsi::ui::ExportDialog", "Export", -1, "form label: what to export");
   const QString button = translated("wsi::ui::ExportDialog", "Export", -1, "button: start the export");
   QCOMPARE(title, QStringLiteral("Exportieren"));
   QCOMPARE(button, QStringLiteral("Exportieren"));
   QVERIFY2(label != button && label != QStringLiteral("Export"), qPrintable(label));
-  QCoreApplication::removeTranslator(&translator);
 }
 
 void PluralFormsTest::projectMismatchHasTwoCounts() {
@@ -80,12 +92,10 @@ void PluralFormsTest::projectMismatchHasTwoCounts() {
   QString why;
   QVERIFY(!wsi::ui::registrationForStack(project, &why));
   QCOMPARE(why, QStringLiteral("the saved result is for 3 slices, the project has 1 active slices"));
-  QTranslator translator;
-  QVERIFY(translator.load(QStringLiteral(":/i18n/wsistack_de.qm")));
-  QCoreApplication::installTranslator(&translator);
+  const Installed de(QStringLiteral("de"));
+  QVERIFY(de.ok());
   QVERIFY(!wsi::ui::registrationForStack(project, &why));
   QCOMPARE(why, QStringLiteral("das gespeicherte Ergebnis gilt für 3 Schnitte, das Projekt hat 1 aktiven Schnitt"));
-  QCoreApplication::removeTranslator(&translator);
 }
 
 QTEST_GUILESS_MAIN(PluralFormsTest)
