@@ -71,7 +71,16 @@ class Chain {
         continue;
       }
       pair.prepareSeconds = since(t0);
-      registerPair(fixed, moving, pair);
+      try {
+        registerPair(fixed, moving, pair);
+      } catch (const IoError& e) {
+        // A slice that became unreadable during its pair (e.g. truncated while open) fails the pair;
+        // when the broken file is the fixed one, the chain goes on from the readable moving slice.
+        const bool fixedBroken = e.subject() == m_out.files[fixed.index];
+        failSlice(pair, e.what());
+        if (fixedBroken) fixed = std::move(moving);
+        continue;
+      }
       m_out.pairs.push_back(std::move(pair));
       fixed = std::move(moving);
     }
