@@ -53,6 +53,7 @@ inline StackRegistration truthRegistration(const GroundTruth& truth, bool aligne
     if (i == 2) {  // flagged as the engine does for an ambiguous rotation search
       p.status = StageStatus::Fallback;
       p.whole.confidence = 0.01;
+      p.lowWholeConfidence = true;
       p.message = "low whole-tissue confidence (0.010000): no clearly best rotation; check this pair";
     }
     if (i == 3) {
@@ -61,6 +62,7 @@ inline StackRegistration truthRegistration(const GroundTruth& truth, bool aligne
       l.matches = 2;
       l.status = StageStatus::Fallback;
       l.message = "too few matches (2)";
+      l.issue = LevelIssue::FewMatches;
       p.regional[0].levels.push_back(l);
       p.regional[0].status = StageStatus::Fallback;
       p.status = StageStatus::Fallback;

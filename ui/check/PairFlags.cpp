@@ -11,11 +11,9 @@ struct Text {
 };
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
-bool isLowConfidence(const std::string& message) { return message.find("low whole-tissue confidence") != std::string::npos; }
-
 void regionalFlags(const RegionalResult& r, std::vector<PairFlag>& out) {
   for (const LevelResult& l : r.levels) {
-    if (l.message.find("few matches") != std::string::npos)
+    if (l.issue == LevelIssue::FewMatches)
       out.push_back({PairFlagKind::FewMatches, Text::tr("few matches at level %1: %2").arg(l.level).arg(l.matches)});
     else if (l.status == StageStatus::Fallback)
       out.push_back({PairFlagKind::Fallback, Text::tr("regional level %1 kept the incoming estimate: %2").arg(l.level).arg(q(l.message))});
@@ -37,11 +35,11 @@ std::vector<PairFlag> pairFlags(const PairReport& pair, int roi) {
     out.push_back({PairFlagKind::Failed, Text::tr("failed: %1").arg(q(pair.message))});
     return out;
   }
-  if (isLowConfidence(pair.message))
+  if (pair.lowWholeConfidence)
     out.push_back({PairFlagKind::LowConfidence, Text::tr("low whole-tissue confidence (%1)").arg(pair.whole.confidence, 0, 'f', 3)});
   if (pair.whole.status == StageStatus::Failed || pair.whole.status == StageStatus::Fallback)
     out.push_back({PairFlagKind::Fallback, Text::tr("whole-tissue fallback: %1").arg(q(pair.whole.message))});
-  else if (pair.status == StageStatus::Fallback && !isLowConfidence(pair.message) && !pair.message.empty())
+  else if (pair.status == StageStatus::Fallback && !pair.lowWholeConfidence && !pair.message.empty())
     out.push_back({PairFlagKind::Fallback, Text::tr("fallback: %1").arg(q(pair.message))});
   const size_t r = static_cast<size_t>(roi);
   if (roi >= 0 && r < pair.regional.size()) regionalFlags(pair.regional[r], out);
