@@ -212,6 +212,12 @@ void TranslationTest::storedLanguageIsInstalled() {
   setLanguageSetting(QStringLiteral("en"));
   QCOMPARE(installTranslations(app), QStringLiteral("en"));
   QCOMPARE(QCoreApplication::translate("wsi::ui::MainActions", "&Quit"), QStringLiteral("&Quit"));
+  // English has its own plural forms: "1 pair", not "1 pairs".
+  QCOMPARE(QCoreApplication::translate("wsi::ui::ResultsPanel", "%1: Dice %2 ± %3 (%n pairs)", nullptr, 1),
+           QStringLiteral("%1: Dice %2 ± %3 (1 pair)"));
+  QCOMPARE(QCoreApplication::translate("wsi::ui::ResultsPanel", "%1: Dice %2 ± %3 (%n pairs)", nullptr, 2),
+           QStringLiteral("%1: Dice %2 ± %3 (2 pairs)"));
+  removeTranslators();
 
   // "system" follows the process locale (run with LC_ALL=de_DE.UTF-8 to see German chosen).
   setLanguageSetting(QStringLiteral("system"));

@@ -81,10 +81,12 @@ void setLanguageSetting(const QString& language) { QSettings().setValue(kKey, la
 
 QString installTranslations(QApplication& app) {
   const QString choice = languageSetting();
-  if (choice == QLatin1String("en")) return choice;
   const QLocale locale = choice == kSystem ? QLocale::system() : QLocale(choice);
-  const QString loaded = loadApplication(app, locale);
-  if (loaded.isEmpty()) return QStringLiteral("en");
+  QString loaded = loadApplication(app, locale);
+  // English, and every language without a translation, gets the English plural forms of the %n
+  // strings ("1 pair", "2 pairs"; translations/wsistack_en.ts holds only those).
+  if (loaded.isEmpty()) loaded = loadApplication(app, QLocale(QLocale::English));
+  if (loaded.isEmpty() || loaded.startsWith(QLatin1String("en"))) return QStringLiteral("en");
   loadQt(app, locale);
   return loaded;
 }
