@@ -12,7 +12,8 @@ struct RegionalParams {
   int levels = 4;                 // r = levels-1 … 0; ROI^r has ROI^0's pixel size, centred at c/2^r
   // The levels above the finest one (the base level b, see maxRoiSide) only bring the estimate
   // within reach of the next: they analyse ROI^r at this fraction of ROI^0's pixel size (1 = the
-  // paper's scheme; 0.5 = a quarter of the pixels, SIFT and reads for those levels).
+  // paper's scheme; 0.5 = a quarter of the pixels, SIFT and reads for those levels). Never below
+  // 384 px per side: smaller boxes keep their full size at every level.
   double coarseLevelScale = 0.5;
   int siftOctaveLayers = 10;      // paper: 10 layers per octave
   double siftContrastThreshold = 0.02;

@@ -44,6 +44,8 @@ cv::Rect2d roiAtLevel(const cv::Rect& roi0, int r, cv::Size bounds0) {
 
 namespace {
 
+constexpr double kMinCoarseSidePx = 384;
+
 cv::Rect centralCrop(const cv::Rect& roi0, int maxSide) {
   const int w = std::min(roi0.width, maxSide), h = std::min(roi0.height, maxSide);
   return {roi0.x + (roi0.width - w) / 2, roi0.y + (roi0.height - h) / 2, w, h};
@@ -126,11 +128,16 @@ RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedTo
   // at level 0 on the central maxRoiSide px (which may lie inside a huge lumen: that refinement is
   // kept only when it finds enough matches, and never flags the pair).
   const int base = roiBaseLevel(roi0, params.maxRoiSide);
+  // Coarse levels are analysed at coarseLevelScale of the ROI's px size, but never below
+  // kMinCoarseSidePx: a small box keeps its full size there (SIFT needs the pixels; without this
+  // floor the coarsest level of a 368 px box on the tiny stack found 2 matches and fell back).
+  const double roiSide = std::max(roi0.width, roi0.height) / std::ldexp(1.0, base);
+  const double coarseScale = std::max(params.coarseLevelScale, std::min(1.0, kMinCoarseSidePx / roiSide));
   for (int r = base + params.levels - 1; r >= 0; --r) {
     progress.check();
     const bool refinement = r < base;
     // Levels above the base one only steer the next: analysed at coarseLevelScale × the ROI's px size.
-    const double ds = std::ldexp(1.0, r) / (r > base ? params.coarseLevelScale : 1.0);
+    const double ds = std::ldexp(1.0, r) / (r > base ? coarseScale : 1.0);
     if (refinement && r > 0) continue;  // one refinement at level 0 is enough after the base level
     const cv::Rect2d roi = refinement ? roiAtLevel(centralCrop(roi0, params.maxRoiSide), r, refSize0)
                                       : roiAtLevel(roi0, r - base, refSize0);

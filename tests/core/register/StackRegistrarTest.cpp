@@ -190,3 +190,17 @@ TEST_F(StackRegistrarTest, ReusedFixedImagesGiveTheSameResult) {
     else EXPECT_GT(reused, 0) << "pair " << i;
   }
 }
+
+// A small box (under 384 px at the base level) keeps its full size at the coarse levels: every
+// level of the tiny stack finds its 8 matches and no pair is flagged (with the coarse levels at half
+// size the coarsest level found 2 matches and fell back).
+TEST_F(StackRegistrarTest, SmallBoxesFindMatchesAtEveryLevel) {
+  RegistrationParams p;
+  p.reference = 1;
+  const StackRegistration reg = registerStack(files(), {roi(1), roi(0)}, p, Progress::none());
+  for (const auto& pair : reg.pairs) {
+    EXPECT_EQ(pair.status, StageStatus::Ok) << pair.moving << ": " << pair.message;
+    for (const auto& rr : pair.regional)
+      for (const auto& l : rr.levels) EXPECT_GE(l.matches, 7) << "pair " << pair.moving << " level " << l.level;
+  }
+}
