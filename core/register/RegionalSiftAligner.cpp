@@ -81,9 +81,8 @@ const LevelImage* reusable(const LevelImages* images, int r, const cv::Rect2d& r
 // Level r of one pair. The match is made in the frame of the fixed image (its final frame, or the
 // frame a reused image was rendered in; `toFinal` maps that frame into the final one).
 LevelResult runLevel(const SlideSource& fixed, const Transform& fixedToRef, const SlideSource& moving,
-                            Transform& movingToRef, int r, double ds, const cv::Rect2d& roi,
-                            const RegionalParams& params, Progress& progress, const LevelImages* fixedImages,
-                            LevelImages* movingImages) {
+                     Transform& movingToRef, int r, double ds, const cv::Rect2d& roi, const RegionalParams& params,
+                     Progress& progress, const LevelImages* fixedImages, LevelImages* movingImages) {
   auto t0 = std::chrono::steady_clock::now();
   const LevelImage* cached = reusable(fixedImages, r, roi, fixedToRef, params);
   const Transform toFinal = cached ? Transform(fixedToRef * cached->toRef.inverse()) : Transform::Identity();
