@@ -4,13 +4,14 @@
 #include <tiffio.h>
 #include <unistd.h>
 
-#include <cstdarg>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
 
 // jpeglib.h needs <cstdio> first.
 #include <jpeglib.h>
+
+#include "core/io/TiffClaims.h"
 
 namespace wsi {
 namespace {
@@ -67,9 +68,6 @@ bool decodeJpeg(const uint8_t* tables, size_t tablesSize, const uint8_t* data, s
   return true;
 }
 
-// libtiff messages of this handle are dropped (vendor tags, or not a TIFF: we just fall back).
-int quietTiff(TIFF*, void*, const char*, const char*, va_list) { return 1; }
-
 template <typename T>
 bool getField(TIFF* tif, ttag_t tag, T& value) {
   return TIFFGetField(tif, tag, &value) == 1;
@@ -78,11 +76,7 @@ bool getField(TIFF* tif, ttag_t tag, T& value) {
 }  // namespace
 
 std::unique_ptr<JpegTiffTiles> JpegTiffTiles::open(const std::string& path, const std::vector<SlideLevel>& levels) {
-  TIFFOpenOptions* options = TIFFOpenOptionsAlloc();
-  TIFFOpenOptionsSetErrorHandlerExtR(options, quietTiff, nullptr);
-  TIFFOpenOptionsSetWarningHandlerExtR(options, quietTiff, nullptr);
-  TIFF* tif = TIFFOpenExt(path.c_str(), "r", options);
-  TIFFOpenOptionsFree(options);
+  TIFF* tif = openTiffQuietly(path);  // messages dropped: vendor tags, or not a TIFF (we fall back)
   if (!tif) return nullptr;
   std::unique_ptr<JpegTiffTiles> r(new JpegTiffTiles);
   r->m_levels.resize(levels.size());

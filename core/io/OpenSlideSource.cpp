@@ -8,6 +8,7 @@
 #include "core/common/Error.h"
 #include "core/io/JpegTiffTiles.h"
 #include "core/io/SlideFactory.h"
+#include "core/io/TiffClaims.h"
 
 namespace wsi {
 
@@ -49,6 +50,7 @@ std::optional<double> mppFromProperties(const std::map<std::string, std::string>
 OpenSlideSource::OpenSlideSource(std::string path, bool directTiles) : m_path(std::move(path)), m_handle(std::make_unique<Handle>()) {
   const char* vendor = openslide_detect_vendor(m_path.c_str());
   m_vendor = vendor ? vendor : "unknown";
+  checkTiffClaims(m_path);  // before OpenSlide allocates what a damaged directory claims
   m_handle->osr = openslide_open(m_path.c_str());
   if (!m_handle->osr) throw IoError(m_path, "OpenSlide cannot open this file (unsupported or damaged format)");
   if (const char* err = openslide_get_error(m_handle->osr)) throw IoError(m_path, std::string("OpenSlide: ") + err);

@@ -75,6 +75,26 @@ std::string bitFlipped(std::string bytes, double from, double to, int count, uns
   return bytes;
 }
 
+// Sets the first value of `tag` in the first directory of a classic little-endian TIFF (what
+// libtiff writes here): inline for one SHORT or LONG, else the first element of the array.
+std::string withFirstTiffValue(std::string tif, uint16_t tag, uint32_t value) {
+  auto u16 = [&](size_t at) { return uint16_t(uint8_t(tif.at(at)) | uint8_t(tif.at(at + 1)) << 8); };
+  auto u32 = [&](size_t at) { return uint32_t(u16(at)) | uint32_t(u16(at + 2)) << 16; };
+  if (tif.compare(0, 4, std::string("II*\0", 4)) != 0) throw std::runtime_error("corpus: not a classic LE TIFF");
+  const size_t ifd = u32(4);
+  for (size_t e = ifd + 2; e < ifd + 2 + 12 * size_t(u16(ifd)); e += 12) {
+    if (u16(e) != tag) continue;
+    const uint16_t type = u16(e + 2);
+    const uint32_t count = u32(e + 4);
+    const size_t size = type == 3 ? 2 : 4;
+    if (type != 3 && type != 4) throw std::runtime_error("corpus: unexpected TIFF tag type");
+    size_t at = count * size <= 4 ? e + 8 : u32(e + 8);
+    for (size_t b = 0; b < size; ++b) tif.at(at + b) = char(value >> (8 * b));
+    return tif;
+  }
+  throw std::runtime_error("corpus: TIFF tag " + std::to_string(tag) + " not found");
+}
+
 uint32_t crc32(const std::string& data) {
   uint32_t c = 0xFFFFFFFFu;
   for (unsigned char b : data) {
@@ -167,6 +187,11 @@ void makeSlides(const fs::path& tiny, const fs::path& d) {
   tiffClaiming((d / "huge-tiled.tif").string(), 1'000'000, 1'000'000, 65536);
   tiffClaiming((d / "huge-strip.tif").string(), 1'000'000, 1'000'000, 0);
   tiffClaiming((d / "nearlimit-tiled.tif").string(), 999'999, 999'999, 4096);  // accepted size, no data
+  tiffClaiming((d / "tile-huge.tif").string(), 100'000, 100'000, 16384);
+  const std::string nearLimit = readBytes((d / "nearlimit-tiled.tif").string());
+  // 16 px tiles over 999999² px: 3.9e9 tiles claimed by a 480 kB file
+  writeBytes((d / "tiles-many.tif").string(),
+             withFirstTiffValue(withFirstTiffValue(nearLimit, TIFFTAG_TILEWIDTH, 16), TIFFTAG_TILELENGTH, 16));
   writeBytes((d / "huge.png").string(), pngClaiming(1'000'000, 1'000'000));
   fs::copy_file(tiny / "section-01.tif", d / "tiff-named.png");
   fs::copy_file(d / "tissue.png", d / "png-named.tif");
@@ -179,6 +204,9 @@ void makeSlides(const fs::path& tiny, const fs::path& d) {
   fs::copy_file(tiny / "section-02.tif", d / "unreadable.tif");
   ::chmod((d / "unreadable.tif").c_str(), 0);
   writePyramidTiff((d / "white.tif").string(), cv::Mat(1024, 1024, CV_8UC3, cv::Scalar::all(255)), {});
+  // A 4 GB tile byte count (fuzz_slide): OpenSlide would g_malloc it, and GLib aborts on failure.
+  writeBytes((d / "tilebytes-huge.tif").string(),
+             withFirstTiffValue(readBytes((d / "white.tif").string()), TIFFTAG_TILEBYTECOUNTS, 0xFFFFF98Du));
 }
 
 void makeStacks(const fs::path& tiny, const fs::path& slides, const fs::path& d) {

@@ -47,6 +47,9 @@ const SlideCase kErrorCases[] = {
     {"huge-strip.tif", "claimed size 1000000 x 1000000 px is too large for a plain image"},
     {"huge.png", "claimed size 1000000 x 1000000 px is too large"},
     {"nearlimit-tiled.tif", ""},
+    {"tile-huge.tif", "TIFF directory 0: claims tiles of 16384 x 16384 px, too large for a slide tile"},
+    {"tiles-many.tif", "Invalid TIFF"},  // libtiff refuses the directory (60025 offsets for 3.9e9 tiles)
+    {"tilebytes-huge.tif", "TIFF directory 0: tile 0 claims 4294965645 bytes, more than the whole file"},
     {"text.svs", "not a slide or image (unrecognised format)"},
     {"random.ndpi", "not a slide or image (unrecognised format)"},
     {"folder.svs", "is a directory, not a slide file"},
