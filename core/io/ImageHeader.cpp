@@ -61,6 +61,27 @@ ImageHeader probeTiff(const std::string& path) {
 
 }  // namespace
 
+bool jpegReachesEndMarker(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::streambuf* sb = in.rdbuf();
+  if (!in || sb->sbumpc() != 0xFF || sb->sbumpc() != 0xD8) return false;
+  constexpr int kEof = std::char_traits<char>::eof();
+  for (int c = sb->sbumpc(); c != kEof; c = sb->sbumpc()) {
+    if (c != 0xFF) continue;  // entropy-coded data, or garbage between segments
+    int m = sb->sbumpc();
+    while (m == 0xFF) m = sb->sbumpc();  // fill bytes
+    if (m == kEof) return false;
+    if (m == 0xD9) return true;
+    if (m == 0x00 || (m >= 0xD0 && m <= 0xD7) || m == 0x01 || m == 0xD8) continue;  // stuffing, RSTn
+    const int hi = sb->sbumpc(), lo = sb->sbumpc();
+    if (hi == kEof || lo == kEof) return false;
+    const long len = long(hi) << 8 | lo;
+    // Skip the segment; after a scan header (SOS) its entropy-coded data follows, walked above.
+    if (len < 2 || sb->pubseekoff(len - 2, std::ios::cur, std::ios::in) == std::streampos(-1)) return false;
+  }
+  return false;
+}
+
 std::optional<ImageHeader> probeImageHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path, std::string("cannot read file: ") + std::strerror(errno));

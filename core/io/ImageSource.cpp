@@ -27,6 +27,8 @@ ImageSource::ImageSource(std::string path) : m_path(std::move(path)) {
   const std::optional<ImageHeader> hdr = probeImageHeader(m_path);
   if (!hdr) throw IoError(m_path, "not a slide or image (unrecognised format)");
   checkClaimedSize(m_path, hdr->width, hdr->height);
+  if (hdr->format == "jpeg" && !jpegReachesEndMarker(m_path))
+    throw IoError(m_path, "JPEG data ends before its end-of-image marker (truncated file)");
   cv::Mat bgr;
   try {
     bgr = cv::imread(m_path, cv::IMREAD_COLOR);

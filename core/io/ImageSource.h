@@ -23,6 +23,11 @@ struct ImageHeader {
 // Throws IoError when the header is recognised but damaged (e.g. a truncated TIFF header).
 std::optional<ImageHeader> probeImageHeader(const std::string& path);
 
+// True when a JPEG's markers, walked through its entropy-coded scans, reach the end-of-image
+// marker. libjpeg (and so OpenCV) decodes a JPEG cut short with only a warning and fills the
+// missing part grey; this tells a truncated file from a complete one without decoding it.
+bool jpegReachesEndMarker(const std::string& path);
+
 class ImageSource : public SlideSource {
  public:
   // Checks the header size limits (kMaxPlainPixels, kMaxSlideSide), then decodes. Throws IoError.

@@ -85,15 +85,15 @@ TEST(BadInputSlides, BitFlippedDataReadsOrFailsClearly) {
   }
 }
 
-// A JPEG cut in half opens and reads without any error: libjpeg warns "Premature end of JPEG
-// file" on stderr and OpenCV returns the image with the missing half filled in grey, so a damaged
-// slice is registered as if it were fine (quiet garbage). Reported to the lead: ImageSource could
-// treat libjpeg's premature-end warning (or a missing EOI marker) as "truncated".
-TEST(BadInputSlides, DISABLED_TruncatedJpegIsAnError) {
+// A JPEG cut in half: libjpeg only warns ("Premature end of JPEG file") and OpenCV fills the
+// missing half grey, so ImageSource checks that the markers reach the end-of-image marker. The
+// complete JPEG beside it still opens.
+TEST(BadInputSlides, TruncatedJpegIsAnError) {
   const std::string path = corpusPath("slides/truncated.jpg");
   const std::string got = openAndRead(path);
   recordCase("core openSlide slides/truncated.jpg", got);
-  EXPECT_EQ(got.rfind("IoError: io: " + path + ": ", 0), 0u) << got;
+  EXPECT_EQ(got, "IoError: io: " + path + ": JPEG data ends before its end-of-image marker (truncated file)");
+  EXPECT_EQ(openAndRead(corpusPath("slides/tissue.jpg")), "ok");
 }
 
 // Content decides, not the extension: a TIFF named .png and a PNG named .tif open with their size.
