@@ -8,7 +8,9 @@
 #    unit suites. Any ASan/UBSan/LSan report fails the test that produced it.
 # 2. Builds the libFuzzer targets (fuzz/, clang, -DWSI_FUZZ=ON) into --fuzz-dir (default
 #    build/h-fuzz), seeds them from the corpus the robustness tests generated, and runs each for
-#    --fuzz-seconds (default 60). Inputs that crash are kept in DIR/findings/<target>/.
+#    --fuzz-seconds (default 60) from a fixed libFuzzer seed (FUZZ_SEED, default 1), so that a run
+#    can be repeated. Inputs that crash are kept in DIR/findings/<target>/, and the report with its
+#    stack is printed.
 # Exits non-zero on any test failure or fuzz finding. Uses ccache (CCACHE_DIR=/work/.ccache if unset).
 set -uo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -86,7 +88,7 @@ if ((FUZZ)); then
     step "fuzz $t for ${FUZZ_SECONDS} s"
     mkdir -p "$FUZZ_DIR/corpus/$t" "$FUZZ_DIR/findings/$t"
     TMPDIR=$FUZZ_DIR "$FUZZ_DIR/fuzz/$t" "$FUZZ_DIR/corpus/$t" "$FUZZ_DIR/seeds/$t" -max_total_time="$FUZZ_SECONDS" \
-      -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=30 -max_len=262144 -print_final_stats=1 \
+      -seed="${FUZZ_SEED:-1}" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=30 -max_len=262144 -print_final_stats=1 \
       -artifact_prefix="$FUZZ_DIR/findings/$t/" >"$FUZZ_DIR/$t.log" 2>&1
     code=$?
     grep -aE "^stat::(number_of_executed_units|peak_rss_mb)|^#[0-9]+.*DONE" "$FUZZ_DIR/$t.log" | tail -3
@@ -94,7 +96,8 @@ if ((FUZZ)); then
     if ((code != 0)); then
       status=1
       echo "FINDING in $t (exit $code), inputs in $FUZZ_DIR/findings/$t/:"
-      grep -aE "FINDING|ERROR: |SUMMARY|runtime error|out-of-memory|timeout" "$FUZZ_DIR/$t.log" | head -8
+      # the report with its stack (libFuzzer prints the allocating stack for out-of-memory too)
+      grep -aE -A30 "ERROR: |runtime error" "$FUZZ_DIR/$t.log" | grep -avE "^(Corrupt JPEG|\[ WARN|imread_)" | head -40
       ls "$FUZZ_DIR/findings/$t/" | head -5
     fi
   done
