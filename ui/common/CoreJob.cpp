@@ -5,7 +5,7 @@
 #include <QThread>
 
 #include "core/common/Error.h"
-#include "ui/register/QtProgressSink.h"
+#include "ui/common/QtProgressSink.h"
 
 namespace wsi::ui {
 

@@ -1,4 +1,4 @@
-#include "ui/register/QtProgressSink.h"
+#include "ui/common/QtProgressSink.h"
 
 namespace wsi::ui {
 
