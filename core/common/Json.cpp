@@ -49,24 +49,58 @@ Json readJsonFile(const std::string& path) {
   }
 }
 
-void writeTextFile(const std::string& path, const std::string& text) {
+namespace {
+
+// Writes "<path>.part"; on failure removes it and throws IoError naming `path`.
+std::string writePart(const std::string& path, const std::string& text) {
   const std::string part = path + ".part";
-  {
-    std::ofstream out(part, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(path, "cannot create file");
-    out << text;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(part.c_str());
-      throw IoError(path, "write failed (disk full?)");
-    }
+  std::ofstream out(part, std::ios::binary | std::ios::trunc);
+  if (!out) throw IoError(path, "cannot create file");
+  out << text;
+  out.flush();
+  if (!out) {
+    out.close();
+    std::remove(part.c_str());
+    throw IoError(path, "write failed (disk full?)");
   }
+  return part;
+}
+
+void renameIntoPlace(const std::string& part, const std::string& path) {
   std::error_code ec;
   std::filesystem::rename(part, path, ec);
   if (ec) {
     std::remove(part.c_str());
     throw IoError(path, "cannot rename into place: " + ec.message());
+  }
+}
+
+}  // namespace
+
+void writeTextFile(const std::string& path, const std::string& text) { renameIntoPlace(writePart(path, text), path); }
+
+void writeTextFilesTogether(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::string> parts;
+  try {
+    for (const auto& [path, text] : files) parts.push_back(writePart(path, text));
+  } catch (const IoError&) {
+    for (const std::string& p : parts) std::remove(p.c_str());
+    throw;
+  }
+  if (files.empty()) return;
+  std::error_code ec;
+  std::filesystem::remove(files.back().first, ec);
+  if (ec) {
+    for (const std::string& p : parts) std::remove(p.c_str());
+    throw IoError(files.back().first, "cannot replace the old file: " + ec.message());
+  }
+  for (size_t i = 0; i < files.size(); ++i) {
+    try {
+      renameIntoPlace(parts[i], files[i].first);
+    } catch (const IoError&) {
+      for (size_t k = i + 1; k < parts.size(); ++k) std::remove(parts[k].c_str());
+      throw;
+    }
   }
 }
 

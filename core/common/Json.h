@@ -4,6 +4,7 @@
 //   NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FooParams, a, b)   // missing keys keep defaults
 // validate() returns human-readable problems ("a: must be >= 1, got 0"); empty means valid.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -28,6 +29,12 @@ Json readJsonFile(const std::string& path);
 void writeJsonFile(const std::string& path, const Json& j);
 // Writes any text file atomically (same rule).
 void writeTextFile(const std::string& path, const std::string& text);
+// Writes several files (path, text) as one result: every "<path>.part" first; only when all are
+// written are they renamed into place, in order. The last file marks a complete result: its old
+// version is removed before the others are renamed, so an interruption between the renames leaves
+// the folder incomplete, never two runs mixed. On a failure (disk full) nothing is replaced, the
+// .part files are removed and IoError names the file.
+void writeTextFilesTogether(const std::vector<std::pair<std::string, std::string>>& files);
 
 // Parses `j` into T (missing keys keep defaults), then runs T::validate(); throws UsageError
 // listing every problem, naming `subject` (the file or option it came from).

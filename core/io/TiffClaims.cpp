@@ -45,8 +45,10 @@ void checkTiffClaims(const std::string& path) {
     TIFFGetField(tif, TIFFTAG_IMAGEWIDTH, &w);
     TIFFGetField(tif, TIFFTAG_IMAGELENGTH, &h);
     if (w > kMaxSlideSide || h > kMaxSlideSide) {
-      throw IoError(path, where + "claimed size " + std::to_string(w) + " x " + std::to_string(h) +
-                              " px is too large (at most " + std::to_string(kMaxSlideSide) + " px per side)");
+      // Level 0 in the same words as OpenSlideSource's own size check.
+      throw IoError(path, (dir == 0 ? std::string() : where) + "claimed size " + std::to_string(w) + " x " +
+                              std::to_string(h) + " px is too large (at most " + std::to_string(kMaxSlideSide) +
+                              " px per side)");
     }
     const bool tiled = TIFFIsTiled(tif);
     if (tiled) {
@@ -69,7 +71,7 @@ void checkTiffClaims(const std::string& path) {
     if (pieces > 0 && TIFFGetField(tif, tag, &counts) == 1 && counts) {
       for (uint64_t i = 0; i < pieces; ++i) {
         if (counts[i] > fileSize) {
-          throw IoError(path, where + std::string(piece) + " " + std::to_string(i) + " claims " + std::to_string(counts[i]) +
+          throw IoError(path, where + piece + " " + std::to_string(i) + " claims " + std::to_string(counts[i]) +
                                   " bytes, more than the whole file (" + std::to_string(fileSize) +
                                   " bytes): damaged file");
         }

@@ -151,10 +151,11 @@ void writeRegistration(const std::string& dir, const StackRegistration& reg, con
   std::filesystem::create_directories(dir, ec);
   if (ec) throw IoError(dir, "cannot create output folder: " + ec.message());
   const std::filesystem::path d(dir);
-  writeJsonFile((d / "params.json").string(), Json(params));
-  writeJsonFile((d / "report.json").string(), reportToJson(reg));
-  writeTextFile((d / "report.csv").string(), reportToCsv(reg));
-  writeJsonFile((d / "transforms.json").string(), transformsToJson(reg, params));  // last: marks completion
+  // All four or none replace an earlier run's; transforms.json last: it marks a complete result.
+  writeTextFilesTogether({{(d / "params.json").string(), Json(params).dump(2) + "\n"},
+                          {(d / "report.json").string(), reportToJson(reg).dump(2) + "\n"},
+                          {(d / "report.csv").string(), reportToCsv(reg)},
+                          {(d / "transforms.json").string(), transformsToJson(reg, params).dump(2) + "\n"}});
 }
 
 }  // namespace wsi

@@ -252,11 +252,10 @@ TEST(FaultDiskFull, WritingTheResultsIsAClearErrorWithNothingHalfWritten) {
   EXPECT_GT(complete, 0) << "no write ever succeeded: the space was never enough";
 }
 
-// Rewriting a result folder (register --force, a GUI re-run) on a disk that fills up: the new
-// params.json/report.json replace the old ones, then transforms.json fails and the OLD one stays, so
-// the folder reads as complete but mixes two runs. Reported to the lead (writeRegistration could
-// remove the old transforms.json first, or write all four into a temporary folder and rename).
-TEST(FaultDiskFull, DISABLED_RewritingAResultFolderNeverMixesTwoRuns) {
+// Rewriting a result folder (register --force, a GUI re-run) on a disk that fills up: the folder
+// keeps the earlier run whole (all four files are written as .part before any replaces its old
+// version) or holds the new one; never the old transforms.json next to a new report.json.
+TEST(FaultDiskFull, RewritingAResultFolderNeverMixesTwoRuns) {
   const std::string dir = scratchDir("diskfull-rewrite");
   RegistrationParams params;
   params.regionalEnabled = false;
@@ -267,7 +266,7 @@ TEST(FaultDiskFull, DISABLED_RewritingAResultFolderNeverMixesTwoRuns) {
   fs::create_directories(mnt);
   SmallTmpfs tmpfs(mnt);
   if (!tmpfs.ok()) GTEST_SKIP() << "cannot mount a 64k tmpfs here: case skipped";
-  int mixed = 0;
+  int mixed = 0, failedRewrites = 0;
   for (int freeKb = 0; freeKb <= 24; freeKb += 4) {
     fs::remove_all(mnt + "/fill"), fs::remove_all(mnt + "/out");
     const std::string out = mnt + "/out";
@@ -280,6 +279,9 @@ TEST(FaultDiskFull, DISABLED_RewritingAResultFolderNeverMixesTwoRuns) {
     const LoadedTransforms t = readTransformsJson(out + "/transforms.json");
     const Json report = readJsonFile(out + "/report.json");
     const bool isA = t.files == a.files, reportIsB = report == Json::parse(reportToJson(b).dump(2));
+    ++failedRewrites;
+    EXPECT_TRUE(isA) << "a failed rewrite lost the earlier run: " << got;
+    EXPECT_FALSE(anyPart(out)) << got;
     if (isA && reportIsB) {
       ++mixed;
       recordCase("fault: rewrite on a full disk, ~" + std::to_string(freeKb) + " KiB free",
@@ -287,6 +289,7 @@ TEST(FaultDiskFull, DISABLED_RewritingAResultFolderNeverMixesTwoRuns) {
     }
   }
   EXPECT_EQ(mixed, 0) << "the folder mixed two runs";
+  EXPECT_GT(failedRewrites, 0) << "no rewrite ever failed: the fill did not reach the limit";
 }
 
 }  // namespace
