@@ -104,6 +104,37 @@ void writeTextFilesTogether(const std::vector<std::pair<std::string, std::string
   }
 }
 
-void writeJsonFile(const std::string& path, const Json& j) { writeTextFile(path, j.dump(2) + "\n"); }
+void writeJsonFile(const std::string& path, const Json& j) { writeTextFile(path, dumpJson(j)); }
+
+std::string dumpJson(const Json& j) { return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"; }
+
+Json pathToJson(const std::string& path) {
+  try {
+    (void)Json(path).dump();  // the library's own UTF-8 check
+    return path;
+  } catch (const nlohmann::json::type_error&) {
+  }
+  static const char* digits = "0123456789abcdef";
+  std::string hex;
+  for (unsigned char c : path) hex += {digits[c >> 4], digits[c & 15]};
+  return {{"bytes", hex}, {"display", Json::parse(Json(path).dump(-1, ' ', false, Json::error_handler_t::replace)).get<std::string>()}};
+}
+
+std::string pathFromJson(const Json& j, const std::string& subject) {
+  if (j.is_string()) return j.get<std::string>();
+  const auto bytes = j.is_object() ? j.find("bytes") : j.end();
+  if (!j.is_object() || bytes == j.end() || !bytes->is_string() || bytes->get<std::string>().size() % 2 != 0)
+    throw IoError(subject, "a file path must be a string or {\"bytes\": hex}, got " + dumpJson(j).substr(0, 80));
+  const std::string& hex = bytes->get_ref<const std::string&>();
+  auto nibble = [&](char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    throw IoError(subject, "a file path's \"bytes\" must be hexadecimal");
+  };
+  std::string path;
+  for (size_t i = 0; i < hex.size(); i += 2) path += char(nibble(hex[i]) << 4 | nibble(hex[i + 1]));
+  return path;
+}
 
 }  // namespace wsi

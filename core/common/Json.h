@@ -23,6 +23,16 @@ Transform transformFromJson(const Json& j, const std::string& subject);
 Json rectToJson(const cv::Rect& r);  // [x, y, w, h]
 cv::Rect rectFromJson(const Json& j, const std::string& subject);
 
+// The text of `j` as written to files (2-space indent, final newline). Bytes that are not UTF-8
+// (a message quoting a non-UTF-8 path) become U+FFFD instead of an exception; paths that must be
+// read back go through pathToJson.
+std::string dumpJson(const Json& j);
+// A file path as JSON. Linux paths are bytes and JSON strings UTF-8: a valid UTF-8 path is the
+// string itself, any other {"bytes": "<hex>", "display": "<lossy UTF-8>"}. pathFromJson reads
+// both; IoError naming `subject` on anything else.
+Json pathToJson(const std::string& path);
+std::string pathFromJson(const Json& j, const std::string& subject);
+
 // Reads and parses a JSON file; IoError naming the file on a missing file or a parse error.
 Json readJsonFile(const std::string& path);
 // Writes atomically: "<path>.part" then rename. IoError on failure.

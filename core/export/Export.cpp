@@ -36,7 +36,7 @@ void dispatch(Context& c, ExportKind kind) {
     case ExportKind::WholeStack: return writeWholeStack(c);
     case ExportKind::Transforms:
       if (c.input.transformsJson.is_null()) throw UsageError("export", "no transforms to export");
-      c.folder.writeText("transforms.json", c.input.transformsJson.dump(2) + "\n");
+      c.folder.writeText("transforms.json", dumpJson(c.input.transformsJson));
       return;
     case ExportKind::Elastix: return writeElastix(c, selectRois(c.input, roi));
     case ExportKind::Masks:

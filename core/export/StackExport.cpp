@@ -152,7 +152,7 @@ void writeDiceCsv(Context& c, const std::vector<const RegisteredMasks*>& masks) 
   std::vector<RoiDice> dice;
   for (const RegisteredMasks* m : masks) dice.push_back(consecutiveDice(*m));
   c.folder.writeText("dice.csv", diceToCsv(dice));
-  c.folder.writeText("dice.json", diceToJson(dice).dump(2) + "\n");
+  c.folder.writeText("dice.json", dumpJson(diceToJson(dice)));
   c.progress.report("export dice", 1, 1);
 }
 

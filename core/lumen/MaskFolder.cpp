@@ -44,7 +44,7 @@ void writeMaskFolder(const std::string& dir, const RegisteredMasks& masks, const
   Json sections = Json::array();
   for (size_t k = 0; k < masks.sections.size(); ++k) {
     Json s = {{"index", k}, {"file", nullptr}};
-    if (k < slides.size()) s["slide"] = slides[k];
+    if (k < slides.size()) s["slide"] = pathToJson(slides[k]);
     if (!masks.sections[k].empty()) {
       writePng((fs::path(dir) / sectionFile(k)).string(), masks.sections[k]);
       s["file"] = sectionFile(k);

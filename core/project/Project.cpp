@@ -84,7 +84,8 @@ std::vector<ProjectSlice> readSlices(const Reader& rd, const Json& j, const std:
   for (size_t i = 0; i < arr.size(); ++i) {
     const std::string f = "slices[" + std::to_string(i) + "]";
     ProjectSlice s;
-    s.file = resolve(rd.string(rd.at(arr[i], "file", f), f + ".file"), baseDir);
+    const Json& file = rd.at(arr[i], "file", f);
+    s.file = resolve(file.is_object() ? pathFromJson(file, rd.subject()) : rd.string(file, f + ".file"), baseDir);
     if (arr[i].contains("excluded")) s.excluded = rd.boolean(arr[i]["excluded"], f + ".excluded");
     out.push_back(std::move(s));
   }
@@ -236,7 +237,7 @@ std::vector<std::string> Project::validate() const {
 
 Json projectToJson(const Project& p) {
   Json slices = Json::array();
-  for (const auto& s : p.slices) slices.push_back({{"file", s.file}, {"excluded", s.excluded}});
+  for (const auto& s : p.slices) slices.push_back({{"file", pathToJson(s.file)}, {"excluded", s.excluded}});
   Json rois = Json::array();
   for (const auto& r : p.rois) rois.push_back({{"name", r.name}, {"box", rectToJson(r.box0)}, {"colour", r.colour}});
   Json j = {{"format", "wsistack-project"}, {"format_version", Project::kFormatVersion},

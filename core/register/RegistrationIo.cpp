@@ -58,7 +58,7 @@ Json transformsToJson(const StackRegistration& reg, const RegistrationParams& pa
   Json slices = Json::array();
   for (size_t i = 0; i < reg.files.size(); ++i) {
     const PairReport* p = pairOf(reg, int(i));
-    Json s = {{"index", i}, {"file", reg.files[i]}, {"status", toString(reg.sliceStatus[i])},
+    Json s = {{"index", i}, {"file", pathToJson(reg.files[i])}, {"status", toString(reg.sliceStatus[i])},
               {"whole_tissue", transformToJson(reg.wholeToRef[i])}};
     Json rois = Json::array();
     for (size_t r = 0; r < reg.rois.size(); ++r) {
@@ -125,7 +125,7 @@ LoadedTransforms transformsFromJson(const Json& j, const std::string& subject) {
     t.regionalToRef.resize(t.rois.size());
     t.finalToRef.resize(t.rois.size());
     for (const auto& s : j.at("slices")) {
-      t.files.push_back(s.at("file"));
+      t.files.push_back(pathFromJson(s.at("file"), subject));
       t.wholeToRef.push_back(transformFromJson(s.at("whole_tissue"), subject));
       const auto& rois = s.at("rois");
       if (rois.size() != t.rois.size()) throw IoError(subject, "transforms: a slice lists a different number of ROIs");
@@ -152,10 +152,10 @@ void writeRegistration(const std::string& dir, const StackRegistration& reg, con
   if (ec) throw IoError(dir, "cannot create output folder: " + ec.message());
   const std::filesystem::path d(dir);
   // All four or none replace an earlier run's; transforms.json last: it marks a complete result.
-  writeTextFilesTogether({{(d / "params.json").string(), Json(params).dump(2) + "\n"},
-                          {(d / "report.json").string(), reportToJson(reg).dump(2) + "\n"},
+  writeTextFilesTogether({{(d / "params.json").string(), dumpJson(Json(params))},
+                          {(d / "report.json").string(), dumpJson(reportToJson(reg))},
                           {(d / "report.csv").string(), reportToCsv(reg)},
-                          {(d / "transforms.json").string(), transformsToJson(reg, params).dump(2) + "\n"}});
+                          {(d / "transforms.json").string(), dumpJson(transformsToJson(reg, params))}});
 }
 
 }  // namespace wsi

@@ -5,6 +5,8 @@
 #include <string>
 
 #include "core/common/Error.h"
+#include "core/common/Json.h"
+#include "core/project/Project.h"
 #include "core/register/RegistrationIo.h"
 #include "core/register/StackRegistrar.h"
 #include "tests/robust/RobustUtil.h"
@@ -153,19 +155,29 @@ TEST(BadInputStack, SpacesAndNonUtf8Paths) {
   EXPECT_EQ(readTransformsJson(out + "/transforms.json").files, reg.files);
 }
 
-// Slice paths that are not valid UTF-8 (legal on Linux) make writeRegistration throw
-// nlohmann::json::type_error 316 ("invalid UTF-8 byte at index 34: 0x2D") from Json::dump, which
-// names no file, after the whole registration; params.json, report.json and report.csv are
-// written, transforms.json is not. Same for saveProject. Reported to the lead
-// (core/common/Json.cpp writeJsonFile: dump with error_handler_t::replace, or store paths as
-// bytes-escaped strings and throw IoError naming the file).
-TEST(BadInputStack, DISABLED_NonUtf8SlicePathsCanBeWritten) {
+// Slice paths that are not valid UTF-8 (legal on Linux): transforms.json and project files store
+// them as {"bytes": hex} and read them back byte for byte; messages quoting them are written with
+// U+FFFD. (nlohmann's dump threw type_error 316, naming no file, after the whole registration.)
+TEST(BadInputStack, NonUtf8SlicePathsAreWrittenAndReadBack) {
   const std::string dir = "paths/caf\xe9-\xff\xfe/stack";
   const auto reg = registerStack(files(dir, {"section-01.tif", "section-02.tif"}), {kRoi}, wholeOnly(), Progress::none());
   const std::string out = scratchDir("out-non-utf8");
   const std::string got = outcomeOf([&] { writeRegistration(out, reg, wholeOnly()); });
   recordCase("core writeRegistration, non-UTF-8 slice paths", got);
-  EXPECT_EQ(got, "ok");
+  ASSERT_EQ(got, "ok");
+  EXPECT_EQ(readTransformsJson(out + "/transforms.json").files, reg.files);
+  const Json first = readJsonFile(out + "/transforms.json").at("slices").at(0).at("file");
+  EXPECT_TRUE(first.is_object() && first.contains("bytes")) << first.dump();
+
+  Project p;
+  for (const std::string& f : reg.files) p.slices.push_back({f, false});
+  p.rois.push_back({kRoi.name, kRoi.box0, "#ff0000"});
+  const std::string project = out + "/stack.wsiproj";
+  saveProject(project, p);
+  const Project back = loadProject(project);
+  ASSERT_EQ(back.slices.size(), 2u);
+  EXPECT_EQ(back.slices[0].file, reg.files[0]);
+  EXPECT_EQ(back.slices[1].file, reg.files[1]);
 }
 
 TEST(BadInputStack, EmptyStackAndBadReference) {

@@ -25,16 +25,6 @@ check() {
   [[ -z $fragment ]] || grep -aqF -- "$fragment" "$WORK/err.txt" ||
     fail "$name: stderr lacks '$fragment': $(head -3 "$WORK/err.txt")"
 }
-# known_bug NAME CODE FRAGMENT -- command…: a bug reported to the lead (not fixed in files this test
-# owns): the row is printed as KNOWN BUG and does not fail the test unless WSI_ROBUST_STRICT=1.
-known_bug() {
-  local before=$failures
-  check "$@"
-  if ((failures > before)); then
-    rows[-1]="${rows[-1]} [KNOWN BUG, reported]"
-    [[ ${WSI_ROBUST_STRICT:-0} == 1 ]] || failures=$before
-  fi
-}
 
 S=$C/slides
 # --- slides (info) ---
@@ -151,13 +141,12 @@ done
 check "register path with spaces" 0 "" -- "$CLI" register --stack "$C/paths/with space/stack dir" --roi $roi \
   --whole-only --out "$WORK/out dir with space" -q
 [[ -f "$WORK/out dir with space/transforms.json" ]] || fail "spaces: no transforms.json"
-# Slice paths with bytes invalid in UTF-8 cannot be dumped into transforms.json/report.json:
-# nlohmann throws type_error.316 after the whole registration, naming no file (reported).
-known_bug "register non-UTF-8 path" 0 "" -- "$CLI" register --stack "$P" --roi $roi --whole-only \
+# Slice paths with bytes invalid in UTF-8: written as {"bytes": hex} in transforms.json, and the
+# result reads back (rois lists the ROI from it).
+check "register non-UTF-8 path" 0 "" -- "$CLI" register --stack "$P" --roi $roi --whole-only \
   --out "$WORK/out-"$'\xff' -q
-[[ -f "$WORK/out-"$'\xff'"/transforms.json" ]] || echo "known bug: non-UTF-8 slice path: no transforms.json"
-[[ -e "$WORK/out-"$'\xff'"/params.json" && ! -e "$WORK/out-"$'\xff'"/transforms.json" ]] &&
-  echo "known bug: non-UTF-8 slice path: params.json written, the other files not"
+[[ -f "$WORK/out-"$'\xff'"/transforms.json" ]] || fail "non-UTF-8 slice path: no transforms.json"
+check "rois of a non-UTF-8 result" 0 "" -- "$CLI" rois "$WORK/out-"$'\xff'"/transforms.json"
 ls "$WORK/out-"$'\xff'/*.part 2>/dev/null && fail "non-UTF-8: .part files left"
 
 echo
