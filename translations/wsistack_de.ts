@@ -500,7 +500,7 @@
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+29"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
@@ -578,7 +578,17 @@
         <translation>ROI &amp;löschen</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+3"/>
+        <source>Use Current Slice as Re&amp;ference</source>
+        <translation>Aktuellen Schnitt als Re&amp;ferenz verwenden</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Register the stack onto the current slice; the ROIs are drawn on it (Ctrl+R)</source>
+        <translation>Den Stapel auf den aktuellen Schnitt registrieren; die ROIs werden auf ihm gezeichnet (Strg+R)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -627,12 +637,12 @@
     <name>wsi::ui::MainWindow</name>
     <message>
         <location filename="../ui/main/MainWindow.cpp" line="+37"/>
-        <location line="+130"/>
+        <location line="+152"/>
         <source>WSIStack</source>
         <translation>WSIStack</translation>
     </message>
     <message>
-        <location line="-111"/>
+        <location line="-132"/>
         <source>Cannot read tiles: %1</source>
         <translation>Kacheln können nicht gelesen werden: %1</translation>
     </message>
@@ -642,7 +652,7 @@
         <translation>x %1, y %2 px</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Slices</source>
         <translation>Schnitte</translation>
     </message>
@@ -657,12 +667,22 @@
         <translation>ROIs</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+43"/>
+        <source>An excluded slice cannot be the reference: include it first.</source>
+        <translation>Ein ausgeschlossener Schnitt kann nicht die Referenz sein: Nehmen Sie ihn zuerst wieder auf.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Slice %1 is now the reference; the ROIs keep their level-0 coordinates on it.</source>
+        <translation>Schnitt %1 ist jetzt die Referenz; die ROIs behalten ihre Ebene-0-Koordinaten auf ihm.</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>Cannot open the stack</source>
         <translation>Der Stapel kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>WSIStack — %1</source>
         <translation>WSIStack — %1</translation>
     </message>
@@ -732,7 +752,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
 <context>
     <name>wsi::ui::PairFlags</name>
     <message>
-        <location filename="../ui/check/PairFlags.cpp" line="+19"/>
+        <location filename="../ui/check/PairFlags.cpp" line="+17"/>
         <source>few matches at level %1: %2</source>
         <translation>wenige Übereinstimmungen auf Ebene %1: %2</translation>
     </message>
@@ -1261,9 +1281,9 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Das Registrierungsergebnis wurde nicht wiederhergestellt: %1.</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>The project&apos;s reference is slice %1; this window uses the first included slice (%2) as the reference.</source>
-        <translation>Der Referenzschnitt des Projekts ist Schnitt %1; dieses Fenster verwendet den ersten in den Stapel aufgenommenen Schnitt (%2) als Referenz.</translation>
+        <location line="+2"/>
+        <source>The project&apos;s reference slice %1 is not included; slice %2 is the reference.</source>
+        <translation>Der Referenzschnitt %1 des Projekts ist ausgeschlossen; Schnitt %2 ist die Referenz.</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -1298,7 +1318,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Projekt gespeichert in %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/project/ProjectState.cpp" line="+124"/>
+        <location filename="../ui/project/ProjectState.cpp" line="+127"/>
         <source>the project has %n active slices</source>
         <translation>
             <numerusform>das Projekt hat %n aktiven Schnitt</numerusform>
@@ -1426,7 +1446,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::RegistrationDocks</name>
     <message>
-        <location filename="../ui/main/RegistrationDocks.cpp" line="+18"/>
+        <location filename="../ui/main/RegistrationDocks.cpp" line="+31"/>
         <source>Register</source>
         <translation>Registrierung</translation>
     </message>
@@ -1436,7 +1456,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Ergebnisse</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+40"/>
         <source>Registration finished; saved to %1</source>
         <translation>Registrierung abgeschlossen; gespeichert in %1</translation>
     </message>
@@ -1677,7 +1697,14 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::ThumbnailStrip</name>
     <message>
-        <location filename="../ui/main/ThumbnailStrip.cpp" line="+174"/>
+        <location filename="../ui/main/ThumbnailStrip.cpp" line="+120"/>
+        <source>%1
+Reference slice: the stack is registered onto it</source>
+        <translation>%1
+Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
+    </message>
+    <message>
+        <location line="+79"/>
         <source>Exclude from the stack</source>
         <translation>Aus dem Stapel ausschließen</translation>
     </message>
@@ -1685,6 +1712,11 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <location line="+2"/>
         <source>Include in the stack</source>
         <translation>In den Stapel aufnehmen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Use as Reference Slice</source>
+        <translation>Als Referenzschnitt verwenden</translation>
     </message>
     <message>
         <location line="+2"/>

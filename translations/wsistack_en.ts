@@ -32,7 +32,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/project/ProjectState.cpp" line="+124"/>
+        <location filename="../ui/project/ProjectState.cpp" line="+127"/>
         <source>the project has %n active slices</source>
         <translation>
             <numerusform>the project has %n active slice</numerusform>

@@ -499,7 +499,7 @@
         <translation>设置(&amp;S)</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+29"/>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>
@@ -577,7 +577,17 @@
         <translation>删除 ROI(&amp;D)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+3"/>
+        <source>Use Current Slice as Re&amp;ference</source>
+        <translation>将当前切片设为参考(&amp;F)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Register the stack onto the current slice; the ROIs are drawn on it (Ctrl+R)</source>
+        <translation>将切片堆栈配准到当前切片；ROI 绘制在该切片上（Ctrl+R）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
@@ -626,12 +636,12 @@
     <name>wsi::ui::MainWindow</name>
     <message>
         <location filename="../ui/main/MainWindow.cpp" line="+37"/>
-        <location line="+130"/>
+        <location line="+152"/>
         <source>WSIStack</source>
         <translation>WSIStack</translation>
     </message>
     <message>
-        <location line="-111"/>
+        <location line="-132"/>
         <source>Cannot read tiles: %1</source>
         <translation>无法读取图块：%1</translation>
     </message>
@@ -641,7 +651,7 @@
         <translation>x %1, y %2 像素</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Slices</source>
         <translation>切片</translation>
     </message>
@@ -656,12 +666,22 @@
         <translation>ROI</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+43"/>
+        <source>An excluded slice cannot be the reference: include it first.</source>
+        <translation>已排除的切片不能作为参考：请先将其纳入。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Slice %1 is now the reference; the ROIs keep their level-0 coordinates on it.</source>
+        <translation>切片 %1 现为参考；ROI 在其上保留第 0 层坐标。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>Cannot open the stack</source>
         <translation>无法打开切片堆栈</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>WSIStack — %1</source>
         <translation>WSIStack — %1</translation>
     </message>
@@ -731,7 +751,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
 <context>
     <name>wsi::ui::PairFlags</name>
     <message>
-        <location filename="../ui/check/PairFlags.cpp" line="+19"/>
+        <location filename="../ui/check/PairFlags.cpp" line="+17"/>
         <source>few matches at level %1: %2</source>
         <translation>第 %1 层匹配过少：%2</translation>
     </message>
@@ -1256,9 +1276,9 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>配准结果未恢复：%1。</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>The project&apos;s reference is slice %1; this window uses the first included slice (%2) as the reference.</source>
-        <translation>项目的参考切片为切片 %1；此窗口使用第一张加入切片堆栈的切片（%2）作为参考切片。</translation>
+        <location line="+2"/>
+        <source>The project&apos;s reference slice %1 is not included; slice %2 is the reference.</source>
+        <translation>项目的参考切片 %1 未被纳入；切片 %2 为参考。</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -1293,7 +1313,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>项目已保存到 %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/project/ProjectState.cpp" line="+124"/>
+        <location filename="../ui/project/ProjectState.cpp" line="+127"/>
         <source>the project has %n active slices</source>
         <translation>
             <numerusform>而项目中有 %n 张活动切片</numerusform>
@@ -1419,7 +1439,7 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::RegistrationDocks</name>
     <message>
-        <location filename="../ui/main/RegistrationDocks.cpp" line="+18"/>
+        <location filename="../ui/main/RegistrationDocks.cpp" line="+31"/>
         <source>Register</source>
         <translation>配准</translation>
     </message>
@@ -1429,7 +1449,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+40"/>
         <source>Registration finished; saved to %1</source>
         <translation>配准完成；已保存到 %1</translation>
     </message>
@@ -1668,7 +1688,14 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::ThumbnailStrip</name>
     <message>
-        <location filename="../ui/main/ThumbnailStrip.cpp" line="+174"/>
+        <location filename="../ui/main/ThumbnailStrip.cpp" line="+120"/>
+        <source>%1
+Reference slice: the stack is registered onto it</source>
+        <translation>%1
+参考切片：切片堆栈配准到该切片</translation>
+    </message>
+    <message>
+        <location line="+79"/>
         <source>Exclude from the stack</source>
         <translation>从切片堆栈中排除</translation>
     </message>
@@ -1676,6 +1703,11 @@ Put the slides back or correct their paths in the project file.</source>
         <location line="+2"/>
         <source>Include in the stack</source>
         <translation>加入切片堆栈</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Use as Reference Slice</source>
+        <translation>设为参考切片</translation>
     </message>
     <message>
         <location line="+2"/>

@@ -20,7 +20,9 @@
 #include "ui/main/LaunchOptions.h"
 #include "ui/main/MainActions.h"
 #include "ui/main/MainWindow.h"
+#include "ui/main/RegistrationDocks.h"
 #include "ui/main/ThumbnailStrip.h"
+#include "ui/register/RegisterPanel.h"
 #include "ui/roi/RoiListWidget.h"
 #include "ui/roi/RoiModel.h"
 #include "ui/view/SlideView.h"
@@ -40,6 +42,7 @@ class MainWindowTest : public QObject {
   void zoomsByKey();
   void undoRemovesRoi();
   void reordersAndExcludes();
+  void choosesTheReferenceSlice();
   void parsesCommandLine();
   void renamesRoiWithUndo();
   void opensFromCommandLineWithRois();
@@ -231,6 +234,53 @@ void MainWindowTest::reordersAndExcludes() {
   m_window->thumbnailStrip()->setIncluded(0, true);
   QCOMPARE(m_window->referenceSlice(), 0);
   QCOMPARE(m_window->stack()->slice(0).path(), newFirst);
+}
+
+// Any included slice can be the reference (context menu of the strip, or Ctrl+R on the current
+// slice): the strip marks it, Register runs onto it, and an excluded reference falls back to the
+// first included slice until it is included again.
+void MainWindowTest::choosesTheReferenceSlice() {
+  MainWindow& w = *m_window;
+  ThumbnailStrip* strip = w.thumbnailStrip();
+  QCOMPARE(w.referenceSlice(), 0);
+  QCOMPARE(strip->referenceRow(), 0);
+  Q_EMIT strip->referenceRequested(2);  // "Use as Reference Slice" on the third thumbnail
+  QCOMPARE(w.referenceSlice(), 2);
+  QCOMPARE(strip->referenceRow(), 2);
+  QVERIFY(strip->item(2)->font().bold());
+  QVERIFY(!strip->item(0)->font().bold());
+  const std::string refPath = w.stack()->slice(2).path();
+  RegistrationInput in = registrationInput(w);
+  QCOMPARE(int(in.files.size()), 4);
+  QCOMPARE(in.files.at(size_t(in.reference)), refPath);
+  QCOMPARE(in.reference, 2);
+  QTest::qWait(300);  // the thumbnails' frames
+  shot(QStringLiteral("07b-reference-slice"));
+
+  // Excluding slice 0 shifts the reference's position among the included slices, not its slice.
+  strip->setIncluded(0, false);
+  in = registrationInput(w);
+  QCOMPARE(int(in.files.size()), 3);
+  QCOMPARE(in.files.at(size_t(in.reference)), refPath);
+  strip->setIncluded(0, true);
+  // An excluded reference: the first included slice stands in; included again, it is back.
+  strip->setIncluded(2, false);
+  QCOMPARE(w.referenceSlice(), 0);
+  QVERIFY(!w.setReferenceSlice(2));
+  strip->setIncluded(2, true);
+  QCOMPARE(w.referenceSlice(), 2);
+  // Reordering keeps the chosen slice.
+  strip->moveSlice(2, 3);
+  QCOMPARE(w.referenceSlice(), 3);
+  QCOMPARE(w.stack()->slice(3).path(), refPath);
+  strip->moveSlice(3, 2);
+
+  w.setCurrentSlice(1);
+  w.actions()->useAsReference->trigger();
+  QCOMPARE(w.referenceSlice(), 1);
+  QCOMPARE(w.actions()->useAsReference->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_R));
+  QVERIFY(w.setReferenceSlice(0));
+  QCOMPARE(strip->referenceRow(), 0);
 }
 
 void MainWindowTest::parsesCommandLine() {

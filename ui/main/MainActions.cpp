@@ -52,6 +52,12 @@ void MainActions::createEditMenu() {
   connect(roiMode, &QAction::toggled, m_window, &MainWindow::setRoiMode);
   deleteRoi = editMenu->addAction(tr("&Delete ROI"), m_window, &MainWindow::deleteSelectedRoi);
   deleteRoi->setShortcut(QKeySequence::Delete);
+  editMenu->addSeparator();
+  useAsReference = editMenu->addAction(tr("Use Current Slice as Re&ference"), m_window, [this] {
+    m_window->setReferenceSlice(m_window->currentSlice());
+  });
+  useAsReference->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  useAsReference->setToolTip(tr("Register the stack onto the current slice; the ROIs are drawn on it (Ctrl+R)"));
 }
 
 void MainActions::createViewMenu() {

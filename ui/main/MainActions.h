@@ -30,6 +30,7 @@ class MainActions : public QObject {
   QAction* redo = nullptr;
   QAction* roiMode = nullptr;
   QAction* deleteRoi = nullptr;
+  QAction* useAsReference = nullptr;
   QAction* zoomIn = nullptr;
   QAction* zoomOut = nullptr;
   QAction* actualSize = nullptr;

@@ -50,6 +50,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // A result belongs to the stack it was computed on: a new order or selection invalidates it.
   connect(this, &MainWindow::stackChanged, this, [this] {
     if (m_registration) setRegistration(nullptr);
+    m_strip->setReferenceRow(referenceSlice());
   });
   connect(m_view, &SlideView::viewChanged, this, &MainWindow::updateStatus);
   connect(m_view, &SlideView::tileError, this, [this](const QString& message) {
@@ -61,6 +62,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(m_strip, &ThumbnailStrip::sliceActivated, this, &MainWindow::setCurrentSlice);
   connect(m_strip, &ThumbnailStrip::orderChanged, this, &MainWindow::applyOrder);
   connect(m_strip, &ThumbnailStrip::inclusionChanged, this, &MainWindow::setIncluded);
+  connect(m_strip, &ThumbnailStrip::referenceRequested, this, &MainWindow::setReferenceSlice);
   restoreSettings();
   updateStatus();
 }
@@ -114,7 +116,26 @@ QDockWidget* MainWindow::addDock(QWidget* widget, const QString& title) {
 int MainWindow::referenceSlice() const {
   if (!m_stack) return -1;
   const auto active = m_stack->activeIndices();
+  for (size_t i : active)
+    if (!m_referencePath.empty() && m_stack->slice(i).path() == m_referencePath) return static_cast<int>(i);
   return active.empty() ? -1 : static_cast<int>(active.front());
+}
+
+bool MainWindow::setReferenceSlice(int index) {
+  if (!m_stack || index < 0 || index >= static_cast<int>(m_stack->size())) return false;
+  const Slice& slice = m_stack->slice(static_cast<size_t>(index));
+  if (slice.excluded()) {
+    statusBar()->showMessage(tr("An excluded slice cannot be the reference: include it first."), 8000);
+    return false;
+  }
+  if (index == referenceSlice()) return true;
+  m_referencePath = slice.path();
+  updateReference();
+  updateStatus();
+  statusBar()->showMessage(
+      tr("Slice %1 is now the reference; the ROIs keep their level-0 coordinates on it.").arg(index + 1), 8000);
+  Q_EMIT stackChanged();
+  return true;
 }
 
 std::vector<RoiSpec> MainWindow::rois() const { return m_rois->specs(); }
@@ -137,6 +158,7 @@ bool MainWindow::openPaths(const QStringList& paths) {
   m_stack = stack;
   m_view->setSlide(nullptr);  // until the new stack's first slice is open
   m_rois->reset();
+  m_referencePath.clear();
   m_referenceOpened = -1;
   m_strip->setStack(*m_stack);
   setWindowTitle(tr("WSIStack — %1").arg(QFileInfo(paths.front()).fileName()));

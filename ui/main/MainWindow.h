@@ -36,7 +36,9 @@ class MainWindow : public QMainWindow {
   // The open stack (an immutable snapshot: reordering makes a new one); null when none.
   std::shared_ptr<const Stack> stack() const { return m_stack; }
   int currentSlice() const { return m_current; }  // index into stack(), -1 when none
-  int referenceSlice() const;                     // the first active slice, -1 when none
+  // The slice the stack is registered onto and the ROIs are drawn on: the one chosen with
+  // setReferenceSlice() while it is included, else the first included slice; -1 when none.
+  int referenceSlice() const;
   std::vector<RoiSpec> rois() const;              // level-0 px of the reference slice
   RoiModel* roiModel() const { return m_rois; }
   SlideView* slideView() const { return m_view; }
@@ -58,6 +60,9 @@ class MainWindow : public QMainWindow {
   // Opens the stack of the command line and places its ROIs; false when nothing was opened.
   bool applyLaunchOptions(const LaunchOptions& options);
   void setCurrentSlice(int index);
+  // Makes the included slice `index` the reference (ROIs keep their level-0 coordinates); a
+  // change clears the result like a reorder does. False for an excluded or missing slice.
+  bool setReferenceSlice(int index);
   void nextSlice();
   void previousSlice();
   void openFolderDialog();
@@ -92,6 +97,7 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const Stack> m_stack;
   std::shared_ptr<const StackRegistration> m_registration;
   std::vector<RegisteredMasks> m_masks;
+  std::string m_referencePath;  // chosen reference slice; empty: the first included one
   int m_current = -1;
   int m_openGeneration = 0;
   int m_referenceOpened = -1;

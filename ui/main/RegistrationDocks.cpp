@@ -13,19 +13,24 @@
 
 namespace wsi::ui {
 
+RegistrationInput registrationInput(const MainWindow& window) {
+  RegistrationInput in;
+  const auto stack = window.stack();
+  if (!stack) return in;
+  const int reference = window.referenceSlice();
+  for (size_t i : stack->activeIndices()) {
+    if (static_cast<int>(i) == reference) in.reference = static_cast<int>(in.files.size());
+    in.files.push_back(stack->slice(i).path());
+  }
+  in.rois = window.rois();
+  return in;
+}
+
 RegistrationDocks::RegistrationDocks(MainWindow& window)
     : QObject(&window), m_window(window), m_register(new RegisterPanel), m_results(new ResultsPanel) {
   window.addDock(m_register, tr("Register"));
   window.addDock(m_results, tr("Results"));
-  m_register->setInputProvider([this] {
-    RegistrationInput in;
-    const auto stack = m_window.stack();
-    if (!stack) return in;
-    for (size_t i : stack->activeIndices()) in.files.push_back(stack->slice(i).path());
-    in.rois = m_window.rois();
-    in.reference = 0;  // the reference slice is the first active one (MainWindow::referenceSlice)
-    return in;
-  });
+  m_register->setInputProvider([this] { return registrationInput(m_window); });
   connect(&window, &MainWindow::stackChanged, this, &RegistrationDocks::onStackChanged);
   connect(m_register, &RegisterPanel::resultReady, this, &RegistrationDocks::onResult);
   // A stack change clears the window's result: the results panel must not keep showing it.

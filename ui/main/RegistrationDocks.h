@@ -14,6 +14,11 @@ namespace wsi::ui {
 class MainWindow;
 class RegisterPanel;
 class ResultsPanel;
+struct RegistrationInput;
+
+// What Register runs on: the window's included slices in order, its ROIs, and the position of its
+// reference slice among them. Empty when no stack is open.
+RegistrationInput registrationInput(const MainWindow& window);
 
 class RegistrationDocks : public QObject {
   Q_OBJECT

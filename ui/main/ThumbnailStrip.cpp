@@ -1,5 +1,6 @@
 #include "ui/main/ThumbnailStrip.h"
 
+#include <QDir>
 #include <QDropEvent>
 #include <QMenu>
 #include <QPainter>
@@ -64,7 +65,6 @@ void ThumbnailStrip::setStack(const Stack& stack) {
     const Slice& slice = stack.slice(i);
     auto* item = new QListWidgetItem(placeholderIcon(), QString::fromStdString(slice.name()), this);
     item->setData(kPathRole, QString::fromStdString(slice.path()));
-    item->setToolTip(QString::fromStdString(slice.path()));
     item->setFlags(item->flags() | Qt::ItemIsUserCheckable | Qt::ItemIsDragEnabled);
     item->setFlags(item->flags() & ~Qt::ItemIsDropEnabled);
     item->setCheckState(slice.excluded() ? Qt::Unchecked : Qt::Checked);
@@ -111,10 +111,20 @@ void ThumbnailStrip::onThumbnail(const QString& path, const QImage& image) {
 
 void ThumbnailStrip::styleItem(QListWidgetItem* item) {
   const bool included = item->checkState() == Qt::Checked;
+  const bool reference = !m_referencePath.isEmpty() && item->data(kPathRole).toString() == m_referencePath;
   item->setForeground(included ? palette().text() : QBrush(Qt::gray));
+  QFont font = this->font();
+  font.setBold(reference);
+  item->setFont(font);
+  const QString path = QDir::toNativeSeparators(item->data(kPathRole).toString());
+  item->setToolTip(reference ? tr("%1\nReference slice: the stack is registered onto it").arg(path) : path);
   const QVariant thumb = item->data(kThumbRole);
-  if (!thumb.isValid()) return;
-  QPixmap pm = thumb.value<QPixmap>();
+  QPixmap pm = thumb.isValid() ? thumb.value<QPixmap>() : placeholderIcon().pixmap(kThumbSide, kThumbSide);
+  if (reference) {
+    QPainter p(&pm);
+    p.setPen(QPen(QColor(30, 110, 220), 6));
+    p.drawRect(pm.rect().adjusted(3, 3, -3, -3));
+  }
   if (!included) {
     // Excluded: faded and crossed out.
     QPainter p(&pm);
@@ -139,6 +149,21 @@ void ThumbnailStrip::moveSlice(int from, int to) {
 void ThumbnailStrip::setIncluded(int r, bool included) {
   if (r < 0 || r >= count()) return;
   item(r)->setCheckState(included ? Qt::Checked : Qt::Unchecked);  // itemChanged reports it
+}
+
+void ThumbnailStrip::setReferenceRow(int r) {
+  const QString path = r >= 0 && r < count() ? item(r)->data(kPathRole).toString() : QString();
+  if (path == m_referencePath) return;
+  m_referencePath = path;
+  m_updating = true;
+  for (int i = 0; i < count(); ++i) styleItem(item(i));
+  m_updating = false;
+}
+
+int ThumbnailStrip::referenceRow() const {
+  for (int i = 0; i < count(); ++i)
+    if (!m_referencePath.isEmpty() && item(i)->data(kPathRole).toString() == m_referencePath) return i;
+  return -1;
 }
 
 bool ThumbnailStrip::isIncluded(int r) const { return item(r) && item(r)->checkState() == Qt::Checked; }
@@ -175,6 +200,8 @@ void ThumbnailStrip::onContextMenu(const QPoint& pos) {
   } else {
     menu.addAction(tr("Include in the stack"), this, [this, r] { setIncluded(r, true); });
   }
+  QAction* ref = menu.addAction(tr("Use as Reference Slice"), this, [this, r] { Q_EMIT referenceRequested(r); });
+  ref->setEnabled(isIncluded(r) && r != referenceRow());
   menu.addAction(tr("Move left"), this, [this, r] { moveSlice(r, r - 1); });
   menu.addAction(tr("Move right"), this, [this, r] { moveSlice(r, r + 1); });
   menu.exec(viewport()->mapToGlobal(pos));

@@ -24,12 +24,16 @@ class ThumbnailStrip : public QListWidget {
   void setIncluded(int row, bool included);
   bool isIncluded(int row) const;
   QStringList order() const;  // paths, strip order
+  // Marks the reference slice (a blue frame, a bold name); -1 for none.
+  void setReferenceRow(int row);
+  int referenceRow() const;
   int thumbnailsLoaded() const { return m_loaded; }
 
  Q_SIGNALS:
   void orderChanged(QStringList paths);
   void inclusionChanged(int row, bool included);
   void sliceActivated(int row);
+  void referenceRequested(int row);  // "Use as Reference Slice" in the context menu
 
  protected:
   void dropEvent(QDropEvent* e) override;
@@ -43,6 +47,7 @@ class ThumbnailStrip : public QListWidget {
   int m_generation = 0;
   int m_loaded = 0;
   bool m_updating = false;
+  QString m_referencePath;
 };
 
 }  // namespace wsi::ui

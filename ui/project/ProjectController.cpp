@@ -235,11 +235,10 @@ bool ProjectController::applyProject(const QString& path, const Project& project
   addRecent(m_path);
   if (!why.isEmpty()) message(tr("Result not restored"), tr("The registration result was not restored: %1.").arg(why));
   if (project.reference != m_window.referenceSlice())
-    m_window.statusBar()->showMessage(
-        tr("The project's reference is slice %1; this window uses the first included slice (%2) as the reference.")
-            .arg(project.reference + 1)
-            .arg(m_window.referenceSlice() + 1),
-        15000);
+    m_window.statusBar()->showMessage(tr("The project's reference slice %1 is not included; slice %2 is the reference.")
+                                          .arg(project.reference + 1)
+                                          .arg(m_window.referenceSlice() + 1),
+                                      15000);
   else
     m_window.statusBar()->showMessage(tr("Opened the project %1").arg(QDir::toNativeSeparators(m_path)), 5000);
   return true;

@@ -91,6 +91,9 @@ bool applyProjectStack(MainWindow& window, const Project& project) {
     const bool included = !project.slices[size_t(i)].excluded;
     if (strip->isIncluded(i) != included) strip->setIncluded(i, included);
   }
+  const int wanted = project.reference;
+  if (wanted >= 0 && wanted < int(project.slices.size()) && !project.slices[size_t(wanted)].excluded)
+    window.setReferenceSlice(wanted);
   const int ref = window.referenceSlice();
   if (ref >= 0 && ref != window.currentSlice()) {
     fitWhenShown(window, window.stack()->slice(size_t(ref)).path());
