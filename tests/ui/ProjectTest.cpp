@@ -113,6 +113,7 @@ class ProjectTest : public QObject {
  private Q_SLOTS:
   void initTestCase();
   void savesAndReopensEverything();
+  void keepsTheChosenReference();
   void modifiedFollowsEditsAndSave();
   void closeAsksWhenModified();
   void openGuardAsksBeforeReplacingTheStack();
@@ -234,6 +235,26 @@ void ProjectTest::savesAndReopensEverything() {
   QTRY_VERIFY(std::abs(r.window.slideView()->scale() / r.window.slideView()->fitScale() - 1) < 1e-9);  // fitted
   waitForTiles(r);
   shot(r, QStringLiteral("01-reopened"));
+}
+
+// The reference slice chosen in the window is the project's `reference`, and comes back as the
+// reference (shown, marked in the strip) when the project is reopened.
+void ProjectTest::keepsTheChosenReference() {
+  const QString path = m_tmp.filePath(QStringLiteral("projects/reference.wsiproj"));
+  {
+    Session s;
+    QVERIFY(s.window.openPaths({m_stackDir}));
+    QVERIFY(s.window.setReferenceSlice(2));
+    QVERIFY(s.window.isWindowModified());  // a new reference is an edit
+    QVERIFY(s.project->saveAs(path));
+  }
+  QCOMPARE(loadProject(path.toStdString()).reference, 2);
+  Session r;
+  QVERIFY2(r.project->openProject(path), qPrintable(r.messages.join(QLatin1Char('\n'))));
+  QCOMPARE(r.window.referenceSlice(), 2);
+  QCOMPARE(r.window.thumbnailStrip()->referenceRow(), 2);
+  QCOMPARE(r.window.currentSlice(), 2);
+  QTRY_VERIFY(!r.window.isWindowModified());
 }
 
 void ProjectTest::modifiedFollowsEditsAndSave() {
