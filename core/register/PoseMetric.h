@@ -1,0 +1,25 @@
+#pragma once
+// A similarity of a fixed image and a moving image under a pose (moving px -> fixed px), higher is
+// better: what the whole-tissue stage scores its candidates with and refines them by.
+#include <memory>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "core/common/Transform.h"
+
+namespace wsi {
+
+class PoseMetric {
+ public:
+  virtual ~PoseMetric() = default;
+  virtual double score(const Transform& movingToFixed) const = 0;
+};
+
+// "mi": mutual information (MiMetric) | "ngf": normalised gradient fields (NgfMetric). Images CV_32F
+// (stain amounts), masks CV_8U; `sigma` smooths before the gradients (ngf) or the histogram (mi).
+std::unique_ptr<PoseMetric> makePoseMetric(const std::string& kind, const cv::Mat& fixed, const cv::Mat& fixedMask,
+                                           const cv::Mat& moving, const cv::Mat& movingMask, double sigma,
+                                           double eta);
+
+}  // namespace wsi
