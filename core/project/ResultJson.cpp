@@ -63,6 +63,13 @@ PairReport pairFromJson(const Json& j, const std::string& subject, const std::st
   p.whole.angleDeg = w.at("angle_deg").get<double>();
   p.whole.ssd = w.at("ssd").get<double>();
   p.whole.confidence = w.at("confidence").get<double>();
+  p.whole.path = w.value("path", std::string());
+  p.whole.model = w.value("model", std::string("rigid"));
+  p.whole.metric = w.value("metric", std::string());
+  p.whole.score = w.value("score", 0.0);
+  p.whole.topScore = w.value("top_score", 0.0);
+  p.whole.rivalScore = w.value("rival_score", 0.0);
+  p.whole.candidates = w.value("candidates", 0);
   p.whole.seconds = w.at("seconds").get<double>();
   p.whole.message = w.at("message").get<std::string>();
   const Json& rois = j.at("rois");

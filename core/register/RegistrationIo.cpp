@@ -26,7 +26,10 @@ Json pairToJson(const StackRegistration& reg, const PairReport& p) {
             {"prepare_seconds", p.prepareSeconds},
             {"whole_tissue",
              {{"status", toString(p.whole.status)}, {"angle_deg", p.whole.angleDeg}, {"ssd", p.whole.ssd},
-              {"confidence", p.whole.confidence}, {"seconds", p.whole.seconds}, {"message", p.whole.message}}}};
+              {"confidence", p.whole.confidence}, {"path", p.whole.path}, {"model", p.whole.model},
+              {"metric", p.whole.metric}, {"score", p.whole.score},
+              {"top_score", p.whole.topScore}, {"rival_score", p.whole.rivalScore}, {"candidates", p.whole.candidates},
+              {"seconds", p.whole.seconds}, {"message", p.whole.message}}}};
   Json rois = Json::array();
   for (size_t r = 0; r < p.regional.size() || r < p.fine.size(); ++r) {
     Json jr = {{"roi", reg.rois[r].name}};

@@ -1,6 +1,7 @@
-// Stage 2b: the whole-tissue rigid search over the full circle of rotations and every translation.
+// Stage 2b, candidate generator: the rigid search over the full circle of rotations and every
+// translation of two images (segmented shapes, or stain amounts), zero outside the tissue.
 //
-// 1. The moving segmented image is resampled to the fixed one's pixel size; both are cropped to
+// 1. The moving image is resampled to the fixed one's pixel size; both are cropped to
 //    their tissue (non-zero) bounding box.
 // 2. Coarse scan: on images scaled to coarseMaxSide (long side of the fixed analysis image), every
 //    coarseAngleStepDeg over 360 deg, all translations per angle by FFT (RotationCorrelator).
@@ -10,8 +11,9 @@
 //    gives the sub-step angle (kept only when it is better).
 // 4. confidence = (c_rival - c_best) / c_rival on the coarse scan, with c_rival the lowest cost at
 //    least separationDeg away from the best angle: 0 when another orientation fits as well.
+// Without the fine stage (the NGF selection refines by itself) the coarse-refined candidates are
+// returned, best first.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include <opencv2/core/utility.hpp>
@@ -19,6 +21,7 @@
 
 #include "core/register/WholeTissue.h"
 #include "core/register/WholeTissueSearch.h"
+#include "core/register/WholeTissueCandidates.h"
 
 namespace wsi {
 namespace {
@@ -34,21 +37,21 @@ struct Crops {
 
 cv::Rect tissueBox(const cv::Mat& img) {
   cv::Mat nz;
-  cv::compare(img, 0, nz, cv::CMP_GT);
+  cv::compare(img, 0, nz, cv::CMP_NE);  // zero is background; values may be negative (texture)
   return cv::boundingRect(nz);
 }
 
-Crops makeCrops(const PreparedSlice& fixed, const PreparedSlice& moving) {
+Crops makeCrops(const cv::Mat& fixed, double fixedDs, const cv::Mat& moving, double movingDs) {
   Crops c;
-  const double s = moving.downsample / fixed.downsample;
-  cv::Mat m = moving.segmented;
+  const double s = movingDs / fixedDs;
+  cv::Mat m = moving;
   Transform resample = Transform::Identity();
   if (std::abs(s - 1.0) > 1e-6) {
-    cv::resize(moving.segmented, m, cv::Size(), s, s, s < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+    cv::resize(moving, m, cv::Size(), s, s, s < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
     resample = pixelScale(s);
   }
-  const cv::Rect fb = tissueBox(fixed.segmented), mb = tissueBox(m);
-  c.fixed = fixed.segmented(fb).clone();
+  const cv::Rect fb = tissueBox(fixed), mb = tissueBox(m);
+  c.fixed = fixed(fb).clone();
   c.moving = m(mb).clone();
   c.movingToCrop = translate(-mb.x, -mb.y) * resample;
   c.cropToFixed = translate(fb.x, fb.y);
@@ -127,25 +130,15 @@ double confidenceOf(const std::vector<Score>& scan, const Score& best, double se
   return rival > 0 ? std::clamp((rival - best.cost) / rival, 0.0, 1.0) : 0.0;
 }
 
-WholeTissueResult failed(const std::string& message) {
-  WholeTissueResult r;
-  r.status = StageStatus::Failed;
-  r.message = message;
-  return r;
-}
-
 }  // namespace
 
-WholeTissueResult alignWholeTissue(const PreparedSlice& fixed, const PreparedSlice& moving,
-                                   const WholeTissueParams& params, Progress& progress) {
-  const auto start = std::chrono::steady_clock::now();
-  if (fixed.status == StageStatus::Failed || fixed.segmented.empty() || cv::countNonZero(fixed.segmented) == 0)
-    return failed("fixed slice: " + (fixed.message.empty() ? std::string("no tissue") : fixed.message));
-  if (moving.status == StageStatus::Failed || moving.segmented.empty() || cv::countNonZero(moving.segmented) == 0)
-    return failed("moving slice: " + (moving.message.empty() ? std::string("no tissue") : moving.message));
-  const WholeTissueSearchParams& p = params.search;
-  const Crops crops = makeCrops(fixed, moving);
-  const double longSide = std::max(fixed.segmented.cols, fixed.segmented.rows);
+RotationSearch searchRotations(const cv::Mat& fixedImage, double fixedDs, const cv::Mat& movingImage, double movingDs,
+                               const WholeTissueSearchParams& p, bool fineStage, Progress& progress) {
+  RotationSearch out;
+  out.candidates.reserve(4);
+  if (cv::countNonZero(fixedImage) == 0 || cv::countNonZero(movingImage) == 0) return out;
+  const Crops crops = makeCrops(fixedImage, fixedDs, movingImage, movingDs);
+  const double longSide = std::max(fixedImage.cols, fixedImage.rows);
   const double sep = std::max(p.separationDeg, 2 * p.coarseAngleStepDeg) * kDeg;
 
   const Scaled coarse = makeScaled(crops, std::min(1.0, p.coarseMaxSide / longSide));
@@ -161,8 +154,18 @@ WholeTissueResult alignWholeTissue(const PreparedSlice& fixed, const PreparedSli
   std::vector<Score> cands = candidates(scan, p.refineCandidates, sep);
   for (Score& c : cands) c = refine(coarse.corr, c, step / 2, step / 4, false, progress);
   std::sort(cands.begin(), cands.end(), [](const Score& a, const Score& b) { return a.cost < b.cost; });
+  const auto scanBest =
+      std::min_element(scan.begin(), scan.end(), [](const Score& a, const Score& b) { return a.cost < b.cost; });
+  out.confidence = confidenceOf(scan, *scanBest, sep);
+  // Analysis px (moving) -> analysis px (fixed) -> level 0 on both sides (pixel centres).
+  auto toLevel0 = [&](const Transform& analysis) {
+    return Transform(pixelScale(fixedDs) * analysis * pixelScale(1.0 / movingDs));
+  };
+  if (!fineStage) {
+    for (const Score& c : cands) out.candidates.push_back({toLevel0(coarse.toAnalysis(c)), c.cost, ""});
+    return out;
+  }
   cands.resize(std::min<size_t>(cands.size(), p.fineCandidates));
-
   const double rFine = p.refineMaxSide > 0 ? std::min(1.0, p.refineMaxSide / longSide) : 1.0;
   const Scaled fine = makeScaled(crops, rFine);
   Score best;
@@ -171,18 +174,8 @@ WholeTissueResult alignWholeTissue(const PreparedSlice& fixed, const PreparedSli
         refine(fine.corr, fine.corr.evaluate(c.angleRad), step / 8, p.fineAngleStepDeg * kDeg / 2, true, progress);
     if (s.cost < best.cost || best.cost >= 1.0) best = s;
   }
-
-  WholeTissueResult r;
-  const Transform analysis = fine.toAnalysis(best);
-  // Moving level-0 px -> moving analysis px -> fixed analysis px -> fixed level-0 px (pixel centres).
-  r.movingToFixed = pixelScale(fixed.downsample) * analysis * pixelScale(1.0 / moving.downsample);
-  r.angleDeg = rotationAngle(r.movingToFixed) / kDeg;
-  r.ssd = best.cost;
-  const auto scanBest =
-      std::min_element(scan.begin(), scan.end(), [](const Score& a, const Score& b) { return a.cost < b.cost; });
-  r.confidence = confidenceOf(scan, *scanBest, sep);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return r;
+  out.candidates.push_back({toLevel0(fine.toAnalysis(best)), best.cost, ""});
+  return out;
 }
 
 }  // namespace wsi
