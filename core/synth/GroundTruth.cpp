@@ -35,7 +35,9 @@ SynthVesselMask lumenMask(const SectionModel& m, const synth::VesselSlice& v) {
     out.offset = {std::clamp(int(c.x), 0, p.width - 1), std::clamp(int(c.y), 0, p.height - 1)};
     return out;
   }
-  const cv::Mat full = synth::renderLumenMask(m, v.tube, box);
+  cv::Mat content;
+  const cv::Mat full = synth::renderLumenMask(m, v.tube, box, p.lumenContent > 0 ? &content : nullptr);
+  out.contentPx = content.empty() ? 0 : cv::countNonZero(content);
   const cv::Rect nz = cv::boundingRect(full);
   const int margin = 16;
   const cv::Rect crop = nz.area() > 0 ? (cv::Rect(nz.x - margin, nz.y - margin, nz.width + 2 * margin, nz.height + 2 * margin) &
@@ -59,6 +61,16 @@ Json artefactsJson(const SectionModel& m) {
                    {"near_vessel", a.nearVessel.empty() ? Json(nullptr) : Json(a.nearVessel)}});
   for (const auto& d : m.debris()) arr.push_back({{"type", "debris"}, {"bbox", rectToJson(d.bbox)}, {"near_vessel", nullptr}});
   return arr;
+}
+
+// The protocol, the concentration scales and this slide's unit OD vectors (R, G, B) of each stain.
+Json stainJson(const SectionModel& m) {
+  const auto& s = m.stain();
+  const auto vec = [&s](int k) { return Json::array({s.vectors.v[k][0], s.vectors.v[k][1], s.vectors.v[k][2]}); };
+  return {{"protocol", m.protocol().name}, {"hematoxylin", s.hematoxylin}, {"eosin", s.eosin}, {"dab", s.dab},
+          {"fast_red", s.red}, {"background_od", s.background},
+          {"od_vectors", {{"hematoxylin", vec(0)}, {"eosin", vec(1)}, {"dab", vec(2)}, {"fast_red", vec(3)},
+                          {"haemoglobin", vec(4)}}}};
 }
 
 Json centerline(const TissueBlock& block, const synth::VesselTube& t) {
@@ -101,14 +113,12 @@ void GroundTruthBuilder::addSection(const SectionModel& m, std::vector<SynthVess
     const cv::Point2d rc = m.toSection(m_roiBlock[v.tube].x, m_roiBlock[v.tube].y);
     const std::string file = "masks/" + sectionName(i) + "_" + mask.id + ".png";
     vessels.push_back({{"id", mask.id}, {"mask", file}, {"mask_offset", {mask.offset.x, mask.offset.y}},
-                       {"lumen_area_px", area}, {"roi_center", {rc.x, rc.y}}});
+                       {"lumen_area_px", area}, {"roi_center", {rc.x, rc.y}}, {"content_px", mask.contentPx},
+                       {"content_fraction", area > 0 ? double(mask.contentPx) / area : 0.0}});
     masks.push_back(std::move(mask));
   }
-  const auto& s = m.stain();
   m_sections.push_back({{"index", i}, {"file", sectionName(i) + ".tif"}, {"z_um", m.z()},
-                        {"block_to_section", transformToJson(m.blockToSection())},
-                        {"stain", {{"hematoxylin", s.hematoxylin}, {"eosin", s.eosin}, {"dab", s.dab},
-                                   {"fast_red", s.red}, {"background_od", s.background}}},
+                        {"block_to_section", transformToJson(m.blockToSection())}, {"stain", stainJson(m)},
                         {"artefacts", artefactsJson(m)}, {"vessels", vessels}});
 }
 
@@ -116,13 +126,13 @@ Json GroundTruthBuilder::finish() const {
   const SynthParams& params = m_block.params();
   Json gt = {{"generator", "wsistack-synth"}, {"format_version", 1}, {"seed", params.seed}, {"preset", params.preset},
              {"mpp", params.mpp}, {"section_thickness_um", params.sectionThicknessUm}, {"width", params.width},
-             {"height", params.height}};
+             {"height", params.height}, {"stains", params.stains}};
   Json vessels = Json::array();
   for (size_t t = 0; t < m_block.tubes().size(); ++t) {
     const auto& tube = m_block.tubes()[t];
     vessels.push_back({{"id", tube.id}, {"roi", rectToJson(m_rois[t])}, {"centerline_block", centerline(m_block, tube)},
                        {"branch_of", tube.parent >= 0 ? Json(m_block.tubes()[tube.parent].id) : Json(nullptr)},
-                       {"lumen_radius_px", tube.r0}, {"sma", tube.smaFrac > 0}});
+                       {"lumen_radius_px", tube.r0}, {"sma", tube.smaFrac > 0}, {"content", tube.contentFill > 0}});
   }
   gt["vessels"] = vessels;
   gt["sections"] = m_sections;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/common/Error.h"
+
 namespace wsi::synth {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -12,12 +14,38 @@ SectionModel::SectionModel(const TissueBlock& block, int index)
     : m_block(&block), m_index(index), m_z(block.sectionZ(index)),
       m_seed(mix64(block.params().seed * 0x9E3779B97F4A7C15ULL + uint64_t(index) * 7919 + 5)) {
   std::mt19937_64 rng(m_seed);
-  const SynthParams& p = block.params();
+  makeStain(rng);
+  makeVessels();
+  m_field = std::make_unique<TissueField>(block, m_z, m_seed);
+  makeRigid(rng);
+  makeWarp(rng);
+  makeArtefacts(rng);
+  makeDebris(rng);
+}
+
+// Amounts from the section's main random stream (as the first generator drew them); the protocol, the
+// hues and the red-cell lattice from a stream of their own, so a stack's geometry is the same whatever
+// its stains.
+void SectionModel::makeStain(std::mt19937_64& rng) {
+  const SynthParams& p = m_block->params();
   auto vary = [&](double lo) { return float(std::max(lo, 1.0 + p.stainVariation * uni(rng, -1, 1))); };
   m_stain.hematoxylin = vary(0.3), m_stain.eosin = vary(0.3), m_stain.dab = vary(0.3), m_stain.red = vary(0.3);
   m_stain.background = float(uni(rng, 0.01, 0.03));
-  for (size_t t = 0; t < block.tubes().size(); ++t) {
-    const VesselTube& tube = block.tubes()[t];
+  const std::string name = p.stains.empty() ? "combined" : p.stains[size_t(m_index) % p.stains.size()];
+  m_protocol = findStainProtocol(name);
+  if (!m_protocol) throw UsageError("synth", "unknown stain protocol '" + name + "'");
+  std::mt19937_64 hue(mix64(m_seed ^ 0x5374e1a5c0ffee11ULL));
+  m_stain.vectors = perturbStainVectors(baseStainVectors(*m_protocol), p.stainHueDeg, hue);
+  m_cells.cell = float(7.5 / p.mpp), m_cells.cellInv = 1.f / m_cells.cell;
+  m_cells.rMin = float(3.2 / p.mpp), m_cells.rMax = float(3.75 / p.mpp);
+  m_cells.seed = mix64(p.seed * 0x2545F4914F6CDD1DULL + 41);
+  m_cells.layer = m_index;
+}
+
+void SectionModel::makeVessels() {
+  const SynthParams& p = m_block->params();
+  for (size_t t = 0; t < m_block->tubes().size(); ++t) {
+    const VesselTube& tube = m_block->tubes()[t];
     if (!tube.existsAt(m_z)) continue;
     VesselSlice v;
     v.tube = int(t);
@@ -27,13 +55,18 @@ SectionModel::SectionModel(const TissueBlock& block, int index)
     if (gn > 1e-9) v.dx = float(g.x() / gn), v.dy = float(g.y() / gn);
     v.cosTilt = float(1.0 / std::sqrt(1.0 + gn * gn));
     v.r = float(tube.radius(m_z)), v.wall = float(v.r * tube.wallFrac), v.sma = float(v.r * tube.smaFrac);
+    v.rag = float(p.wallRaggedness);
+    if (tube.contentFill > 0) {
+      ContentSlice& k = v.content;
+      const double wave = std::sin(tube.contentW * m_z + tube.contentPhase);
+      const double fill = tube.contentFill * (1 + tube.contentFillAmp * wave);
+      k.fill = float(std::clamp(fill, 0.1, 1.0));
+      const double off = (1 - k.fill) * tube.contentShift, a = tube.contentAngle + tube.contentTurn * m_z;
+      k.ox = float(off * std::cos(a)), k.oy = float(off * std::sin(a));
+      k.rim = float(tube.contentRim), k.cellDensity = float(p.redCellDensity);
+    }
     m_vessels.push_back(v);
   }
-  m_field = std::make_unique<TissueField>(block, m_z, m_seed);
-  makeRigid(rng);
-  makeWarp(rng);
-  makeArtefacts(rng);
-  makeDebris(rng);
 }
 
 void SectionModel::makeRigid(std::mt19937_64& rng) {

@@ -8,12 +8,15 @@
 
 #include "core/common/Transform.h"
 #include "core/synth/Artefacts.h"
+#include "core/synth/LumenContent.h"
+#include "core/synth/StainProtocol.h"
 #include "core/synth/TissueField.h"
 
 namespace wsi::synth {
 
 struct StainScale {
   float hematoxylin = 1, eosin = 1, dab = 1, red = 1, background = 0.02f;
+  StainVectors vectors = baseStainVectors();  // this slide's hue of each stain (set by the protocol)
 };
 
 // A vessel tube's cross-section at the section's depth, in block coordinates.
@@ -23,7 +26,9 @@ struct VesselSlice {
   float dx = 1, dy = 0;   // direction of the tilt (unit)
   float cosTilt = 1;      // along-tilt axis is stretched by 1/cosTilt
   float r = 0, wall = 0, sma = 0;  // lumen radius and ring thicknesses (px)
-  float outer() const { return (r + wall + sma) / cosTilt * 1.1f + 4; }
+  float rag = 0;                   // roughness of the lumen's edge (fraction of r)
+  ContentSlice content;            // what the lumen holds here
+  float outer() const { return (r * (1 + rag) + wall + sma) / cosTilt * 1.1f + 4; }
 };
 
 class SectionModel {
@@ -39,6 +44,8 @@ class SectionModel {
   const std::vector<Debris>& debris() const { return m_debris; }
   const std::vector<VesselSlice>& vessels() const { return m_vessels; }
   const StainScale& stain() const { return m_stain; }
+  const StainProtocol& protocol() const { return *m_protocol; }
+  const CellLattice& cellLattice() const { return m_cells; }
   float maxDisplacement() const { return m_maxDisplacement; }
 
   // Section px -> block px through warp, artefacts and the inverse rigid motion. `list` holds the
@@ -65,6 +72,8 @@ class SectionModel {
   cv::Point2d rigidToSection(double bx, double by) const;
 
  private:
+  void makeStain(std::mt19937_64& rng);
+  void makeVessels();
   void makeRigid(std::mt19937_64& rng);
   void makeWarp(std::mt19937_64& rng);
   void makeArtefacts(std::mt19937_64& rng);
@@ -97,6 +106,8 @@ class SectionModel {
   std::vector<Debris> m_debris;
   std::vector<VesselSlice> m_vessels;
   StainScale m_stain;
+  const StainProtocol* m_protocol = nullptr;
+  CellLattice m_cells;
   std::unique_ptr<TissueField> m_field;
 };
 

@@ -1,6 +1,7 @@
 #include "core/synth/SynthParams.h"
 
 #include "core/common/Error.h"
+#include "core/synth/StainProtocol.h"
 
 namespace wsi {
 
@@ -29,6 +30,16 @@ std::vector<std::string> SynthParams::validate() const {
   need(maxRotationDeg >= 0 && maxRotationDeg <= 180, "maxRotationDeg: must be in 0..180");
   need(warpAmplitude >= 0 && warpAmplitude <= 50, "warpAmplitude: must be in 0..50");
   need(stainVariation >= 0 && stainVariation <= 0.5, "stainVariation: must be in 0..0.5");
+  need(!stains.empty() && stains.size() <= 999, "stains: must list 1..999 stain protocols");
+  std::string known;
+  for (const auto& n : synth::stainProtocolNames()) known += (known.empty() ? "" : ", ") + n;
+  for (const auto& s : stains)
+    need(synth::findStainProtocol(s) != nullptr, "stains: unknown stain protocol '" + s + "' (known: " + known + ")");
+  need(stainHueDeg >= 0 && stainHueDeg <= 20, "stainHueDeg: must be in 0..20");
+  need(lumenContent >= 0 && lumenContent <= 1, "lumenContent: must be in 0..1");
+  need(lumenContentFill >= 0.1 && lumenContentFill <= 1, "lumenContentFill: must be in 0.1..1");
+  need(redCellDensity >= 0 && redCellDensity <= 1, "redCellDensity: must be in 0..1");
+  need(wallRaggedness >= 0 && wallRaggedness <= 0.2, "wallRaggedness: must be in 0..0.2");
   return p;
 }
 
@@ -54,9 +65,18 @@ SynthParams synthPreset(const std::string& name) {
     p.lumenRadiusMax = 0.045;
     return p;
   }
-  throw UsageError("--preset", "unknown preset '" + name + "' (known: demo, bench, large, tiny)");
+  if (name == "multistain") {  // the same tissue stained in turn, as real serial stacks are
+    p.sections = 8;
+    p.width = p.height = 6000;
+    p.stains = {"cd31-sma", "he", "cd31", "nuclear"};
+    p.stainHueDeg = 4;
+    p.lumenContent = 0.5;
+    p.wallRaggedness = 0.06;
+    return p;
+  }
+  throw UsageError("--preset", "unknown preset '" + name + "' (known: demo, bench, large, tiny, multistain)");
 }
 
-std::vector<std::string> synthPresetNames() { return {"demo", "bench", "large", "tiny"}; }
+std::vector<std::string> synthPresetNames() { return {"demo", "bench", "large", "tiny", "multistain"}; }
 
 }  // namespace wsi

@@ -33,16 +33,25 @@ struct SynthParams {
   double maxRotationDeg = 180.0;   // …or, when below 180, uniform in ±this (a small-rotation stack)
   double warpAmplitude = 3.0;      // px at level 0 per 4096 px of side
   double stainVariation = 0.15;    // relative spread of the per-section stain concentrations
+  // Stain protocol of each section, cycled over the stack (StainProtocol.h): "combined" (the
+  // all-in-one stain of the first generator), "he", "cd31-sma", "cd31", "nuclear", "ki67".
+  std::vector<std::string> stains = {"combined"};
+  double stainHueDeg = 0;          // per section, each stain's OD vector turned by up to this angle
+  double lumenContent = 0;         // fraction of the vessels whose lumens hold plasma, red cells, leukocytes
+  double lumenContentFill = 0.75;  // radius of the content / the lumen's (1: all but a thin rim)
+  double redCellDensity = 0.35;    // red cells per lattice cell of 7.5 µm inside the content
+  double wallRaggedness = 0;       // roughness of the lumen's edge, a fraction of the radius
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SynthParams, preset, seed, sections, width, height, vessels, branch,
                                                 mpp, sectionThicknessUm, tileSize, jpegQuality, tissueFraction,
                                                 lumenRadiusMin, lumenRadiusMax, maxTiltDeg, artefactsMin,
                                                 artefactsMax, debrisPerSection, maxTranslationFraction, rotate,
-                                                maxRotationDeg,
-                                                warpAmplitude, stainVariation)
+                                                maxRotationDeg, warpAmplitude, stainVariation, stains, stainHueDeg,
+                                                lumenContent, lumenContentFill, redCellDensity, wallRaggedness)
 
-// "demo" (8 x 4096², 3 vessels, seed 1), "bench" (12 x 8192²), "large" (1 x 40000²), "tiny" (4 x 1024²).
+// "demo" (8 x 4096², 3 vessels, seed 1), "bench" (12 x 8192²), "large" (1 x 40000²), "tiny" (4 x 1024²),
+// "multistain" (8 x 6000², stained in turn cd31-sma, he, cd31, nuclear; half the lumens with content).
 // Throws UsageError for an unknown name.
 SynthParams synthPreset(const std::string& name);
 std::vector<std::string> synthPresetNames();

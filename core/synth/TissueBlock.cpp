@@ -57,6 +57,27 @@ TissueBlock::TissueBlock(const SynthParams& params) : m_params(params) {
   m_outline.r0 = 1.0;
   m_outline.r0 = params.tissueFraction * side() * 0.5 / m_outline.maxRadius();
   makeTubes();
+  fillLumens();
+}
+
+void TissueBlock::fillLumens() {
+  const int n = int(m_tubes.size()), count = int(std::lround(m_params.lumenContent * n));
+  if (count == 0) return;
+  std::mt19937_64 rng(mix64(m_params.seed * 0x100000001b3ULL + 37));
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  std::shuffle(order.begin(), order.end(), rng);
+  for (int k = 0; k < count; ++k) {
+    VesselTube& t = m_tubes[order[k]];
+    t.contentFill = std::clamp(m_params.lumenContentFill * uniform(rng, 0.75, 1.25), 0.1, 1.0);
+    t.contentFillAmp = uniform(rng, 0.05, 0.2);
+    t.contentW = 2 * kPi / uniform(rng, 40, 120);  // per µm
+    t.contentPhase = uniform(rng, 0, 2 * kPi);
+    t.contentAngle = uniform(rng, 0, 2 * kPi);
+    t.contentTurn = uniform(rng, -0.01, 0.01);  // rad per µm
+    t.contentShift = uniform(rng, 0.3, 0.95);    // how far off-centre a partial mass sits
+    t.contentRim = uniform(rng, 0.04, 0.14);
+  }
 }
 
 void TissueBlock::makeTubes() {

@@ -33,6 +33,10 @@ struct VesselTube {
   double wallFrac = 0.25; // CD31 wall thickness / lumen radius
   double smaFrac = 0;     // SMA ring thickness / lumen radius (0 = none)
   double mpp = 0.5;
+  // Lumen content (plasma, red cells): none when contentFill = 0. Its size and the side it settles
+  // on drift slowly along the tube (sections 4 µm apart see nearly the same mass).
+  double contentFill = 0, contentFillAmp = 0, contentW = 0, contentPhase = 0;
+  double contentAngle = 0, contentTurn = 0, contentShift = 0, contentRim = 0.08;
 
   bool existsAt(double zUm) const { return parent < 0 || zUm >= z0; }
   Eigen::Vector2d centre(double zUm) const;
@@ -51,6 +55,7 @@ class TissueBlock {
 
  private:
   void makeTubes();
+  void fillLumens();  // draws from its own random stream: the tubes are the same with or without content
   SynthParams m_params;
   TissueOutline m_outline;
   std::vector<VesselTube> m_tubes;
