@@ -39,7 +39,7 @@ struct SynthParams {
   double stainHueDeg = 0;          // per section, each stain's OD vector turned by up to this angle
   double lumenContent = 0;         // fraction of the vessels whose lumens hold plasma, red cells, leukocytes
   double lumenContentFill = 0.75;  // radius of the content / the lumen's (1: all but a thin rim)
-  double redCellDensity = 0.35;    // red cells per lattice cell of 7.5 µm inside the content
+  double redCellDensity = 0.5;     // red cells per lattice cell of 7.5 µm inside the content
   double wallRaggedness = 0;       // roughness of the lumen's edge, a fraction of the radius
   std::vector<std::string> validate() const;
 };
