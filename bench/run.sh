@@ -9,15 +9,28 @@
 # Environment: BUILD_DIR (default build/bench), SEEDS (default "1 2 3"), JOBS (default 2),
 # MAX_ROTATION_DEG (default 180 = the full circle; e.g. 15 for the small-rotation variant in which
 # elastix's centre-of-gravity initialisation is in its comfort zone — results go to results-rot15/),
-# SKIP_FINE=1 (leave out the slow optional fine stage).
+# SKIP_FINE=1 (leave out the slow optional fine stage),
+# SYNTH_PRESET (default bench; any `wsistack-cli synth --preset` name, e.g. multistain or tiny — results
+# go to results-<preset>/), SYNTH_PARAMS (a JSON file of SynthParams keys laid over the preset, as
+# `synth --params` does — results go to results-<file name without .json>/; both can be combined).
 set -euo pipefail
+synth_params=${SYNTH_PARAMS:+$(realpath -m "$SYNTH_PARAMS")}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 build=${BUILD_DIR:-$here/build/bench}
 seeds=${SEEDS:-1 2 3}
 jobs=${JOBS:-2}
 rot=${MAX_ROTATION_DEG:-180}
-suffix=$([[ "$rot" == 180 ]] && echo "" || echo "-rot$rot")
+rot_set=${MAX_ROTATION_DEG:+1}
+preset=${SYNTH_PRESET:-bench}
+suffix=""
+[[ "$preset" == bench ]] || suffix+="-$preset"
+[[ -z "$synth_params" ]] || suffix+="-$(basename "$synth_params" .json)"
+[[ "$rot" == 180 ]] || suffix+="-rot$rot"
+if [[ -n "$synth_params" && ! -f "$synth_params" ]]; then
+  echo "bench: SYNTH_PARAMS=$synth_params: no such file" >&2
+  exit 2
+fi
 data=$build/data$suffix
 res=$build/results$suffix
 
@@ -48,8 +61,13 @@ for seed in $seeds; do
   mkdir -p "$out" "$data"
   if [[ ! -f "$stack/ground_truth.json" ]]; then
     log "seed $seed: generating $stack"
-    echo "{\"maxRotationDeg\": $rot}" >"$data/synth-params.json"
-    run_timed "$data/seed$seed.synth" "$cli" synth --preset bench --seed "$seed" --out "$stack" --force \
+    # The preset, then SYNTH_PARAMS key by key, then MAX_ROTATION_DEG when it is set.
+    python3 -c 'import json, sys
+p = json.load(open(sys.argv[2])) if sys.argv[2] else {}
+if sys.argv[3]:
+    p["maxRotationDeg"] = float(sys.argv[1])
+json.dump(p, sys.stdout)' "$rot" "$synth_params" "$rot_set" >"$data/synth-params.json"
+    run_timed "$data/seed$seed.synth" "$cli" synth --preset "$preset" --seed "$seed" --out "$stack" --force \
       --params "$data/synth-params.json"
   fi
   declare -A flags=([ours-whole]="--whole-only" [ours-regional]="" [ours-fine]="--fine")
@@ -78,5 +96,5 @@ for seed in $seeds; do
 done
 
 # shellcheck disable=SC2086
-python3 bench/summarize.py --results "$res" --seeds $seeds
+python3 bench/summarize.py --results "$res" --seeds $seeds --preset "$preset${synth_params:+ + $synth_params}"
 log "summary: $res/summary.md"

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Collects bench/run.sh's results into summary.md, summary.csv and summary.json.
 
-usage: summarize.py --results DIR --seeds 1 2 3
+usage: summarize.py --results DIR --seeds 1 2 3 [--preset NAME]
 Reads DIR/seedN/<run>/evaluation.json, report.json, elastix_times.json and DIR/seedN/<run>.time.txt.
 """
 import argparse
@@ -173,6 +173,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--results", required=True)
     ap.add_argument("--seeds", nargs="+", required=True)
+    ap.add_argument("--preset", default="bench", help="the synth preset (and SYNTH_PARAMS file) of the stacks")
     o = ap.parse_args()
     rows = collect_accuracy(o.results, o.seeds)
     times, rss = collect_times(o.results, o.seeds)
@@ -189,8 +190,9 @@ def main():
         "ge_5x_faster_than_elastix_2": med["elx2_total"] / med["ours_wall"] >= 5.0,
     }
     md = ["# WSIStack benchmark", "",
-          "%s, %s, %d cores (shared machine), seeds %s, bench preset (12 sections of 8192², 3 vessels)." %
-          (time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), platform.node(), os.cpu_count(), " ".join(o.seeds)),
+          "%s, %s, %d cores (shared machine), seeds %s, synth preset %s%s." %
+          (time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), platform.node(), os.cpu_count(), " ".join(o.seeds),
+           o.preset, " (12 sections of 8192², 3 vessels)" if o.preset == "bench" else ""),
           "", "## Accuracy (Dice of consecutive lumen masks, mean ± std over pairs; TRE of the ROI centre)", ""]
     md += acc_lines
     md += ["", "## Time per slice pair (median over %d pairs, seconds)" % len(times["prepare"]), "",
