@@ -2,11 +2,14 @@
 //   export-level SLIDE MAXSIDE OUT.mhd        whole slide, power-of-two downsample so the longer side
 //                                             is <= MAXSIDE; prints the downsample used
 //   export-roi SLIDE X Y W H OUT.mhd          level-0 crop (parts outside the slide are white)
-//   overlay FIXED MOVING M9 X Y W H OUT.png   checkerboard of FIXED and MOVING warped by M9 (9 comma-
-//                                             separated numbers, row-major, moving px -> fixed px), box
-//                                             X,Y,W,H in fixed level-0 px
+//   overlay FIXED MOVING M9 X Y W H OUT.png [DS]   checkerboard of FIXED and MOVING warped by M9 (9
+//                                             comma-separated numbers, row-major, moving px -> fixed px),
+//                                             box X,Y,W,H in fixed level-0 px, read at downsample DS (1)
 //   lumen-dice FIXED MOVING M9 X Y W H        Dice of the bright (lumen) component at the box centre,
 //                                             FIXED vs MOVING warped into FIXED's frame; prints it
+//   tile-residual FIXED MOVING M9 X Y W H DS TILE   landmark-free alignment error per tile (RealDataTools.h)
+//   export-png SLIDE DSX DSY OUT.png          the whole slide at downsamples DSX, DSY (prints the size)
+//   similarity FIXED MOVING MAXSIDE           SIFT + RANSAC similarity moving -> fixed (RealDataTools.h)
 // The .mhd images are inverted luminance (tissue bright, glass dark: elastix's centre-of-gravity
 // initialisation then finds the tissue) with Origin/Spacing set so that elastix's physical
 // coordinates ARE level-0 pixel coordinates of the slide (pixel j of a level with downsample d is
@@ -21,6 +24,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "bench/RealDataTools.h"
 #include "core/io/SlideFactory.h"
 
 namespace {
@@ -90,20 +94,6 @@ cv::Mat warpIntoBox(const wsi::SlidePtr& moving, const cv::Mat& m, const cv::Rec
   return out;
 }
 
-int overlay(const std::string& fixed, const std::string& moving, const cv::Mat& m, const cv::Rect& box,
-            const std::string& out) {
-  const cv::Mat f = wsi::openSlide(fixed)->readRegionAt(1.0, box);
-  const cv::Mat w = warpIntoBox(wsi::openSlide(moving), m, box);
-  cv::Mat board = f.clone();
-  const int cell = std::max(16, std::min(box.width, box.height) / 8);
-  for (int y = 0; y < box.height; ++y)
-    for (int x = 0; x < box.width; ++x)
-      if (((x / cell) + (y / cell)) % 2) board.at<cv::Vec3b>(y, x) = w.at<cv::Vec3b>(y, x);
-  cv::Mat bgr;
-  cv::cvtColor(board, bgr, cv::COLOR_RGB2BGR);
-  return cv::imwrite(out, bgr) ? 0 : 1;
-}
-
 // The bright component containing the box centre (Otsu on the grey box, then a small opening).
 cv::Mat lumenAtCentre(const cv::Mat& rgb) {
   cv::Mat grey, bin, labels;
@@ -134,10 +124,23 @@ int main(int argc, char** argv) {
     const std::string cmd = argc > 1 ? argv[1] : "";
     if (cmd == "export-level" && argc == 5) return exportLevel(argv[2], std::stoi(argv[3]), argv[4]);
     if (cmd == "export-roi" && argc == 8) return exportRoi(argv[2], boxArgs(argv + 3), argv[7]);
-    if (cmd == "overlay" && argc == 10) return overlay(argv[2], argv[3], parseMatrix(argv[4]), boxArgs(argv + 5), argv[9]);
+    if (cmd == "overlay" && (argc == 10 || argc == 11)) {
+      return bench::checkerboard(argv[2], argv[3], parseMatrix(argv[4]), boxArgs(argv + 5),
+                                 argc == 11 ? std::stod(argv[10]) : 1.0, argv[9]);
+    }
     if (cmd == "lumen-dice" && argc == 9) return lumenDice(argv[2], argv[3], parseMatrix(argv[4]), boxArgs(argv + 5));
+    if (cmd == "tile-residual" && argc == 11) {
+      return bench::tileResidual(argv[2], argv[3], parseMatrix(argv[4]), boxArgs(argv + 5), std::stod(argv[9]),
+                                 std::stoi(argv[10]));
+    }
+    if (cmd == "export-png" && argc == 6) {
+      return bench::exportPng(argv[2], std::stod(argv[3]), std::stod(argv[4]), argv[5]);
+    }
+    if (cmd == "similarity" && argc == 5) return bench::fitSimilarity(argv[2], argv[3], std::stoi(argv[4]));
     std::cerr << "usage: wsi-bench-tool export-level SLIDE MAXSIDE OUT.mhd | export-roi SLIDE X Y W H OUT.mhd |\n"
-                 "       overlay FIXED MOVING M9 X Y W H OUT.png | lumen-dice FIXED MOVING M9 X Y W H\n";
+                 "       overlay FIXED MOVING M9 X Y W H OUT.png [DS] | lumen-dice FIXED MOVING M9 X Y W H |\n"
+                 "       tile-residual FIXED MOVING M9 X Y W H DS TILE | export-png SLIDE DSX DSY OUT.png |\n"
+                 "       similarity FIXED MOVING MAXSIDE\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "wsi-bench-tool: " << e.what() << '\n';
