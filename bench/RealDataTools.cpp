@@ -120,6 +120,46 @@ void printTile(const char* sep, const cv::Vec3d& c, const cv::Mat& a, const cv::
       sep, c[0], c[1], shift.x, shift.y, ecc, coarse.x, coarse.y, response, sa, sb, cover);
 }
 
+// SIFT matches (ratio test) between the two slides' thumbnails, in level-0 px (moving -> fixed).
+// Returns the fixed thumbnail's downsample.
+double siftMatches(const std::string& fixed, const std::string& moving, int maxSide, std::vector<cv::Point2f>& src,
+                   std::vector<cv::Point2f>& dst) {
+  double ds[2] = {1.0, 1.0};
+  std::vector<cv::KeyPoint> kp[2];
+  cv::Mat desc[2];
+  const cv::Ptr<cv::SIFT> sift = cv::SIFT::create(8000);
+  const std::string paths[2] = {fixed, moving};
+  for (int k = 0; k < 2; ++k) {
+    cv::Mat grey;
+    cv::cvtColor(wsi::openSlide(paths[k])->thumbnail(maxSide, &ds[k]), grey, cv::COLOR_RGB2GRAY);
+    sift->detectAndCompute(grey, cv::noArray(), kp[k], desc[k]);
+  }
+  std::vector<std::vector<cv::DMatch>> knn;
+  cv::BFMatcher(cv::NORM_L2).knnMatch(desc[1], desc[0], knn, 2);
+  for (const auto& m : knn) {
+    if (m.size() < 2 || m[0].distance > 0.75f * m[1].distance) continue;
+    const cv::Point2f q = kp[1][size_t(m[0].queryIdx)].pt, p = kp[0][size_t(m[0].trainIdx)].pt;
+    src.emplace_back(float(ds[1] * q.x + 0.5 * (ds[1] - 1)), float(ds[1] * q.y + 0.5 * (ds[1] - 1)));
+    dst.emplace_back(float(ds[0] * p.x + 0.5 * (ds[0] - 1)), float(ds[0] * p.y + 0.5 * (ds[0] - 1)));
+  }
+  if (src.size() < 3) throw std::runtime_error("similarity: fewer than 3 SIFT matches");
+  return ds[0];
+}
+
+// Least-squares rotation + translation src -> dst (2D Procrustes, closed form), as a 2x3 matrix.
+cv::Mat rigidFit(const std::vector<cv::Point2f>& src, const std::vector<cv::Point2f>& dst) {
+  cv::Point2d cs(0, 0), cd(0, 0);
+  for (size_t k = 0; k < src.size(); ++k) cs += cv::Point2d(src[k]), cd += cv::Point2d(dst[k]);
+  cs *= 1.0 / double(src.size()), cd *= 1.0 / double(src.size());
+  double dot = 0, cross = 0;
+  for (size_t k = 0; k < src.size(); ++k) {
+    const cv::Point2d p = cv::Point2d(src[k]) - cs, q = cv::Point2d(dst[k]) - cd;
+    dot += p.x * q.x + p.y * q.y, cross += p.x * q.y - p.y * q.x;
+  }
+  const double t = std::atan2(cross, dot), c = std::cos(t), s = std::sin(t);
+  return (cv::Mat_<double>(2, 3) << c, -s, cd.x - (c * cs.x - s * cs.y), s, c, cd.y - (s * cs.x + c * cs.y));
+}
+
 }  // namespace
 
 int tileResidual(const std::string& fixed, const std::string& moving, const cv::Mat& m, const cv::Rect& box, double ds,
@@ -183,37 +223,23 @@ int exportPng(const std::string& slide, double dsx, double dsy, const std::strin
 }
 
 int fitSimilarity(const std::string& fixed, const std::string& moving, int maxSide) {
-  double ds[2] = {1.0, 1.0};
-  std::vector<cv::KeyPoint> kp[2];
-  cv::Mat desc[2];
-  const cv::Ptr<cv::SIFT> sift = cv::SIFT::create(8000);
-  const std::string paths[2] = {fixed, moving};
-  for (int k = 0; k < 2; ++k) {
-    cv::Mat grey;
-    cv::cvtColor(wsi::openSlide(paths[k])->thumbnail(maxSide, &ds[k]), grey, cv::COLOR_RGB2GRAY);
-    sift->detectAndCompute(grey, cv::noArray(), kp[k], desc[k]);
-  }
-  std::vector<std::vector<cv::DMatch>> knn;
-  cv::BFMatcher(cv::NORM_L2).knnMatch(desc[1], desc[0], knn, 2);
-  std::vector<cv::Point2f> src, dst;  // level-0 px, moving -> fixed
-  for (const auto& m : knn) {
-    if (m.size() < 2 || m[0].distance > 0.75f * m[1].distance) continue;
-    const cv::Point2f q = kp[1][size_t(m[0].queryIdx)].pt, p = kp[0][size_t(m[0].trainIdx)].pt;
-    src.emplace_back(float(ds[1] * q.x + 0.5 * (ds[1] - 1)), float(ds[1] * q.y + 0.5 * (ds[1] - 1)));
-    dst.emplace_back(float(ds[0] * p.x + 0.5 * (ds[0] - 1)), float(ds[0] * p.y + 0.5 * (ds[0] - 1)));
-  }
-  if (src.size() < 3) throw std::runtime_error("similarity: fewer than 3 SIFT matches");
+  std::vector<cv::Point2f> src, dst;
+  const double ds = siftMatches(fixed, moving, maxSide, src, dst);
   std::vector<uchar> inl;
-  const cv::Mat a = cv::estimateAffinePartial2D(src, dst, inl, cv::RANSAC, 2.0 * ds[0], 5000, 0.999);
+  const cv::Mat a = cv::estimateAffinePartial2D(src, dst, inl, cv::RANSAC, 2.0 * ds, 5000, 0.999);
   if (a.empty()) throw std::runtime_error("similarity: RANSAC found no model");
-  // The full affine on the same matches says whether one isotropic scale describes the pair.
-  const cv::Mat f = cv::estimateAffine2D(src, dst, cv::noArray(), cv::RANSAC, 2.0 * ds[0], 5000, 0.999);
+  // The full affine on the same matches says whether one isotropic scale describes the pair; the rigid
+  // least-squares fit to the similarity's inliers is what a rigid method could reach.
+  const cv::Mat f = cv::estimateAffine2D(src, dst, cv::noArray(), cv::RANSAC, 2.0 * ds, 5000, 0.999);
+  std::vector<cv::Point2f> si, di;
+  for (size_t k = 0; k < src.size(); ++k)
+    if (inl[k]) si.push_back(src[k]), di.push_back(dst[k]);
   const double sc = std::hypot(a.at<double>(0, 0), a.at<double>(1, 0));
   std::printf(
-      "{\"scale\": %.6f, \"angle_deg\": %.4f, \"matches\": %zu, \"inliers\": %d, \"matrix\": %s, "
-      "\"affine\": %s}\n",
-      sc, std::atan2(a.at<double>(1, 0), a.at<double>(0, 0)) * 180.0 / CV_PI, src.size(), cv::countNonZero(inl),
-      matrixJson(a).c_str(), f.empty() ? "null" : matrixJson(f).c_str());
+      "{\"scale\": %.6f, \"angle_deg\": %.4f, \"matches\": %zu, \"inliers\": %zu, \"matrix\": %s, "
+      "\"affine\": %s, \"rigid\": %s}\n",
+      sc, std::atan2(a.at<double>(1, 0), a.at<double>(0, 0)) * 180.0 / CV_PI, src.size(), si.size(),
+      matrixJson(a).c_str(), f.empty() ? "null" : matrixJson(f).c_str(), matrixJson(rigidFit(si, di)).c_str());
   return 0;
 }
 

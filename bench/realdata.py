@@ -47,6 +47,20 @@ def validate_residual(o):
     return out
 
 
+def previous_sets(path, engines, only):
+    """With --only, the other sets of the previous summary.json are kept (when it used the same engines)."""
+    if set(only) == set(SETS) or not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        old = json.load(f)
+    if [(e["name"], e["sha1"]) for e in old.get("engines", [])] != [(e.name, e.sha1) for e in engines]:
+        return {}
+    kept = {s: old[s] for s in SETS if s not in only and s in old}
+    if kept:
+        log("kept from the previous run: " + ", ".join(kept))
+    return kept
+
+
 def git_describe():
     try:
         return subprocess.check_output(["git", "-C", HERE, "describe", "--always", "--dirty"], text=True).strip()
@@ -79,8 +93,9 @@ def main():
     rr.CACHE.update(dir=os.path.join(o.out, "residual-cache"), tool_sha1=runs.file_sha1(o.tool))
     t0 = time.monotonic()
     landmark_fit.self_check()
-    res = {"validation": validate_residual(o),
-           "engines": [{"name": e.name, "cli": e.cli, "sha1": e.sha1} for e in engines]}
+    res = previous_sets(os.path.join(o.out, "summary.json"), engines, only)
+    res["validation"] = validate_residual(o)
+    res["engines"] = [{"name": e.name, "cli": e.cli, "sha1": e.sha1} for e in engines]
     for s in only:
         res[s] = getattr(sets, s)(o, engines)
     res["header"] = ("%s, %s (%d cores, shared machine), bench scripts at %s; engines: %s; elastix %s "

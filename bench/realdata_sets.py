@@ -90,13 +90,18 @@ def _grid(ds_x, ds_y):
     return [[ds_x, 0.0, 0.5 * (ds_x - 1)], [0.0, ds_y, 0.5 * (ds_y - 1)], [0.0, 0.0, 1.0]]
 
 
-def _calibrate(o, fixed, moving, path):
-    if not os.path.exists(path):
-        txt = subprocess.check_output([o.tool, "similarity", fixed, moving, "2560"])
-        with open(path, "wb") as f:
-            f.write(txt)
-    with open(path) as f:
-        return json.load(f)
+def _sift_fit(o, fixed, moving, path):
+    """`wsi-bench-tool similarity`, kept in `path` while the inputs and the tool are the same."""
+    key = [fixed, os.path.getmtime(fixed), moving, os.path.getmtime(moving), rr.CACHE["tool_sha1"]]
+    if os.path.exists(path):
+        with open(path) as f:
+            kept = json.load(f)
+        if kept.get("key") == key:
+            return kept["fit"]
+    fit = json.loads(subprocess.check_output([o.tool, "similarity", fixed, moving, "2560"]))
+    with open(path, "w") as f:
+        json.dump({"key": key, "fit": fit}, f)
+    return fit
 
 
 def _export(o, slide, dsx, dsy, path):
@@ -113,27 +118,29 @@ def _scanner_pair(o, i, j, work):
     """Calibration and the common-grid images of one scanner pair (the moving scanner resampled so that its
     pixels cover what the fixed scanner's level-1 pixels do, in x and in y)."""
     files = [os.path.join(o.data, "scanners", n + "_563479.tif") for n in SCANNERS]
-    cal = _calibrate(o, files[i], files[j], os.path.join(work, "calibration-%s-%s.json" % (SCANNERS[i], SCANNERS[j])))
+    cal = _sift_fit(o, files[i], files[j], os.path.join(work, "calibration-%s-%s.json" % (SCANNERS[i], SCANNERS[j])))
     a = cal["affine"]
     sx, sy = math.hypot(a[0][0], a[1][0]), math.hypot(a[0][1], a[1][1])
     fixed = os.path.join(work, "%s.png" % SCANNERS[i])
     moving = os.path.join(work, "%s-on-%s.png" % (SCANNERS[j], SCANNERS[i]))
     _export(o, files[i], SCANNER_DS, SCANNER_DS, fixed)
     _export(o, files[j], SCANNER_DS / sx, SCANNER_DS / sy, moving)
-    gf, gm = _grid(SCANNER_DS, SCANNER_DS), _grid(SCANNER_DS / sx, SCANNER_DS / sy)
-    to_png = lambda m0: elx.mat_mul(elx.mat_inv(gf), elx.mat_mul(m0, gm))  # noqa: E731
+    gf = _grid(SCANNER_DS, SCANNER_DS)
     # The ROI: the middle of the cell spot (chosen on aperio), carried into the fixed scanner by calibration.
     c0 = SCANNER_CENTRE_APERIO
     if i != 0:
-        back = _calibrate(o, files[0], files[i], os.path.join(work, "calibration-%s-%s.json" % (SCANNERS[0],
+        back = _sift_fit(o, files[0], files[i], os.path.join(work, "calibration-%s-%s.json" % (SCANNERS[0],
                                                                                                   SCANNERS[i])))
         c0 = elx.apply(elx.mat_inv(back["matrix"]), *c0)
     c = elx.apply(elx.mat_inv(gf), *c0)
     half = SCANNER_ROI_SIDE // 2
     roi = (int(round(c[0])) - half, int(round(c[1])) - half, SCANNER_ROI_SIDE, SCANNER_ROI_SIDE)
-    floors = {"SIFT similarity fit (calibration)": to_png(cal["matrix"]), "SIFT affine fit": to_png(a)}
+    # The floors: rigid / similarity / affine fits to SIFT matches between the two common-grid images.
+    fit = _sift_fit(o, fixed, moving, os.path.join(work, "fit-%s-%s.json" % (SCANNERS[i], SCANNERS[j])))
+    floors = {"rigid fit to SIFT matches": fit["rigid"], "similarity fit to SIFT matches": fit["matrix"],
+              "affine fit to SIFT matches": fit["affine"]}
     return {"fixed": fixed, "moving": moving, "roi": roi, "calibration": cal, "pixel_scale_xy": [sx, sy],
-            "floors": floors}
+            "floors": floors, "fit_on_common_grid": fit}
 
 
 def scanners(o, engines):
@@ -156,6 +163,7 @@ def scanners(o, engines):
         boards = rm.checkerboards(o, pair, methods, [("whole", (0, 0, 2560, 2560), 2), ("roi", p["roi"], 1)])
         out.append({"pair": name, "fixed": p["fixed"], "moving": p["moving"], "roi": p["roi"],
                     "calibration": p["calibration"], "pixel_scale_xy": p["pixel_scale_xy"],
+                    "fit_on_common_grid": p["fit_on_common_grid"],
                     "wrong_reference_px": ref, "methods": methods,
                     "checkerboards": boards})
         o.log("scanners %s done" % name)
