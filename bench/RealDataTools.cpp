@@ -11,60 +11,33 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include "core/common/Transform.h"
 #include "core/io/SlideFactory.h"
+#include "core/register/WarpedRegion.h"
 
 namespace bench {
 namespace {
 
-// Level-0 position of pixel q of a grid read at downsample ds from level-0 origin o: o + ds q + (ds - 1)/2
-// (the pixel-centre convention of SlideSource::readRegionAt and core/common/Transform.h).
-cv::Matx33d gridToLevel0(const cv::Point& origin, double ds) {
-  const double half = 0.5 * (ds - 1.0);
-  return {ds, 0.0, origin.x + half, 0.0, ds, origin.y + half, 0.0, 0.0, 1.0};
+wsi::Transform toTransform(const cv::Mat& m) {
+  wsi::Transform t;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) t(r, c) = m.at<double>(r, c);
+  return t;
 }
 
-struct WarpedTiles {
-  cv::Mat rgb;      // moving seen in the fixed grid
-  cv::Mat covered;  // 255 where the moving slide exists
-};
+// Level-0 px of the fixed box's grid point (x, y) read at `ds` from `origin` (Transform.h pixelScale).
+wsi::Transform gridToLevel0(const cv::Point& origin, double ds) {
+  return wsi::rigid(0, origin.x, origin.y) * wsi::pixelScale(ds);
+}
 
-cv::Rect mappedBounds(const cv::Matx33d& outToMoving0, const cv::Size& size, double margin) {
-  std::vector<cv::Point2d> corners = {
-      {0, 0}, {double(size.width), 0}, {0, double(size.height)}, {double(size.width), double(size.height)}};
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const auto& c : corners) {
-    const cv::Vec3d p = outToMoving0 * cv::Vec3d(c.x, c.y, 1.0);
-    x0 = std::min(x0, p[0]), y0 = std::min(y0, p[1]), x1 = std::max(x1, p[0]), y1 = std::max(y1, p[1]);
+// Does the tile (grid px) map, all four corners, inside the moving slide? (Affine maps keep it convex.)
+bool tileCovered(const wsi::Transform& gridToMoving0, const cv::Rect& r, const cv::Size& moving0) {
+  for (const cv::Point2d c : {cv::Point2d(r.x - 0.5, r.y - 0.5), cv::Point2d(r.br().x - 0.5, r.y - 0.5),
+                              cv::Point2d(r.x - 0.5, r.br().y - 0.5), cv::Point2d(r.br().x - 0.5, r.br().y - 0.5)}) {
+    const cv::Point2d p = wsi::apply(gridToMoving0, c);
+    if (p.x < -0.5 || p.y < -0.5 || p.x > moving0.width - 0.5 || p.y > moving0.height - 0.5) return false;
   }
-  return {int(std::floor(x0 - margin)), int(std::floor(y0 - margin)), int(std::ceil(x1 - x0 + 2 * margin)),
-          int(std::ceil(y1 - y0 + 2 * margin))};
-}
-
-// dst(q) = moving(M^-1 gridToLevel0(box, ds) q), the moving slide read at the same downsample.
-WarpedTiles warpAt(const wsi::SlideSource& moving, const cv::Matx33d& m, const cv::Rect& box, double ds,
-                   const cv::Size& outSize) {
-  const cv::Matx33d outToMoving0 = m.inv() * gridToLevel0(box.tl(), ds);
-  const cv::Rect src = mappedBounds(outToMoving0, outSize, 4 * ds + 4);
-  const cv::Mat patch = moving.readRegionAt(ds, src);
-  const cv::Matx33d a = gridToLevel0(src.tl(), ds).inv() * outToMoving0;  // out px -> patch px
-  const cv::Matx23d a23(a(0, 0), a(0, 1), a(0, 2), a(1, 0), a(1, 1), a(1, 2));
-  WarpedTiles w;
-  cv::warpAffine(patch, w.rgb, a23, outSize, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT,
-                 cv::Scalar(255, 255, 255));
-  const cv::Size m0 = moving.levelSize(0);
-  const cv::Point in0(int(std::ceil(-src.x / ds)), int(std::ceil(-src.y / ds)));
-  const cv::Point in1(int(std::floor((m0.width - src.x) / ds)), int(std::floor((m0.height - src.y) / ds)));
-  cv::Mat inside = cv::Mat::zeros(patch.size(), CV_8U);
-  inside(cv::Rect(in0, in1) & cv::Rect(0, 0, patch.cols, patch.rows)).setTo(255);
-  cv::warpAffine(inside, w.covered, a23, outSize, cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0);
-  return w;
-}
-
-cv::Mat greyFloat(const cv::Mat& rgb) {
-  cv::Mat grey, f;
-  cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
-  grey.convertTo(f, CV_32F);
-  return f;
+  return true;
 }
 
 double stdDev(const cv::Mat& m) {
@@ -104,9 +77,9 @@ bool refineShift(const cv::Mat& a, const cv::Mat& b, const cv::Rect& r, cv::Poin
 
 // One tile as a JSON object: centre c (level-0), the refined shift (dx, dy; phase correlation's when ECC
 // does not converge, ecc is then -1), phase correlation's own shift and response, texture, coverage.
-void printTile(const char* sep, const cv::Vec3d& c, const cv::Mat& a, const cv::Mat& b, const cv::Mat& covered,
+void printTile(const char* sep, const cv::Point2d& c, const cv::Mat& a, const cv::Mat& b, bool covered,
                const cv::Rect& r, const cv::Mat& window) {
-  const double sa = stdDev(a(r)), sb = stdDev(b(r)), cover = cv::mean(covered(r))[0] / 255.0;
+  const double sa = stdDev(a(r)), sb = stdDev(b(r)), cover = covered ? 1.0 : 0.0;
   double response = 0.0, ecc = -1.0;
   cv::Point2d coarse(0, 0), shift(0, 0);
   if (sa > 0.5 && sb > 0.5) {
@@ -117,7 +90,7 @@ void printTile(const char* sep, const cv::Vec3d& c, const cv::Mat& a, const cv::
   std::printf(
       "%s\n {\"x\": %.2f, \"y\": %.2f, \"dx\": %.4f, \"dy\": %.4f, \"ecc\": %.4f, \"pc_dx\": %.4f, "
       "\"pc_dy\": %.4f, \"response\": %.4f, \"std_fixed\": %.2f, \"std_moving\": %.2f, \"covered\": %.3f}",
-      sep, c[0], c[1], shift.x, shift.y, ecc, coarse.x, coarse.y, response, sa, sb, cover);
+      sep, c.x, c.y, shift.x, shift.y, ecc, coarse.x, coarse.y, response, sa, sb, cover);
 }
 
 // SIFT matches (ratio test) between the two slides' thumbnails, in level-0 px (moving -> fixed).
@@ -172,9 +145,10 @@ int tileResidual(const std::string& fixed, const std::string& moving, const cv::
   // same context as inner ones.
   const int margin = tile / 4, m0 = int(std::ceil(margin * ds));
   const cv::Rect read0(box0.x - m0, box0.y - m0, box0.width + 2 * m0, box0.height + 2 * m0);
-  const cv::Mat fixedRgb = f->readRegionAt(ds, read0);
-  const WarpedTiles w = warpAt(*mv, cv::Matx33d(m), read0, ds, fixedRgb.size());
-  const cv::Mat a = greyFloat(fixedRgb), b = greyFloat(w.rgb);
+  // Both through the product's own warp (core/register/WarpedRegion.h), the fixed one by the identity.
+  const cv::Mat a = wsi::luminance(wsi::renderWarped(*f, wsi::identity(), ds, read0));
+  const cv::Mat b = wsi::luminance(wsi::renderWarped(*mv, toTransform(m), ds, read0));
+  const wsi::Transform gridTo0 = gridToLevel0(read0.tl(), ds), gridToMoving0 = toTransform(m).inverse() * gridTo0;
   const cv::Point inner(int(std::lround(m0 / ds)), int(std::lround(m0 / ds)));
   const cv::Size innerSize(int(std::lround(box0.width / ds)), int(std::lround(box0.height / ds)));
   cv::Mat window;
@@ -184,8 +158,9 @@ int tileResidual(const std::string& fixed, const std::string& moving, const cv::
   const char* sep = "";
   for (int y = inner.y; y + tile <= inner.y + innerSize.height; y += tile) {
     for (int x = inner.x; x + tile <= inner.x + innerSize.width; x += tile) {
-      const cv::Vec3d c = gridToLevel0(read0.tl(), ds) * cv::Vec3d(x + 0.5 * (tile - 1), y + 0.5 * (tile - 1), 1.0);
-      printTile(sep, c, a, b, w.covered, cv::Rect(x, y, tile, tile), window);
+      const cv::Rect r(x, y, tile, tile);
+      const cv::Point2d c = wsi::apply(gridTo0, cv::Point2d(x + 0.5 * (tile - 1), y + 0.5 * (tile - 1)));
+      printTile(sep, c, a, b, tileCovered(gridToMoving0, r, mv->levelSize(0)), r, window);
       sep = ",";
     }
   }
@@ -195,13 +170,12 @@ int tileResidual(const std::string& fixed, const std::string& moving, const cv::
 
 int checkerboard(const std::string& fixed, const std::string& moving, const cv::Mat& m, const cv::Rect& box, double ds,
                  const std::string& out) {
-  const wsi::SlidePtr f = wsi::openSlide(fixed);
-  cv::Mat board = f->readRegionAt(ds, box);
-  const WarpedTiles w = warpAt(*wsi::openSlide(moving), cv::Matx33d(m), box, ds, board.size());
+  cv::Mat board = wsi::renderWarped(*wsi::openSlide(fixed), wsi::identity(), ds, box);
+  const cv::Mat w = wsi::renderWarped(*wsi::openSlide(moving), toTransform(m), ds, box);
   const int cell = std::max(16, std::min(board.cols, board.rows) / 8);
   for (int y = 0; y < board.rows; ++y)
     for (int x = 0; x < board.cols; ++x)
-      if (((x / cell) + (y / cell)) % 2) board.at<cv::Vec3b>(y, x) = w.rgb.at<cv::Vec3b>(y, x);
+      if (((x / cell) + (y / cell)) % 2) board.at<cv::Vec3b>(y, x) = w.at<cv::Vec3b>(y, x);
   cv::Mat bgr;
   cv::cvtColor(board, bgr, cv::COLOR_RGB2BGR);
   if (!cv::imwrite(out, bgr)) throw std::runtime_error("cannot write " + out);

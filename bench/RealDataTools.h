@@ -14,8 +14,9 @@ namespace bench {
 // downsample `ds`, split into `tile`-px tiles (at ds). Per tile, on stdout as JSON: its centre in fixed
 // level-0 px; the shift (px at ds; the content of the fixed tile at p is found at p + (dx, dy) in the
 // warped moving tile) by phase correlation, refined to sub-pixel by ECC, with the phase-correlation peak
-// response and the ECC correlation; the grey standard deviation of both tiles; the fraction of the tile
-// the moving slide covers. The gates and the median are bench/realdata_residual.py's.
+// response and the ECC correlation; the grey standard deviation of both tiles; whether the moving slide
+// covers the whole tile ("covered" 1 or 0). Both images go through core's renderWarped. The gates and
+// the median are bench/realdata_residual.py's.
 int tileResidual(const std::string& fixed, const std::string& moving, const cv::Mat& m, const cv::Rect& box, double ds,
                  int tile);
 
