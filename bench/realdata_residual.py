@@ -4,7 +4,7 @@ The moving image is warped by the result into the fixed image's box; both are re
 (the level measured) and split into square tiles. `wsi-bench-tool tile-residual` measures each tile's
 remaining shift by phase correlation (OpenCV phaseCorrelate, Hanning window), refined to sub-pixel by
 ECC (findTransformECC, translation; phase correlation alone is biased towards whole pixels). A tile
-counts when both tiles have texture (grey std >= MIN_STD), the moving slide covers it (>= MIN_COVER),
+counts when both tiles have texture (grey std >= MIN_STD), the moving slide covers all of it,
 the correlation peak is clear (response >= MIN_RESPONSE), ECC converged with correlation >= MIN_ECC and
 stayed within MAX_REFINE px of the phase-correlation peak. The error is the median of |shift| over the
 counted tiles, in px of the level measured. A tile only sees shifts up to about a quarter of its side, so
@@ -12,7 +12,8 @@ a gross misalignment shows as few counted tiles ("counted / textured"), not as a
 two together.
 
 validate() checks the measure on an image against itself under known maps (translations and a
-rotation): the per-tile shift must match the map's displacement at the tile centre.
+rotation): the per-tile shift must match the map's displacement at the tile centre, and unrelated tiles
+must not pass the gates.
 """
 import hashlib
 import json
@@ -24,7 +25,7 @@ import subprocess
 import elastix_baseline as elx
 
 MIN_STD = 6.0        # grey levels, both tiles
-MIN_COVER = 0.95     # fraction of the tile inside the moving slide
+MIN_COVER = 1.0      # the moving slide covers the whole tile (tile-residual prints 1 or 0)
 MIN_RESPONSE = 0.15  # phaseCorrelate peak response; unrelated tiles stay below (validate() measures it)
 MIN_ECC = 0.5        # ECC correlation coefficient after refinement
 MAX_REFINE = 2.0     # px at the level measured between the refined shift and the phase-correlation peak
@@ -126,6 +127,9 @@ def validate(tool, image, box, ds, tile, log=print):
     report["null"] = {"textured": len(null), "passing_gate": sum(1 for r in resp if r >= MIN_RESPONSE),
                       "response_p95": resp[int(0.95 * (len(resp) - 1))] if resp else None}
     report["null"]["counted"] = sum(1 for t in null if counted(t))
+    if report["null"]["counted"] > 0.05 * max(1, len(null)):
+        raise SystemExit("realdata: more than 5 %% of unrelated tiles pass the residual's gates (%d of %d)"
+                         % (report["null"]["counted"], len(null)))
     log("  residual check unrelated tiles: %d of %d pass the response gate %.2f (95th percentile response %.3f), "
         "%d pass all gates" % (report["null"]["passing_gate"], len(null), MIN_RESPONSE,
                                report["null"]["response_p95"] or 0, report["null"]["counted"]))
