@@ -17,6 +17,7 @@ LevelResult levelFromJson(const Json& j, const std::string& subject, const std::
   l.costBefore = j.at("cost_before").get<double>();
   l.costAfter = j.at("cost_after").get<double>();
   l.agreement = j.at("agreement").get<double>();
+  l.sharpness = j.value("sharpness", 0.0);
   l.status = stageStatusFromString(j.at("status").get<std::string>(), subject, field + ".status");
   l.message = j.at("message").get<std::string>();
   l.issue = levelIssueFromString(j.value("issue", std::string("none")));  // absent in older files

@@ -1,6 +1,7 @@
 #include "core/register/RegionalParams.h"
 
 #include "core/common/Validate.h"
+#include "core/stain/StainSeparation.h"
 
 namespace wsi {
 
@@ -18,7 +19,9 @@ std::vector<std::string> RegionalParams::validate() const {
   check::range(out, "ratioTest", ratioTest, 0.1, 1.0);
   check::range(out, "maxMatches", maxMatches, 3, 20);
   check::oneOf(out, "fit", fit, {"rigid", "similarity"});
-  check::oneOf(out, "cost", cost, {"tissue-zssd", "ssd"});
+  check::oneOf(out, "channel", channel, stainChannelNames());
+  check::oneOf(out, "cost", cost, {"mi", "ngf", "tissue-zssd", "ssd"});
+  check::range(out, "tissueMinOd", tissueMinOd, 0.0, 2.0);
   check::range(out, "costMaxSide", costMaxSide, 32, 8192);
   check::range(out, "tissueThreshold", tissueThreshold, 1.0, 255.0);
   check::range(out, "distancePenalty", distancePenalty, 0.0, 10.0);

@@ -35,11 +35,17 @@ struct RegionalParams {
   double ratioTest = 0.8;         // Lowe's ratio on the extended descriptors
   int maxMatches = 8;             // best matches kept; C(8,3) = 56 rigid proposals
   std::string fit = "rigid";      // "rigid" (Kabsch, the design's choice) or "similarity" (published code)
-  // Proposal selection: mean squared difference of z-scored luminance over pixels that are tissue in
-  // both ROIs ("tissue-zssd"), or the paper's plain SSD over the whole ROI ("ssd").
-  std::string cost = "tissue-zssd";
+  // The image the features and the cost see: "hematoxylin" (colour deconvolution: what every H&E
+  // and IHC section shares), "optical-density" or "luminance" (the paper's).
+  std::string channel = "hematoxylin";
+  // Proposal selection over the pixels that are tissue in both ROIs: "mi" (mutual information: no
+  // relation between the two stains' intensities needed), "ngf" (normalised gradient fields),
+  // "tissue-zssd" (mean squared difference of the z-scored images, i.e. 2(1 − Pearson r)), or the
+  // paper's plain SSD over the whole ROI ("ssd").
+  std::string cost = "mi";
   int costMaxSide = 384;            // proposals are scored on the ROI resampled to at most this side
-  double tissueThreshold = 215.0;   // luminance below this is tissue (white lumen/background above)
+  double tissueThreshold = 215.0;   // tissue-zssd, ssd: grey below this is tissue (white lumen/background above)
+  double tissueMinOd = 0.05;        // mi, ngf: mean optical density above this is tissue
   double distancePenalty = 0.002;   // cost added per px (at the level) that a proposal moves the ROI centre
   double maxJumpFraction = 0.25;    // a level estimate moving the ROI centre more than this × ROI size is rejected
   double maxPairShiftFraction = 0.5;  // the whole pair's result may move the ROI centre at most this × ROI side
@@ -57,7 +63,7 @@ struct RegionalParams {
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegionalParams, levels, coarseLevelScale, siftOctaveLayers, siftContrastThreshold,
                                                 siftEdgeThreshold, siftSigma, maxKeypoints, siftUpsample, maxRoiSide, spatialWeight, ratioTest,
-                                                maxMatches, fit, cost, costMaxSide, tissueThreshold, distancePenalty,
+                                                maxMatches, fit, channel, cost, costMaxSide, tissueThreshold, tissueMinOd, distancePenalty,
                                                 maxJumpFraction, maxPairShiftFraction, minMatches, refineInliers, inlierTolerancePx,
                                                 reuseFixedImages, reuseMaxShiftFraction)
 

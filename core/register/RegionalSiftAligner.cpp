@@ -78,24 +78,37 @@ const LevelImage* reusable(const LevelImages* images, int r, const cv::Rect2d& r
   return nullptr;
 }
 
+// One level to run: which, at what pixel size, over which part of the reference frame.
+struct LevelSpec {
+  int r = 0;
+  double ds = 1;
+  cv::Rect2d roi;
+};
+
 // Level r of one pair. The match is made in the frame of the fixed image (its final frame, or the
-// frame a reused image was rendered in; `toFinal` maps that frame into the final one).
-LevelResult runLevel(const SlideSource& fixed, const Transform& fixedToRef, const SlideSource& moving,
-                     Transform& movingToRef, int r, double ds, const cv::Rect2d& roi, const RegionalParams& params,
-                     Progress& progress, const LevelImages* fixedImages, LevelImages* movingImages) {
+// frame a reused image was rendered in; `toFinal` maps that frame into the final one). Updates
+// `result.movingToRef` and appends the moving slice's image to `result.movingImages`.
+LevelResult runLevel(const RegionalInput& in, const LevelSpec& spec, const RegionalParams& params, Progress& progress,
+                     RegionalResult& result) {
+  const int r = spec.r;
+  const double ds = spec.ds;
+  const cv::Rect2d& roi = spec.roi;
+  const Transform& fixedToRef = in.fixed.toRef;
   auto t0 = std::chrono::steady_clock::now();
-  const LevelImage* cached = reusable(fixedImages, r, roi, fixedToRef, params);
+  const LevelImage* cached = reusable(in.fixed.images, r, roi, fixedToRef, params);
   const Transform toFinal = cached ? Transform(fixedToRef * cached->toRef.inverse()) : Transform::Identity();
-  const Transform movingRender = toFinal.inverse() * movingToRef;
+  const Transform movingRender = toFinal.inverse() * result.movingToRef;
   cv::Mat fixedRgb;
-  if (!cached) fixedRgb = renderWarped(fixed, fixedToRef, ds, roi);
-  const cv::Mat movingRgb = renderWarped(moving, movingRender, ds, roi);
+  if (!cached) fixedRgb = renderWarped(*in.fixed.slide, fixedToRef, ds, roi);
+  const cv::Mat movingRgb = renderWarped(*in.moving.slide, movingRender, ds, roi);
   const double renderSeconds = since(t0);
   t0 = std::chrono::steady_clock::now();
   RoiImage fresh, movingImage;
   cv::parallel_for_(cv::Range(cached ? 1 : 0, 2), [&](const cv::Range& range) {
-    for (int i = range.start; i < range.end; ++i)
-      (i == 0 ? fresh : movingImage) = describeRoi(i == 0 ? fixedRgb : movingRgb, params);
+    for (int i = range.start; i < range.end; ++i) {
+      if (i == 0) fresh = describeRoi(fixedRgb, params, in.fixed.stain);
+      else movingImage = describeRoi(movingRgb, params, in.moving.stain);
+    }
   });
   const double describeSeconds = since(t0);
   progress.check();
@@ -107,21 +120,20 @@ LevelResult runLevel(const SlideSource& fixed, const Transform& fixedToRef, cons
   level.describeSeconds = describeSeconds;
   level.selectSeconds = since(t0);
   // F* = F0 · F1 · … · Fk: each finer level's estimate is applied after the coarser ones.
-  movingToRef = toFinal * compose(roiLocalToLevel0(level.estimate, roi, ds), movingRender);
-  if (movingImages) movingImages->push_back({r, roi, movingRender, std::move(movingImage)});
+  result.movingToRef = toFinal * compose(roiLocalToLevel0(level.estimate, roi, ds), movingRender);
+  result.movingImages.push_back({r, roi, movingRender, std::move(movingImage)});
   return level;
 }
 
 }  // namespace
 
-RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedToRef, const SlideSource& moving,
-                              const Transform& movingToRef, const cv::Rect& roi0, cv::Size refSize0,
-                              const RegionalParams& params, Progress& progress, const LevelImages* fixedImages,
-                              LevelImages* movingImages) {
+RegionalResult registerRegion(const RegionalInput& in, const RegionalParams& params, Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
+  const cv::Rect& roi0 = in.roi0;
+  const cv::Size refSize0 = in.refSize0;
+  const Transform& movingToRef = in.moving.toRef;
   RegionalResult result;
   result.movingToRef = movingToRef;
-  if (movingImages) movingImages->clear();
   double confidence = 1.0;
   // A box larger than maxRoiSide runs the paper's levels from a coarser base level b, then refines
   // at level 0 on the central maxRoiSide px (which may lie inside a huge lumen: that refinement is
@@ -147,8 +159,7 @@ RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedTo
       level.message = "ROI outside the reference image or too small";
       level.issue = LevelIssue::RoiTooSmall;
     } else {
-      level = runLevel(fixed, fixedToRef, moving, result.movingToRef, r, ds, roi, params, progress, fixedImages,
-                       movingImages);
+      level = runLevel(in, {r, ds, roi}, params, progress, result);
     }
     if (refinement && level.status != StageStatus::Ok) {
       level.status = StageStatus::Skipped;  // the estimate of the coarser levels stands

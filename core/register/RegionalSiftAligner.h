@@ -13,6 +13,7 @@
 #include "core/io/SlideSource.h"
 #include "core/register/RegionalParams.h"
 #include "core/register/RoiFeatures.h"
+#include "core/stain/StainSeparation.h"
 
 namespace wsi {
 
@@ -30,6 +31,7 @@ struct LevelResult {
   double costBefore = 0;     // cost of the incoming estimate (identity at this level)
   double costAfter = 0;      // cost of the chosen one (<= costBefore)
   double agreement = 0;      // fraction of proposals that agree with the chosen one within 2 px
+  double sharpness = 0;      // RoiCost::sharpness at the level's estimate
   Transform estimate = Transform::Identity();  // F_r in level-r ROI-local px (moving -> fixed)
   StageStatus status = StageStatus::Ok;
   std::string message;
@@ -64,6 +66,7 @@ struct RegionalResult {
   StageStatus status = StageStatus::Ok;            // Fallback if any level fell back
   double confidence = 0;
   double seconds = 0;
+  LevelImages movingImages;                        // the moving slice's level images (reused by the next pair)
 };
 
 // ROI^r for level r: centre of `roi0` and the same pixel size at level r (so 2^r × the level-0
@@ -72,13 +75,22 @@ cv::Rect2d roiAtLevel(const cv::Rect& roi0, int r, cv::Size bounds0);
 // The finest level used for `roi0`: the smallest b with max(side) / 2^b <= maxSide.
 int roiBaseLevel(const cv::Rect& roi0, int maxSide);
 
-// All levels for one pair. `fixedToRef` places the fixed slice (already registered) in the
-// reference frame; `movingToRef` is the incoming estimate for the moving slice (whole-tissue).
-// `fixedImages`: the fixed slice's images from the previous pair (may be null or empty);
-// `movingImages`: receives the moving slice's images for the next pair (may be null).
-RegionalResult registerRegion(const SlideSource& fixed, const Transform& fixedToRef, const SlideSource& moving,
-                              const Transform& movingToRef, const cv::Rect& roi0, cv::Size refSize0,
-                              const RegionalParams& params, Progress& progress,
-                              const LevelImages* fixedImages = nullptr, LevelImages* movingImages = nullptr);
+// One slice of a pair as the regional stage sees it.
+struct RegionalSlice {
+  const SlideSource* slide = nullptr;
+  Transform toRef = Transform::Identity();  // fixed: its placement; moving: the incoming estimate
+  StainBasis stain;                         // the slide's stain vectors (RoiImage's channel)
+  const LevelImages* images = nullptr;      // fixed: its level images from the previous pair (may be null)
+};
+
+struct RegionalInput {
+  RegionalSlice fixed, moving;
+  cv::Rect roi0;     // level-0 px of the reference slice
+  cv::Size refSize0; // the reference slice's level-0 size
+};
+
+// All levels for one pair: the moving slice registered onto the (already registered) fixed one
+// around the ROI. The result carries the moving slice's level images for the next pair.
+RegionalResult registerRegion(const RegionalInput& input, const RegionalParams& params, Progress& progress);
 
 }  // namespace wsi

@@ -12,6 +12,7 @@ Json levelToJson(const LevelResult& l) {
   return {{"level", l.level},       {"keypoints_fixed", l.keypointsFixed}, {"keypoints_moving", l.keypointsMoving},
           {"matches", l.matches},   {"proposals", l.proposals},            {"chosen", l.chosen},
           {"cost_before", l.costBefore}, {"cost_after", l.costAfter},      {"agreement", l.agreement},
+          {"sharpness", l.sharpness},
           {"status", toString(l.status)}, {"message", l.message}, {"issue", toString(l.issue)},
           {"fixed_reused", l.fixedReused},  {"render_seconds", l.renderSeconds},
           {"describe_seconds", l.describeSeconds}, {"select_seconds", l.selectSeconds}};

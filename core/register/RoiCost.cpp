@@ -10,16 +10,38 @@ namespace wsi {
 
 RoiCost::RoiCost(const cv::Mat& fixedGrey8, const cv::Mat& movingGrey8, const RegionalParams& params)
     : m_params(params) {
+  init(fixedGrey8, movingGrey8, fixedGrey8 < params.tissueThreshold, movingGrey8 < params.tissueThreshold);
+}
+
+RoiCost::RoiCost(const RoiImage& fixed, const RoiImage& moving, const RegionalParams& params) : m_params(params) {
+  init(fixed.grey, moving.grey, fixed.tissue, moving.tissue);
+}
+
+void RoiCost::init(const cv::Mat& fixedGrey8, const cv::Mat& movingGrey8, const cv::Mat& fixedTissue,
+                   const cv::Mat& movingTissue) {
+  const RegionalParams& params = m_params;
   m_roiSize = fixedGrey8.size();
+  const bool metric = params.cost == "mi" || params.cost == "ngf";
   m_scale = std::min(1.0, double(params.costMaxSide) / std::max(m_roiSize.width, m_roiSize.height));
-  cv::Mat f = fixedGrey8, m = movingGrey8;
+  cv::Mat f = fixedGrey8, m = movingGrey8, ft = fixedTissue, mt = movingTissue;
   if (m_scale < 1.0) {
     cv::resize(fixedGrey8, f, cv::Size(), m_scale, m_scale, cv::INTER_AREA);
     cv::resize(movingGrey8, m, f.size(), 0, 0, cv::INTER_AREA);
+    if (metric) {
+      cv::resize(fixedTissue, ft, f.size(), 0, 0, cv::INTER_AREA);
+      cv::resize(movingTissue, mt, f.size(), 0, 0, cv::INTER_AREA);
+      ft = ft > 127, mt = mt > 127;
+    }
   }
   m_fixed = f;
   m_moving = m;
-  m_fixedTissue = m_fixed < params.tissueThreshold;
+  m_fixedTissue = metric ? ft : m_fixed < params.tissueThreshold;
+  if (metric) {
+    cv::Mat a, b;
+    f.convertTo(a, CV_32F, -1.0, 255.0);  // stain amount-like: glass 0
+    m.convertTo(b, CV_32F, -1.0, 255.0);
+    m_metric = makePoseMetric(params.cost, a, ft, b, mt, 1.0, 0.3);
+  }
 }
 
 double RoiCost::centreShift(const Transform& t) const {
@@ -37,6 +59,7 @@ double RoiCost::evaluate(const Transform& t) const {
 
 // The cost without the distance penalty, `t` in px of the resampled cost images.
 double RoiCost::evaluateScaled(const Transform& t) const {
+  if (m_metric) return -m_metric->score(t);
   cv::Mat warped;
   // Outside the moving ROI is white, so it never counts as tissue.
   cv::warpAffine(m_moving, warped, toCvAffine(t), m_fixed.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
@@ -65,6 +88,23 @@ double RoiCost::evaluateScaled(const Transform& t) const {
   const double va = std::max(0.0, saa / n - ma * ma), vb = std::max(0.0, sbb / n - mb * mb), cov = sab / n - ma * mb;
   const double da = std::max(std::sqrt(va), 1e-3), db = std::max(std::sqrt(vb), 1e-3);
   return std::max(0.0, va / (da * da) + vb / (db * db) - 2 * cov / (da * db));
+}
+
+double RoiCost::sharpness(const Transform& t) const {
+  Transform s = Transform::Identity();
+  s(0, 0) = s(1, 1) = m_scale;
+  s(0, 2) = s(1, 2) = 0.5 * m_scale - 0.5;
+  const double side = std::max(m_roiSize.width, m_roiSize.height), d = std::max(1.0, 0.015 * side);
+  const cv::Point2d c(m_roiSize.width / 2.0, m_roiSize.height / 2.0);
+  const double turn = d / (0.5 * side);
+  const Transform nudges[] = {rigid(0, d, 0), rigid(0, -d, 0), rigid(0, 0, d), rigid(0, 0, -d),
+                              rigidAbout(turn, c.x, c.y, 0, 0), rigidAbout(-turn, c.x, c.y, 0, 0)};
+  const double at = evaluateScaled(s * t * s.inverse());
+  double around = 0;
+  for (const Transform& n : nudges) around += evaluateScaled(s * n * t * s.inverse());
+  around /= std::size(nudges);
+  if (!std::isfinite(at) || !std::isfinite(around)) return 0;
+  return (around - at) / std::max(std::abs(around), 1e-9);
 }
 
 // Proposals that move every ROI corner by less than this many px relative to an earlier one share

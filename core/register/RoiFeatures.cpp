@@ -5,9 +5,16 @@
 
 namespace wsi {
 
-RoiImage describeRoi(const cv::Mat& rgb, const RegionalParams& p) {
+cv::Mat roiTissue(const cv::Mat& rgb, double minOd) {
+  cv::Mat od = meanOpticalDensity(rgb);
+  cv::GaussianBlur(od, od, cv::Size(), 1.5);
+  return od > minOd;
+}
+
+RoiImage describeRoi(const cv::Mat& rgb, const RegionalParams& p, const StainBasis& basis) {
   RoiImage f;
-  cv::cvtColor(rgb, f.grey, cv::COLOR_RGB2GRAY);
+  f.grey = stainImage(rgb, stainChannelFromString(p.channel), basis);
+  f.tissue = roiTissue(rgb, p.tissueMinOd);
   auto sift = cv::SIFT::create(p.maxKeypoints, p.siftOctaveLayers, p.siftContrastThreshold, p.siftEdgeThreshold,
                                p.siftSigma);
   cv::Mat desc;

@@ -1,22 +1,28 @@
 #pragma once
-// The image of one ROI at one level as the regional stage uses it: its grey values (for the cost)
-// and its SIFT keypoints with descriptors extended by the spatial coordinates.
+// The image of one ROI at one level as the regional stage uses it: its stain image (for the
+// features and the cost), where the tissue is, and its SIFT keypoints with descriptors extended by
+// the spatial coordinates.
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "core/register/RegionalParams.h"
+#include "core/stain/StainSeparation.h"
 
 namespace wsi {
 
 struct RoiImage {
-  cv::Mat grey;                        // CV_8UC1
+  cv::Mat grey;                        // CV_8UC1: the stain image (RegionalParams::channel), glass white
+  cv::Mat tissue;                      // CV_8UC1 0/255: tissue by optical density
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;                 // CV_32F, 128 + 2 columns (spatial coordinates appended)
 };
 
-// Grey conversion of an RGB ROI image and its SIFT features (params: layers, thresholds, upsample,
-// maxKeypoints, spatialWeight).
-RoiImage describeRoi(const cv::Mat& rgb, const RegionalParams& params);
+// The stain image of an RGB ROI (`basis`: the slide's stain vectors) and its SIFT features
+// (params: channel, layers, thresholds, upsample, maxKeypoints, spatialWeight).
+RoiImage describeRoi(const cv::Mat& rgb, const RegionalParams& params, const StainBasis& basis = {});
+
+// Tissue in an RGB image by its mean optical density (above `minOd`), CV_8U 0/255.
+cv::Mat roiTissue(const cv::Mat& rgb, double minOd);
 
 }  // namespace wsi

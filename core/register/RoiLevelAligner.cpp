@@ -84,19 +84,19 @@ LevelResult alignRoiLevel(const cv::Mat& fixedRgb, const cv::Mat& movingRgb, con
 
 LevelResult alignRoiLevel(const RoiImage& ff, const RoiImage& fm, const RegionalParams& params, Progress& progress) {
   LevelResult r;
-  const cv::Mat &fixedGrey = ff.grey, &movingGrey = fm.grey;
   r.keypointsFixed = int(ff.keypoints.size());
   r.keypointsMoving = int(fm.keypoints.size());
   const std::vector<Match> all = bestMatches(ff, fm, params, params.refineInliers ? 500 : params.maxMatches);
   const std::vector<Match> matches(all.begin(), all.begin() + std::min<size_t>(all.size(), params.maxMatches));
   r.matches = int(matches.size());
 
-  const RoiCost cost(fixedGrey, movingGrey, params);
+  const RoiCost cost(ff, fm, params);
   r.costBefore = r.costAfter = cost.evaluate(Transform::Identity());
   if (r.matches < params.minMatches) {
     r.status = StageStatus::Fallback;
     r.message = "too few matches (" + std::to_string(r.matches) + ")";
     r.issue = LevelIssue::FewMatches;
+    r.sharpness = cost.sharpness(Transform::Identity());
     return r;
   }
   const std::vector<Transform> proposals = proposalsFrom(matches, params);
@@ -115,6 +115,7 @@ LevelResult alignRoiLevel(const RoiImage& ff, const RoiImage& fm, const Regional
       }
     }
   }
+  r.sharpness = cost.sharpness(r.estimate);
   if (sel.rejectedJump) {
     r.status = StageStatus::Fallback;
     r.message = "best proposal jumped too far; incoming estimate kept";

@@ -140,10 +140,14 @@ class Chain {
     const Transform incoming = compose(m_out.finalToRef[r][f], w);
     Transform regional = incoming;
     if (m_params.regionalEnabled) {
-      pair.regional[r] = registerRegion(*fixed.slide, m_out.finalToRef[r][f], *moving.slide, incoming, box,
-                                        m_out.sizes0[m_out.reference], m_params.regional, m_progress,
-                                        r < fixed.roiImages.size() ? &fixed.roiImages[r] : nullptr,
-                                        &moving.roiImages[r]);
+      RegionalInput in;
+      in.fixed = {fixed.slide.get(), m_out.finalToRef[r][f], fixed.prepared.stain,
+                  r < fixed.roiImages.size() ? &fixed.roiImages[r] : nullptr};
+      in.moving = {moving.slide.get(), incoming, moving.prepared.stain, nullptr};
+      in.roi0 = box;
+      in.refSize0 = m_out.sizes0[m_out.reference];
+      pair.regional[r] = registerRegion(in, m_params.regional, m_progress);
+      moving.roiImages[r] = std::move(pair.regional[r].movingImages);
       regional = pair.regional[r].movingToRef;
     }
     m_out.regionalToRef[r][m] = regional;

@@ -122,8 +122,8 @@ WholeTissueResult selectByScore(const PreparedSlice& fixed, const PreparedSlice&
   ScoredPose pose = coarse[best];
   for (int l = coarsest - 1; l >= 0; --l) pose = scorer.refine(l, pose.movingToFixed, PoseModel::Rigid, progress);
   WholeTissueResult r;
-  if (params.model == "affine") {
-    pose = scorer.refine(0, pose.movingToFixed, PoseModel::Affine, progress);
+  if (params.model == "affine") {  // from the rigid result, coarse to fine again
+    for (int l = coarsest; l >= 0; --l) pose = scorer.refine(l, pose.movingToFixed, PoseModel::Affine, progress);
     r.model = "affine";
   }
   r.movingToFixed = pose.movingToFixed;
