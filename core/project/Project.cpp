@@ -68,8 +68,8 @@ void readHeader(const Reader& rd, const Json& j) {
   const std::string format = rd.string(rd.at(j, "format", ""), "format");
   if (format != "wsistack-project") rd.fail("format", "must be \"wsistack-project\", got \"" + format + "\"");
   const int version = rd.integer(rd.at(j, "format_version", ""), "format_version");
-  if (version != Project::kFormatVersion)
-    rd.fail("format_version", "unknown version " + std::to_string(version) + " (this program reads version " +
+  if (version < 1 || version > Project::kFormatVersion)
+    rd.fail("format_version", "unknown version " + std::to_string(version) + " (this program reads versions 1 to " +
                                   std::to_string(Project::kFormatVersion) + ")");
   static const char* known[] = {"format", "format_version", "slices", "reference", "rois", "params", "result"};
   for (auto it = j.begin(); it != j.end(); ++it)
@@ -157,13 +157,14 @@ Json diceToJson(const std::vector<std::vector<double>>& dice) {
   return out;
 }
 
-std::optional<ProjectResult> readResult(const Reader& rd, const Json& j) {
+std::optional<ProjectResult> readResult(const Reader& rd, const Json& j, const RegistrationParams& fallbackParams) {
   if (!j.contains("result") || j["result"].is_null()) return std::nullopt;
   const Json& r = j["result"];
   ProjectResult out;
   out.transforms = rd.at(r, "transforms", "result");
   for (auto it = r.begin(); it != r.end(); ++it)
-    if (it.key() != "transforms" && it.key() != "report" && it.key() != "dice") rd.fail("result." + it.key(), "unknown key");
+    if (it.key() != "transforms" && it.key() != "report" && it.key() != "dice" && it.key() != "lumen")
+      rd.fail("result." + it.key(), "unknown key");
   out.report = r.contains("report") ? r["report"] : Json();
   if (!out.report.is_null() && !out.report.is_object()) rd.fail("result.report", "must be an object");
   try {
@@ -174,6 +175,22 @@ std::optional<ProjectResult> readResult(const Reader& rd, const Json& j) {
     throw IoError(rd.subject(), "result." + e.reason());
   }
   out.dicePerRoi = readDice(rd, r, out.loaded.rois.size(), out.loaded.files.size());
+  if (r.contains("lumen")) {
+    try {
+      out.lumen = lumenFromJson(r["lumen"], out.loaded.files.size(), rd.subject());
+    } catch (const IoError& e) {
+      throw IoError(rd.subject(), "result." + e.reason());
+    }
+  }
+  out.params = fallbackParams;  // older files: the project's parameters
+  out.params.reference = out.loaded.reference;
+  if (out.transforms.contains("params")) {
+    try {
+      out.params = out.transforms["params"].get<RegistrationParams>();
+    } catch (const nlohmann::json::exception& e) {
+      rd.fail("result.transforms.params", std::string("bad value: ") + e.what());
+    }
+  }
   return out;
 }
 
@@ -200,9 +217,12 @@ std::vector<RoiSpec> Project::roiSpecs() const {
   return out;
 }
 
-void Project::setResult(const StackRegistration& reg, const std::vector<std::vector<double>>& dicePerRoi) {
+void Project::setResult(const StackRegistration& reg, const std::vector<std::vector<double>>& dicePerRoi,
+                        const std::optional<RegistrationParams>& ranWith) {
   ProjectResult r;
-  r.transforms = transformsToJson(reg, registrationParams());
+  r.params = ranWith ? *ranWith : registrationParams();
+  r.params.reference = reg.reference;
+  r.transforms = transformsToJson(reg, r.params);
   r.report = reportToJson(reg);
   r.loaded = transformsFromJson(r.transforms, "result");
   r.registration = std::make_shared<const StackRegistration>(reg);
@@ -246,6 +266,7 @@ Json projectToJson(const Project& p) {
   if (p.result) {
     j["result"] = {{"transforms", p.result->transforms}, {"report", p.result->report}};
     if (!p.result->dicePerRoi.empty()) j["result"]["dice"] = diceToJson(p.result->dicePerRoi);
+    if (!p.result->lumen.empty()) j["result"]["lumen"] = lumenToJson(p.result->lumen);
   }
   return j;
 }
@@ -258,7 +279,7 @@ Project projectFromJson(const Json& j, const std::string& subject, const std::st
   p.reference = rd.integer(rd.at(j, "reference", ""), "reference");
   p.rois = readRois(rd, j);
   p.params = readParams(rd, j);
-  p.result = readResult(rd, j);
+  p.result = readResult(rd, j, p.registrationParams());
   if (const auto problems = p.validate(); !problems.empty())
     rd.failProblem(problems.front());
   return p;

@@ -3,13 +3,14 @@
 // flags), the reference slice, the ROIs with their colours, the registration parameters and the
 // last registration result (the content of transforms.json and report.json, embedded).
 //
-//   { "format": "wsistack-project", "format_version": 1,
+//   { "format": "wsistack-project", "format_version": 2,   // version 1 (no "lumen") is read too
 //     "slices": [ {"file": "...", "excluded": false}, ... ],
 //     "reference": 0,                     // index into "slices" (all of them, excluded included)
 //     "rois": [ {"name": "v1", "box": [x, y, w, h], "colour": "#rrggbb"}, ... ],
 //     "params": { RegistrationParams },   // params.reference is derived from "reference" on load
 //     "result": { "transforms": {...}, "report": {...},     // optional
-//                 "dice": [[d01, d12, ...], ...] }         // [roi][k] = Dice(slice k, k+1); null = unknown
+//                 "dice": [[d01, d12, ...], ...],          // generator truth: [roi][k] = Dice(slice k, k+1); null = unknown
+//                 "lumen": [ ProjectLumen, ... ] }         // the result's lumen masks (ProjectLumen.h), optional
 //   }
 // Relative slice paths are resolved against the project file's folder on load.
 #include <memory>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "core/common/Json.h"
+#include "core/project/ProjectLumen.h"
 #include "core/register/RegistrationIo.h"
 #include "core/register/StackRegistrar.h"
 
@@ -39,11 +41,14 @@ struct ProjectResult {
   Json report;                // exactly what reportToJson wrote (may be null)
   LoadedTransforms loaded;    // `transforms` parsed back
   std::shared_ptr<const StackRegistration> registration;  // both parsed back (see ResultJson.h)
-  std::vector<std::vector<double>> dicePerRoi;  // [roi][k] = Dice(slice k, slice k+1); NaN unknown; may be empty
+  RegistrationParams params;  // what the result was computed with (transforms.params; reference = its index)
+  // The generator truth's Dice: [roi][k] = Dice(slice k, slice k+1); NaN unknown; may be empty.
+  std::vector<std::vector<double>> dicePerRoi;
+  std::vector<ProjectLumen> lumen;  // the result's lumen masks (segmented, imported, drawn; edited or not)
 };
 
 struct Project {
-  static constexpr int kFormatVersion = 1;
+  static constexpr int kFormatVersion = 2;  // 2 added result.lumen
 
   std::vector<ProjectSlice> slices;
   int reference = 0;  // index into `slices`; must not be excluded
@@ -56,8 +61,10 @@ struct Project {
   // What registerStack needs: params with `reference` mapped to the active index.
   RegistrationParams registrationParams() const;
   std::vector<RoiSpec> roiSpecs() const;
-  // Stores the result of a registration run (transforms.json + report.json content, Dice if known).
-  void setResult(const StackRegistration& reg, const std::vector<std::vector<double>>& dicePerRoi = {});
+  // Stores the result of a registration run (transforms.json + report.json content, Dice if known),
+  // with the parameters it ran with (default: registrationParams(), i.e. the project's).
+  void setResult(const StackRegistration& reg, const std::vector<std::vector<double>>& dicePerRoi = {},
+                 const std::optional<RegistrationParams>& ranWith = std::nullopt);
 
   // Human-readable problems ("rois[1].colour: must be \"#rrggbb\", got \"red\""); empty = valid.
   std::vector<std::string> validate() const;

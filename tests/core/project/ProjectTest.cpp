@@ -11,6 +11,9 @@
 
 #include "core/common/Error.h"
 #include "core/common/JsonShape.h"
+#include "core/project/ProjectLumen.h"
+
+#include <opencv2/imgproc.hpp>
 
 namespace wsi {
 namespace {
@@ -250,12 +253,106 @@ TEST(Project, WrongTypesNameTheField) {
 }
 
 TEST(Project, UnknownFormatVersionAndFormat) {
-  const std::string v = editedError([](Json& j) { j["format_version"] = 2; });
-  EXPECT_NE(v.find("format_version: unknown version 2"), std::string::npos) << v;
+  const std::string v = editedError([](Json& j) { j["format_version"] = 3; });
+  EXPECT_NE(v.find("format_version: unknown version 3"), std::string::npos) << v;
   const std::string f = editedError([](Json& j) { j["format"] = "wsistack-transforms"; });
   EXPECT_NE(f.find("format: must be \"wsistack-project\""), std::string::npos) << f;
   const std::string m = editedError([](Json& j) { j.erase("format_version"); });
   EXPECT_NE(m.find("format_version: missing"), std::string::npos) << m;
+}
+
+// The result's lumen masks: every pixel, the origin, the edited flag and the notes come back; the
+// Dice written for readers is that of the masks.
+TEST(Project, LumenMasksRoundTrip) {
+  Project p = sampleProject();
+  ProjectLumen l;
+  l.masks.roiName = "vessel 1";
+  l.masks.box0 = {100, 200, 300, 400};
+  l.masks.downsample = 2;
+  l.masks.mppX = l.masks.mppY = 0.25;
+  cv::RNG rng(7);
+  for (int k = 0; k < 3; ++k) {
+    if (k == 1) {
+      l.masks.sections.emplace_back();  // no mask for this section
+      continue;
+    }
+    cv::Mat m(l.masks.maskSize(), CV_8UC1, cv::Scalar(0));
+    cv::circle(m, {75 + 3 * k, 100}, 40, cv::Scalar(255), cv::FILLED);
+    for (int n = 0; n < 200; ++n) m.at<uchar>(rng.uniform(0, m.rows), rng.uniform(0, m.cols)) = 255;
+    l.masks.sections.push_back(m);
+  }
+  l.origin = "imported";
+  l.edited = true;
+  l.notes = {"matched a.png", "no file b.png", "matched d.png"};
+  p.result->lumen = {l};
+  const std::string path = tmpDir() + "/lumen.wsiproj";
+  saveProject(path, p);
+  const Json onDisk = readJsonFile(path);
+  EXPECT_EQ(onDisk["format_version"], 2);
+  ASSERT_TRUE(onDisk["result"]["lumen"][0]["sections"][1].is_null());
+  EXPECT_TRUE(onDisk["result"]["lumen"][0]["dice"][0].is_null());  // section 2 has no mask
+  const Project q = loadProject(path);
+  ASSERT_EQ(q.result->lumen.size(), 1u);
+  const ProjectLumen& b = q.result->lumen[0];
+  EXPECT_EQ(b.masks.roiName, "vessel 1");
+  EXPECT_EQ(b.masks.box0, l.masks.box0);
+  EXPECT_DOUBLE_EQ(b.masks.downsample, 2);
+  EXPECT_DOUBLE_EQ(b.masks.mppY, 0.25);
+  EXPECT_EQ(b.origin, "imported");
+  EXPECT_TRUE(b.edited);
+  EXPECT_EQ(b.notes, l.notes);
+  ASSERT_EQ(b.masks.sections.size(), 3u);
+  EXPECT_TRUE(b.masks.sections[1].empty());
+  for (int k : {0, 2}) EXPECT_EQ(cv::norm(b.masks.sections[size_t(k)], l.masks.sections[size_t(k)], cv::NORM_L1), 0.0);
+  EXPECT_EQ(projectToJson(q), projectToJson(p));
+  // Damaged entries name their field.
+  const std::vector<std::pair<std::function<void(Json&)>, std::string>> cases = {
+      {[](Json& j) { j["result"]["lumen"][0]["sections"].erase(0); }, "result.lumen[0].sections: must hold one entry"},
+      {[](Json& j) { j["result"]["lumen"][0]["sections"][0] = "not base64!"; }, "result.lumen[0].sections[0]: must be base64"},
+      {[](Json& j) { j["result"]["lumen"][0]["sections"][0] = toBase64({1, 2, 3}); }, "sections[0]: not a readable PNG"},
+      {[](Json& j) { j["result"]["lumen"][0]["downsample"] = 0; }, "result.lumen[0].downsample: must be a number > 0"},
+      {[](Json& j) { j["result"]["lumen"][0]["origin"] = "guessed"; }, "result.lumen[0].origin"},
+      {[](Json& j) { j["result"]["lumen"][0]["box"] = {1, 2, 3, 4}; }, "the ROI frame 2x2"},
+  };
+  for (const auto& [edit, field] : cases) {
+    Json j = projectToJson(p);
+    edit(j);
+    const std::string msg = loadError(j.dump());
+    EXPECT_NE(msg.find(field), std::string::npos) << "expected \"" << field << "\" in: " << msg;
+  }
+}
+
+TEST(Project, Base64MatchesRfc4648) {
+  const auto enc = [](const std::string& s) { return toBase64(std::vector<unsigned char>(s.begin(), s.end())); };
+  EXPECT_EQ(enc(""), "");
+  EXPECT_EQ(enc("f"), "Zg==");
+  EXPECT_EQ(enc("fo"), "Zm8=");
+  EXPECT_EQ(enc("foo"), "Zm9v");
+  EXPECT_EQ(enc("foobar"), "Zm9vYmFy");
+  std::vector<unsigned char> all(256), back;
+  for (int i = 0; i < 256; ++i) all[size_t(i)] = static_cast<unsigned char>(i);
+  ASSERT_TRUE(fromBase64(toBase64(all), back));
+  EXPECT_EQ(back, all);
+  for (const char* bad : {"Zg=", "Z===", "Zg=a", "Z*==", "Zm=9"}) EXPECT_FALSE(fromBase64(bad, back)) << bad;
+}
+
+// A version 1 file (before lumen masks) still opens; the result's parameters default to the project's.
+TEST(Project, ReadsVersionOneAndTheResultsParameters) {
+  Project p = sampleProject();
+  RegistrationParams ran = p.registrationParams();
+  ran.regional.levels = 2;  // the result was computed before the levels were changed
+  p.setResult(*p.result->registration, p.result->dicePerRoi, ran);
+  Json j = projectToJson(p);
+  const std::string path = tmpDir() + "/params.wsiproj";
+  writeText(path, j.dump());
+  EXPECT_EQ(loadProject(path).result->params.regional.levels, 2);
+  EXPECT_EQ(loadProject(path).params.regional.levels, 3);
+  j["format_version"] = 1;
+  j["result"]["transforms"].erase("params");
+  writeText(path, j.dump());
+  const Project old = loadProject(path);
+  EXPECT_EQ(old.result->params.regional.levels, 3);
+  EXPECT_EQ(old.result->params.reference, 1);
 }
 
 TEST(JsonShape, ReportsTypeMismatchesAndUnknownKeys) {
