@@ -58,8 +58,10 @@ void addExportCommand(CLI::App& app) {
   ExportParams& p = o->params;
   cmd->add_option("--registration", o->registration, "Folder written by 'register --out' (transforms.json)")
       ->required();
-  cmd->add_option("--what", p.kind, "roi-stack | whole-stack | transforms | elastix | masks | dice")
-      ->check(CLI::IsMember({"roi-stack", "whole-stack", "transforms", "elastix", "masks", "dice"}))
+  cmd->add_option("--what", p.kind,
+                  "roi-stack | whole-stack | transforms | elastix | masks | dice | geojson (QuPath: per slide, the "
+                  "ROI boxes and lumen outlines on the original slide)")
+      ->check(CLI::IsMember({"roi-stack", "whole-stack", "transforms", "elastix", "masks", "dice", "geojson"}))
       ->required();
   cmd->add_option("--format", p.format, "Stacks: tiff (ImageJ/Fiji) | ome-tiff")->check(CLI::IsMember({"tiff", "ome-tiff"}));
   cmd->add_option("--downsample", p.downsample, "Level-0 px per output px (1 = level 0)");
@@ -69,7 +71,7 @@ void addExportCommand(CLI::App& app) {
   cmd->add_option("--elastix-unit", p.elastixUnit, "Physical unit of the elastix files: px | um | mm")
       ->check(CLI::IsMember({"px", "um", "mm"}));
   cmd->add_option("--masks", o->masks,
-                  "For masks/dice: a folder from 'wsistack-cli lumen' or a generated stack (repeatable)");
+                  "For masks/dice/geojson: a folder from 'wsistack-cli lumen' or a generated stack (repeatable)");
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->add_flag("--force", p.force, "Write into a non-empty output folder");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");

@@ -43,6 +43,12 @@ void dispatch(Context& c, ExportKind kind) {
       for (const RegisteredMasks* m : selectMasks(c.input, roi)) writeMaskStack(c, *m);
       return;
     case ExportKind::Dice: return writeDiceCsv(c, selectMasks(c.input, roi));
+    case ExportKind::GeoJson: {
+      std::vector<const RegisteredMasks*> masks;  // optional: without masks, the ROI boxes only
+      for (const auto& m : c.input.masks)
+        if (roi.empty() || m.roiName == roi) masks.push_back(&m);
+      return writeGeoJsonFiles(c, selectRois(c.input, roi), masks);
+    }
   }
 }
 

@@ -9,12 +9,13 @@
 namespace wsi {
 namespace {
 
-constexpr std::array<std::pair<ExportKind, const char*>, 6> kKinds{{{ExportKind::RoiStack, "roi-stack"},
+constexpr std::array<std::pair<ExportKind, const char*>, 7> kKinds{{{ExportKind::RoiStack, "roi-stack"},
                                                                      {ExportKind::WholeStack, "whole-stack"},
                                                                      {ExportKind::Transforms, "transforms"},
                                                                      {ExportKind::Elastix, "elastix"},
                                                                      {ExportKind::Masks, "masks"},
-                                                                     {ExportKind::Dice, "dice"}}};
+                                                                     {ExportKind::Dice, "dice"},
+                                                                     {ExportKind::GeoJson, "geojson"}}};
 constexpr std::array<std::pair<StackFormat, const char*>, 2> kFormats{
     {{StackFormat::ImageJTiff, "tiff"}, {StackFormat::OmeTiff, "ome-tiff"}}};
 constexpr std::array<std::pair<ElastixUnit, const char*>, 3> kUnits{

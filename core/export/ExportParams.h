@@ -8,7 +8,8 @@
 
 namespace wsi {
 
-enum class ExportKind { RoiStack, WholeStack, Transforms, Elastix, Masks, Dice };
+// GeoJson: per section, the ROI boxes and lumen outlines on that section's slide (QuPath).
+enum class ExportKind { RoiStack, WholeStack, Transforms, Elastix, Masks, Dice, GeoJson };
 // ImageJ: multi-page TIFF with ImageJ's description (Fiji opens it as a stack with the spacing);
 // OmeTiff: the OME-XML in the first page's description, one plane (IFD) per section.
 enum class StackFormat { ImageJTiff, OmeTiff };
@@ -16,7 +17,7 @@ enum class StackFormat { ImageJTiff, OmeTiff };
 // (ITK reads a TIFF's resolution tags as mm).
 enum class ElastixUnit { Pixel, Micrometre, Millimetre };
 
-// "roi-stack" "whole-stack" "transforms" "elastix" "masks" "dice"; UsageError on anything else.
+// "roi-stack" "whole-stack" "transforms" "elastix" "masks" "dice" "geojson"; UsageError on anything else.
 ExportKind exportKindFromString(const std::string& s);
 std::string toString(ExportKind k);
 StackFormat stackFormatFromString(const std::string& s);  // "tiff" | "ome-tiff"

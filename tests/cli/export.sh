@@ -43,6 +43,19 @@ run_export masks --what masks --masks "$stack"
 run_export dice --what dice --masks "$stack" --roi "$roi"
 head -1 "$WORK/dice/dice.csv" | grep -q '^roi,pair,section_a,section_b,dice$' || fail "dice.csv header"
 grep -Eq "^$roi,mean,,,0\.[5-9]" "$WORK/dice/dice.csv" || fail "dice: mean Dice of a registered vessel below 0.5"
+run_export geojson --what geojson --masks "$stack"
+(($(ls "$WORK/geojson" | grep -c '\.geojson$') == 4)) || fail "geojson: one file per section expected ($(ls "$WORK/geojson"))"
+python3 - "$WORK/geojson/section-02.geojson" "$nroi" <<'PY' || fail "geojson: not QuPath's FeatureCollection"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["type"] == "FeatureCollection", j["type"]
+kinds = [f["properties"]["classification"]["name"] for f in j["features"]]
+assert kinds.count("ROI") == int(sys.argv[2]) and kinds.count("Lumen") >= 1, kinds
+for f in j["features"]:
+    assert f["geometry"]["type"] in ("Polygon", "MultiPolygon") and f["properties"]["name"]
+    ring = f["geometry"]["coordinates"][0] if f["geometry"]["type"] == "Polygon" else f["geometry"]["coordinates"][0][0]
+    assert ring[0] == ring[-1] and len(ring) >= 4
+PY
 
 # Folder rules.
 expect_exit 2 "not empty.*--force" -- "$CLI" export --registration "$reg" --what transforms --out "$WORK/roi" -q
