@@ -14,6 +14,8 @@ if(TARGET Qt6::Concurrent)
   target_link_libraries(wsistack_ui PUBLIC Qt6::Concurrent)
 endif()
 wsi_set_warnings(wsistack_ui)
+# Help ▸ User Guide falls back to the guide of the source tree the program was built from.
+target_compile_definitions(wsistack_ui PRIVATE WSI_DOCS_SOURCE_DIR="${CMAKE_SOURCE_DIR}/docs")
 
 file(GLOB WSI_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/gui/*.cpp)
 add_executable(wsistack ${WSI_GUI_SOURCES})

@@ -2,10 +2,14 @@
 // `wsistack PROJECT.wsiproj`.
 #include <QApplication>
 #include <QIcon>
+#include <QMessageBox>
+#include <QStatusBar>
 #include <QSurfaceFormat>
+#include <QTimer>
 
 #include "ui/check/AlignmentCheckDock.h"
 #include "ui/export/ExportActions.h"
+#include "ui/help/HelpMenu.h"
 #include "ui/main/Language.h"
 #include "ui/main/LaunchOptions.h"
 #include "ui/main/MainWindow.h"
@@ -23,17 +27,22 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName(QStringLiteral("wsistack"));
   QApplication::setApplicationVersion(QStringLiteral(WSI_VERSION));
 
-  wsi::ui::installTranslations(app);
+  const QString language = wsi::ui::installTranslations(app);
 
   wsi::ui::MainWindow window;
   new wsi::ui::RegistrationDocks(window);  // owned by the window
   new wsi::ui::ExportActions(window);  // File > Export…; owned by the window
   new wsi::ui::Vessel3DDocks(window);  // owned by the window
-  auto* projects = new wsi::ui::ProjectController(window);  // after the docks; owned by the window
+  auto* projects = new wsi::ui::ProjectController(window);  // owned by the window
   new wsi::ui::AlignmentCheckDock(window);  // owned by the window
   wsi::ui::addLanguageMenu(window);
+  wsi::ui::addHelpMenu(window);
   QApplication::setWindowIcon(window.windowIcon());
   window.show();
+  if (const QString font = wsi::ui::missingFontMessage(language); !font.isEmpty()) {
+    window.statusBar()->showMessage(font);
+    QTimer::singleShot(0, &window, [&window, font] { QMessageBox::warning(&window, QStringLiteral("WSIStack"), font); });
+  }
   const QStringList args = QApplication::arguments().mid(1);
   if (args.size() == 1 && args.front().endsWith(QStringLiteral(".wsiproj"), Qt::CaseInsensitive)) {
     projects->openProject(args.front());

@@ -10,6 +10,7 @@
 #include "ui/check/AlignmentCheckView.h"
 #include "ui/check/CheckCanvas.h"
 #include "ui/check/MaskEditor.h"
+#include "tests/ui/SessionTestSupport.h"
 #include "ui/main/MainWindow.h"
 
 using namespace wsi;
@@ -119,7 +120,7 @@ void AlignmentCheckEditTest::dockWritesMasksBack() {
   window.show();
   QVERIFY(QTest::qWaitForWindowExposed(&window));
   dock->dock()->raise();
-  window.setRegistration(m_data->registered);
+  QVERIFY(sessiontest::attachResult(window, m_data->registered));
   AlignmentCheckView& view = *dock->view();
   QCOMPARE(view.sections(), 4);
   QVERIFY(!view.frame()->whole());  // the ROI, although the dock started without a registration
@@ -132,28 +133,38 @@ void AlignmentCheckEditTest::dockWritesMasksBack() {
   view.setEditing(true);
   view.setBrushRadius(10);
   stroke(view.canvas(), {30, 30}, {60, 30});
-  QTRY_COMPARE_WITH_TIMEOUT(int(window.lumenMasks().size()), 1, 3000);
-  const RegisteredMasks& m = window.lumenMasks()[0];
+  QTRY_COMPARE_WITH_TIMEOUT(int(window.session()->lumen().size()), 1, 3000);
+  QVERIFY(window.session()->lumen()[0].origin == MaskOrigin::Drawn);  // painted where there was none
+  const RegisteredMasks m = window.session()->lumenMasks()[0];
   QCOMPARE(m.roiName, m_data->registered->rois[0].name);
   QCOMPARE(int(m.sections.size()), 4);
   QVERIFY(cv::countNonZero(m.sections[1]) > 0);
   QTest::keyClick(view.canvas(), Qt::Key_Z, Qt::ControlModifier);
-  QTRY_VERIFY_WITH_TIMEOUT(window.lumenMasks()[0].sections[1].empty(), 3000);
+  QTRY_VERIFY_WITH_TIMEOUT(window.session()->lumen()[0].masks.sections[1].empty(), 3000);
   // A stroke just before the dock is hidden (or the window closed) is written at once.
   view.editor()->setCommitDelay(60000);
   stroke(view.canvas(), {30, 30}, {60, 30});
-  QVERIFY(window.lumenMasks()[0].sections[1].empty());
+  QVERIFY(window.session()->lumen()[0].masks.sections[1].empty());
   dock->dock()->hide();
-  QVERIFY(cv::countNonZero(window.lumenMasks()[0].sections[1]) > 0);
+  QVERIFY(cv::countNonZero(window.session()->lumen()[0].masks.sections[1]) > 0);
   dock->dock()->show();
   dock->dock()->raise();
   // Masks from elsewhere replace the edited ones and the history.
-  window.setLumenMasks({truthMasks(*m_data, view.frame()->downsample)});
+  QVERIFY(sessiontest::attachMasks(window, {truthMasks(*m_data, view.frame()->downsample)}, MaskOrigin::Imported));
   QVERIFY(!view.editor()->undoStack()->canUndo());
+  QVERIFY(!window.session()->lumen()[0].edited);
+  // An edit of imported masks marks them edited; the Dice series says so.
+  view.setEditing(true);
+  stroke(view.canvas(), {30, 30}, {60, 30});
+  view.editor()->commitNow();
+  QVERIFY(window.session()->lumen()[0].edited);
+  QVERIFY(window.session()->dice().at(0).source == DiceSource::Imported);
+  QVERIFY(window.session()->dice().at(0).edited);
+  view.setEditing(false);
   settle(view);
   saveScreenshot(window, QStringLiteral("alignment-check-main-window.png"));
   // A new registration clears the masks.
-  window.setRegistration(m_data->registered);
+  QVERIFY(sessiontest::attachResult(window, m_data->registered));
   QVERIFY(view.editor()->masks().empty());
 }
 

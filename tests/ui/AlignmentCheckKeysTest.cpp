@@ -15,6 +15,7 @@
 #include "ui/check/AlignmentCheckDock.h"
 #include "ui/check/AlignmentCheckView.h"
 #include "ui/check/CheckCanvas.h"
+#include "tests/ui/SessionTestSupport.h"
 #include "ui/main/MainWindow.h"
 
 using namespace wsi;
@@ -104,7 +105,7 @@ void AlignmentCheckKeysTest::keysBeatTheMainWindowShortcuts() {
   window.show();
   QVERIFY(QTest::qWaitForWindowExposed(&window));
   window.activateWindow();
-  window.setRegistration(m_data->registered);
+  QVERIFY(sessiontest::attachResult(window, m_data->registered));
   AlignmentCheckView* view = check->view();
   QTRY_COMPARE(view->sections(), 4);
   view->setSection(1);

@@ -15,6 +15,7 @@
 #include "ui/export/ExportActions.h"
 #include "ui/export/ExportDialog.h"
 #include "ui/export/ExportWorker.h"
+#include "tests/ui/SessionTestSupport.h"
 #include "ui/main/MainWindow.h"
 
 using namespace wsi;
@@ -136,11 +137,11 @@ void ExportDialogTest::menuFollowsTheRegistration() {
   MainWindow window;
   auto* actions = new ExportActions(window);
   QVERIFY(!actions->exportAction()->isEnabled());
-  window.setRegistration(registration());
+  QVERIFY(sessiontest::attachResult(window, registration()));
   QVERIFY(actions->exportAction()->isEnabled());
   QVERIFY(actions->currentInput());
   QCOMPARE(actions->currentInput()->transforms.files.size(), m_truth.sections.size());
-  window.setRegistration(nullptr);
+  QVERIFY(sessiontest::attachResult(window, nullptr));
   QVERIFY(!actions->exportAction()->isEnabled());
   window.resize(800, 600);
   window.show();

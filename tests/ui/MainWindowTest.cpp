@@ -286,13 +286,16 @@ void MainWindowTest::choosesTheReferenceSlice() {
 void MainWindowTest::parsesCommandLine() {
   const LaunchOptions ok =
       parseLaunchArguments({QStringLiteral("/data/stack"), QStringLiteral("--roi"),
-                            QStringLiteral("10,20,300,400,vessel A"), QStringLiteral("--roi=1,2,3,4")});
+                            QStringLiteral("10,20,300,400,vessel A"), QStringLiteral("--roi=1,2,30,40")});
   QVERIFY(ok.error.isEmpty());
   QCOMPARE(ok.paths, QStringList{QStringLiteral("/data/stack")});
   QCOMPARE(ok.rois.size(), size_t(2));
   QCOMPARE(ok.rois[0].box0, QRect(10, 20, 300, 400));
   QCOMPARE(ok.rois[0].name, QStringLiteral("vessel A"));
-  QCOMPARE(ok.rois[1].box0, QRect(1, 2, 3, 4));
+  QCOMPARE(ok.rois[1].box0, QRect(1, 2, 30, 40));
+  // A box that could not be registered is refused with the limit (no 0 × 0 or 3 × 4 px ROI).
+  for (const char* tiny : {"1,2,0,0", "1,2,3,4"})
+    QVERIFY2(!parseLaunchArguments({QStringLiteral("--roi"), QLatin1String(tiny)}).error.isEmpty(), tiny);
   QVERIFY(parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral("1,2,x,4")})
               .error.contains(QStringLiteral("\"x\"")));
   QVERIFY(parseLaunchArguments({QStringLiteral("--roi")}).error.contains(QStringLiteral("--roi")));

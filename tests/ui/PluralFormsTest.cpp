@@ -58,7 +58,7 @@ void PluralFormsTest::germanHasTwoForms() {
            QStringLiteral("1 Schnitt in 2 s auf Schnitt 1 registriert"));
   QCOMPARE(translated("wsi::ui::ResultsPanel", slices, 4).arg(2).arg(3),
            QStringLiteral("4 Schnitte in 3 s auf Schnitt 2 registriert"));
-  const char* triangles = "%1: volume %2 µm³, length %3 µm, %n triangles";
+  const char* triangles = "%1: volume %2, length %3, %n triangles";
   QVERIFY(translated("wsi::ui::VesselDock", triangles, 1).endsWith(QStringLiteral(" 1 Dreieck")));
   QVERIFY(translated("wsi::ui::VesselDock", triangles, 5000).endsWith(QStringLiteral(" 5000 Dreiecke")));
   QCOMPARE(translated("wsi::ui::CoreJob", "unknown error", -1), QStringLiteral("unbekannter Fehler"));

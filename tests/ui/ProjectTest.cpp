@@ -19,6 +19,7 @@
 #include "core/io/Stack.h"
 #include "core/project/Project.h"
 #include "core/synth/StackGenerator.h"
+#include "tests/ui/SessionTestSupport.h"
 #include "ui/main/MainActions.h"
 #include "ui/main/MainWindow.h"
 #include "ui/main/RegistrationDocks.h"
@@ -35,7 +36,7 @@ using namespace wsi::ui;
 namespace {
 
 // A window as app/gui/main.cpp builds it, with the controller's questions answered by the test.
-struct Session {
+struct App {
   MainWindow window;
   RegistrationDocks* docks = new RegistrationDocks(window);
   ProjectController* project = new ProjectController(window);
@@ -43,7 +44,7 @@ struct Session {
   int asked = 0;
   QStringList messages;
 
-  Session() {
+  App() {
     project->setAskSave([this](const QString&) {
       ++asked;
       return answer;
@@ -123,14 +124,14 @@ class ProjectTest : public QObject {
   void fileMenuHasTheProjectEntries();
 
  private:
-  void waitForTiles(Session& s);
-  void shot(Session& s, const QString& name);
+  void waitForTiles(App& s);
+  void shot(App& s, const QString& name);
 
   QTemporaryDir m_tmp{QDir::tempPath() + QStringLiteral("/wsistack-project-XXXXXX")};
   QString m_stackDir;
   QString m_projectPath;
-  std::unique_ptr<Session> m_saved;     // the session that was saved
-  std::unique_ptr<Session> m_reopened;  // a fresh window with the project opened
+  std::unique_ptr<App> m_saved;     // the session that was saved
+  std::unique_ptr<App> m_reopened;  // a fresh window with the project opened
 };
 
 void ProjectTest::initTestCase() {
@@ -147,7 +148,7 @@ void ProjectTest::initTestCase() {
   QDir().mkpath(QStringLiteral(WSI_SCREENSHOT_DIR));
 }
 
-void ProjectTest::waitForTiles(Session& s) {
+void ProjectTest::waitForTiles(App& s) {
   auto showsCurrent = [&] {
     const int i = s.window.currentSlice();
     return i >= 0 && s.window.slideView()->slide() &&
@@ -158,14 +159,14 @@ void ProjectTest::waitForTiles(Session& s) {
   QCoreApplication::processEvents();
 }
 
-void ProjectTest::shot(Session& s, const QString& name) {
+void ProjectTest::shot(App& s, const QString& name) {
   const QString path = QStringLiteral(WSI_SCREENSHOT_DIR "/project-") + name + QStringLiteral(".png");
   QVERIFY2(s.window.grab().save(path), qPrintable(path));
 }
 
 void ProjectTest::savesAndReopensEverything() {
-  m_saved = std::make_unique<Session>();
-  Session& s = *m_saved;
+  m_saved = std::make_unique<App>();
+  App& s = *m_saved;
   QVERIFY(QTest::qWaitForWindowExposed(&s.window));
   QVERIFY(s.window.openPaths({m_stackDir}));
   QVERIFY(!s.window.isWindowModified());  // a freshly opened stack holds nothing of the user's yet
@@ -177,11 +178,10 @@ void ProjectTest::savesAndReopensEverything() {
   RegistrationParams params = s.docks->registerPanel()->params();
   params.fine.enabled = !params.fine.enabled;
   params.fine.samples = 5000;
-  s.docks->registerPanel()->setParams(params);
-  Q_EMIT s.docks->registerPanel()->paramsChanged(params);  // as the Parameters dialog does
+  s.docks->registerPanel()->setParams(params);  // as the Parameters dialog does
   const auto reg = syntheticRegistration(s.window);
   const std::vector<std::vector<double>> dice = {{0.91, 0.88}, {0.95, std::nan("")}};
-  Q_EMIT s.docks->registerPanel()->resultReady(reg, dice);  // as a finished run does
+  QVERIFY(sessiontest::attachResult(s.window, reg, dice));  // as a finished run does
   QCOMPARE(s.window.registration(), reg);
   const QStringList order = s.order();
   waitForTiles(s);
@@ -198,8 +198,8 @@ void ProjectTest::savesAndReopensEverything() {
   QCOMPARE(int(onDisk.slices.size()), 4);
   QVERIFY(onDisk.result.has_value());
 
-  m_reopened = std::make_unique<Session>();
-  Session& r = *m_reopened;
+  m_reopened = std::make_unique<App>();
+  App& r = *m_reopened;
   QVERIFY(QTest::qWaitForWindowExposed(&r.window));
   QVERIFY2(r.project->openProject(m_projectPath), qPrintable(r.messages.join(QLatin1Char('\n'))));
   QCOMPARE(r.messages, QStringList());
@@ -242,14 +242,14 @@ void ProjectTest::savesAndReopensEverything() {
 void ProjectTest::keepsTheChosenReference() {
   const QString path = m_tmp.filePath(QStringLiteral("projects/reference.wsiproj"));
   {
-    Session s;
+    App s;
     QVERIFY(s.window.openPaths({m_stackDir}));
     QVERIFY(s.window.setReferenceSlice(2));
     QVERIFY(s.window.isWindowModified());  // a new reference is an edit
     QVERIFY(s.project->saveAs(path));
   }
   QCOMPARE(loadProject(path.toStdString()).reference, 2);
-  Session r;
+  App r;
   QVERIFY2(r.project->openProject(path), qPrintable(r.messages.join(QLatin1Char('\n'))));
   QCOMPARE(r.window.referenceSlice(), 2);
   QCOMPARE(r.window.thumbnailStrip()->referenceRow(), 2);
@@ -258,7 +258,7 @@ void ProjectTest::keepsTheChosenReference() {
 }
 
 void ProjectTest::modifiedFollowsEditsAndSave() {
-  Session& r = *m_reopened;
+  App& r = *m_reopened;
   r.window.roiModel()->setBox(0, QRect(310, 250, 350, 300));
   QVERIFY(r.window.isWindowModified());
   QVERIFY2(r.shownTitle().contains(QLatin1Char('*')), qPrintable(r.shownTitle()));
@@ -268,14 +268,14 @@ void ProjectTest::modifiedFollowsEditsAndSave() {
   QVERIFY(!r.shownTitle().contains(QLatin1Char('*')));
   QCOMPARE(loadProject(m_projectPath.toStdString()).rois.at(0).box0, cv::Rect(310, 250, 350, 300));
   // A new result marks it too.
-  Q_EMIT r.docks->registerPanel()->resultReady(syntheticRegistration(r.window), {});
+  QVERIFY(sessiontest::attachResult(r.window, syntheticRegistration(r.window)));
   QVERIFY(r.window.isWindowModified());
   QVERIFY(r.project->save());
   QVERIFY(!r.window.isWindowModified());
 }
 
 void ProjectTest::closeAsksWhenModified() {
-  Session& r = *m_reopened;
+  App& r = *m_reopened;
   r.window.roiModel()->addRoi(QRect(600, 600, 100, 100), QStringLiteral("extra"));
   QVERIFY(r.window.isWindowModified());
   r.asked = 0;
@@ -290,7 +290,7 @@ void ProjectTest::closeAsksWhenModified() {
   QVERIFY(!r.window.isVisible());
   QCOMPARE(loadProject(m_projectPath.toStdString()).rois.size(), size_t(2));  // discarded, not saved
   // Unmodified: closes without asking.
-  Session& s = *m_saved;
+  App& s = *m_saved;
   s.asked = 0;
   QVERIFY(!s.window.isWindowModified());
   QVERIFY(s.window.close());
@@ -299,7 +299,7 @@ void ProjectTest::closeAsksWhenModified() {
 }
 
 void ProjectTest::openGuardAsksBeforeReplacingTheStack() {
-  Session& s = *m_saved;
+  App& s = *m_saved;
   s.window.roiModel()->addRoi(QRect(50, 50, 80, 80), QStringLiteral("guarded"));
   s.asked = 0;
   s.answer = ProjectController::CloseAnswer::Cancel;
@@ -311,7 +311,7 @@ void ProjectTest::openGuardAsksBeforeReplacingTheStack() {
 }
 
 void ProjectTest::malformedProjectLeavesSessionAlone() {
-  Session& s = *m_saved;
+  App& s = *m_saved;
   const QStringList order = s.order();
   const QByteArray good = readAll(m_projectPath);
   QVERIFY(!good.isEmpty());
@@ -341,13 +341,13 @@ void ProjectTest::malformedProjectLeavesSessionAlone() {
 
 void ProjectTest::movedProjectWithSlidesReopens() {
   // Saved next to its slides, the project stores relative paths and survives moving the folder.
-  Session& s = *m_saved;
+  App& s = *m_saved;
   const QString inside = m_stackDir + QStringLiteral("/stack.wsiproj");
   QVERIFY(s.project->saveAs(inside));
   QVERIFY(readAll(inside).contains("\"file\": \"section-01.tif\""));
   const QString moved = m_tmp.filePath(QStringLiteral("moved"));
   QVERIFY(QDir().rename(m_stackDir, moved));
-  Session m;
+  App m;
   QVERIFY(QTest::qWaitForWindowExposed(&m.window));
   QVERIFY2(m.project->openProject(moved + QStringLiteral("/stack.wsiproj")), qPrintable(m.messages.join(u'\n')));
   QCOMPARE(m.window.stack()->size(), size_t(4));
@@ -358,7 +358,7 @@ void ProjectTest::movedProjectWithSlidesReopens() {
 }
 
 void ProjectTest::missingSlidesAreListed() {
-  Session& s = *m_saved;
+  App& s = *m_saved;
   const QStringList order = s.order();
   const QString gone = m_tmp.filePath(QStringLiteral("gone"));
   QVERIFY(QDir().mkpath(gone));
@@ -383,7 +383,7 @@ void ProjectTest::missingSlidesAreListed() {
 }
 
 void ProjectTest::fileMenuHasTheProjectEntries() {
-  Session& s = *m_saved;
+  App& s = *m_saved;
   QCOMPARE(s.project->openAction()->shortcut(), QKeySequence(QStringLiteral("Ctrl+Shift+O")));
   QCOMPARE(s.project->saveAction()->shortcut(), QKeySequence(QStringLiteral("Ctrl+S")));
   QCOMPARE(s.project->saveAsAction()->shortcut(), QKeySequence(QStringLiteral("Ctrl+Shift+S")));

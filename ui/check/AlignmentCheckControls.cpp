@@ -95,7 +95,7 @@ QWidget* AlignmentCheckView::buildEditRow() {
   m_radiusSpin->setSuffix(tr(" px"));
   m_undo = button(tr("Undo"), tr("Undo the last stroke (Ctrl+Z in the view)"), row);
   m_redo = button(tr("Redo"), tr("Redo (Ctrl+Shift+Z or Ctrl+Y in the view)"), row);
-  h->addWidget(m_sectionLabel, 1);
+  h->addStretch(1);
   h->addWidget(m_edit);
   h->addWidget(m_erase);
   h->addWidget(m_radiusSpin);
@@ -107,8 +107,19 @@ QWidget* AlignmentCheckView::buildEditRow() {
 void AlignmentCheckView::buildControls() {
   auto* v = new QVBoxLayout(this);
   v->setContentsMargins(4, 4, 4, 4);
-  v->addWidget(buildNavigationRow());
-  v->addWidget(buildEditRow());
+  m_stale = new QLabel(this);
+  m_stale->setWordWrap(true);
+  m_stale->setStyleSheet(QStringLiteral("background: #fff3c4; color: #6b4e00; padding: 4px; border: 1px solid #e0c060"));
+  m_stale->hide();
+  v->addWidget(m_stale);
+  // Rows and labels never widen the dock (long file names, mode-dependent controls): they are
+  // clipped or wrapped instead, so the slide view keeps its room.
+  for (QWidget* row : {buildNavigationRow(), buildEditRow()}) {
+    row->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    v->addWidget(row);
+  }
+  m_sectionLabel->setWordWrap(true);
+  v->addWidget(m_sectionLabel);
   m_canvas = new CheckCanvas(this);
   m_canvas->setPlaceholder(tr("Register the stack to check the alignment here."));
   m_pairFlags = new QLabel(this);
@@ -126,6 +137,7 @@ void AlignmentCheckView::buildControls() {
   v->addWidget(m_pairFlags);
   m_status = new QLabel(this);
   v->addWidget(m_status);
+  for (QLabel* l : {m_stale, m_sectionLabel, m_pairFlags, m_status}) l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   m_flicker = new QTimer(this);
   m_flicker->setInterval(500);  // two changes a second
   m_undo->setEnabled(false);

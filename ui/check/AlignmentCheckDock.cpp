@@ -5,29 +5,36 @@
 #include "ui/check/AlignmentCheckView.h"
 #include "ui/check/MaskEditor.h"
 #include "ui/main/MainWindow.h"
+#include "ui/session/Session.h"
 
 namespace wsi::ui {
 
 AlignmentCheckDock::AlignmentCheckDock(MainWindow& window)
     : QObject(&window), m_window(window), m_view(new AlignmentCheckView) {
   m_dock = window.addDock(m_view, tr("Alignment check"));
-  m_view->editor()->setSink([this](const std::vector<RegisteredMasks>& masks) {
+  Session* session = window.session();
+  m_view->editor()->setSink([this, session](const std::vector<RegisteredMasks>& masks) {
     m_writing = true;
-    m_window.setLumenMasks(masks);
+    session->setEditedMasks(masks);
     m_writing = false;
   });
-  connect(&window, &MainWindow::registrationChanged, this, &AlignmentCheckDock::onRegistrationChanged);
-  connect(&window, &MainWindow::lumenMasksChanged, this, &AlignmentCheckDock::onMasksChanged);
-  onRegistrationChanged();
+  connect(session, &Session::resultChanged, this, &AlignmentCheckDock::onResultChanged);
+  connect(session, &Session::lumenChanged, this, &AlignmentCheckDock::onMasksChanged);
+  connect(session, &Session::staleChanged, this, [this, session] { m_view->setStaleText(session->staleText()); });
+  connect(session, &Session::diceChanged, this, [this, session] { m_view->setDiceSeries(session->dice()); });
+  onResultChanged();
 }
 
-void AlignmentCheckDock::onRegistrationChanged() {
-  m_view->setRegistration(m_window.registration());
-  m_view->setMasks(m_window.lumenMasks());
+void AlignmentCheckDock::onResultChanged() {
+  Session* session = m_window.session();
+  m_view->setRegistration(session->result());
+  m_view->setMasks(session->lumenMasks());
+  m_view->setDiceSeries(session->dice());
+  m_view->setStaleText(session->staleText());
 }
 
 void AlignmentCheckDock::onMasksChanged() {
-  if (!m_writing) m_view->setMasks(m_window.lumenMasks());
+  if (!m_writing) m_view->setMasks(m_window.session()->lumenMasks());
 }
 
 }  // namespace wsi::ui

@@ -1,7 +1,7 @@
 #pragma once
 // Wires the alignment check into the main window: a dock (detachable into a large window) that
-// follows MainWindow::registration() and lumenMasks(), and writes edited masks back with
-// MainWindow::setLumenMasks shortly after each stroke, undo or redo.
+// follows the session's result, lumen masks, Dice drops and staleness, and writes edited masks
+// back to the session shortly after each stroke, undo or redo.
 #include <QObject>
 
 class QDockWidget;
@@ -20,13 +20,13 @@ class AlignmentCheckDock : public QObject {
   QDockWidget* dock() const { return m_dock; }
 
  private:
-  void onRegistrationChanged();
+  void onResultChanged();
   void onMasksChanged();
 
   MainWindow& m_window;
   AlignmentCheckView* m_view;
   QDockWidget* m_dock;
-  bool m_writing = false;  // our own setLumenMasks: not read back
+  bool m_writing = false;  // our own setEditedMasks: not read back
 };
 
 }  // namespace wsi::ui

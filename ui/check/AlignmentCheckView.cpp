@@ -17,7 +17,7 @@
 #include "ui/check/CheckCanvas.h"
 #include "ui/check/MaskContours.h"
 #include "ui/check/MaskEditor.h"
-#include "ui/check/PairFlags.h"
+#include "ui/common/PairFlags.h"
 #include "ui/check/SectionRenderer.h"
 
 namespace wsi::ui {
@@ -99,6 +99,19 @@ void AlignmentCheckView::setRegistration(std::shared_ptr<const StackRegistration
 }
 
 void AlignmentCheckView::setMasks(std::vector<RegisteredMasks> masks) { m_editor->setMasks(std::move(masks)); }
+
+void AlignmentCheckView::setStaleText(const QString& text) {
+  m_stale->setText(text);
+  m_stale->setVisible(!text.isEmpty());
+}
+
+QString AlignmentCheckView::staleText() const { return m_stale->isHidden() ? QString() : m_stale->text(); }
+
+void AlignmentCheckView::setDiceSeries(std::vector<DiceSeries> series) {
+  m_dice = std::move(series);
+  fillFlagList();
+  updateLabels();
+}
 
 void AlignmentCheckView::setRoi(int roi) {
   if (!m_registration) return;
@@ -288,6 +301,8 @@ void AlignmentCheckView::updateLabels() {
   QStringList flags;
   if (const PairReport* pair = m_section > 0 ? findPair(*m_registration, m_section - 1, m_section) : nullptr)
     for (const PairFlag& f : pairFlags(*pair, m_frame->roi)) flags << f.text;
+  if (const RoiSpec* roi = m_section > 0 ? currentRoi() : nullptr)
+    for (const PairFlag& f : diceFlags(m_dice, roi->name, m_section - 1)) flags << flagKindName(f.kind) + QStringLiteral(": ") + f.text;
   m_pairFlags->setText(flags.isEmpty() ? (m_section > 0 ? tr("Pair %1–%2: no flags").arg(m_section).arg(m_section + 1) : QString())
                                        : tr("Pair %1–%2: %3").arg(m_section).arg(m_section + 1).arg(flags.join(QStringLiteral("; "))));
   m_pairFlags->setStyleSheet(flags.isEmpty() ? QString() : QStringLiteral("color: #b00000; font-weight: bold"));
@@ -306,7 +321,12 @@ void AlignmentCheckView::fillFlagList() {
   for (int s = 1; s < m_frame->sections(); ++s) {
     const PairReport* pair = findPair(*m_registration, s - 1, s);
     if (!pair) continue;
-    for (const PairFlag& f : pairFlags(*pair, m_frame->roi)) {
+    std::vector<PairFlag> all = pairFlags(*pair, m_frame->roi);
+    if (const RoiSpec* roi = currentRoi()) {
+      const auto dice = diceFlags(m_dice, roi->name, s - 1);
+      all.insert(all.end(), dice.begin(), dice.end());
+    }
+    for (const PairFlag& f : all) {
       auto* item = new QListWidgetItem(tr("Pair %1–%2 — %3: %4").arg(s).arg(s + 1).arg(flagKindName(f.kind), f.text), m_flagList);
       item->setData(Qt::UserRole, s);
       item->setForeground(f.kind == PairFlagKind::Failed ? QColor(176, 0, 0) : QColor(160, 90, 0));

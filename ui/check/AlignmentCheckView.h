@@ -14,6 +14,7 @@
 #include "core/register/StackRegistrar.h"
 #include "ui/check/CheckCompose.h"
 #include "ui/check/CheckFrame.h"
+#include "ui/session/SessionTypes.h"
 
 class QCheckBox;
 class QComboBox;
@@ -39,6 +40,11 @@ class AlignmentCheckView : public QWidget {
 
   void setRegistration(std::shared_ptr<const StackRegistration> registration);
   void setMasks(std::vector<RegisteredMasks> masks);  // from elsewhere: resets the undo history
+  // A banner above the image (the result is out of date); empty hides it.
+  void setStaleText(const QString& text);
+  QString staleText() const;
+  // Extra per-pair flags (the lumen Dice drops), listed with the engine's.
+  void setDiceSeries(std::vector<DiceSeries> series);
 
   void setRoi(int roi);  // index into the registration's ROIs; -1 = the whole stack
   int roi() const { return m_roi; }
@@ -111,6 +117,8 @@ class AlignmentCheckView : public QWidget {
   QSpinBox* m_tileSpin = nullptr;
   QSpinBox* m_radiusSpin = nullptr;
   QLabel *m_sectionLabel = nullptr, *m_pairFlags = nullptr, *m_status = nullptr, *m_zoomLabel = nullptr;
+  QLabel* m_stale = nullptr;
+  std::vector<DiceSeries> m_dice;
   QListWidget* m_flagList = nullptr;
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 // The lumen masks as the alignment check edits them: brush and eraser strokes on one section's
 // mask of one ROI, each stroke one undo step of a private QUndoStack, written back through a sink
-// (MainWindow::setLumenMasks) shortly after the stroke ends. A mask is never changed in place once
+// (Session::setEditedMasks) shortly after the stroke ends. A mask is never changed in place once
 // handed out: a stroke paints into a fresh copy, so readers in other threads keep a stable image.
 #include <QObject>
 #include <QTimer>

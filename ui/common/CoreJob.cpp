@@ -9,12 +9,30 @@
 
 namespace wsi::ui {
 
+QString userMessage(const std::exception& e) {
+  // Core's "io: FILE: reason" / "usage: SUBJECT: reason" without the stage word meant for logs.
+  if (const auto* err = dynamic_cast<const Error*>(&e)) {
+    const QString reason = QString::fromStdString(err->reason());
+    if (err->subject().empty()) return reason;
+    return CoreJob::tr("%1: %2").arg(QString::fromStdString(err->subject()), reason);
+  }
+  return QString::fromStdString(e.what());
+}
+
+QString errorReason(const std::exception& e) {
+  if (const auto* err = dynamic_cast<const Error*>(&e)) return QString::fromStdString(err->reason());
+  return QString::fromStdString(e.what());
+}
+
 CaughtOutcome runCaught(const std::function<void()>& f) {
   CaughtOutcome out;
   try {
     f();
   } catch (const Cancelled&) {
     out.cancelled = true;
+  } catch (const Error& e) {
+    out.failed = true;
+    out.message = userMessage(e);
   } catch (const std::exception& e) {
     out.failed = true;
     out.message = QString::fromStdString(e.what());

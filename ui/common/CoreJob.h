@@ -32,7 +32,12 @@ struct CaughtOutcome {
   QString message;         // what() of the exception, or "unknown error" (translated)
 };
 
-// Runs f() and catches everything it throws. Any thread.
+// The text of a core error for a person: "FILE: reason" (the "io:"/"usage:" stage word dropped).
+QString userMessage(const std::exception& e);
+// Only the reason of a core error ("not a slide or image"), for a message that names the file itself.
+QString errorReason(const std::exception& e);
+
+// Runs f() and catches everything it throws (the message through userMessage). Any thread.
 CaughtOutcome runCaught(const std::function<void()>& f);
 
 class CoreJob : public QObject {

@@ -10,7 +10,7 @@
 #include "ui/export/ExportDialog.h"
 #include "ui/main/MainActions.h"
 #include "ui/main/MainWindow.h"
-#include "ui/register/RegisterPanel.h"
+#include "ui/session/Session.h"
 #include "ui/view/SlideView.h"
 
 namespace wsi::ui {
@@ -30,7 +30,7 @@ ExportActions::ExportActions(MainWindow& window)
     file->insertSeparator(before);
   }
   m_export->setEnabled(window.registration() != nullptr);
-  connect(&window, &MainWindow::registrationChanged, this,
+  connect(window.session(), &Session::resultChanged, this,
           [this] { m_export->setEnabled(m_window.registration() != nullptr); });
   connect(m_export, &QAction::triggered, this, &ExportActions::openDialog);
   connect(m_screenshot, &QAction::triggered, this, &ExportActions::askScreenshot);
@@ -39,9 +39,9 @@ ExportActions::ExportActions(MainWindow& window)
 std::shared_ptr<const ExportInput> ExportActions::currentInput() const {
   const auto reg = m_window.registration();
   if (!reg) return nullptr;
-  const auto* panel = m_window.findChild<RegisterPanel*>();
-  auto in = std::make_shared<ExportInput>(exportInputFrom(*reg, panel ? panel->params() : RegistrationParams{}));
-  in->masks = m_window.lumenMasks();
+  const Session& session = *m_window.session();
+  auto in = std::make_shared<ExportInput>(exportInputFrom(*reg, session.resultInputs().params));  // what it ran with
+  in->masks = session.lumenMasks();
   return in;
 }
 

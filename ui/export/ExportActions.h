@@ -20,8 +20,8 @@ class ExportActions : public QObject {
 
   QAction* exportAction() const { return m_export; }
   QAction* screenshotAction() const { return m_screenshot; }
-  // What the dialog exports: the window's registration (with the Register panel's parameters when
-  // found) and its lumen masks; null without a registration.
+  // What the dialog exports: the session's result (with the parameters it ran with) and its lumen
+  // masks; null without a result.
   std::shared_ptr<const ExportInput> currentInput() const;
   // Writes a PNG of the slide view to `path` (".part" then rename); false with nothing left on failure.
   bool saveScreenshot(const QString& path) const;

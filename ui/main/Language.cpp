@@ -3,6 +3,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCoreApplication>
+#include <QFontDatabase>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QMainWindow>
@@ -89,6 +90,19 @@ QString installTranslations(QApplication& app) {
   if (loaded.isEmpty() || loaded.startsWith(QLatin1String("en"))) return QStringLiteral("en");
   loadQt(app, locale);
   return loaded;
+}
+
+QString missingFontMessage(const QString& language, const QStringList& families) {
+  if (!language.startsWith(QLatin1String("zh")) || !families.isEmpty()) return {};
+  return QStringLiteral(
+      "No font for Chinese is installed, so the Chinese text shows as empty boxes. Install the Debian "
+      "package fonts-noto-cjk (sudo apt install fonts-noto-cjk) and start WSIStack again, or choose "
+      "another language in View > Language.");
+}
+
+QString missingFontMessage(const QString& language) {
+  if (!language.startsWith(QLatin1String("zh"))) return {};
+  return missingFontMessage(language, QFontDatabase::families(QFontDatabase::SimplifiedChinese));
 }
 
 void addLanguageMenu(QMainWindow& window) {

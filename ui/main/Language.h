@@ -21,6 +21,13 @@ QStringList availableLanguages();
 // language actually loaded ("en" when the source strings are used).
 QString installTranslations(QApplication& app);
 
+// For a language whose script none of `families` covers (Chinese without a CJK font): a message
+// naming the Debian package to install (fonts-noto-cjk), in English — the missing font could not
+// show a translation. Empty when a font is there or the script needs none.
+QString missingFontMessage(const QString& language, const QStringList& families);
+// The same with the installed font families that cover the language's script.
+QString missingFontMessage(const QString& language);
+
 // Adds a Language submenu (System, English, Deutsch, 简体中文) to the window's View menu (or to
 // a new Settings menu when the window has none); choosing one stores it.
 void addLanguageMenu(QMainWindow& window);

@@ -21,6 +21,10 @@ bool parseRoi(const QString& text, RoiItem& roi, QString& error) {
       error = tr("--roi: \"%1\" is not a valid %2").arg(parts[i], i < 2 ? tr("coordinate") : tr("size"));
       return false;
     }
+    if (i >= 2 && v[i] < RoiModel::kMinSide) {
+      error = tr("--roi: a side of %1 px is too small (at least %2 level-0 px)").arg(v[i]).arg(RoiModel::kMinSide);
+      return false;
+    }
   }
   roi.box0 = QRect(v[0], v[1], v[2], v[3]);
   roi.name = parts.size() > 4 ? parts.mid(4).join(QLatin1Char(',')).trimmed() : QString();

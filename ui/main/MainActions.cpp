@@ -35,12 +35,28 @@ void MainActions::createFileMenu() {
   quit->setShortcut(QKeySequence::Quit);
 }
 
+bool MainActions::mayOpen() const { return m_window->mayReplaceStack(); }
+
 void MainActions::createEditMenu() {
   editMenu = m_window->menuBar()->addMenu(tr("&Edit"));
-  QUndoStack* stack = m_window->roiModel()->undoStack();
-  undo = stack->createUndoAction(this, tr("&Undo"));
+  // Through the model, which asks its edit guard (a running registration) first.
+  RoiModel* model = m_window->roiModel();
+  QUndoStack* stack = model->undoStack();
+  undo = new QAction(tr("&Undo"), this);
+  redo = new QAction(tr("&Redo"), this);
+  connect(undo, &QAction::triggered, model, &RoiModel::undo);
+  connect(redo, &QAction::triggered, model, &RoiModel::redo);
+  connect(stack, &QUndoStack::canUndoChanged, undo, &QAction::setEnabled);
+  connect(stack, &QUndoStack::canRedoChanged, redo, &QAction::setEnabled);
+  connect(stack, &QUndoStack::undoTextChanged, undo, [this](const QString& t) {
+    undo->setText(t.isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(t));
+  });
+  connect(stack, &QUndoStack::redoTextChanged, redo, [this](const QString& t) {
+    redo->setText(t.isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(t));
+  });
+  undo->setEnabled(stack->canUndo());
+  redo->setEnabled(stack->canRedo());
   undo->setShortcuts({QKeySequence::Undo});
-  redo = stack->createRedoAction(this, tr("&Redo"));
   redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
   editMenu->addAction(undo);
   editMenu->addAction(redo);

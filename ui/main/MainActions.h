@@ -40,10 +40,11 @@ class MainActions : public QObject {
 
   // Recent entries: a folder, or files joined by '\n'.
   void setRecent(const QStringList& entries);
-  // Asked before File ▸ Open Folder / Open Files / a recent stack replaces the open one (e.g. the
+  // Asked (after the session's question about running work, see MainWindow::mayReplaceStack)
+  // before File ▸ Open Folder / Open Files / a recent stack replaces the open one (e.g. the
   // project's Save / Discard / Cancel); false cancels the command.
   std::function<bool()> openGuard;
-  bool mayOpen() const { return !openGuard || openGuard(); }
+  bool mayOpen() const;
 
  private:
   void createFileMenu();

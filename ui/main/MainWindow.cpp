@@ -10,7 +10,7 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QStatusBar>
-#include <QUndoStack>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <exception>
@@ -18,6 +18,7 @@
 #include "ui/main/LaunchOptions.h"
 #include "ui/main/MainActions.h"
 #include "ui/main/SliceOpener.h"
+#include "ui/main/StatusLabels.h"
 #include "ui/main/ThumbnailStrip.h"
 #include "ui/roi/RoiListWidget.h"
 #include "ui/roi/RoiModel.h"
@@ -30,44 +31,53 @@ static void initResources() { Q_INIT_RESOURCE(wsistack); }
 namespace wsi::ui {
 namespace {
 constexpr int kMaxRecent = 8;
+constexpr int kNoticeMs = 10000;
 }
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_session(new Session(this)) {
   initResources();
-  setWindowTitle(tr("WSIStack"));
+  setWindowTitle(tr("WSIStack") + QStringLiteral("[*]"));
   setWindowIcon(QIcon(QStringLiteral(":/wsistack/wsistack.svg")));
   setAcceptDrops(true);
-  m_rois = new RoiModel(this);
+  m_session->setAskStop([this](const QString& question) {
+    return QMessageBox::question(this, tr("Work is running"), question) == QMessageBox::Yes;
+  });
   m_view = new SlideView(this);
-  m_roiTool = new RoiTool(m_rois, m_view, this);
+  m_roiTool = new RoiTool(roiModel(), m_view, this);
   m_view->setOverlay(m_roiTool);
   m_opener = new SliceOpener(this);
   setCentralWidget(m_view);
   m_actions = new MainActions(this);
   createDocks();
-  createStatusBar();
-  connect(m_rois, &RoiModel::changed, this, &MainWindow::roisChanged);
-  // A result belongs to the stack it was computed on: a new order or selection invalidates it.
-  connect(this, &MainWindow::stackChanged, this, [this] {
-    if (m_registration) setRegistration(nullptr);
-    m_strip->setReferenceRow(referenceSlice());
-  });
-  connect(m_view, &SlideView::viewChanged, this, &MainWindow::updateStatus);
+  m_status = new StatusLabels(*m_view, *statusBar(), this);
+  connectSession();
   connect(m_view, &SlideView::tileError, this, [this](const QString& message) {
-    statusBar()->showMessage(tr("Cannot read tiles: %1").arg(message), 10000);
-  });
-  connect(m_view, &SlideView::cursorMoved, this, [this](QPointF p, bool inside) {
-    m_posLabel->setText(inside ? tr("x %1, y %2 px").arg(qFloor(p.x())).arg(qFloor(p.y())) : QString());
+    statusBar()->showMessage(tr("Cannot read tiles: %1").arg(message), kNoticeMs);
   });
   connect(m_strip, &ThumbnailStrip::sliceActivated, this, &MainWindow::setCurrentSlice);
-  connect(m_strip, &ThumbnailStrip::orderChanged, this, &MainWindow::applyOrder);
-  connect(m_strip, &ThumbnailStrip::inclusionChanged, this, &MainWindow::setIncluded);
-  connect(m_strip, &ThumbnailStrip::referenceRequested, this, &MainWindow::setReferenceSlice);
+  connect(m_strip, &ThumbnailStrip::orderChanged, this, [this](const QStringList& paths) {
+    if (!m_session->setOrder(paths) && stack()) m_strip->syncTo(*stack());  // refused: the strip shows the stack again
+  });
+  connect(m_strip, &ThumbnailStrip::inclusionChanged, this, [this](int row, bool included) {
+    if (!m_session->setIncluded(row, included) && stack()) m_strip->syncTo(*stack());
+  });
+  connect(m_strip, &ThumbnailStrip::referenceRequested, m_session, &Session::setReferenceSlice);
+  connect(m_strip, &ThumbnailStrip::sliceUnreadable, this, [this](const QString& path, const QString& error) {
+    m_session->excludeUnreadable(path.toStdString(), error);
+  });
   restoreSettings();
   updateStatus();
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::connectSession() {
+  connect(m_session, &Session::stackOpened, this, &MainWindow::onStackOpened);
+  connect(m_session, &Session::stackChanged, this, &MainWindow::onStackChanged);
+  connect(m_session, &Session::modifiedChanged, this, &QWidget::setWindowModified);
+  connect(m_session, &Session::notice, this, [this](const QString& text) { statusBar()->showMessage(text, kNoticeMs); });
+  connect(roiModel(), &RoiModel::rejected, this, [this](const QString& why) { statusBar()->showMessage(why, kNoticeMs); });
+}
 
 void MainWindow::createDocks() {
   m_strip = new ThumbnailStrip(this);
@@ -80,7 +90,7 @@ void MainWindow::createDocks() {
   auto* layout = new QVBoxLayout(panel);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(new QLabel(tr("ROIs (level-0 px of the reference slice)"), panel));
-  m_roiList = new RoiListWidget(m_rois, panel);
+  m_roiList = new RoiListWidget(roiModel(), panel);
   layout->addWidget(m_roiList);
   m_roiDock = new QDockWidget(tr("ROIs"), this);
   m_roiDock->setObjectName(QStringLiteral("roiDock"));
@@ -90,18 +100,6 @@ void MainWindow::createDocks() {
   m_actions->viewMenu->addAction(m_roiDock->toggleViewAction());
 }
 
-void MainWindow::createStatusBar() {
-  m_posLabel = new QLabel(this);
-  m_zoomLabel = new QLabel(this);
-  m_mppLabel = new QLabel(this);
-  m_sliceLabel = new QLabel(this);
-  m_posLabel->setMinimumWidth(150);
-  for (QLabel* l : {m_posLabel, m_zoomLabel, m_mppLabel, m_sliceLabel}) {
-    l->setMinimumWidth(std::max(l->minimumWidth(), 90));
-    statusBar()->addPermanentWidget(l);
-  }
-}
-
 QDockWidget* MainWindow::addDock(QWidget* widget, const QString& title) {
   auto* dock = new QDockWidget(title, this);
   // A fixed name (not the translated title) so that the saved layout survives a language change.
@@ -109,36 +107,10 @@ QDockWidget* MainWindow::addDock(QWidget* widget, const QString& title) {
   dock->setWidget(widget);
   addDockWidget(Qt::RightDockWidgetArea, dock);
   tabifyDockWidget(m_roiDock, dock);
+  m_roiDock->raise();  // the first tab shown is the ROI list, not the last dock added
   m_actions->viewMenu->addAction(dock->toggleViewAction());
   return dock;
 }
-
-int MainWindow::referenceSlice() const {
-  if (!m_stack) return -1;
-  const auto active = m_stack->activeIndices();
-  for (size_t i : active)
-    if (!m_referencePath.empty() && m_stack->slice(i).path() == m_referencePath) return static_cast<int>(i);
-  return active.empty() ? -1 : static_cast<int>(active.front());
-}
-
-bool MainWindow::setReferenceSlice(int index) {
-  if (!m_stack || index < 0 || index >= static_cast<int>(m_stack->size())) return false;
-  const Slice& slice = m_stack->slice(static_cast<size_t>(index));
-  if (slice.excluded()) {
-    statusBar()->showMessage(tr("An excluded slice cannot be the reference: include it first."), 8000);
-    return false;
-  }
-  if (index == referenceSlice()) return true;
-  m_referencePath = slice.path();
-  updateReference();
-  updateStatus();
-  statusBar()->showMessage(
-      tr("Slice %1 is now the reference; the ROIs keep their level-0 coordinates on it.").arg(index + 1), 8000);
-  Q_EMIT stackChanged();
-  return true;
-}
-
-std::vector<RoiSpec> MainWindow::rois() const { return m_rois->specs(); }
 
 bool MainWindow::openPaths(const QStringList& paths) {
   if (paths.isEmpty()) return false;
@@ -155,34 +127,40 @@ bool MainWindow::openPaths(const QStringList& paths) {
     QMessageBox::warning(this, tr("Cannot open the stack"), QString::fromStdString(e.what()));
     return false;
   }
-  m_stack = stack;
-  m_view->setSlide(nullptr);  // until the new stack's first slice is open
-  m_rois->reset();
-  m_referencePath.clear();
-  m_referenceOpened = -1;
-  m_strip->setStack(*m_stack);
-  setWindowTitle(tr("WSIStack — %1").arg(QFileInfo(paths.front()).fileName()));
+  if (!m_session->openStack(stack)) return false;
+  setWindowTitle(tr("WSIStack — %1").arg(QFileInfo(paths.front()).fileName()) + QStringLiteral("[*]"));
   addRecent(paths);
-  m_current = -1;
-  updateReference();
-  setCurrentSlice(referenceSlice() >= 0 ? referenceSlice() : 0);
-  Q_EMIT stackChanged();
   return true;
 }
 
-void MainWindow::setRegistration(std::shared_ptr<const StackRegistration> result) {
-  m_registration = std::move(result);
-  m_masks.clear();
-  Q_EMIT registrationChanged();
-  Q_EMIT lumenMasksChanged();
+void MainWindow::onStackOpened() {
+  m_view->setSlide(nullptr);  // until the new stack's first slice is open
+  m_referenceShown.clear();
+  m_currentPath.clear();
+  m_current = -1;
+  if (stack()) m_strip->setStack(*stack());
+  else m_strip->clear();
 }
 
-void MainWindow::setLumenMasks(std::vector<RegisteredMasks> masks) {
-  m_masks = std::move(masks);
-  Q_EMIT lumenMasksChanged();
+void MainWindow::onStackChanged() {
+  const auto s = stack();
+  if (!s) return updateStatus();
+  m_strip->syncTo(*s);
+  m_strip->setReferenceRow(referenceSlice());
+  updateReference();
+  int current = -1;
+  for (size_t i = 0; i < s->size(); ++i)
+    if (s->slice(i).path() == m_currentPath) current = static_cast<int>(i);
+  if (current < 0) {
+    setCurrentSlice(referenceSlice() >= 0 ? referenceSlice() : 0);
+  } else {
+    m_current = current;
+    m_strip->setCurrentRow(current);
+  }
+  updateStatus();
 }
 
-void MainWindow::setRois(const std::vector<RoiItem>& rois) { m_rois->reset(rois); }
+void MainWindow::setRois(const std::vector<RoiItem>& rois) { roiModel()->reset(rois); }
 
 bool MainWindow::applyLaunchOptions(const LaunchOptions& options) {
   if (!options.error.isEmpty()) {
@@ -196,83 +174,56 @@ bool MainWindow::applyLaunchOptions(const LaunchOptions& options) {
 }
 
 void MainWindow::setCurrentSlice(int index) {
-  if (!m_stack || index < 0 || index >= static_cast<int>(m_stack->size())) return;
+  const auto s = stack();
+  if (!s || index < 0 || index >= static_cast<int>(s->size())) return;
   const bool first = m_current < 0;
   m_current = index;
+  const Slice& slice = s->slice(static_cast<size_t>(index));
+  m_currentPath = slice.path();
   m_strip->setCurrentRow(index);
   const int generation = ++m_openGeneration;
-  m_opener->open(m_stack->slice(static_cast<size_t>(index)), [this, generation, first](SlidePtr slide, QString error) {
+  m_opener->open(slice, [this, generation, first, path = slice.path()](SlidePtr slide, QString error) {
     if (generation != m_openGeneration) return;  // the user has moved on
-    if (!error.isEmpty()) statusBar()->showMessage(error, 10000);
-    m_view->setPlaceholderText(error.isEmpty() ? QString() : tr("Cannot open this slice:\n%1").arg(error));
-    m_view->setSlide(slide, !first);
+    const QString name = QFileInfo(QString::fromStdString(path)).fileName();
+    m_view->setPlaceholderText(error.isEmpty() ? QString() : tr("Cannot open this slice:\n%1").arg(name + QStringLiteral(": ") + error));
+    m_view->setSlide(slide, !first && m_view->slide());  // keep the view only from a slide that was shown
     updateStatus();
+    if (error.isEmpty()) return;
+    m_session->excludeUnreadable(path, error);
+    // Opening the stack showed an unreadable slice: show the reference (the first readable one) instead.
+    if (first && referenceSlice() >= 0 && stack()->slice(size_t(referenceSlice())).path() != path)
+      setCurrentSlice(referenceSlice());
   });
   updateStatus();
   Q_EMIT currentSliceChanged(index);
 }
 
 void MainWindow::nextSlice() {
-  if (m_stack && m_current + 1 < static_cast<int>(m_stack->size())) setCurrentSlice(m_current + 1);
+  if (stack() && m_current + 1 < static_cast<int>(stack()->size())) setCurrentSlice(m_current + 1);
 }
 
 void MainWindow::previousSlice() {
   if (m_current > 0) setCurrentSlice(m_current - 1);
 }
 
-void MainWindow::applyOrder(const QStringList& paths) {
-  if (!m_stack) return;
-  auto stack = std::make_shared<Stack>(*m_stack);
-  const std::string currentPath = m_current >= 0 ? stack->slice(static_cast<size_t>(m_current)).path() : "";
-  for (size_t i = 0; i < static_cast<size_t>(paths.size()) && i < stack->size(); ++i) {
-    for (size_t j = i; j < stack->size(); ++j) {
-      if (stack->slice(j).path() == paths[static_cast<qsizetype>(i)].toStdString()) {
-        stack->move(j, i);
-        break;
-      }
-    }
-  }
-  m_stack = stack;
-  for (size_t i = 0; i < m_stack->size(); ++i) {
-    if (m_stack->slice(i).path() == currentPath) m_current = static_cast<int>(i);
-  }
-  updateReference();
-  updateStatus();
-  Q_EMIT stackChanged();
-}
-
-void MainWindow::setIncluded(int index, bool included) {
-  if (!m_stack || index < 0 || index >= static_cast<int>(m_stack->size())) return;
-  auto stack = std::make_shared<Stack>(*m_stack);
-  stack->setExcluded(static_cast<size_t>(index), !included);
-  m_stack = stack;
-  updateReference();
-  Q_EMIT stackChanged();
-}
-
 void MainWindow::updateReference() {
   // ROIs live in the reference slice's level-0 px: its size bounds them, its µm/px labels them.
   const int ref = referenceSlice();
   if (ref < 0) return;
-  const Slice& slice = m_stack->slice(static_cast<size_t>(ref));
+  const Slice& slice = stack()->slice(static_cast<size_t>(ref));
+  if (slice.path() == m_referenceShown) return;
+  m_referenceShown = slice.path();
   const int generation = ++m_referenceOpened;
   m_opener->open(slice, [this, generation](SlidePtr slide, QString) {
     if (generation != m_referenceOpened || !slide) return;
     const cv::Size s = slide->levelSize(0);
-    m_rois->setReference(QSize(s.width, s.height), slide->mppX());
+    roiModel()->setReference(QSize(s.width, s.height), slide->mppX());
   });
 }
 
 void MainWindow::updateStatus() {
-  const SlidePtr& slide = m_view->slide();
-  if (!slide) m_posLabel->clear();
   m_roiTool->setOnReference(m_current < 0 || m_current == referenceSlice());
-  m_zoomLabel->setText(slide ? tr("Zoom %1 %").arg(m_view->scale() * 100.0, 0, 'f', m_view->scale() < 0.1 ? 1 : 0)
-                             : QString());
-  const auto mpp = slide ? slide->mppX() : std::nullopt;
-  m_mppLabel->setText(mpp ? tr("%1 µm/px").arg(*mpp, 0, 'f', 3) : (slide ? tr("µm/px unknown") : QString()));
-  m_sliceLabel->setText(m_stack && m_current >= 0 ? tr("Slice %1 / %2").arg(m_current + 1).arg(m_stack->size())
-                                                  : QString());
+  m_status->setSlice(stack() && m_current >= 0 ? m_current + 1 : 0, stack() ? int(stack()->size()) : 0);
 }
 
 void MainWindow::openFolderDialog() {
@@ -293,7 +244,7 @@ void MainWindow::setRoiMode(bool on) {
   if (m_actions->roiMode->isChecked() != on) m_actions->roiMode->setChecked(on);
 }
 
-void MainWindow::deleteSelectedRoi() { m_rois->removeRoi(m_rois->selected()); }
+void MainWindow::deleteSelectedRoi() { roiModel()->removeRoi(roiModel()->selected()); }
 
 void MainWindow::addRecent(const QStringList& paths) {
   QStringList absolute;
@@ -311,12 +262,35 @@ void MainWindow::addRecent(const QStringList& paths) {
 void MainWindow::restoreSettings() {
   QSettings settings;
   if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) resize(1280, 860);
-  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  if (!restoreState(settings.value(QStringLiteral("window/state")).toByteArray()))
+    resizeDocks({m_roiDock}, {int(kSideDockShare * width())}, Qt::Horizontal);
   m_actions->setRecent(settings.value(QStringLiteral("recentStacks")).toStringList());
 }
 
+bool MainWindow::mayReplaceStack() {
+  return m_session->confirmStopWork(tr("Opening another stack")) && (!m_actions->openGuard || m_actions->openGuard());
+}
+
+void MainWindow::limitSideDocks() {
+  QList<QDockWidget*> right;
+  for (QDockWidget* d : findChildren<QDockWidget*>())
+    if (dockWidgetArea(d) == Qt::RightDockWidgetArea && !d->isFloating() && d->isVisible()) right << d;
+  if (right.isEmpty() || width() <= 0) return;
+  int widest = 0;
+  for (QDockWidget* d : right) widest = std::max(widest, d->width());
+  if (widest <= kMaxSideDockShare * width()) return;
+  resizeDocks(right, QList<int>(right.size(), int(kSideDockShare * width())), Qt::Horizontal);
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  if (m_shown) return;
+  m_shown = true;
+  QTimer::singleShot(0, this, &MainWindow::limitSideDocks);  // after the first layout
+}
+
 void MainWindow::closeEvent(QCloseEvent* e) {
-  if (m_closeGuard && !m_closeGuard()) {
+  if (!m_session->confirmStopWork(tr("Quitting")) || (m_closeGuard && !m_closeGuard())) {
     e->ignore();
     return;
   }
@@ -335,7 +309,7 @@ void MainWindow::dropEvent(QDropEvent* e) {
   for (const QUrl& url : e->mimeData()->urls()) {
     if (url.isLocalFile()) paths << url.toLocalFile();
   }
-  if (paths.isEmpty() || !m_actions->mayOpen()) return;  // unsaved project: Save/Discard/Cancel first
+  if (paths.isEmpty() || !mayReplaceStack()) return;  // running work or an unsaved project: ask first
   e->acceptProposedAction();
   openPaths(paths);
 }

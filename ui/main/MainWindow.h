@@ -1,15 +1,16 @@
 #pragma once
 // The application's main window: the slide view in the middle, the slice strip below, the ROI
-// list on the right, a status bar. Other panels (registration, results) add themselves as docks
-// through addDock() and read the state through stack(), currentSlice() and rois().
+// list on the right, a status bar. It shows the session (ui/session/Session.h), which holds the
+// state: other panels add themselves as docks through addDock() and read and change the state
+// through session(). The accessors below are shorthands for the session's.
 #include <QMainWindow>
 #include <functional>
 #include <memory>
 #include <vector>
 
 #include "core/io/Stack.h"
-#include "core/lumen/RegisteredMasks.h"
 #include "core/register/StackRegistrar.h"
+#include "ui/session/Session.h"
 
 class QDockWidget;
 class QLabel;
@@ -22,6 +23,7 @@ class RoiModel;
 class RoiTool;
 class SliceOpener;
 class SlideView;
+class StatusLabels;
 class ThumbnailStrip;
 struct RoiItem;
 struct LaunchOptions;
@@ -32,88 +34,83 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // --- state for the other panels ---
-  // The open stack (an immutable snapshot: reordering makes a new one); null when none.
-  std::shared_ptr<const Stack> stack() const { return m_stack; }
+  Session* session() const { return m_session; }
+  // --- shorthands for the session ---
+  std::shared_ptr<const Stack> stack() const { return m_session->stack(); }
+  int referenceSlice() const { return m_session->referenceSlice(); }
+  std::vector<RoiSpec> rois() const { return m_session->rois(); }
+  RoiModel* roiModel() const { return m_session->roiModel(); }
+  std::shared_ptr<const StackRegistration> registration() const { return m_session->result(); }
+
   int currentSlice() const { return m_current; }  // index into stack(), -1 when none
-  // The slice the stack is registered onto and the ROIs are drawn on: the one chosen with
-  // setReferenceSlice() while it is included, else the first included slice; -1 when none.
-  int referenceSlice() const;
-  std::vector<RoiSpec> rois() const;              // level-0 px of the reference slice
-  RoiModel* roiModel() const { return m_rois; }
   SlideView* slideView() const { return m_view; }
   ThumbnailStrip* thumbnailStrip() const { return m_strip; }
   MainActions* actions() const { return m_actions; }
-  // The latest registration of the open stack (null before the first one or after the stack
-  // changed) and the lumen masks per ROI that go with it (empty when none were made or imported).
-  std::shared_ptr<const StackRegistration> registration() const { return m_registration; }
-  void setRegistration(std::shared_ptr<const StackRegistration> result);
-  const std::vector<RegisteredMasks>& lumenMasks() const { return m_masks; }
-  void setLumenMasks(std::vector<RegisteredMasks> masks);
   // Adds `widget` as a dock on the right (tabbed with the ROI panel); returns the dock.
   QDockWidget* addDock(QWidget* widget, const QString& title);
 
   // --- commands ---
-  // Opens one folder or a list of slide files; false (with a message box) when it fails.
+  // Opens one folder or a list of slide files; false (with a message box) when it fails or the
+  // user keeps the running work.
   bool openPaths(const QStringList& paths);
   void setRois(const std::vector<RoiItem>& rois);
   // Opens the stack of the command line and places its ROIs; false when nothing was opened.
   bool applyLaunchOptions(const LaunchOptions& options);
   void setCurrentSlice(int index);
-  // Makes the included slice `index` the reference (ROIs keep their level-0 coordinates); a
-  // change clears the result like a reorder does. False for an excluded or missing slice.
-  bool setReferenceSlice(int index);
+  // Makes the included slice `index` the reference (see Session::setReferenceSlice).
+  bool setReferenceSlice(int index) { return m_session->setReferenceSlice(index); }
   void nextSlice();
   void previousSlice();
   void openFolderDialog();
   void openFilesDialog();
   void setRoiMode(bool on);
   void deleteSelectedRoi();
-  // Asked by closeEvent (e.g. the project's Save / Discard / Cancel): false keeps the window open.
+  // Asked by closeEvent after running work was confirmed stopped (e.g. the project's Save /
+  // Discard / Cancel): false keeps the window open.
   void setCloseGuard(std::function<bool()> guard) { m_closeGuard = std::move(guard); }
+  // Asked before a stack is replaced by File ▸ Open…, a recent stack or a drop: running work
+  // first (the session asks), then the close guard's question. False cancels.
+  bool mayReplaceStack();
+  // The side docks never take more than this share of the window's width (a saved layout with a
+  // huge dock is brought back to kSideDockShare); called when the window is first shown.
+  static constexpr double kMaxSideDockShare = 0.42, kSideDockShare = 0.3;
+  void limitSideDocks();
 
  Q_SIGNALS:
-  void stackChanged();  // opened, reordered, a slice excluded or included
   void currentSliceChanged(int index);
-  void roisChanged();
-  void registrationChanged();  // a new result, or cleared
-  void lumenMasksChanged();    // made, imported or edited
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void showEvent(QShowEvent* e) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
 
  private:
   void createDocks();
-  void createStatusBar();
-  void applyOrder(const QStringList& paths);
-  void setIncluded(int index, bool included);
+  void connectSession();
+  void onStackOpened();
+  void onStackChanged();
   void updateReference();
   void updateStatus();
   void addRecent(const QStringList& paths);
   void restoreSettings();
 
-  std::shared_ptr<const Stack> m_stack;
-  std::shared_ptr<const StackRegistration> m_registration;
-  std::vector<RegisteredMasks> m_masks;
-  std::string m_referencePath;  // chosen reference slice; empty: the first included one
+  Session* m_session;
+  std::string m_currentPath;     // the slice shown, so that a reorder keeps it
+  std::string m_referenceShown;  // the reference whose size bounds the ROIs
   int m_current = -1;
   int m_openGeneration = 0;
   int m_referenceOpened = -1;
   SlideView* m_view = nullptr;
   ThumbnailStrip* m_strip = nullptr;
-  RoiModel* m_rois = nullptr;
   RoiTool* m_roiTool = nullptr;
   RoiListWidget* m_roiList = nullptr;
   QDockWidget* m_roiDock = nullptr;
   SliceOpener* m_opener = nullptr;
   MainActions* m_actions = nullptr;
-  QLabel* m_posLabel = nullptr;
-  QLabel* m_zoomLabel = nullptr;
-  QLabel* m_mppLabel = nullptr;
-  QLabel* m_sliceLabel = nullptr;
+  StatusLabels* m_status = nullptr;
   std::function<bool()> m_closeGuard;
+  bool m_shown = false;
 };
 
 }  // namespace wsi::ui

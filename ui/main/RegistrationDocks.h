@@ -1,7 +1,9 @@
 #pragma once
-// Wires the Register and Results panels into the main window: the panel registers the window's
-// active slices around its ROIs, the results dock shows what comes back, and every finished
-// registration is autosaved as a project file (nothing lost on a crash).
+// Wires the Register and Results panels into the main window: the panel registers the session's
+// included slices around its ROIs, the session takes the result (with the inputs it was computed
+// from), the results dock shows the session's result and Dice, and every finished registration is
+// autosaved as a project file (nothing lost on a crash) — only when the result belongs to the open
+// stack.
 #include <QObject>
 #include <QString>
 #include <memory>
@@ -31,8 +33,9 @@ class RegistrationDocks : public QObject {
   const QString& autosavePath() const { return m_autosave; }
 
  private:
-  void onStackChanged();
+  void onStackOpened();
   void onResult(const std::shared_ptr<const StackRegistration>& result, const std::vector<std::vector<double>>& dice);
+  void autosave();
 
   MainWindow& m_window;
   RegisterPanel* m_register;

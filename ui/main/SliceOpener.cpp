@@ -2,6 +2,8 @@
 
 #include <exception>
 
+#include "ui/common/CoreJob.h"
+
 namespace wsi::ui {
 
 SliceOpener::SliceOpener(QObject* parent) : QObject(parent) { m_pool.setMaxThreadCount(1); }
@@ -18,7 +20,7 @@ void SliceOpener::open(const Slice& slice, Done done) {
     try {
       slide = slice.source();
     } catch (const std::exception& e) {
-      error = QString::fromStdString(e.what());
+      error = errorReason(e);  // the callers name the file
     } catch (...) {
       error = tr("unknown error opening %1").arg(QString::fromStdString(slice.path()));
     }

@@ -4,7 +4,9 @@
 #include <QDropEvent>
 #include <QMenu>
 #include <QPainter>
+#include <exception>
 
+#include "ui/common/CoreJob.h"
 #include "ui/view/TileLoader.h"
 
 namespace wsi::ui {
@@ -74,15 +76,18 @@ void ThumbnailStrip::setStack(const Stack& stack) {
     const QString path = QString::fromStdString(slice.path());
     m_pool.start([this, slice, generation, path] {
       QImage image;
+      QString error;
       try {
         image = TileLoader::toQImage(slice.source()->thumbnail(kThumbSide));
+      } catch (const std::exception& e) {
+        error = errorReason(e);  // the placeholder stays; the session excludes the slice
       } catch (...) {
-        // Unreadable slice: the placeholder stays; the view reports the error when shown.
+        error = tr("unknown error");
       }
       QMetaObject::invokeMethod(
           this,
-          [this, generation, path, image] {
-            if (generation == m_generation) onThumbnail(path, image);
+          [this, generation, path, image, error] {
+            if (generation == m_generation) onThumbnail(path, image, error);
           },
           Qt::QueuedConnection);
     });
@@ -90,8 +95,29 @@ void ThumbnailStrip::setStack(const Stack& stack) {
   m_updating = false;
 }
 
-void ThumbnailStrip::onThumbnail(const QString& path, const QImage& image) {
+void ThumbnailStrip::syncTo(const Stack& stack) {
+  m_updating = true;
+  for (size_t i = 0; i < stack.size() && int(i) < count(); ++i) {
+    const QString path = QString::fromStdString(stack.slice(i).path());
+    for (int j = int(i); j < count(); ++j) {
+      if (item(j)->data(kPathRole).toString() != path) continue;
+      if (j != int(i)) insertItem(int(i), takeItem(j));
+      break;
+    }
+    QListWidgetItem* it = item(int(i));
+    const bool included = !stack.slice(i).excluded();
+    if (it->data(kIncludedRole).toBool() != included) {
+      it->setCheckState(included ? Qt::Checked : Qt::Unchecked);
+      it->setData(kIncludedRole, included);
+      styleItem(it);
+    }
+  }
+  m_updating = false;
+}
+
+void ThumbnailStrip::onThumbnail(const QString& path, const QImage& image, const QString& error) {
   ++m_loaded;
+  if (!error.isEmpty()) Q_EMIT sliceUnreadable(path, error);
   if (image.isNull()) return;
   // Centre the thumbnail on a square canvas so that every item has the same size.
   QPixmap canvas(kThumbSide, kThumbSide);

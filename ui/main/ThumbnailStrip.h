@@ -19,6 +19,9 @@ class ThumbnailStrip : public QListWidget {
 
   // Fills the strip from `stack` (paths identify the slices); loads the thumbnails.
   void setStack(const Stack& stack);
+  // Puts the items in `stack`'s order with its exclusions, without reloading anything and without
+  // reporting (after a change the session made or refused).
+  void syncTo(const Stack& stack);
   // Moves item `from` to position `to` and reports the new order (as a drag does).
   void moveSlice(int from, int to);
   void setIncluded(int row, bool included);
@@ -34,12 +37,13 @@ class ThumbnailStrip : public QListWidget {
   void inclusionChanged(int row, bool included);
   void sliceActivated(int row);
   void referenceRequested(int row);  // "Use as Reference Slice" in the context menu
+  void sliceUnreadable(const QString& path, const QString& error);  // its thumbnail could not be read
 
  protected:
   void dropEvent(QDropEvent* e) override;
 
  private:
-  void onThumbnail(const QString& path, const QImage& image);
+  void onThumbnail(const QString& path, const QImage& image, const QString& error);
   void onContextMenu(const QPoint& pos);
   void styleItem(QListWidgetItem* item);
 

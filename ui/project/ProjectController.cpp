@@ -15,11 +15,8 @@
 #include "core/project/Project.h"
 #include "ui/main/MainActions.h"
 #include "ui/main/MainWindow.h"
-#include "ui/main/RegistrationDocks.h"
+#include "ui/common/CoreJob.h"
 #include "ui/project/ProjectState.h"
-#include "ui/register/RegisterPanel.h"
-#include "ui/register/RegistrationWorker.h"
-#include "ui/results/ResultsPanel.h"
 
 namespace wsi::ui {
 namespace {
@@ -29,30 +26,9 @@ const QString kRecentKey = QStringLiteral("recentProjects");
 const QString kDirKey = QStringLiteral("project/lastDir");
 const QString kSuffix = QStringLiteral("wsiproj");
 
-bool sameRois(const std::vector<RoiItem>& a, const std::vector<RoiItem>& b) {
-  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const RoiItem& x, const RoiItem& y) {
-    return x.name == y.name && x.box0 == y.box0 && x.colour == y.colour;
-  });
-}
-
-QStringList stackPaths(const MainWindow& window) {
-  QStringList out;
-  if (const auto stack = window.stack())
-    for (size_t i = 0; i < stack->size(); ++i) out << QString::fromStdString(stack->slice(i).path());
-  out.sort();
-  return out;
-}
-
-// "file: reason" of a core error, else its text.
-QString reasonOf(const std::exception& e) {
-  if (const auto* err = dynamic_cast<const Error*>(&e)) return QString::fromStdString(err->reason());
-  return QString::fromStdString(e.what());
-}
-
 }  // namespace
 
-ProjectController::ProjectController(MainWindow& window, RegistrationDocks* docks)
-    : QObject(&window), m_window(window), m_docks(docks ? docks : window.findChild<RegistrationDocks*>()) {
+ProjectController::ProjectController(MainWindow& window) : QObject(&window), m_window(window) {
   m_askSave = [this](const QString& name) {
     QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
                     tr("The project “%1” has unsaved changes.").arg(name),
@@ -73,8 +49,6 @@ ProjectController::ProjectController(MainWindow& window, RegistrationDocks* dock
   connectChanges();
   m_window.setCloseGuard([this] { return maybeSave(); });
   m_window.actions()->openGuard = [this] { return maybeSave(); };
-  m_stackPaths = stackPaths(m_window);
-  m_roiSnapshot = m_window.roiModel()->items();
   updateTitle();
 }
 
@@ -102,26 +76,8 @@ void ProjectController::createActions() {
 }
 
 void ProjectController::connectChanges() {
-  connect(&m_window, &MainWindow::stackChanged, this, &ProjectController::onStackChanged);
-  connect(&m_window, &MainWindow::roisChanged, this, &ProjectController::onRoisChanged);
-  connect(&m_window, &MainWindow::registrationChanged, this, [this] {
-    if (m_window.registration() != m_diceFor) {  // the Dice belong to the previous result
-      m_dice.clear();
-      m_diceFor.reset();
-    }
-    if (!m_loading && m_window.registration()) setModified(true);
-  });
-  if (!m_docks) return;
-  RegisterPanel* panel = m_docks->registerPanel();
-  // Connected after RegistrationDocks: the window already holds `result` when this runs.
-  connect(panel, &RegisterPanel::resultReady, this,
-          [this](const std::shared_ptr<const StackRegistration>& result, const std::vector<std::vector<double>>& dice) {
-            m_dice = dice;
-            m_diceFor = result;
-          });
-  connect(panel, &RegisterPanel::paramsChanged, this, [this] {
-    if (!m_loading) setModified(true);
-  });
+  connect(m_window.session(), &Session::stackOpened, this, &ProjectController::onStackOpened);
+  connect(m_window.session(), &Session::stackChanged, this, &ProjectController::updateTitle);  // MainWindow may set its own
 }
 
 QString ProjectController::displayName() const {
@@ -132,9 +88,7 @@ QString ProjectController::displayName() const {
       .arg(QFileInfo(QString::fromStdString(stack->slice(0).path())).dir().dirName());
 }
 
-bool ProjectController::isModified() const { return m_window.isWindowModified(); }
-
-void ProjectController::setModified(bool modified) { m_window.setWindowModified(modified); }
+bool ProjectController::isModified() const { return m_window.session()->isModified(); }
 
 void ProjectController::updateTitle() {
   const QString name = displayName();
@@ -148,31 +102,12 @@ void ProjectController::setPath(const QString& path) {
   if (changed) Q_EMIT projectPathChanged(m_path);
 }
 
-void ProjectController::markClean() {
-  m_stackPaths = stackPaths(m_window);
-  m_roiSnapshot = m_window.roiModel()->items();
-  setModified(false);
-}
+void ProjectController::markClean() { m_window.session()->markClean(); }
 
-void ProjectController::onStackChanged() {
+void ProjectController::onStackOpened() {
   if (m_loading) return;
-  if (stackPaths(m_window) != m_stackPaths) {
-    // Another stack was opened: a new, unsaved project that holds nothing of the user's yet.
-    setPath({});
-    markClean();
-    updateTitle();
-    return;
-  }
-  setModified(true);  // reordered, a slice excluded or included
-  updateTitle();      // MainWindow may have set its own title
-}
-
-void ProjectController::onRoisChanged() {
-  if (m_loading) return;
-  const std::vector<RoiItem>& now = m_window.roiModel()->items();
-  if (sameRois(now, m_roiSnapshot)) return;  // e.g. the reference slice's size arrived
-  m_roiSnapshot = now;
-  setModified(true);
+  setPath({});  // another stack: a new, unsaved project that holds nothing of the user's yet
+  updateTitle();
 }
 
 void ProjectController::message(const QString& title, const QString& text) {
@@ -186,16 +121,12 @@ void ProjectController::openDialog() {
 }
 
 bool ProjectController::openProject(const QString& path) {
-  if (m_docks && m_docks->registerPanel()->worker()->isRunning()) {
-    message(tr("Open Project"), tr("A registration is running. Wait for it or cancel it before opening a project."));
-    return false;
-  }
   Project project;
   try {
     project = loadProject(path.toStdString());
   } catch (const std::exception& e) {
     message(tr("Cannot open the project"),
-            tr("Cannot open the project %1:\n%2").arg(QDir::toNativeSeparators(path), reasonOf(e)));
+            tr("Cannot open the project %1:\n%2").arg(QDir::toNativeSeparators(path), errorReason(e)));
     return false;
   }
   const QStringList missing = missingSlides(project);
@@ -207,28 +138,22 @@ bool ProjectController::openProject(const QString& path) {
                 .arg(QDir::toNativeSeparators(path), missing.join(QLatin1Char('\n'))));
     return false;
   }
-  if (!maybeSave()) return false;
+  if (!m_window.session()->confirmStopWork(tr("Opening a project")) || !maybeSave()) return false;
   return applyProject(path, project);
 }
 
 bool ProjectController::applyProject(const QString& path, const Project& project) {
-  m_loading = true;
-  if (!applyProjectStack(m_window, project)) {
-    m_loading = false;
-    return false;
-  }
-  m_window.setRois(roiItemsFromProject(project));
   QString why;
-  const auto reg = registrationForStack(project, &why);
-  m_dice = reg ? project.result->dicePerRoi : std::vector<std::vector<double>>{};
-  m_diceFor = reg;
-  m_window.setRegistration(reg);
-  if (m_docks) {
-    m_docks->registerPanel()->setParams(project.params);
-    if (reg) m_docks->resultsPanel()->setResult(reg, m_dice);
-    else m_docks->resultsPanel()->clear();
+  m_loading = true;
+  bool opened = false;
+  try {
+    opened = ui::applyProject(*m_window.session(), project, &why);
+  } catch (const std::exception& e) {
+    message(tr("Cannot open the project"),
+            tr("Cannot open the project %1:\n%2").arg(QDir::toNativeSeparators(path), errorReason(e)));
   }
   m_loading = false;
+  if (!opened) return false;
   setPath(QFileInfo(path).absoluteFilePath());
   markClean();
   rememberDir(path);
@@ -257,11 +182,10 @@ bool ProjectController::saveAs(const QString& given) {
   if (QFileInfo(path).suffix().isEmpty()) path += QLatin1Char('.') + kSuffix;
   path = QFileInfo(path).absoluteFilePath();
   try {
-    const RegistrationParams params = m_docks ? m_docks->registerPanel()->params() : RegistrationParams{};
-    saveProject(path.toStdString(), projectFromWindow(m_window, params, m_dice, path));
+    saveProject(path.toStdString(), projectFromSession(*m_window.session(), path));
   } catch (const std::exception& e) {
     message(tr("Cannot save the project"),
-            tr("Cannot save the project %1:\n%2").arg(QDir::toNativeSeparators(path), reasonOf(e)));
+            tr("Cannot save the project %1:\n%2").arg(QDir::toNativeSeparators(path), errorReason(e)));
     return false;
   }
   setPath(path);

@@ -1,12 +1,11 @@
 #pragma once
 // File ▸ Open Project… / Save Project / Save Project As… / Recent Projects for the main window.
-// A project (core/project/Project.h, a JSON file the CLI reads too) holds the stack order and
-// exclusions, the ROIs, the registration parameters and the last result. The window title shows
-// the project's name and `*` while it has unsaved changes (ROIs, order/exclusions, a new result,
-// parameters); closing a modified project asks Save / Discard / Cancel.
+// A project (core/project/Project.h, a JSON file the CLI reads too) holds the session: the stack
+// order and exclusions, the reference, the ROIs, the registration parameters, the last result and
+// its lumen masks. The window title shows the project's name and `*` while the session has unsaved
+// changes (Session::isModified); closing a modified project asks Save / Discard / Cancel.
 //
-// Created in app/gui/main.cpp after RegistrationDocks (whose Register and Results panels it
-// reads and fills); owned by the window.
+// Created in app/gui/main.cpp; owned by the window.
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -15,7 +14,6 @@
 #include <vector>
 
 #include "core/register/StackRegistrar.h"
-#include "ui/roi/RoiModel.h"
 
 class QAction;
 class QMenu;
@@ -27,7 +25,6 @@ struct Project;
 namespace wsi::ui {
 
 class MainWindow;
-class RegistrationDocks;
 
 class ProjectController : public QObject {
   Q_OBJECT
@@ -40,8 +37,7 @@ class ProjectController : public QObject {
   // Asks for a file name (default: a file dialog); empty = cancelled.
   using AskPath = std::function<QString(bool save, const QString& startDir)>;
 
-  // `docks` null: looked up among the window's children.
-  explicit ProjectController(MainWindow& window, RegistrationDocks* docks = nullptr);
+  explicit ProjectController(MainWindow& window);
 
   const QString& projectPath() const { return m_path; }  // empty: never saved
   QString displayName() const;
@@ -74,11 +70,9 @@ class ProjectController : public QObject {
   void createActions();
   void connectChanges();
   void openDialog();
-  void setModified(bool modified);
   void setPath(const QString& path);
   void updateTitle();
-  void onStackChanged();
-  void onRoisChanged();
+  void onStackOpened();
   void message(const QString& title, const QString& text);
   void addRecent(const QString& path);
   void fillRecentMenu();
@@ -87,13 +81,8 @@ class ProjectController : public QObject {
   bool applyProject(const QString& path, const Project& project);
 
   MainWindow& m_window;
-  RegistrationDocks* m_docks;
   QString m_path;
-  QStringList m_stackPaths;               // the set of slide files of the open stack (sorted)
-  std::vector<RoiItem> m_roiSnapshot;     // the ROIs last seen (a changed() without a change is ignored)
-  std::vector<std::vector<double>> m_dice;  // Dice of the window's registration, when known
-  std::shared_ptr<const StackRegistration> m_diceFor;
-  bool m_loading = false;
+  bool m_loading = false;  // opening a project: its stack is not "another stack"
   AskSave m_askSave;
   ShowMessage m_showMessage;
   AskPath m_askPath;

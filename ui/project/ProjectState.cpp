@@ -3,13 +3,12 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <algorithm>
 
 #include "core/common/Error.h"
 #include "core/io/Stack.h"
-#include "ui/main/MainWindow.h"
-#include "ui/main/ThumbnailStrip.h"
 #include "ui/roi/RoiModel.h"
-#include "ui/view/SlideView.h"
+#include "ui/session/Session.h"
 
 namespace wsi::ui {
 namespace {
@@ -25,43 +24,30 @@ std::string storedPath(const std::string& file, const QString& projectPath) {
   return rel.toStdString();
 }
 
-// Switching slices keeps the view's centre and zoom; while the first slice of the new stack is still
-// opening there is nothing to keep, so the reference slice is fitted once it is shown.
-void fitWhenShown(MainWindow& window, const std::string& path) {
-  auto* once = new QObject(&window);
-  SlideView* view = window.slideView();
-  QObject::connect(view, &SlideView::viewChanged, once, [view, once, path] {
-    if (!view->slide() || view->slide()->path() != path) return;
-    QObject::disconnect(view, nullptr, once, nullptr);
-    once->deleteLater();
-    view->fitToWindow();
-  });
-  // Given up when the stack changes again first.
-  QObject::connect(&window, &MainWindow::stackChanged, once, &QObject::deleteLater);
-}
-
 }  // namespace
 
-Project projectFromWindow(const MainWindow& window, const RegistrationParams& params,
-                          const std::vector<std::vector<double>>& dicePerRoi, const QString& projectPath) {
-  const auto stack = window.stack();
+Project projectFromSession(const Session& session, const QString& projectPath) {
+  const auto stack = session.stack();
   if (!stack || stack->size() == 0) throw UsageError(projectPath.toStdString(), "no stack is open");
   Project p;
   for (size_t i = 0; i < stack->size(); ++i)
     p.slices.push_back({storedPath(stack->slice(i).path(), projectPath), stack->slice(i).excluded()});
-  p.reference = std::max(0, window.referenceSlice());
-  for (const RoiItem& r : window.roiModel()->items()) {
+  p.reference = std::max(0, session.referenceSlice());
+  for (const RoiItem& r : session.roiModel()->items()) {
     ProjectRoi roi;
     roi.name = r.name.toStdString();
     roi.box0 = cv::Rect(r.box0.x(), r.box0.y(), r.box0.width(), r.box0.height());
     if (r.colour.isValid()) roi.colour = r.colour.name(QColor::HexRgb).toStdString();
     p.rois.push_back(std::move(roi));
   }
-  p.params = params;
-  if (const auto reg = window.registration()) {
+  p.params = session.params();
+  if (const auto reg = session.result()) {
     // Dice only when it describes these ROIs (one list per ROI).
-    const bool diceFits = dicePerRoi.size() == reg->rois.size();
-    p.setResult(*reg, diceFits ? dicePerRoi : std::vector<std::vector<double>>{});
+    const auto& dice = session.truthDice();
+    p.setResult(*reg, dice.size() == reg->rois.size() ? dice : std::vector<std::vector<double>>{},
+                session.resultInputs().params);
+    for (const LumenEntry& e : session.lumen())
+      p.result->lumen.push_back({e.masks, toString(e.origin), e.edited, e.notes});
   }
   return p;
 }
@@ -75,30 +61,27 @@ QStringList missingSlides(const Project& project) {
   return out;
 }
 
-bool applyProjectStack(MainWindow& window, const Project& project) {
-  QStringList files;
-  for (const ProjectSlice& s : project.slices) files << QString::fromStdString(s.file);
-  if (files.isEmpty() || !window.openPaths(files)) return false;
-  // openPaths sorts the files by name: move each slice to its place, then apply the exclusions,
-  // both through the strip so that the window, the strip and the signals agree.
-  ThumbnailStrip* strip = window.thumbnailStrip();
-  for (int i = 0; i < files.size(); ++i) {
-    const QStringList order = strip->order();
-    const int j = int(order.indexOf(files[i], i));
-    if (j > i) strip->moveSlice(j, i);
+bool applyProject(Session& session, const Project& project, QString* why) {
+  std::vector<std::string> files;
+  for (const ProjectSlice& sl : project.slices) files.push_back(sl.file);
+  auto stack = std::make_shared<Stack>(Stack::openFiles(files, false));  // the project's order
+  for (size_t i = 0; i < project.slices.size(); ++i) stack->setExcluded(i, project.slices[i].excluded);
+  const Session::Loading loading(session);
+  const int ref = project.reference;
+  const bool refIncluded = ref >= 0 && ref < int(project.slices.size()) && !project.slices[size_t(ref)].excluded;
+  if (!session.openStack(stack, refIncluded ? project.slices[size_t(ref)].file : std::string())) return false;
+  session.roiModel()->reset(roiItemsFromProject(project));
+  session.setParams(project.params);
+  if (const auto reg = registrationForStack(project, why)) {
+    // The inputs the result was computed from, as stored: a stale result stays stale.
+    const RunInputs inputs{reg->files, reg->rois, reg->reference, project.result->params};
+    session.setResult(reg, inputs, project.result->dicePerRoi);
+    std::vector<LumenEntry> lumen;
+    for (const ProjectLumen& l : project.result->lumen)
+      lumen.push_back({l.masks, maskOriginFromString(l.origin), l.edited, l.notes});
+    if (!lumen.empty()) session.setLumen(std::move(lumen), reg);
   }
-  for (int i = 0; i < files.size(); ++i) {
-    const bool included = !project.slices[size_t(i)].excluded;
-    if (strip->isIncluded(i) != included) strip->setIncluded(i, included);
-  }
-  const int wanted = project.reference;
-  if (wanted >= 0 && wanted < int(project.slices.size()) && !project.slices[size_t(wanted)].excluded)
-    window.setReferenceSlice(wanted);
-  const int ref = window.referenceSlice();
-  if (ref >= 0 && ref != window.currentSlice()) {
-    fitWhenShown(window, window.stack()->slice(size_t(ref)).path());
-    window.setCurrentSlice(ref);
-  }
+  session.markClean();
   return true;
 }
 
@@ -114,35 +97,42 @@ std::vector<RoiItem> roiItemsFromProject(const Project& project) {
 
 std::shared_ptr<const StackRegistration> registrationForStack(const Project& project, QString* why) {
   if (!project.result || !project.result->registration) return nullptr;
-  const std::vector<std::string> active = project.activeFiles();
   const StackRegistration& stored = *project.result->registration;
-  auto fail = [&](const QString& reason) -> std::shared_ptr<const StackRegistration> {
-    if (why) *why = reason;
-    return nullptr;
-  };
+  auto nameOf = [](const std::string& path) { return QFileInfo(QString::fromStdString(path)).fileName(); };
+  // The result names the files as they were registered; the project may have moved since (the paths
+  // become those opened now) and its slices may have been reordered or excluded since the result
+  // was computed (it is then stale, but it is still the result of these slides).
+  std::vector<std::string> opened;
+  for (const std::string& file : stored.files) {
+    const auto it = std::find_if(project.slices.begin(), project.slices.end(),
+                                 [&](const ProjectSlice& s) { return nameOf(s.file) == nameOf(file); });
+    if (it == project.slices.end()) break;
+    opened.push_back(it->file);
+  }
+  if (opened.size() == stored.files.size()) {
+    auto reg = std::make_shared<StackRegistration>(stored);
+    reg->files = opened;
+    return reg;
+  }
+  const std::vector<std::string> active = project.activeFiles();
+  QString reason;
   if (stored.files.size() != active.size()) {  // two counts: two %n strings
     const int saved = static_cast<int>(stored.files.size()), now = static_cast<int>(active.size());
     // (lupdate does not see a translate() whose count is a static_cast: plain ints here)
     const QString projectHas =
         QCoreApplication::translate("wsi::ui::ProjectController", "the project has %n active slices", nullptr, now);
-    return fail(QCoreApplication::translate("wsi::ui::ProjectController", "the saved result is for %n slices, %1",
-                                            "%1 is \"the project has … active slices\"", saved)
-                    .arg(projectHas));
+    reason = QCoreApplication::translate("wsi::ui::ProjectController", "the saved result is for %n slices, %1",
+                                         "%1 is \"the project has … active slices\"", saved)
+                 .arg(projectHas);
+  } else {
+    const size_t i = opened.size();
+    reason = QCoreApplication::translate("wsi::ui::ProjectController",
+                                         "the saved result's slice %1 is %2, the project's is %3")
+                 .arg(i + 1)
+                 .arg(nameOf(stored.files[i]), nameOf(active[i]));
   }
-  // The result names the files as they were registered; the project may have moved since, so the
-  // names must agree and the paths become those opened now.
-  for (size_t i = 0; i < active.size(); ++i) {
-    const QString a = QFileInfo(QString::fromStdString(stored.files[i])).fileName();
-    const QString b = QFileInfo(QString::fromStdString(active[i])).fileName();
-    if (a != b)
-      return fail(QCoreApplication::translate("wsi::ui::ProjectController",
-                                              "the saved result's slice %1 is %2, the project's is %3")
-                      .arg(i + 1)
-                      .arg(a, b));
-  }
-  auto reg = std::make_shared<StackRegistration>(stored);
-  reg->files = active;
-  return reg;
+  if (why) *why = reason;
+  return nullptr;
 }
 
 }  // namespace wsi::ui

@@ -1,6 +1,7 @@
 #pragma once
-// Conversions between the main window's state and a core Project (core/project/Project.h): what
-// Save Project writes and what Open Project puts back. No dialogs here (ProjectController asks).
+// Conversions between the session (ui/session/Session.h) and a core Project
+// (core/project/Project.h): what Save Project writes and what Open Project puts back. No dialogs
+// here (ProjectController asks).
 #include <QString>
 #include <QStringList>
 #include <memory>
@@ -10,23 +11,22 @@
 
 namespace wsi::ui {
 
-class MainWindow;
+class Session;
 struct RoiItem;
 
-// Everything the window holds, as a project to be saved at `projectPath`: slices in stack order
-// with their exclusions (paths relative to the project's folder when inside it), the reference
-// (first active slice), the ROIs with colours, `params` and, when the window holds a
-// registration, the result with `dicePerRoi`. Throws UsageError when no stack is open.
-Project projectFromWindow(const MainWindow& window, const RegistrationParams& params,
-                          const std::vector<std::vector<double>>& dicePerRoi, const QString& projectPath);
+// Everything the session holds, as a project to be saved at `projectPath` (empty: absolute paths):
+// slices in stack order with their exclusions (paths relative to the project's folder when inside
+// it), the reference, the ROIs with colours, the parameters and, when there is a result, the
+// result with the generator-truth Dice and the lumen masks. Throws UsageError when no stack is open.
+Project projectFromSession(const Session& session, const QString& projectPath);
 
 // The slide files of `project` that do not exist (as stored, resolved against the project folder).
 QStringList missingSlides(const Project& project);
 
-// Opens the project's slices in the window in the project's order with its exclusions (through
-// the thumbnail strip, as a user would) and shows the reference slice. False when opening failed
-// (MainWindow shows why).
-bool applyProjectStack(MainWindow& window, const Project& project);
+// Replaces the session by the project: its stack in its order with its exclusions and reference,
+// its ROIs and parameters, and its result (with Dice and masks) when it fits the slices. False when
+// the session refused (running work was kept). `why` says why a result was not restored.
+bool applyProject(Session& session, const Project& project, QString* why);
 
 std::vector<RoiItem> roiItemsFromProject(const Project& project);
 

@@ -9,6 +9,7 @@
 
 #include "ui/register/ParamsDialog.h"
 #include "ui/register/RegistrationWorker.h"
+#include "ui/session/Session.h"
 
 namespace wsi::ui {
 
@@ -58,14 +59,32 @@ RegisterPanel::RegisterPanel(QWidget* parent)
 
 void RegisterPanel::setGroundTruthDir(const QString& dir) { m_worker->setGroundTruthDir(dir); }
 
+void RegisterPanel::setSession(Session* session) {
+  m_session = session;
+  if (m_session) connect(m_session, &Session::paramsChanged, this, [this] { emit paramsChanged(params()); });
+}
+
+const RegistrationParams& RegisterPanel::params() const { return m_session ? m_session->params() : m_params; }
+
+void RegisterPanel::setParams(const RegistrationParams& params) {
+  if (m_session) m_session->setParams(params);
+  else m_params = params;
+}
+
 void RegisterPanel::run() {
   if (m_worker->isRunning()) return;
-  RegistrationInput in = m_provider ? m_provider() : RegistrationInput{};
-  if (in.files.empty()) return onFailed(tr("Open a stack first."));
-  if (in.rois.empty()) return onFailed(tr("Draw an ROI on the reference slice first."));
-  RegistrationParams params = m_params;
-  params.reference = in.reference;
-  if (!m_worker->start(std::move(in.files), std::move(in.rois), params)) return;
+  RunInputs in;
+  if (m_session) {
+    in = m_session->currentInputs();
+  } else if (m_provider) {
+    const RegistrationInput given = m_provider();
+    in = RunInputs{given.files, given.rois, given.reference, m_params};
+    in.params.reference = given.reference;
+  }
+  if (in.files.empty()) return hint(tr("Open a stack first."));
+  if (in.rois.empty()) return hint(tr("Draw an ROI on the reference slice first (ROI tool, R)."));
+  *m_runInputs = in;
+  if (!m_worker->start(in.files, in.rois, in.params)) return;
   m_state->clear();
   m_slice.clear();
   m_bar->setRange(0, 0);  // busy until the first report
@@ -81,10 +100,10 @@ void RegisterPanel::cancel() {
 }
 
 void RegisterPanel::editParams() {
-  ParamsDialog dialog(m_params, this);
+  ParamsDialog dialog(params(), this);
   if (dialog.exec() != QDialog::Accepted) return;
-  m_params = dialog.params();
-  emit paramsChanged(m_params);
+  setParams(dialog.params());
+  if (!m_session) emit paramsChanged(m_params);  // the session's signal says it otherwise
 }
 
 namespace {
@@ -121,7 +140,14 @@ void RegisterPanel::setRunning(bool running) {
   m_run->setEnabled(!running);
   m_paramsButton->setEnabled(!running);
   m_cancel->setEnabled(running);
+  if (m_session) m_session->setWorkRunning(Work::Registration, running, [this] { cancel(); });
   emit runningChanged(running);
+}
+
+void RegisterPanel::hint(const QString& message) {
+  m_state->setText(message);
+  emit failed(message);
+  if (!m_quiet) QMessageBox::information(this, tr("Register"), message);
 }
 
 void RegisterPanel::onFailed(const QString& message) {

@@ -1,7 +1,9 @@
 #pragma once
 // The 'Register' panel: Run, Parameters…, a progress bar with "stage — slice i of n", Cancel. Owns a
-// RegistrationWorker; the stack and ROIs come from the caller through setInput() (or a provider
-// asked at Run time), so the panel depends on core types only.
+// RegistrationWorker. With a session (setSession) the inputs and the parameters are the session's,
+// and the session knows while the run goes on (it asks before changing its inputs); without one
+// (the panel alone, in tests) the inputs come from a provider asked at Run time and the panel keeps
+// its own parameters.
 #include <functional>
 #include <memory>
 #include <vector>
@@ -9,6 +11,7 @@
 #include <QWidget>
 
 #include "core/register/StackRegistrar.h"
+#include "ui/session/SessionTypes.h"
 
 class QLabel;
 class QProgressBar;
@@ -17,6 +20,7 @@ class QPushButton;
 namespace wsi::ui {
 
 class RegistrationWorker;
+class Session;
 
 struct RegistrationInput {
   std::vector<std::string> files;  // active slices, in order
@@ -29,10 +33,14 @@ class RegisterPanel : public QWidget {
  public:
   explicit RegisterPanel(QWidget* parent = nullptr);
 
-  // Called at Run to get the current stack and ROIs (e.g. from the main window).
+  void setSession(Session* session);
+  // Without a session: called at Run to get the current stack and ROIs.
   void setInputProvider(std::function<RegistrationInput()> provider) { m_provider = std::move(provider); }
-  void setParams(const RegistrationParams& params) { m_params = params; }
-  const RegistrationParams& params() const { return m_params; }
+  // The session's parameters when there is one (setParams then changes them there).
+  void setParams(const RegistrationParams& params);
+  const RegistrationParams& params() const;
+  // What the last run started with (its files, ROIs, reference and parameters).
+  const RunInputs& runInputs() const { return *m_runInputs; }
   // Optional: a generated stack's folder; then Dice per pair comes with the result.
   void setGroundTruthDir(const QString& dir);
 
@@ -62,9 +70,12 @@ class RegisterPanel : public QWidget {
   void onProgress(const QString& stage, int done, int total, const QString& detail);
   void setRunning(bool running);
   void onFailed(const QString& message);
+  void hint(const QString& message);  // missing input: not a failure
 
+  Session* m_session = nullptr;
   std::function<RegistrationInput()> m_provider;
   RegistrationParams m_params;
+  std::shared_ptr<RunInputs> m_runInputs = std::make_shared<RunInputs>();
   RegistrationWorker* m_worker;
   QPushButton* m_run;
   QPushButton* m_paramsButton;

@@ -4,16 +4,20 @@
 #include <cmath>
 
 #include <QChart>
-#include <QCategoryAxis>
 #include <QChartView>
 #include <QHeaderView>
 #include <QLabel>
-#include <QLineSeries>
+#include <QLocale>
 #include <QTableWidget>
-#include <QValueAxis>
+#include <QTextDocument>
 #include <QVBoxLayout>
 
 #include "core/metrics/Dice.h"
+#include "ui/common/PairFlags.h"
+#include "ui/results/DiceChart.h"
+#include "ui/roi/RoiModel.h"
+#include "ui/session/DiceSeries.h"
+#include "ui/session/Session.h"
 
 namespace wsi::ui {
 namespace {
@@ -28,12 +32,6 @@ QString status(StageStatus s) {
   return {};
 }
 
-QColor roiColour(size_t r) {
-  static const QColor colours[] = {QColor(0xd6, 0x27, 0x28), QColor(0x1f, 0x77, 0xb4), QColor(0x2c, 0xa0, 0x2c),
-                                   QColor(0xff, 0x7f, 0x0e), QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b)};
-  return colours[r % std::size(colours)];
-}
-
 QTableWidgetItem* item(const QString& text, bool bad = false) {
   auto* it = new QTableWidgetItem(text);
   it->setFlags(it->flags() & ~Qt::ItemIsEditable);
@@ -44,23 +42,35 @@ QTableWidgetItem* item(const QString& text, bool bad = false) {
 }  // namespace
 
 ResultsPanel::ResultsPanel(QWidget* parent)
-    : QWidget(parent), m_time(new QLabel), m_stats(new QLabel), m_chart(new QChart), m_table(new QTableWidget) {
+    : QWidget(parent), m_stale(new QLabel), m_time(new QLabel), m_stats(new QLabel), m_chart(new QChart),
+      m_table(new QTableWidget) {
   m_chartView = new QChartView(m_chart);
   m_chartView->setRenderHint(QPainter::Antialiasing);
   m_chartView->setMinimumHeight(220);
   m_chart->setTitle(tr("Dice per consecutive pair"));
-  m_chart->legend()->setAlignment(Qt::AlignBottom);
+  m_chart->legend()->hide();  // the summary names the series in their colours
+  m_stale->setObjectName(QStringLiteral("stale"));
+  m_stale->setWordWrap(true);
+  m_stale->setStyleSheet(QStringLiteral("background: #fff3c4; color: #6b4e00; padding: 6px; border: 1px solid #e0c060"));
   m_time->setObjectName(QStringLiteral("time"));
   m_stats->setObjectName(QStringLiteral("stats"));
   m_stats->setWordWrap(true);
+  m_stats->setTextFormat(Qt::RichText);
   m_table->setColumnCount(ColumnCount);
   m_table->setHorizontalHeaderLabels({tr("Pair"), tr("ROI"), tr("Status"), tr("Whole tissue"), tr("Angle (°)"),
-                                      tr("Regional"), tr("Matches per level"), tr("Fine"), tr("Flags")});
+                                      tr("Regional"), tr("Agreement per level"), tr("Fine"), tr("Dice"), tr("Flags")});
+  m_table->horizontalHeaderItem(Agreement)
+      ->setToolTip(tr("Share of the key-point proposals that agree with the chosen transform, coarse to fine "
+                      "(kept: the level kept the incoming estimate). Hover a cell for the matches per level."));
   m_table->verticalHeader()->hide();
-  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // Interactive columns: the table never asks the dock for more width than it has.
+  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
   m_table->horizontalHeader()->setStretchLastSection(true);
   m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+  m_table->setSizeAdjustPolicy(QAbstractScrollArea::AdjustIgnored);
+  for (QLabel* l : {m_stale, m_time, m_stats}) l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   auto* layout = new QVBoxLayout(this);
+  layout->addWidget(m_stale);
   layout->addWidget(m_time);
   layout->addWidget(m_chartView, 2);
   layout->addWidget(m_stats);
@@ -68,76 +78,79 @@ ResultsPanel::ResultsPanel(QWidget* parent)
   clear();
 }
 
-QString ResultsPanel::summaryText() const { return m_time->text() + QLatin1Char('\n') + m_stats->text(); }
+void ResultsPanel::setSession(Session* session) {
+  m_session = session;
+  if (!m_session) return;
+  for (auto signal : {&Session::resultChanged, &Session::diceChanged, &Session::staleChanged, &Session::roisChanged})
+    connect(m_session, signal, this, &ResultsPanel::fromSession);
+  fromSession();
+}
+
+void ResultsPanel::fromSession() { showResult(m_session->result(), m_session->dice(), m_session->staleText()); }
+
+QString ResultsPanel::summaryText() const {
+  QTextDocument plain;  // the series lines without their colour marks
+  plain.setHtml(m_stats->text());
+  const QString lines = plain.toPlainText().replace(QChar::LineSeparator, QLatin1Char('\n'));
+  return m_time->text() + QLatin1Char('\n') + QString(lines).replace(QStringLiteral("■ "), QString());
+}
+QString ResultsPanel::staleText() const { return m_stale->isHidden() ? QString() : m_stale->text(); }
 
 void ResultsPanel::clear() {
   m_result.reset();
-  m_chart->removeAllSeries();
-  for (QAbstractAxis* a : m_chart->axes()) {
-    m_chart->removeAxis(a);
-    delete a;
-  }
+  m_dice.clear();
+  clearChart(*m_chart);
   m_table->setRowCount(0);
+  m_stale->hide();
   m_time->setText(tr("No registration yet."));
   m_stats->clear();
 }
 
 void ResultsPanel::setResult(std::shared_ptr<const StackRegistration> result,
                              const std::vector<std::vector<double>>& dicePerRoi) {
+  const std::vector<RoiSpec> rois = result ? result->rois : std::vector<RoiSpec>{};
+  showResult(std::move(result), diceSeries({}, dicePerRoi, rois));
+}
+
+void ResultsPanel::showResult(std::shared_ptr<const StackRegistration> result, std::vector<DiceSeries> dice,
+                              const QString& staleText) {
   clear();
   m_result = std::move(result);
   if (!m_result) return;
-  fillChart(dicePerRoi);
+  m_dice = std::move(dice);
+  m_stale->setText(staleText);
+  m_stale->setVisible(!staleText.isEmpty());
+  const size_t pairs = m_result->files.size() > 1 ? m_result->files.size() - 1 : 0;
+  fillDiceChart(*m_chart, pairs, m_dice, [this](const std::string& roi, size_t i) { return colourOf(roi, i); });
   fillTable();
-  fillSummary(dicePerRoi);
+  fillSummary();
 }
 
-QStringList ResultsPanel::flags(const PairReport& pair, size_t roi) {
-  // Per ROI: the pair's own status is the worst over all ROIs, so it is not used here.
-  bool few = false, fallback = pair.whole.status == StageStatus::Fallback;
-  if (roi < pair.regional.size()) {
-    fallback = fallback || pair.regional[roi].status == StageStatus::Fallback;
-    for (const auto& l : pair.regional[roi].levels) few = few || (l.status == StageStatus::Fallback && l.proposals == 0);
+QColor ResultsPanel::colourOf(const std::string& roi, size_t index) const {
+  size_t position = index;  // the ROI's place in the result, so that both series of an ROI match
+  for (size_t r = 0; m_result && r < m_result->rois.size(); ++r)
+    if (m_result->rois[r].name == roi) position = r;
+  return m_session ? m_session->roiModel()->colourOf(roi, position) : RoiModel::paletteColour(position);
+}
+
+QStringList ResultsPanel::flags(const PairReport& pair, size_t roi) const {
+  std::vector<PairFlag> all = pairFlags(pair, static_cast<int>(roi));
+  if (m_result && roi < m_result->rois.size()) {
+    const auto dice = diceFlags(m_dice, m_result->rois[roi].name, std::min(pair.fixed, pair.moving));
+    all.insert(all.end(), dice.begin(), dice.end());
   }
-  if (roi < pair.fine.size()) fallback = fallback || pair.fine[roi].status == StageStatus::Fallback;
   QStringList out;
-  if (pair.status == StageStatus::Failed) out << tr("failed");
-  if (few) out << tr("few matches");
-  if (fallback) out << tr("fallback");
+  for (const PairFlag& f : all)
+    if (!out.contains(flagKindName(f.kind))) out << flagKindName(f.kind);
   return out;
 }
 
-void ResultsPanel::fillChart(const std::vector<std::vector<double>>& dice) {
-  const size_t pairs = m_result->files.size() > 1 ? m_result->files.size() - 1 : 0;
-  auto* x = new QCategoryAxis;
-  x->setTitleText(tr("consecutive pair (slices)"));
-  x->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
-  for (size_t k = 0; k < pairs; ++k) x->append(tr("%1–%2").arg(k + 1).arg(k + 2), double(k + 1));
-  x->setRange(0.5, double(pairs) + 0.5);
-  double lowest = 1;
-  for (const auto& d : dice)
-    for (double v : d)
-      if (std::isfinite(v)) lowest = std::min(lowest, v);
-  auto* y = new QValueAxis;
-  y->setTitleText(tr("Dice"));
-  y->setRange(std::max(0.0, std::floor(lowest * 10 - 1) / 10), 1.0);
-  y->setLabelFormat(QStringLiteral("%.2f"));
-  m_chart->addAxis(x, Qt::AlignBottom);
-  m_chart->addAxis(y, Qt::AlignLeft);
-  for (size_t r = 0; r < dice.size() && r < m_result->rois.size(); ++r) {
-    auto* line = new QLineSeries;
-    line->setName(QString::fromStdString(m_result->rois[r].name));
-    line->setPen(QPen(roiColour(r), 2));
-    line->setPointsVisible(true);
-    line->setMarkerSize(8);
-    for (size_t k = 0; k < dice[r].size(); ++k)
-      if (std::isfinite(dice[r][k])) line->append(double(k + 1), dice[r][k]);
-    m_chart->addSeries(line);
-    line->attachAxis(x);
-    line->attachAxis(y);
-  }
-  m_chart->setTitle(dice.empty() ? tr("Dice per consecutive pair (no lumen masks known)")
-                                 : tr("Dice per consecutive pair"));
+QString ResultsPanel::diceText(const std::string& roi, int pair) const {
+  QStringList values;  // the masks' series first, then the generator truth
+  for (const DiceSeries& s : m_dice)
+    if (s.roi == roi && pair < int(s.values.size()) && std::isfinite(s.values[size_t(pair)]))
+      values << QLocale().toString(s.values[size_t(pair)], 'f', 3);
+  return values.join(QStringLiteral(" / "));
 }
 
 void ResultsPanel::fillTable() {
@@ -152,42 +165,57 @@ void ResultsPanel::fillTable() {
     const PairReport& p = *pp;
     for (size_t r = 0; r < perPair; ++r, ++row) {
       const QStringList fl = flags(p, r);
+      const std::string roi = r < reg.rois.size() ? reg.rois[r].name : std::string();
       m_table->setItem(row, Pair, item(tr("%1 → %2").arg(p.moving + 1).arg(p.fixed + 1)));
-      m_table->setItem(row, Roi, item(r < reg.rois.size() ? QString::fromStdString(reg.rois[r].name) : QString()));
+      m_table->setItem(row, Roi, item(QString::fromStdString(roi)));
       m_table->setItem(row, Status, item(status(p.status), p.status != StageStatus::Ok));
       m_table->setItem(row, Whole, item(status(p.whole.status), p.whole.status != StageStatus::Ok));
-      m_table->setItem(row, Angle, item(QString::number(p.whole.angleDeg, 'f', 1)));
-      QString matches;
+      m_table->setItem(row, Angle, item(QLocale().toString(p.whole.angleDeg, 'f', 1)));
       if (r < p.regional.size()) {
         m_table->setItem(row, Regional, item(status(p.regional[r].status), p.regional[r].status != StageStatus::Ok));
-        for (const auto& l : p.regional[r].levels)
-          matches += (matches.isEmpty() ? QString() : QStringLiteral(" | ")) + QString::number(l.matches);
+        m_table->setItem(row, Agreement, item(agreementText(p.regional[r])));
+        m_table->item(row, Agreement)->setToolTip(levelDetails(p.regional[r]));
       } else {
         m_table->setItem(row, Regional, item(status(StageStatus::Skipped)));
+        m_table->setItem(row, Agreement, item(QString()));
       }
-      m_table->setItem(row, Matches, item(matches));
       m_table->setItem(row, Fine, item(r < p.fine.size() ? status(p.fine[r].status) : status(StageStatus::Skipped)));
+      m_table->setItem(row, Dice, item(diceText(roi, std::min(p.fixed, p.moving))));
       m_table->setItem(row, Flags, item(fl.join(QStringLiteral(", ")), !fl.isEmpty()));
+      QStringList details;
+      for (const PairFlag& f : pairFlags(p, int(r))) details << f.text;
+      for (const PairFlag& f : diceFlags(m_dice, roi, std::min(p.fixed, p.moving))) details << f.text;
+      m_table->item(row, Flags)->setToolTip(details.join(QLatin1Char('\n')));
       if (!p.message.empty()) m_table->item(row, Status)->setToolTip(QString::fromStdString(p.message));
     }
   }
+  m_table->resizeColumnsToContents();
 }
 
-void ResultsPanel::fillSummary(const std::vector<std::vector<double>>& dice) {
+void ResultsPanel::fillSummary() {
   const StackRegistration& reg = *m_result;
+  const QLocale locale;
   m_time->setText(tr("%n slices registered onto slice %1 in %2 s", nullptr, static_cast<int>(reg.files.size()))
                       .arg(reg.reference + 1)
-                      .arg(reg.seconds, 0, 'f', 1));
+                      .arg(locale.toString(reg.seconds, 'f', 1)));
   QStringList lines;
-  for (size_t r = 0; r < dice.size() && r < reg.rois.size(); ++r) {
-    const MeanStd ms = meanStd(dice[r]);
-    lines << tr("%1: Dice %2 ± %3 (%n pairs)", nullptr, ms.count)
-                 .arg(QString::fromStdString(reg.rois[r].name))
-                 .arg(ms.mean, 0, 'f', 3)
-                 .arg(ms.std, 0, 'f', 3);
+  for (size_t i = 0; i < m_dice.size(); ++i) {
+    const DiceSeries& s = m_dice[i];
+    const MeanStd ms = meanStd(s.values);
+    QString line = tr("%1: Dice %2 ± %3 (%n pairs)", nullptr, ms.count)
+                       .arg(seriesName(s))
+                       .arg(locale.toString(ms.mean, 'f', 3))
+                       .arg(locale.toString(ms.std, 'f', 3));
+    if (!s.drops.empty()) {
+      QStringList pairs;
+      for (int k : s.drops) pairs << tr("%1–%2").arg(k + 1).arg(k + 2);
+      line += QLatin1Char(' ') + tr("— Dice drop at pair %1", nullptr, int(s.drops.size())).arg(pairs.join(QStringLiteral(", ")));
+    }
+    const QString mark = QStringLiteral("<span style=\"color:%1\">■</span> ").arg(colourOf(s.roi, i).name());
+    lines << mark + line.toHtmlEscaped();
   }
-  if (lines.isEmpty()) lines << tr("Dice: no lumen masks known for this stack.");
-  m_stats->setText(lines.join(QLatin1Char('\n')));
+  if (lines.isEmpty()) lines << tr("Dice: no lumen masks yet — segment them (3D vessel ▸ Segment lumen) or import them (File ▸ Import Lumen Masks…).").toHtmlEscaped();
+  m_stats->setText(lines.join(QStringLiteral("<br>")));
 }
 
 }  // namespace wsi::ui

@@ -84,7 +84,26 @@ QRect RoiModel::clampBox(QRect box) const {
   return box.intersected(QRect(QPoint(0, 0), m_bounds));
 }
 
-void RoiModel::addRoi(QRect box0, QString name) {
+bool RoiModel::tooSmall(const QRect& box) {
+  if (box.width() >= kMinSide && box.height() >= kMinSide) return false;
+  const QString size = tr("%1 × %2 px").arg(std::max(0, box.width())).arg(std::max(0, box.height()));
+  Q_EMIT rejected(
+      box.isEmpty() ? tr("An ROI needs an area inside the slide: this box has none.")
+                    : tr("An ROI must be at least %1 × %1 level-0 px: %2 is too small.").arg(kMinSide).arg(size));
+  return true;
+}
+
+void RoiModel::undo() {
+  if (m_undo->canUndo() && mayEdit()) m_undo->undo();
+}
+
+void RoiModel::redo() {
+  if (m_undo->canRedo() && mayEdit()) m_undo->redo();
+}
+
+bool RoiModel::addRoi(QRect box0, QString name) {
+  const QRect box = clampBox(box0);
+  if (tooSmall(box) || !mayEdit()) return false;
   if (name.isEmpty()) {
     int n = count() + 1;
     auto taken = [&](const QString& s) {
@@ -93,11 +112,12 @@ void RoiModel::addRoi(QRect box0, QString name) {
     while (taken(tr("ROI %1").arg(n))) ++n;
     name = tr("ROI %1").arg(n);
   }
-  m_undo->push(new AddRoiCommand(this, count(), RoiItem{name, clampBox(box0), nextColour()}));
+  m_undo->push(new AddRoiCommand(this, count(), RoiItem{name, box, nextColour()}));
+  return true;
 }
 
 void RoiModel::removeRoi(int index) {
-  if (index < 0 || index >= count()) return;
+  if (index < 0 || index >= count() || !mayEdit()) return;
   m_undo->push(new RemoveRoiCommand(this, index));
 }
 
@@ -105,12 +125,12 @@ void RoiModel::setBox(int index, QRect box0) {
   if (index < 0 || index >= count()) return;
   RoiItem after = item(index);
   after.box0 = clampBox(box0);
-  if (after.box0 == item(index).box0 || after.box0.isEmpty()) return;
+  if (after.box0 == item(index).box0 || tooSmall(after.box0) || !mayEdit()) return;
   m_undo->push(new EditRoiCommand(this, index, after, tr("Change %1").arg(after.name)));
 }
 
 void RoiModel::rename(int index, const QString& name) {
-  if (index < 0 || index >= count() || name.trimmed().isEmpty() || name == item(index).name) return;
+  if (index < 0 || index >= count() || name.trimmed().isEmpty() || name == item(index).name || !mayEdit()) return;
   RoiItem after = item(index);
   after.name = name.trimmed();
   m_undo->push(new EditRoiCommand(this, index, after, tr("Rename to %1").arg(after.name)));
@@ -137,6 +157,14 @@ QString RoiModel::sizeText(int index) const {
   const QString px = tr("%1 × %2 px").arg(b.width()).arg(b.height());
   if (!m_mpp) return px;
   return tr("%1 (%2 × %3 µm)").arg(px).arg(b.width() * *m_mpp, 0, 'f', 0).arg(b.height() * *m_mpp, 0, 'f', 0);
+}
+
+QColor RoiModel::paletteColour(size_t i) { return kPalette[i % std::size(kPalette)]; }
+
+QColor RoiModel::colourOf(const std::string& name, size_t fallbackIndex) const {
+  for (const RoiItem& r : m_items)
+    if (r.name.toStdString() == name && r.colour.isValid()) return r.colour;
+  return paletteColour(fallbackIndex);
 }
 
 QColor RoiModel::nextColour() const {

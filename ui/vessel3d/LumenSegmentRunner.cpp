@@ -7,12 +7,16 @@
 
 namespace wsi::ui {
 
-std::shared_ptr<const LumenSegmentResult> segmentAllRois(const StackRegistration& registration, Progress& progress) {
+std::shared_ptr<const LumenSegmentResult> segmentAllRois(std::shared_ptr<const StackRegistration> registration,
+                                                         Progress& progress) {
   auto out = std::make_shared<LumenSegmentResult>();
+  out->registration = registration;
   const CaughtOutcome caught = runCaught([&] {
-    for (size_t roi = 0; roi < registration.rois.size(); ++roi) {
-      const RoiFrame frame = roiFrame(registration, static_cast<int>(roi), 0);  // automatic mask size
-      out->masks.push_back(segmentLumen(frame, LumenParams{}, progress));
+    for (size_t roi = 0; roi < registration->rois.size(); ++roi) {
+      const RoiFrame frame = roiFrame(*registration, static_cast<int>(roi), 0);  // automatic mask size
+      std::vector<std::string> notes;
+      out->masks.push_back(segmentLumen(frame, LumenParams{}, progress, std::nullopt, &notes));
+      out->notes.push_back(std::move(notes));
     }
   });
   out->cancelled = caught.cancelled;
@@ -34,7 +38,7 @@ bool LumenSegmentRunner::isRunning() const { return m_job->isRunning(); }
 
 void LumenSegmentRunner::start(std::shared_ptr<const StackRegistration> registration) {
   if (m_job->isRunning() || !registration) return;
-  m_job->start([registration](Progress& p) { return segmentAllRois(*registration, p); },
+  m_job->start([registration](Progress& p) { return segmentAllRois(registration, p); },
                [this](const std::shared_ptr<const LumenSegmentResult>& result) { Q_EMIT finished(result); });
 }
 

@@ -15,7 +15,9 @@ namespace wsi::ui {
 class CoreJob;
 
 struct LumenSegmentResult {
+  std::shared_ptr<const StackRegistration> registration;  // what was segmented
   std::vector<RegisteredMasks> masks;  // one per ROI, in the registration's ROI order
+  std::vector<std::vector<std::string>> notes;  // [roi][section]: what the segmentation says of it
   std::string error;                   // empty when every ROI was segmented
   bool cancelled = false;
 };
@@ -42,6 +44,7 @@ class LumenSegmentRunner : public QObject {
 };
 
 // The work itself (any thread, never throws).
-std::shared_ptr<const LumenSegmentResult> segmentAllRois(const StackRegistration& registration, Progress& progress);
+std::shared_ptr<const LumenSegmentResult> segmentAllRois(std::shared_ptr<const StackRegistration> registration,
+                                                         Progress& progress);
 
 }  // namespace wsi::ui

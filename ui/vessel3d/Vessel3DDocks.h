@@ -1,6 +1,8 @@
 #pragma once
-// Wires the 3D vessel panel into the main window: every change of the lumen masks or of the
-// registration rebuilds the surfaces (colours from the ROI list). Created once in app/gui/main.cpp.
+// Wires the 3D vessel panel into the main window: every change of the session's lumen masks or
+// result rebuilds the surfaces (colours from the ROI list), "Segment lumen" hands its masks to the
+// session (for the result they were made for) and the session knows while it runs (Quit and
+// opening another stack ask first). Created once in app/gui/main.cpp.
 #include <QObject>
 
 namespace wsi::ui {

@@ -13,15 +13,14 @@
 
 #include "core/common/Progress.h"
 #include "ui/common/CoreJob.h"
+#include "ui/roi/RoiModel.h"
 #include "ui/vessel3d/LumenSegmentRunner.h"
+#include "ui/vessel3d/MeshSummary.h"
 #include "ui/vessel3d/VesselView.h"
 
 namespace wsi::ui {
 
 namespace {
-
-const QColor kPalette[] = {QColor(230, 90, 70), QColor(80, 160, 230), QColor(110, 200, 100), QColor(240, 190, 60),
-                           QColor(190, 110, 220), QColor(60, 200, 200)};
 
 QString safeName(const std::string& roi) {
   QString s = QString::fromStdString(roi);
@@ -74,6 +73,9 @@ QWidget* VesselDock::createControls() {
   m_segment = new QPushButton(tr("Segment lumen"));
   m_segment->setToolTip(tr("Find the lumen in every registered section (semi-automatic)"));
   connect(m_segment, &QPushButton::clicked, this, &VesselDock::segmentLumen);
+  m_cancel = new QPushButton(tr("Cancel"));
+  m_cancel->setToolTip(tr("Stop the lumen segmentation; the masks stay as they were"));
+  connect(m_cancel, &QPushButton::clicked, this, &VesselDock::cancelSegmentation);
   m_progress = new QProgressBar;
   m_progress->setMaximumWidth(140);
   m_status = new QLabel;
@@ -82,6 +84,7 @@ QWidget* VesselDock::createControls() {
   l->addWidget(new QLabel(tr("Section thickness")));
   l->addWidget(m_thickness);
   l->addWidget(m_segment);
+  l->addWidget(m_cancel);
   l->addWidget(m_export);
   l->addWidget(m_progress);
   l->addStretch();
@@ -112,15 +115,28 @@ void VesselDock::segmentLumen() {
   m_progress->setRange(0, 0);
   m_status->setText(tr("Segmenting the lumen…"));
   updateState();
+  Q_EMIT segmentationRunning(true);
 }
+
+void VesselDock::cancelSegmentation() {
+  if (!isSegmenting()) return;
+  m_segmenter->cancel();
+  m_cancel->setEnabled(false);
+  m_status->setText(tr("Cancelling the lumen segmentation…"));
+}
+
+QString VesselDock::statusText() const { return m_status->text(); }
 
 void VesselDock::onSegmented(const std::shared_ptr<const LumenSegmentResult>& result) {
   updateState();
   if (!result->error.empty())
     m_status->setText(tr("The lumen could not be segmented: %1").arg(QString::fromStdString(result->error)));
-  else if (!result->cancelled)
+  else if (result->cancelled)
+    m_status->setText(tr("Lumen segmentation cancelled; the masks are as they were."));
+  else
     m_status->setText(tr("Lumen segmented in %n ROI(s).", nullptr, static_cast<int>(result->masks.size())));
-  if (result->error.empty() && !result->cancelled) Q_EMIT lumenSegmented(result->masks);
+  Q_EMIT segmentationRunning(false);
+  if (result->error.empty() && !result->cancelled) Q_EMIT lumenSegmented(result->masks, result->registration, result->notes);
   Q_EMIT segmentationFinished();
 }
 
@@ -156,6 +172,7 @@ void VesselDock::startBuild() {
     input.planes = true;
   }
   m_building = true;
+  m_buildingRoi.clear();
   m_progress->setRange(0, 0);
   m_status->setText(tr("Building the 3D surface…"));
   m_build->start([input = std::move(input)](Progress& progress) { return buildVesselMeshes(input, progress); },
@@ -178,11 +195,30 @@ void VesselDock::onBuilt(const std::shared_ptr<const VesselMeshes>& result) {
   Q_EMIT meshesReady();
 }
 
+namespace {
+
+// core/mesh's step names, translated for the progress line.
+QString meshStep(const QString& step) {
+  if (step == QLatin1String("stacking masks")) return VesselDock::tr("stacking the masks");
+  if (step == QLatin1String("surface")) return VesselDock::tr("extracting the surface");
+  if (step == QLatin1String("smoothing")) return VesselDock::tr("smoothing");
+  if (step == QLatin1String("decimation")) return VesselDock::tr("simplifying");
+  if (step == QLatin1String("normals")) return VesselDock::tr("shading");
+  return step;
+}
+
+}  // namespace
+
 void VesselDock::onProgress(const QString& stage, int done, int total, const QString& detail) {
-  if (m_building && stage == QLatin1String("mesh")) {
+  if (m_building && stage == QLatin1String("vessel")) {  // VesselMeshJob: one ROI after the other
     m_progress->setRange(0, std::max(1, total));
     m_progress->setValue(done);
+    m_buildingRoi = detail;
     if (!detail.isEmpty()) m_status->setText(tr("Building the 3D surface of %1…").arg(detail));
+  } else if (m_building && stage == QLatin1String("mesh")) {  // core/mesh: the steps of one ROI
+    if (!detail.isEmpty())
+      m_status->setText(m_buildingRoi.isEmpty() ? tr("Building the 3D surface: %1…").arg(meshStep(detail))
+                                                : tr("Building the 3D surface of %1: %2…").arg(m_buildingRoi, meshStep(detail)));
   } else if (m_building && stage == QLatin1String("sections")) {
     m_progress->setRange(0, std::max(1, total));
     m_progress->setValue(done);
@@ -190,14 +226,16 @@ void VesselDock::onProgress(const QString& stage, int done, int total, const QSt
   } else if (isSegmenting() && total > 0) {
     m_progress->setRange(0, total);
     m_progress->setValue(done);
-    m_status->setText(tr("Segmenting the lumen… %1").arg(detail));
+    const QString file = QFileInfo(detail).fileName();  // core reports the slide's path
+    m_status->setText(file.isEmpty() ? tr("Segmenting the lumen…")
+                                     : tr("Segmenting the lumen: section %1 of %2 (%3)…").arg(done + 1).arg(total).arg(file));
   }
 }
 
 QColor VesselDock::colourFor(const std::string& roi, size_t index) const {
   for (const auto& [name, colour] : m_colours)
     if (name == roi && colour.isValid()) return colour;
-  return kPalette[index % std::size(kPalette)];
+  return RoiModel::paletteColour(index);  // the ROI boxes' palette
 }
 
 void VesselDock::onPlanesToggled(bool on) {
@@ -231,10 +269,7 @@ void VesselDock::showMeshes() {
     if (m.stats.triangles == 0)
       lines << tr("%1: no lumen in the masks").arg(name);
     else
-      lines << tr("%1: volume %2 µm³, length %3 µm, %n triangles", nullptr, static_cast<int>(m.stats.triangles))
-                   .arg(name)
-                   .arg(m.stats.volumeUm3, 0, 'g', 4)
-                   .arg(m.stats.lengthUm, 0, 'f', 1);
+      lines << meshSummary(name, m.stats, physicalUnits(m.roiName));
   }
   for (size_t i = 0; i < m_meshes->unregistered.size(); ++i) {
     const RoiMesh& m = m_meshes->unregistered[i];
@@ -246,14 +281,25 @@ void VesselDock::showMeshes() {
   m_status->setText(lines.join(QLatin1Char('\n')));
 }
 
+bool VesselDock::physicalUnits(const std::string& roi) const {
+  for (const RegisteredMasks& m : m_masks)
+    if (m.roiName == roi) return m.mppX > 0 && m.mppY > 0;
+  return false;
+}
+
 void VesselDock::updateState() {
   const bool hasMesh = m_meshes && !m_meshes->registered.empty();
   m_export->setEnabled(hasMesh && !m_building);
   m_view->setSectionPlanesAvailable(hasMesh && m_registration && !m_registration->files.empty());
   const bool segmenting = isSegmenting();
   m_progress->setVisible(m_building || segmenting);
-  m_segment->setVisible(m_registration && m_masks.empty());
+  m_segment->setVisible(m_registration != nullptr);
+  m_segment->setText(m_masks.empty() ? tr("Segment lumen") : tr("Segment again"));
+  m_segment->setToolTip(m_masks.empty() ? tr("Find the lumen in every registered section (semi-automatic)")
+                                        : tr("Segment every ROI again; the masks, including edits, are replaced"));
   m_segment->setEnabled(!m_building && !segmenting);
+  m_cancel->setVisible(segmenting);
+  m_cancel->setEnabled(segmenting);
   if (!m_building && !segmenting && m_masks.empty())
     m_status->setText(m_registration ? tr("No lumen masks yet: segment or import them to see the vessel in 3D.")
                                      : tr("Register the stack and add lumen masks to see the vessel in 3D."));

@@ -38,10 +38,15 @@ class VesselDock : public QWidget {
                  std::vector<std::pair<std::string, QColor>> colours = {});
   void setSectionThickness(double um);
   double sectionThickness() const;
-  // "Segment lumen" (offered with a registration and no masks): core/lumen's semi-automatic
-  // segmentation of every ROI on a worker; the result comes back through lumenSegmented().
+  // "Segment lumen" (offered with a registration; "Segment again" when masks exist): core/lumen's
+  // semi-automatic segmentation of every ROI on a worker, with Cancel; the result comes back
+  // through lumenSegmented().
   void segmentLumen();
+  void cancelSegmentation();
   bool isSegmenting() const;
+  QPushButton* segmentButton() const { return m_segment; }
+  QPushButton* cancelButton() const { return m_cancel; }
+  QString statusText() const;
 
   VesselView* view() const { return m_view; }
   std::shared_ptr<const VesselMeshes> meshes() const { return m_meshes; }
@@ -52,7 +57,12 @@ class VesselDock : public QWidget {
 
  Q_SIGNALS:
   void meshesReady();        // a build finished (successfully or not) and the view shows it
-  void lumenSegmented(const std::vector<RegisteredMasks>& masks);  // for MainWindow::setLumenMasks
+  // For the session: the masks, the registration they were segmented for, and per ROI and section
+  // what the segmentation says.
+  void lumenSegmented(const std::vector<RegisteredMasks>& masks,
+                      const std::shared_ptr<const StackRegistration>& forRegistration,
+                      const std::vector<std::vector<std::string>>& notes);
+  void segmentationRunning(bool running);
   void segmentationFinished();  // also after an error or a cancel
 
  private:
@@ -67,11 +77,14 @@ class VesselDock : public QWidget {
   void updateState();
   void exportDialog();
   QColor colourFor(const std::string& roi, size_t index) const;
+  bool physicalUnits(const std::string& roi) const;  // its masks know µm per pixel
 
   VesselView* m_view = nullptr;
   QDoubleSpinBox* m_thickness = nullptr;
   QPushButton* m_export = nullptr;
   QPushButton* m_segment = nullptr;
+  QPushButton* m_cancel = nullptr;
+  QString m_buildingRoi;  // the ROI whose surface is being built (progress text)
   QProgressBar* m_progress = nullptr;
   QLabel* m_status = nullptr;
   QTimer* m_debounce = nullptr;

@@ -100,14 +100,14 @@ std::shared_ptr<const VesselMeshes> buildVesselMeshes(const VesselMeshInput& inp
     const int total = static_cast<int>(input.masks.size());
     for (int i = 0; i < total; ++i) {
       const RegisteredMasks& m = input.masks[static_cast<size_t>(i)];
-      progress.report("mesh", i, total, m.roiName);
+      progress.report("vessel", i, total, m.roiName);
       out->registered.push_back(buildOne(m, input.params, progress));
       const auto& t = input.toRef[static_cast<size_t>(i)];
       if (input.planes && !t.empty())
         out->registered.back().planes = sectionPlanes(m, t, input.files, input.params, input.planeMaxSide, progress);
       if (!t.empty()) out->unregistered.push_back(buildOne(unregisteredMasks(m, t), input.params, progress));
     }
-    progress.report("mesh", total, total, {});
+    progress.report("vessel", total, total, {});
   });
   out->cancelled = caught.cancelled;
   out->error = caught.message.toStdString();

@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QMainWindow>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QTest>
@@ -17,6 +18,7 @@
 #include "core/metrics/GroundTruth.h"
 #include "core/mesh/VesselMesh.h"
 #include "core/synth/StackGenerator.h"
+#include "tests/ui/SessionTestSupport.h"
 #include "ui/main/MainWindow.h"
 #include "ui/vessel3d/Vessel3DDocks.h"
 #include "ui/vessel3d/VesselDock.h"
@@ -140,7 +142,7 @@ class Vessel3DDockTest : public QObject {
   }
 
   // "Segment lumen" on a generated stack with its true transforms: masks for every ROI come back
-  // (for MainWindow::setLumenMasks) and, fed back in, give one surface per ROI.
+  // (for the session) and, fed back in, give one surface per ROI.
   void segmentsThenMeshes() {
     const QString dir = QStringLiteral(WSI_TEST_TMP_DIR "/vessel3d_segment");
     QDir(dir).removeRecursively();
@@ -180,6 +182,19 @@ class Vessel3DDockTest : public QObject {
     for (const auto& m : dock.meshes()->registered) QVERIFY(m.stats.triangles > 50);
     QTest::qWait(100);  // let the layout follow the status text
     save(dock.grab().toImage(), QStringLiteral("vessel3d_dock_segmented"));
+    // The button stays, now to segment again; readable figures, no e-notation.
+    QVERIFY(dock.segmentButton()->isVisible());
+    QCOMPARE(dock.segmentButton()->text(), QStringLiteral("Segment again"));
+    QVERIFY2(dock.statusText().contains(QStringLiteral(" µm³")) && !dock.statusText().contains(QStringLiteral("e+")),
+             qPrintable(dock.statusText()));
+    // Cancel: the segmentation stops, nothing is handed on.
+    dock.segmentLumen();
+    QVERIFY(dock.cancelButton()->isVisible());
+    dock.cancelSegmentation();
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(segmented.size(), 1);
+    QVERIFY2(dock.statusText().contains(QStringLiteral("cancelled")), qPrintable(dock.statusText()));
+    QVERIFY(!dock.cancelButton()->isVisible());
 
     // Section planes: asking for them rebuilds with each section's registered ROI image.
     const QImage without = dock.view()->grabImage();
@@ -206,26 +221,41 @@ class Vessel3DDockTest : public QObject {
     QVERIFY(pink(with) > 0.02);
   }
 
-  // The wiring: the main window's masks (made, imported or edited) reach the 3D view.
+  // The wiring: the session's masks (made, imported or edited) reach the 3D view.
   void followsTheMainWindowMasks() {
     MainWindow window;
     auto* docks = new Vessel3DDocks(window);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
+    auto reg = std::make_shared<StackRegistration>();  // a result for the masks to belong to
+    for (int k = 0; k < kSections; ++k) reg->files.push_back("/nonexistent/s" + std::to_string(k) + ".tif");
+    reg->rois = {{"edited", {1000, 2000, 400, 400}}};
+    reg->finalToRef = {std::vector<Transform>(kSections, Transform::Identity())};
+    QVERIFY(sessiontest::attachResult(window, reg));
     QSignalSpy ready(docks->dock(), &VesselDock::meshesReady);
-    window.setLumenMasks({wanderingLumen("edited", 0)});
+    QVERIFY(sessiontest::attachMasks(window, {wanderingLumen("edited", 0)}));
     QVERIFY(ready.wait(60000));
     QVERIFY(docks->dock()->meshes());
     QCOMPARE(docks->dock()->meshes()->registered.size(), size_t(1));
     const long before = docks->dock()->meshes()->registered[0].stats.triangles;
     RegisteredMasks edited = wanderingLumen("edited", 0);
     for (auto& m : edited.sections) cv::circle(m, {150, 150}, 20, cv::Scalar(255), cv::FILLED);  // a brush stroke
-    window.setLumenMasks({edited});
+    window.session()->setEditedMasks({edited});
     QVERIFY(ready.wait(60000));
     QVERIFY(docks->dock()->meshes()->registered[0].stats.triangles != before);
-    window.setLumenMasks({});
+    QVERIFY(sessiontest::attachMasks(window, {}));
     QVERIFY(ready.wait(60000));
     QVERIFY(!docks->dock()->meshes());
+    // "Segment lumen" hands its masks to the session for the result they were made for.
+    Q_EMIT docks->dock()->lumenSegmented({wanderingLumen("edited", 2)}, reg, {{"a", "b", "c", "d"}});
+    QCOMPARE(window.session()->lumen().size(), size_t(1));
+    QVERIFY(window.session()->lumen()[0].origin == MaskOrigin::Segmented);
+    QCOMPARE(window.session()->lumen()[0].notes.size(), size_t(4));
+    QVERIFY(window.session()->isModified());
+    const uchar* kept = window.session()->lumen()[0].masks.sections[0].data;
+    // Masks segmented for another (an earlier) result are dropped.
+    Q_EMIT docks->dock()->lumenSegmented({wanderingLumen("edited", 3)}, std::make_shared<StackRegistration>(*reg), {});
+    QCOMPARE(window.session()->lumen()[0].masks.sections[0].data, kept);
   }
 
   void survivesFloatingDock() {

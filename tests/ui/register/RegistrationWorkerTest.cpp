@@ -176,8 +176,10 @@ void RegistrationWorkerTest::panelRunsAndFillsTheResults() {
   int lines = 0;
   for (QAbstractSeries* s : results.chart()->series()) lines += qobject_cast<QLineSeries*>(s) ? 1 : 0;
   QCOMPARE(lines, 2);
-  QVERIFY2(results.summaryText().contains(QString::fromStdString(roi(1).name) + QStringLiteral(": Dice 0.")) ||
-               results.summaryText().contains(QString::fromStdString(roi(1).name) + QStringLiteral(": Dice 1.")),
+  // The Dice of a generated stack comes from its true masks, and says so.
+  const QString truthDice = QString::fromStdString(roi(1).name) + QStringLiteral(" (generator truth): Dice ");
+  QVERIFY2(results.summaryText().contains(truthDice + QStringLiteral("0.")) ||
+               results.summaryText().contains(truthDice + QStringLiteral("1.")),
            qPrintable(results.summaryText()));
   results.resize(820, 640);
   results.show();

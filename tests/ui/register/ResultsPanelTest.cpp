@@ -9,6 +9,8 @@
 #include <QtTest>
 
 #include "ui/results/ResultsPanel.h"
+#include "ui/roi/RoiModel.h"
+#include "ui/session/DiceSeries.h"
 
 using namespace wsi;
 using namespace wsi::ui;
@@ -36,6 +38,8 @@ std::shared_ptr<const StackRegistration> fakeRegistration(int slices, int rois) 
         lv.level = 2 - l;
         lv.matches = 8;
         lv.proposals = 56;
+        lv.chosen = 3;
+        lv.agreement = 0.5 + 0.2 * l;
         rr.levels.push_back(lv);
       }
       p.regional.push_back(rr);
@@ -48,7 +52,9 @@ std::shared_ptr<const StackRegistration> fakeRegistration(int slices, int rois) 
   auto& level = first.regional[0].levels[2];
   level.matches = 1;
   level.proposals = 0;
+  level.chosen = -1;
   level.status = StageStatus::Fallback;
+  level.issue = LevelIssue::FewMatches;
   first.regional[0].status = StageStatus::Fallback;
   first.status = StageStatus::Fallback;
   return reg;
@@ -61,6 +67,7 @@ class ResultsPanelTest : public QObject {
  private slots:
   void rowsSeriesAndStats();
   void noDiceStillShowsTheTable();
+  void flagsDiceDrops();
 };
 
 void ResultsPanelTest::rowsSeriesAndStats() {
@@ -71,8 +78,11 @@ void ResultsPanelTest::rowsSeriesAndStats() {
   QCOMPARE(panel.table()->rowCount(), 4 * 2);
   QCOMPARE(panel.table()->item(0, ResultsPanel::Pair)->text(), QStringLiteral("1 → 2"));
   QCOMPARE(panel.table()->item(0, ResultsPanel::Roi)->text(), QStringLiteral("vessel 1"));
-  QCOMPARE(panel.table()->item(0, ResultsPanel::Matches)->text(), QStringLiteral("8 | 8 | 1"));
-  QCOMPARE(panel.table()->item(0, ResultsPanel::Flags)->text(), QStringLiteral("few matches, fallback"));
+  // Agreement instead of the match count (always the cap); "kept" where the level kept its input.
+  QCOMPARE(panel.table()->item(0, ResultsPanel::Agreement)->text(), QStringLiteral("50 % | 70 % | kept"));
+  QVERIFY(panel.table()->item(0, ResultsPanel::Agreement)->toolTip().contains(QStringLiteral("1 matches")));
+  QCOMPARE(panel.table()->item(0, ResultsPanel::Flags)->text(), QStringLiteral("few matches"));
+  QCOMPARE(panel.table()->item(0, ResultsPanel::Dice)->text(), QStringLiteral("0.900"));
   QCOMPARE(panel.table()->item(0, ResultsPanel::Regional)->text(), QStringLiteral("fallback"));
   QCOMPARE(panel.table()->item(1, ResultsPanel::Regional)->text(), QStringLiteral("ok"));
   QCOMPARE(panel.table()->item(1, ResultsPanel::Status)->text(), QStringLiteral("fallback"));  // the pair's worst
@@ -84,13 +94,16 @@ void ResultsPanelTest::rowsSeriesAndStats() {
   QCOMPARE(series.size(), 2);
   auto* first = qobject_cast<QLineSeries*>(series[0]);
   QVERIFY(first);
-  QCOMPARE(first->name(), QStringLiteral("vessel 1"));
+  QCOMPARE(first->name(), QStringLiteral("vessel 1 (generator truth)"));
+  QCOMPARE(first->pen().color(), RoiModel::paletteColour(0));  // the ROI boxes' colour
+  QCOMPARE(qobject_cast<QLineSeries*>(series[1])->pen().color(), RoiModel::paletteColour(1));
   QCOMPARE(first->count(), 4);
   QCOMPARE(first->at(2), QPointF(3, 0.85));
   QCOMPARE(qobject_cast<QLineSeries*>(series[1])->count(), 3);  // the NaN pair is left out
   const QString text = panel.summaryText();
-  QVERIFY2(text.contains(QStringLiteral("vessel 1: Dice 0.875 ± 0.056 (4 pairs)")), qPrintable(text));
-  QVERIFY2(text.contains(QStringLiteral("vessel 2: Dice 0.750 ± 0.041 (3 pairs)")), qPrintable(text));
+  QVERIFY2(text.contains(QStringLiteral("vessel 1 (generator truth): Dice 0.875 ± 0.056 (4 pairs)")), qPrintable(text));
+  QVERIFY2(text.contains(QStringLiteral("vessel 2 (generator truth): Dice 0.750 ± 0.041 (3 pairs)")), qPrintable(text));
+  QVERIFY(!text.contains(QStringLiteral("drop")));  // the usual scatter is not a drop
   QVERIFY2(text.contains(QStringLiteral("12.3 s")), qPrintable(text));
   panel.resize(820, 640);
   panel.show();
@@ -108,6 +121,39 @@ void ResultsPanelTest::noDiceStillShowsTheTable() {
   QCOMPARE(panel.table()->rowCount(), 2);
   QCOMPARE(panel.chart()->series().size(), 0);
   QVERIFY(panel.summaryText().contains(QStringLiteral("no lumen masks")));
+}
+
+// A fold through the lumen: one pair's Dice far below the ROI's median is flagged in the table,
+// the summary and the chart; the masks' series is labelled with where the masks came from.
+void ResultsPanelTest::flagsDiceDrops() {
+  const auto reg = fakeRegistration(6, 1);
+  DiceSeries segmented;
+  segmented.roi = "vessel 1";
+  segmented.source = DiceSource::Segmented;
+  segmented.edited = true;
+  segmented.values = {0.93, 0.95, 0.72, 0.94, 0.92};
+  segmented.drops = diceDrops(segmented.values);
+  QCOMPARE(segmented.drops, std::vector<int>{2});
+  QVERIFY(diceDrops({0.9, 0.8, 0.85, 0.95}).empty());
+  QVERIFY(diceDrops({0.9, 0.2}).empty());  // too few pairs to call one a drop
+  ResultsPanel panel;
+  panel.showResult(reg, {segmented}, QStringLiteral("This result is out of date: the ROIs changed"));
+  QCOMPARE(panel.staleText(), QStringLiteral("This result is out of date: the ROIs changed"));
+  int dropRow = -1;
+  for (int row = 0; row < panel.table()->rowCount(); ++row)
+    if (panel.table()->item(row, ResultsPanel::Pair)->text() == QStringLiteral("4 → 3")) dropRow = row;
+  QVERIFY(dropRow >= 0);
+  QVERIFY2(panel.table()->item(dropRow, ResultsPanel::Flags)->text().contains(QStringLiteral("Dice drop")),
+           qPrintable(panel.table()->item(dropRow, ResultsPanel::Flags)->text()));
+  QVERIFY(panel.table()->item(dropRow, ResultsPanel::Flags)->toolTip().contains(QStringLiteral("median 0.93")));
+  QVERIFY(!panel.table()->item(0, ResultsPanel::Flags)->text().contains(QStringLiteral("Dice drop")));
+  QVERIFY2(panel.summaryText().contains(QStringLiteral("vessel 1 (segmented, edited): Dice")), qPrintable(panel.summaryText()));
+  QVERIFY2(panel.summaryText().contains(QStringLiteral("Dice drop at pair 3–4")), qPrintable(panel.summaryText()));
+  QCOMPARE(panel.chart()->series().size(), 2);  // the line and the drop markers
+  panel.resize(820, 640);
+  panel.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&panel));
+  QVERIFY(panel.grab().save(QStringLiteral(WSI_SCREENSHOT_DIR "/results-panel-dice-drop.png")));
 }
 
 QTEST_MAIN(ResultsPanelTest)

@@ -1,6 +1,13 @@
-#include "ui/check/PairFlags.h"
+#include "ui/common/PairFlags.h"
 
 #include <QCoreApplication>
+#include <QLocale>
+#include <QStringList>
+#include <algorithm>
+#include <cmath>
+
+#include "core/metrics/Dice.h"
+#include "ui/session/DiceSeries.h"
 
 namespace wsi::ui {
 namespace {
@@ -55,8 +62,45 @@ QString flagKindName(PairFlagKind kind) {
     case PairFlagKind::Fallback: return Text::tr("fallback");
     case PairFlagKind::LowConfidence: return Text::tr("low confidence");
     case PairFlagKind::FewMatches: return Text::tr("few matches");
+    case PairFlagKind::DiceDrop: return Text::tr("Dice drop");
   }
   return {};
+}
+
+std::vector<PairFlag> diceFlags(const std::vector<DiceSeries>& series, const std::string& roi, int k) {
+  std::vector<PairFlag> out;
+  const QLocale locale;
+  for (const DiceSeries& s : series) {
+    if (s.roi != roi || std::find(s.drops.begin(), s.drops.end(), k) == s.drops.end()) continue;
+    out.push_back({PairFlagKind::DiceDrop, Text::tr("Dice %1, median %2 (%3)")
+                                               .arg(locale.toString(s.values[size_t(k)], 'f', 2),
+                                                    locale.toString(median(s.values), 'f', 2),
+                                                    diceSourceLabel(s.source, s.edited))});
+  }
+  return out;
+}
+
+QString agreementText(const RegionalResult& regional) {
+  QStringList parts;
+  const QLocale locale;
+  for (const LevelResult& l : regional.levels) {
+    if (l.chosen < 0) parts << Text::tr("kept");
+    else parts << Text::tr("%1 %").arg(locale.toString(qRound(100 * l.agreement)));
+  }
+  return parts.join(QStringLiteral(" | "));
+}
+
+QString levelDetails(const RegionalResult& regional) {
+  QStringList lines;
+  for (const LevelResult& l : regional.levels)
+    lines << Text::tr("level %1: %2 matches of %3 / %4 key points, %5 proposals, %6 % agree")
+                 .arg(l.level)
+                 .arg(l.matches)
+                 .arg(l.keypointsFixed)
+                 .arg(l.keypointsMoving)
+                 .arg(l.proposals)
+                 .arg(qRound(100 * l.agreement));
+  return lines.join(QLatin1Char('\n'));
 }
 
 }  // namespace wsi::ui
