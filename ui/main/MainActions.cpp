@@ -4,11 +4,14 @@
 #include <QFileInfo>
 #include <QMenu>
 #include <QMenuBar>
+#include <QStatusBar>
 #include <QToolBar>
 #include <QUndoStack>
 
 #include "ui/main/MainWindow.h"
 #include "ui/roi/RoiModel.h"
+#include "ui/view/Magnification.h"
+#include "ui/view/OverviewNavigator.h"
 #include "ui/view/SlideView.h"
 
 namespace wsi::ui {
@@ -93,6 +96,30 @@ void MainActions::createViewMenu() {
   previousSlice = viewMenu->addAction(tr("&Previous Slice"), m_window, &MainWindow::previousSlice);
   previousSlice->setShortcuts({QKeySequence(Qt::Key_PageUp), QKeySequence(Qt::Key_Left)});
   viewMenu->addSeparator();
+  createViewerActions();
+  viewMenu->addSeparator();
+}
+
+void MainActions::createViewerActions() {
+  SlideView* view = m_window->slideView();
+  QMenu* zoom = viewMenu->addMenu(tr("&Magnification"));
+  int key = Qt::Key_1;
+  for (double m : kMagnificationPresets) {
+    QAction* a = zoom->addAction(magnificationText(m), this, [this, view, m] {
+      if (!zoomToMagnification(*view, m))
+        m_window->statusBar()->showMessage(tr("This slide does not record its µm per pixel: no magnification."), 8000);
+    });
+    a->setShortcut(QKeySequence(Qt::CTRL | Qt::Key(key++)));
+    a->setToolTip(tr("Show the slide as at %1 (10 µm per screen pixel at 1×)").arg(magnificationText(m)));
+    magnifications << a;
+  }
+  scaleBar = viewMenu->addAction(tr("Scale &Bar"), view, &SlideView::setScaleBarVisible);
+  scaleBar->setCheckable(true);
+  scaleBar->setChecked(view->scaleBarVisible());
+  overview = viewMenu->addAction(tr("&Overview"), view->navigator(), &OverviewNavigator::setEnabledByUser);
+  overview->setCheckable(true);
+  overview->setChecked(view->navigator()->isEnabledByUser());
+  overview->setToolTip(tr("A thumbnail of the whole slide with the visible part framed; click it to move"));
 }
 
 void MainActions::createToolBar() {
@@ -107,6 +134,7 @@ void MainActions::createToolBar() {
   toolBar->addAction(zoomOut);
   toolBar->addAction(zoomIn);
   toolBar->addAction(fit);
+  for (QAction* a : magnifications) toolBar->addAction(a);
   toolBar->addSeparator();
   toolBar->addAction(previousSlice);
   toolBar->addAction(nextSlice);

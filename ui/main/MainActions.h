@@ -1,5 +1,6 @@
 #pragma once
 // The main window's actions, menus and toolbar (File, Edit, View), with their shortcuts.
+#include <QList>
 #include <QObject>
 #include <QStringList>
 #include <functional>
@@ -37,6 +38,9 @@ class MainActions : public QObject {
   QAction* fit = nullptr;
   QAction* nextSlice = nullptr;
   QAction* previousSlice = nullptr;
+  QAction* scaleBar = nullptr;
+  QAction* overview = nullptr;
+  QList<QAction*> magnifications;  // 5×, 10×, 20×, 40× (Ctrl+1 … Ctrl+4)
 
   // Recent entries: a folder, or files joined by '\n'.
   void setRecent(const QStringList& entries);
@@ -50,6 +54,7 @@ class MainActions : public QObject {
   void createFileMenu();
   void createEditMenu();
   void createViewMenu();
+  void createViewerActions();
   void createToolBar();
 
   MainWindow* m_window;

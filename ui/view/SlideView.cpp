@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/view/OverviewNavigator.h"
+#include "ui/view/ScaleBar.h"
 #include "ui/view/TileLoader.h"
 #include "ui/view/ViewOverlay.h"
 
@@ -39,6 +41,16 @@ SlideView::SlideView(QWidget* parent)
     if (!m_errorShown) Q_EMIT tileError(message);
     m_errorShown = true;
   });
+  m_navigator = new OverviewNavigator(this);
+}
+
+void SlideView::setScaleBarVisible(bool on) {
+  m_scaleBarVisible = on;
+  update();
+}
+
+ScaleBar SlideView::scaleBar() const {
+  return m_slide ? scaleBarFor(m_scale, m_slide->mppX().value_or(0)) : ScaleBar{};
 }
 
 SlideView::~SlideView() = default;
@@ -311,6 +323,7 @@ void SlideView::paintEvent(QPaintEvent* e) {
     painter.restore();
   }
   if (m_overlay) m_overlay->paintOverlay(painter, *this);
+  if (m_scaleBarVisible) paintScaleBar(painter, rect(), scaleBar());
   if (missing.isEmpty() && m_waitingReady) {
     m_waitingReady = false;
     ++m_readyCount;

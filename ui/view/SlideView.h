@@ -18,8 +18,10 @@ class QTimer;
 
 namespace wsi::ui {
 
+class OverviewNavigator;
 class TileLoader;
 class ViewOverlay;
+struct ScaleBar;
 
 class SlideView : public QWidget {
   Q_OBJECT
@@ -54,6 +56,13 @@ class SlideView : public QWidget {
   void actualSize();
   void fitToWindow();
   void panBy(QPointF deltaWidget);
+
+  // Viewer conventions: a scale bar bottom left (µm when the slide knows its µm per pixel), an
+  // overview navigator top right (ui/view/OverviewNavigator.h).
+  void setScaleBarVisible(bool on);
+  bool scaleBarVisible() const { return m_scaleBarVisible; }
+  ScaleBar scaleBar() const;
+  OverviewNavigator* navigator() const { return m_navigator; }
 
   // Visible tiles of the current level not yet in the cache (0: the viewport is complete).
   int pendingTiles() const { return m_pending; }
@@ -113,6 +122,8 @@ class SlideView : public QWidget {
   QPointF m_lastPan;
   bool m_errorShown = false;
   QString m_placeholder;
+  bool m_scaleBarVisible = true;
+  OverviewNavigator* m_navigator = nullptr;
 };
 
 }  // namespace wsi::ui
