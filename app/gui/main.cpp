@@ -10,6 +10,7 @@
 #include "ui/check/AlignmentCheckDock.h"
 #include "ui/export/ExportActions.h"
 #include "ui/help/HelpMenu.h"
+#include "ui/lumen/ImportActions.h"
 #include "ui/main/Language.h"
 #include "ui/main/LaunchOptions.h"
 #include "ui/main/MainWindow.h"
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   wsi::ui::MainWindow window;
   new wsi::ui::RegistrationDocks(window);  // owned by the window
   new wsi::ui::ExportActions(window);  // File > Export…; owned by the window
+  new wsi::ui::ImportActions(window);  // File > Import Lumen Masks… / QuPath Annotations…; owned by the window
   new wsi::ui::Vessel3DDocks(window);  // owned by the window
   auto* projects = new wsi::ui::ProjectController(window);  // owned by the window
   new wsi::ui::AlignmentCheckDock(window);  // owned by the window

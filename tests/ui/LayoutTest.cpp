@@ -25,6 +25,7 @@
 #include "ui/check/AlignmentCheckView.h"
 #include "ui/export/ExportActions.h"
 #include "ui/help/HelpMenu.h"
+#include "ui/lumen/ImportActions.h"
 #include "ui/main/Language.h"
 #include "ui/main/RegistrationDocks.h"
 #include "ui/register/RegisterPanel.h"
@@ -44,6 +45,7 @@ struct App {
   AlignmentCheckDock* check = new AlignmentCheckDock(window);
   App() {
     new ExportActions(window);
+    new ImportActions(window);
     addHelpMenu(window);
     docks->registerPanel()->setQuiet(true);
     window.resize(1300, 850);

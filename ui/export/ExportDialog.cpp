@@ -54,12 +54,13 @@ void ExportDialog::buildForm() {
   m_kind->addItem(tr("elastix/transformix TransformParameters"), QStringLiteral("elastix"));
   m_kind->addItem(tr("Registered lumen masks"), QStringLiteral("masks"));
   m_kind->addItem(tr("Dice report (CSV)"), QStringLiteral("dice"));
+  m_kind->addItem(tr("QuPath annotations (GeoJSON per slide: ROI boxes, lumen outlines)"), QStringLiteral("geojson"));
   m_format = new QComboBox(this);
   m_format->addItem(tr("TIFF stack (ImageJ/Fiji)"), QStringLiteral("tiff"));
   m_format->addItem(tr("OME-TIFF"), QStringLiteral("ome-tiff"));
   m_roi = new QComboBox(this);
   for (const auto& r : m_input->transforms.rois) m_roi->addItem(QString::fromStdString(r.name), QString::fromStdString(r.name));
-  if (m_input->transforms.rois.size() > 1) m_roi->addItem(tr("All ROIs (elastix, masks, Dice)"), QString());
+  if (m_input->transforms.rois.size() > 1) m_roi->addItem(tr("All ROIs (elastix, masks, Dice, GeoJSON)"), QString());
   m_downsample = new QDoubleSpinBox(this);
   m_downsample->setRange(1, 4096);
   m_downsample->setDecimals(2);

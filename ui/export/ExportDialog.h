@@ -1,6 +1,6 @@
 #pragma once
 // File ▸ Export…: choose what (registered ROI stack, whole stack, transforms, elastix, lumen masks,
-// Dice), the format, the downsample, the ROI and the folder; the export runs in an ExportWorker
+// Dice, QuPath GeoJSON), the format, the downsample, the ROI and the folder; the export runs in an ExportWorker
 // with progress and Cancel. A folder that already has files is written into only after the user
 // agreed; errors are shown in a message box (the message names the file or folder).
 #include <functional>
