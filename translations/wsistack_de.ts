@@ -24,6 +24,11 @@
         <translation>Größe</translation>
     </message>
     <message>
+        <location line="+4"/>
+        <source>--roi: a side of %1 px is too small (at least %2 level-0 px)</source>
+        <translation>--roi: eine Seite von %1 px ist zu klein (mindestens %2 Pixel auf Ebene 0)</translation>
+    </message>
+    <message>
         <location line="+17"/>
         <source>--roi needs a value x,y,w,h[,name]</source>
         <translation>--roi erwartet einen Wert x,y,w,h[,Name]</translation>
@@ -42,7 +47,7 @@
 <context>
     <name>wsi::ui::AlignmentCheckDock</name>
     <message>
-        <location filename="../ui/check/AlignmentCheckDock.cpp" line="+13"/>
+        <location filename="../ui/check/AlignmentCheckDock.cpp" line="+14"/>
         <source>Alignment check</source>
         <translation>Ausrichtungsprüfung</translation>
     </message>
@@ -206,7 +211,7 @@
         <translation>Wiederholen (Ctrl+Shift+Z oder Ctrl+Y in der Ansicht)</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+27"/>
         <source>Register the stack to check the alignment here.</source>
         <translation>Registrieren Sie den Stapel, um hier die Ausrichtung zu prüfen.</translation>
     </message>
@@ -216,7 +221,7 @@
         <translation>Paare mit Hinweisen; zum Anzeigen auf ein Paar klicken</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
@@ -231,7 +236,7 @@
         <translation>Gesamter Stapel (geringe Vergrößerung)</translation>
     </message>
     <message>
-        <location line="+165"/>
+        <location line="+178"/>
         <source>Rendering section %1…</source>
         <translation>Schnitt %1 wird gerendert…</translation>
     </message>
@@ -246,7 +251,7 @@
         <translation>Schnitt %1 / %2: %3 (erster Schnitt: kein Vergleich)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>Pair %1–%2: no flags</source>
         <translation>Paar %1–%2: keine Hinweise</translation>
     </message>
@@ -271,7 +276,7 @@
         <translation>Wird gerendert…</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+15"/>
         <source>Pair %1–%2 — %3: %4</source>
         <translation>Paar %1–%2 — %3: %4</translation>
     </message>
@@ -284,9 +289,42 @@
 <context>
     <name>wsi::ui::CoreJob</name>
     <message>
-        <location filename="../ui/common/CoreJob.cpp" line="+24"/>
+        <location filename="../ui/common/CoreJob.cpp" line="+17"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+25"/>
         <source>unknown error</source>
         <translation>unbekannter Fehler</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::DiceSeries</name>
+    <message>
+        <location filename="../ui/session/DiceSeries.cpp" line="+70"/>
+        <source>segmented</source>
+        <translation>segmentiert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>imported</source>
+        <translation>importiert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>drawn</source>
+        <translation>gezeichnet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>generator truth</source>
+        <translation>Generator-Wahrheit</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1, edited</source>
+        <translation>%1, bearbeitet</translation>
     </message>
 </context>
 <context>
@@ -382,6 +420,11 @@
         <translation>Dice-Bericht (CSV)</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>QuPath annotations (GeoJSON per slide: ROI boxes, lumen outlines)</source>
+        <translation>QuPath-Annotationen (GeoJSON je Schnitt: ROI-Rahmen, Lumenumrisse)</translation>
+    </message>
+    <message>
         <location line="+2"/>
         <source>TIFF stack (ImageJ/Fiji)</source>
         <translation>TIFF-Stapel (ImageJ/Fiji)</translation>
@@ -393,8 +436,8 @@
     </message>
     <message>
         <location line="+3"/>
-        <source>All ROIs (elastix, masks, Dice)</source>
-        <translation>Alle ROIs (elastix, Masken, Dice)</translation>
+        <source>All ROIs (elastix, masks, Dice, GeoJSON)</source>
+        <translation>Alle ROIs (elastix, Masken, Dice, GeoJSON)</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -493,14 +536,178 @@
     </message>
 </context>
 <context>
+    <name>wsi::ui::GeoJsonImport</name>
+    <message numerus="yes">
+        <location filename="../ui/lumen/GeoJsonImport.cpp" line="+49"/>
+        <source>  %n shape(s) that are not polygons were skipped</source>
+        <translation>
+            <numerusform>  %n Form, die kein Polygon ist, übersprungen</numerusform>
+            <numerusform>  %n Formen, die keine Polygone sind, übersprungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>  the outline “%1” on %2 lies in no ROI: ignored</source>
+        <translation>  der Umriss „%1“ auf %2 liegt in keiner ROI: ignoriert</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>%1: no slide of that name in the stack: skipped</source>
+        <translation>%1: kein Schnitt dieses Namens im Stapel: übersprungen</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>%1 → section %2 (%3): %n ROI box(es), </source>
+        <translation>
+            <numerusform>%1 → Schnitt %2 (%3): %n ROI-Rahmen, </numerusform>
+            <numerusform>%1 → Schnitt %2 (%3): %n ROI-Rahmen, </numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>%n lumen outline(s)</source>
+        <translation>
+            <numerusform>%n Lumenumriss</numerusform>
+            <numerusform>%n Lumenumrisse</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>  %n ROI outline(s) off the reference slide ignored (ROIs are drawn on the reference)</source>
+        <translation>
+            <numerusform>  %n ROI-Umriss außerhalb des Referenzschnitts ignoriert (ROIs werden auf der Referenz gezeichnet)</numerusform>
+            <numerusform>  %n ROI-Umrisse außerhalb des Referenzschnitts ignoriert (ROIs werden auf der Referenz gezeichnet)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Lumen outlines need a registration: register first, then import them.</source>
+        <translation>Lumenumrisse brauchen eine Registrierung: erst registrieren, dann importieren.</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::HelpMenu</name>
+    <message>
+        <location filename="../ui/help/HelpMenu.cpp" line="+40"/>
+        <source>&lt;h3&gt;WSIStack %1&lt;/h3&gt;&lt;p&gt;Regional registration of serial whole-slide image stacks around a vessel, the alignment check, the lumen in 3D and the exports for Fiji, QuPath and ParaView.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on %3), OpenCV %4, VTK %5.&lt;/p&gt;&lt;p&gt;The method: Paknezhad et al., “Regional Registration of Whole Slide Image Stacks Containing Highly Deformed Artefacts”.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;WSIStack %1&lt;/h3&gt;&lt;p&gt;Regionale Registrierung von Serienschnitt-Stapeln ganzer Objektträger um ein Gefäß, die Ausrichtungsprüfung, das Lumen in 3D und die Exporte für Fiji, QuPath und ParaView.&lt;/p&gt;&lt;p&gt;Erstellt mit Qt %2 (läuft mit %3), OpenCV %4, VTK %5.&lt;/p&gt;&lt;p&gt;Die Methode: Paknezhad et al., „Regional Registration of Whole Slide Image Stacks Containing Highly Deformed Artefacts“.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>WSIStack User Guide</source>
+        <translation>WSIStack-Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;User Guide</source>
+        <translation>&amp;Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>User Guide</source>
+        <translation>Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The user guide is not installed. It is docs/user-guide.md in the sources, or /usr/share/doc/wsistack/user-guide.md with the package.</source>
+        <translation>Das Benutzerhandbuch ist nicht installiert. Es ist docs/user-guide.md in den Quellen oder /usr/share/doc/wsistack/user-guide.md mit dem Paket.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&amp;About WSIStack</source>
+        <translation>Ü&amp;ber WSIStack</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>About WSIStack</source>
+        <translation>Über WSIStack</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>About &amp;Qt</source>
+        <translation>Über &amp;Qt</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::ImportActions</name>
+    <message>
+        <location filename="../ui/lumen/ImportActions.cpp" line="+20"/>
+        <source>Import &amp;Lumen Masks…</source>
+        <translation>&amp;Lumenmasken importieren…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Import &amp;QuPath Annotations (GeoJSON)…</source>
+        <translation>&amp;QuPath-Annotationen importieren (GeoJSON)…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lumen masks drawn elsewhere, one image per section, for the registered ROIs</source>
+        <translation>Anderswo gezeichnete Lumenmasken, ein Bild je Schnitt, für die registrierten ROIs</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Rectangles of the reference slide become ROIs; polygons become lumen masks</source>
+        <translation>Rechtecke des Referenzschnitts werden ROIs, Polygone Lumenmasken</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Import QuPath Annotations</source>
+        <translation>QuPath-Annotationen importieren</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>QuPath annotations, one file per slide</source>
+        <translation>QuPath-Annotationen, eine Datei je Schnitt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>GeoJSON (*.geojson *.json);;All files (*)</source>
+        <translation>GeoJSON (*.geojson *.json);;Alle Dateien (*)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+15"/>
+        <source>Importing %n GeoJSON file(s)…</source>
+        <translation>
+            <numerusform>Importiere %n GeoJSON-Datei…</numerusform>
+            <numerusform>Importiere %n GeoJSON-Dateien…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Nothing was imported: %1</source>
+        <translation>Nichts wurde importiert: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The import was cancelled; nothing changed.</source>
+        <translation>Der Import wurde abgebrochen; nichts hat sich geändert.</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The result changed meanwhile: the outlines were not used.</source>
+        <translation>Das Ergebnis hat sich inzwischen geändert: die Umrisse wurden nicht übernommen.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>QuPath annotations imported</source>
+        <translation>QuPath-Annotationen importiert</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::Language</name>
     <message>
-        <location filename="../ui/main/Language.cpp" line="+66"/>
+        <location filename="../ui/main/Language.cpp" line="+67"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+42"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
@@ -521,9 +728,18 @@
     </message>
 </context>
 <context>
+    <name>wsi::ui::Magnification</name>
+    <message>
+        <location filename="../ui/view/Magnification.cpp" line="+17"/>
+        <source>%1×</source>
+        <comment>objective magnification</comment>
+        <translation>%1×</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::MainActions</name>
     <message>
-        <location filename="../ui/main/MainActions.cpp" line="+24"/>
+        <location filename="../ui/main/MainActions.cpp" line="+27"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -548,22 +764,34 @@
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
+        <location line="+7"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-6"/>
+        <location line="+9"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-3"/>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Rückgängig: %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Wiederholen: %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>&amp;ROI Tool</source>
         <translation>R&amp;OI-Werkzeug</translation>
     </message>
@@ -623,12 +851,42 @@
         <translation>Vor&amp;heriger Schnitt</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
+        <source>&amp;Magnification</source>
+        <translation>&amp;Vergrößerung</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>This slide does not record its µm per pixel: no magnification.</source>
+        <translation>Dieser Schnitt gibt seine µm pro Pixel nicht an: keine Vergrößerung.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Show the slide as at %1 (10 µm per screen pixel at 1×)</source>
+        <translation>Den Schnitt wie bei %1 zeigen (10 µm pro Bildschirmpixel bei 1×)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Scale &amp;Bar</source>
+        <translation>&amp;Maßstab</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Overview</source>
+        <translation>Ü&amp;bersicht</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>A thumbnail of the whole slide with the visible part framed; click it to move</source>
+        <translation>Ein Vorschaubild des ganzen Schnitts mit dem sichtbaren Teil umrahmt; hineinklicken verschiebt die Ansicht</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Main</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>%1 files in %2</source>
         <translation>%1 Dateien in %2</translation>
     </message>
@@ -636,23 +894,23 @@
 <context>
     <name>wsi::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main/MainWindow.cpp" line="+37"/>
-        <location line="+152"/>
+        <location filename="../ui/main/MainWindow.cpp" line="+39"/>
+        <location line="+128"/>
         <source>WSIStack</source>
         <translation>WSIStack</translation>
     </message>
     <message>
-        <location line="-132"/>
+        <location line="-124"/>
+        <source>Work is running</source>
+        <translation>Eine Arbeit läuft</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Cannot read tiles: %1</source>
         <translation>Kacheln können nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>x %1, y %2 px</source>
-        <translation>x %1, y %2 px</translation>
-    </message>
-    <message>
-        <location line="+14"/>
+        <location line="+29"/>
         <source>Slices</source>
         <translation>Schnitte</translation>
     </message>
@@ -667,61 +925,41 @@
         <translation>ROIs</translation>
     </message>
     <message>
-        <location line="+43"/>
-        <source>An excluded slice cannot be the reference: include it first.</source>
-        <translation>Ein ausgeschlossener Schnitt kann nicht die Referenz sein: Nehmen Sie ihn zuerst wieder auf.</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Slice %1 is now the reference; the ROIs keep their level-0 coordinates on it.</source>
-        <translation>Schnitt %1 ist jetzt die Referenz; die ROIs behalten ihre Ebene-0-Koordinaten auf ihm.</translation>
-    </message>
-    <message>
-        <location line="+19"/>
+        <location line="+32"/>
         <source>Cannot open the stack</source>
         <translation>Der Stapel kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+4"/>
         <source>WSIStack — %1</source>
         <translation>WSIStack — %1</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+37"/>
         <source>%1
 Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>%1
 Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+20"/>
         <source>Cannot open this slice:
 %1</source>
         <translation>Dieser Schnitt kann nicht geöffnet werden:
 %1</translation>
     </message>
     <message>
-        <location line="+63"/>
-        <source>Zoom %1 %</source>
-        <translation>Zoom %1 %</translation>
+        <location line="+83"/>
+        <source>Opening another stack</source>
+        <translation>Einen anderen Stapel zu öffnen</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>%1 µm/px</source>
-        <translation>%1 µm/px</translation>
+        <location line="+22"/>
+        <source>Quitting</source>
+        <translation>Beenden</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>µm/px unknown</source>
-        <translation>µm/px unbekannt</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Slice %1 / %2</source>
-        <translation>Schnitt %1 / %2</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="-63"/>
         <source>Open a folder of slides</source>
         <translation>Ordner mit Schnitten öffnen</translation>
     </message>
@@ -750,9 +988,161 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
 </context>
 <context>
+    <name>wsi::ui::MaskImportDialog</name>
+    <message>
+        <location filename="../ui/lumen/MaskImportDialog.cpp" line="+24"/>
+        <source>Import Lumen Masks</source>
+        <translation>Lumenmasken importieren</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>From a folder</source>
+        <translation>Aus einem Ordner</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>These files, one per section in stack order</source>
+        <translation>Diese Dateien, eine je Schnitt in Stapelreihenfolge</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>no files chosen</source>
+        <translation>keine Dateien gewählt</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>{stem}: slide file name without extension, {index}: position in the stack (1-based), {index0}: 0-based, {index2}/{index3}: zero-padded, {roi}: ROI name; order: the folder&apos;s images in natural order, one per section</source>
+        <translation>{stem}: Dateiname des Schnitts ohne Endung, {index}: Position im Stapel (ab 1), {index0}: ab 0, {index2}/{index3}: mit Nullen aufgefüllt, {roi}: ROI-Name; order: die Bilder des Ordners in natürlicher Reihenfolge, eines je Schnitt</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Whole slide (any resolution; scaled to level 0)</source>
+        <translation>Ganzer Schnitt (beliebige Auflösung; auf Ebene 0 skaliert)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The ROI box of the registered stack</source>
+        <translation>Den ROI-Rahmen des registrierten Stapels</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Every ROI</source>
+        <translation>Alle ROIs</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Folder</source>
+        <translation>Ordner</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>File names</source>
+        <translation>Dateinamen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Files</source>
+        <translation>Dateien</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Masks cover</source>
+        <translation>Masken bedecken</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ROI</source>
+        <translation>ROI</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The report of the import: which file each section got.</source>
+        <translation>Der Bericht des Imports: welche Datei jeder Schnitt bekam.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Import</source>
+        <translation>Importieren</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Folder of lumen masks</source>
+        <translation>Ordner der Lumenmasken</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Lumen masks, in section order</source>
+        <translation>Lumenmasken in Schnittreihenfolge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Images (*.png *.tif *.tiff);;All files (*)</source>
+        <translation>Bilder (*.png *.tif *.tiff);;Alle Dateien (*)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+12"/>
+        <source>%n file(s), the first %1</source>
+        <translation>
+            <numerusform>%n Datei, die erste %1</numerusform>
+            <numerusform>%n Dateien, die erste %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Importing…</source>
+        <translation>Importiere…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Cancelled; the masks are as they were.</source>
+        <translation>Abgebrochen; die Masken sind wie zuvor.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Nothing was imported: %1</source>
+        <translation>Nichts wurde importiert: %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+11"/>
+        <source>Imported the masks of %n ROI(s); their Dice is in the Results tab.</source>
+        <translation>
+            <numerusform>Die Masken von %n ROI importiert; ihr Dice steht im Reiter Ergebnisse.</numerusform>
+            <numerusform>Die Masken von %n ROIs importiert; ihr Dice steht im Reiter Ergebnisse.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The result changed during the import: the masks were not used.</source>
+        <translation>Das Ergebnis hat sich während des Imports geändert: die Masken wurden nicht übernommen.</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::OverviewNavigator</name>
+    <message>
+        <location filename="../ui/view/OverviewNavigator.cpp" line="+15"/>
+        <source>Overview: click or drag to move the view</source>
+        <translation>Übersicht: klicken oder ziehen, um die Ansicht zu verschieben</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::PairFlags</name>
     <message>
-        <location filename="../ui/check/PairFlags.cpp" line="+17"/>
+        <location filename="../ui/common/PairFlags.cpp" line="+24"/>
         <source>few matches at level %1: %2</source>
         <translation>wenige Übereinstimmungen auf Ebene %1: %2</translation>
     </message>
@@ -810,6 +1200,31 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <location line="+1"/>
         <source>few matches</source>
         <translation>wenige Übereinstimmungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dice drop</source>
+        <translation>Dice-Einbruch</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Dice %1, median %2 (%3)</source>
+        <translation>Dice %1, Median %2 (%3)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>kept</source>
+        <translation>beibehalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>level %1: %2 matches of %3 / %4 key points, %5 proposals, %6 % agree</source>
+        <translation>Ebene %1: %2 Übereinstimmungen aus %3 / %4 Schlüsselpunkten, %5 Vorschläge, %6 % stimmen überein</translation>
     </message>
 </context>
 <context>
@@ -1166,7 +1581,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
 <context>
     <name>wsi::ui::ProjectController</name>
     <message>
-        <location filename="../ui/project/ProjectController.cpp" line="+57"/>
+        <location filename="../ui/project/ProjectController.cpp" line="+33"/>
         <source>Unsaved changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
@@ -1192,12 +1607,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+120"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location line="-105"/>
+        <location line="+13"/>
         <source>Open &amp;Project…</source>
         <translation>&amp;Projekt öffnen…</translation>
     </message>
@@ -1217,12 +1631,12 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Projekt speichern &amp;unter…</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+21"/>
         <source>%1 (not saved as a project)</source>
         <translation>%1 (nicht als Projekt gespeichert)</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
         <source>WSIStack[*]</source>
         <translation>WSIStack[*]</translation>
     </message>
@@ -1232,24 +1646,21 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>WSIStack — %1[*]</translation>
     </message>
     <message>
-        <location line="+49"/>
-        <source>A registration is running. Wait for it or cancel it before opening a project.</source>
-        <translation>Eine Registrierung läuft. Warten Sie, bis sie abgeschlossen ist, oder brechen Sie sie ab, bevor Sie ein Projekt öffnen.</translation>
-    </message>
-    <message>
-        <location line="+7"/>
+        <location line="+33"/>
+        <location line="+24"/>
         <source>Cannot open the project</source>
         <translation>Das Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-23"/>
+        <location line="+24"/>
         <source>Cannot open the project %1:
 %2</source>
         <translation>Das Projekt %1 kann nicht geöffnet werden:
 %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-19"/>
         <source>Slides not found</source>
         <translation>Schnittdateien nicht gefunden</translation>
     </message>
@@ -1271,7 +1682,12 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         </translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+6"/>
+        <source>Opening a project</source>
+        <translation>Ein Projekt zu öffnen</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>Result not restored</source>
         <translation>Ergebnis nicht wiederhergestellt</translation>
     </message>
@@ -1301,7 +1717,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Öffnen Sie zuerst einen Stapel: Ein Projekt speichert einen Stapel von Schnitten.</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
         <source>Cannot save the project</source>
         <translation>Das Projekt kann nicht gespeichert werden</translation>
     </message>
@@ -1318,7 +1734,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Projekt gespeichert in %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/project/ProjectState.cpp" line="+127"/>
+        <location filename="../ui/project/ProjectState.cpp" line="+123"/>
         <source>the project has %n active slices</source>
         <translation>
             <numerusform>das Projekt hat %n aktiven Schnitt</numerusform>
@@ -1335,7 +1751,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         </translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+5"/>
         <source>the saved result&apos;s slice %1 is %2, the project&apos;s is %3</source>
         <translation>Schnitt %1 ist im gespeicherten Ergebnis %2, im Projekt %3</translation>
     </message>
@@ -1343,12 +1759,13 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::RegisterPanel</name>
     <message>
-        <location filename="../ui/register/RegisterPanel.cpp" line="+16"/>
+        <location filename="../ui/register/RegisterPanel.cpp" line="+17"/>
+        <location line="+133"/>
         <source>Register</source>
         <translation>Registrieren</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-132"/>
         <source>Parameters…</source>
         <translation>Parameter…</translation>
     </message>
@@ -1383,17 +1800,17 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+30"/>
         <source>Open a stack first.</source>
         <translation>Öffnen Sie zuerst einen Stapel.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Draw an ROI on the reference slice first.</source>
-        <translation>Zeichnen Sie zuerst eine ROI auf dem Referenzschnitt.</translation>
+        <source>Draw an ROI on the reference slice first (ROI tool, R).</source>
+        <translation>Zeichnen Sie zuerst eine ROI auf dem Referenzschnitt (ROI-Werkzeug, R).</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>Starting…</source>
         <translation>Wird gestartet…</translation>
     </message>
@@ -1433,7 +1850,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>%1 — %2 (%3)</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+24"/>
         <source>Failed</source>
         <translation>Fehlgeschlagen</translation>
     </message>
@@ -1446,7 +1863,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::RegistrationDocks</name>
     <message>
-        <location filename="../ui/main/RegistrationDocks.cpp" line="+31"/>
+        <location filename="../ui/main/RegistrationDocks.cpp" line="+24"/>
         <source>Register</source>
         <translation>Registrierung</translation>
     </message>
@@ -1456,7 +1873,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Ergebnisse</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+32"/>
         <source>Registration finished; saved to %1</source>
         <translation>Registrierung abgeschlossen; gespeichert in %1</translation>
     </message>
@@ -1469,35 +1886,33 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::ResultsPanel</name>
     <message>
-        <location filename="../ui/results/ResultsPanel.cpp" line="+23"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+27"/>
         <source>ok</source>
         <translation>ok</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+82"/>
         <source>fallback</source>
         <translation>Ersatzverfahren</translation>
     </message>
     <message>
-        <location line="-81"/>
-        <location line="+79"/>
+        <location line="+1"/>
         <source>failed</source>
         <translation>fehlgeschlagen</translation>
     </message>
     <message>
-        <location line="-78"/>
+        <location line="+1"/>
         <source>skipped</source>
         <translation>übersprungen</translation>
     </message>
     <message>
-        <location line="+25"/>
-        <location line="+89"/>
+        <location filename="../ui/results/DiceChart.cpp" line="+93"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+20"/>
         <source>Dice per consecutive pair</source>
         <translation>Dice benachbarter Schnitte</translation>
     </message>
     <message>
-        <location line="-83"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+10"/>
         <source>Pair</source>
         <translation>Paar</translation>
     </message>
@@ -1526,13 +1941,21 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <source>Regional</source>
         <translation>Regional</translation>
     </message>
-    <message>
-        <location line="+0"/>
-        <source>Matches per level</source>
-        <translation>Übereinstimmungen je Ebene</translation>
+    <message numerus="yes">
+        <location line="+151"/>
+        <source>— Dice drop at pair %1</source>
+        <translation>
+            <numerusform>— Dice-Einbruch beim Paar %1</numerusform>
+            <numerusform>— Dice-Einbruch bei den Paaren %1</numerusform>
+        </translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+5"/>
+        <source>Dice: no lumen masks yet — segment them (3D vessel ▸ Segment lumen) or import them (File ▸ Import Lumen Masks…).</source>
+        <translation>Dice: noch keine Lumenmasken — segmentieren (3D-Gefäß ▸ Lumen segmentieren) oder importieren (Datei ▸ Lumenmasken importieren…).</translation>
+    </message>
+    <message>
+        <location line="-156"/>
         <source>Fine</source>
         <translation>Fein</translation>
     </message>
@@ -1542,42 +1965,54 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Hinweise</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+0"/>
+        <source>Agreement per level</source>
+        <translation>Übereinstimmung je Ebene</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Share of the key-point proposals that agree with the chosen transform, coarse to fine (kept: the level kept the incoming estimate). Hover a cell for the matches per level.</source>
+        <translation>Anteil der Schlüsselpunkt-Vorschläge, die mit der gewählten Transformation übereinstimmen, von grob nach fein (beibehalten: die Ebene behielt die eingehende Schätzung). Für die Übereinstimmungen je Ebene mit der Maus auf eine Zelle zeigen.</translation>
+    </message>
+    <message>
+        <location line="+42"/>
         <source>No registration yet.</source>
         <translation>Noch keine Registrierung.</translation>
     </message>
     <message>
-        <location line="+24"/>
-        <source>few matches</source>
-        <translation>wenige Übereinstimmungen</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location filename="../ui/results/DiceChart.cpp" line="-68"/>
         <source>consecutive pair (slices)</source>
         <translation>benachbartes Paar (Schnitte)</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+106"/>
         <source>%1–%2</source>
         <translation>%1–%2</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+11"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="-150"/>
         <source>Dice</source>
         <translation>Dice</translation>
     </message>
     <message>
-        <location line="+17"/>
-        <source>Dice per consecutive pair (no lumen masks known)</source>
-        <translation>Dice benachbarter Schnitte (keine Lumenmasken bekannt)</translation>
+        <location line="+11"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+18"/>
+        <source>Dice drop</source>
+        <translation>Dice-Einbruch</translation>
+    </message>
+    <message>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+108"/>
         <source>%1 → %2</source>
         <translation>%1 → %2</translation>
     </message>
     <message numerus="yes">
-        <location line="+23"/>
+        <location line="+29"/>
         <source>%n slices registered onto slice %1 in %2 s</source>
         <translation>
             <numerusform>%n Schnitt in %2 s auf Schnitt %1 registriert</numerusform>
@@ -1585,17 +2020,12 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+6"/>
+        <location line="+7"/>
         <source>%1: Dice %2 ± %3 (%n pairs)</source>
         <translation>
             <numerusform>%1: Dice %2 ± %3 (%n Paar)</numerusform>
             <numerusform>%1: Dice %2 ± %3 (%n Paare)</numerusform>
         </translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Dice: no lumen masks known for this stack.</source>
-        <translation>Dice: Für diesen Stapel sind keine Lumenmasken bekannt.</translation>
     </message>
 </context>
 <context>
@@ -1639,13 +2069,23 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>%1 löschen</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+64"/>
+        <source>An ROI needs an area inside the slide: this box has none.</source>
+        <translation>Eine ROI braucht eine Fläche im Schnitt: dieser Rahmen hat keine.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>An ROI must be at least %1 × %1 level-0 px: %2 is too small.</source>
+        <translation>Eine ROI muss mindestens %1 × %1 Pixel auf Ebene 0 groß sein: %2 ist zu klein.</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <location line="+1"/>
         <source>ROI %1</source>
         <translation>ROI %1</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Change %1</source>
         <translation>%1 ändern</translation>
     </message>
@@ -1660,7 +2100,8 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>x %1, y %2, %3 × %4 px</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-63"/>
+        <location line="+68"/>
         <source>%1 × %2 px</source>
         <translation>%1 × %2 px</translation>
     </message>
@@ -1679,9 +2120,109 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
     </message>
 </context>
 <context>
+    <name>wsi::ui::Session</name>
+    <message>
+        <location filename="../ui/session/Session.cpp" line="+61"/>
+        <source>the order or selection of the slices</source>
+        <translation>die Reihenfolge oder Auswahl der Schnitte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the reference slice</source>
+        <translation>der Referenzschnitt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the ROIs</source>
+        <translation>die ROIs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the parameters</source>
+        <translation>die Parameter</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>This result is out of date: %1 changed since it was computed. Register again to update it.</source>
+        <translation>Dieses Ergebnis ist veraltet: seit seiner Berechnung wurde geändert: %1. Registrieren Sie erneut, um es zu aktualisieren.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+195"/>
+        <source>, </source>
+        <comment>list separator</comment>
+        <translation>, </translation>
+    </message>
+    <message>
+        <location line="-185"/>
+        <source>Opening another stack</source>
+        <translation>Einen anderen Stapel zu öffnen</translation>
+    </message>
+    <message>
+        <location line="+47"/>
+        <source>An excluded slice cannot be the reference: include it first.</source>
+        <translation>Ein ausgeschlossener Schnitt kann nicht die Referenz sein: erst wieder einschließen.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Slice %1 is now the reference; the ROIs keep their level-0 coordinates on it.</source>
+        <translation>Schnitt %1 ist jetzt die Referenz; die ROIs behalten ihre Koordinaten auf Ebene 0.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 cannot be read: %2</source>
+        <translation>%1 kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 cannot be read and was excluded from the stack: %2</source>
+        <translation>%1 kann nicht gelesen werden und wurde aus dem Stapel ausgeschlossen: %2</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>A registration of another stack finished; its result was dropped.</source>
+        <translation>Eine Registrierung eines anderen Stapels ist fertig; ihr Ergebnis wurde verworfen.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The new result replaces the previous one; its lumen masks were dropped.</source>
+        <translation>Das neue Ergebnis ersetzt das vorige; dessen Lumenmasken wurden verworfen.</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>Lumen masks made for an earlier result were dropped.</source>
+        <translation>Lumenmasken, die für ein früheres Ergebnis erstellt wurden, wurden verworfen.</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>a registration</source>
+        <translation>Eine Registrierung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the lumen segmentation</source>
+        <translation>die Lumensegmentierung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a mask import</source>
+        <translation>ein Maskenimport</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 is running. %2 cancels it. Go on?</source>
+        <translation>%1 läuft. %2 bricht sie ab. Fortfahren?</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>A registration is running on the current slices, reference, ROIs and parameters. Cancel it to make this change?</source>
+        <translation>Eine Registrierung läuft mit den aktuellen Schnitten, der Referenz, den ROIs und Parametern. Abbrechen, um diese Änderung vorzunehmen?</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::SliceOpener</name>
     <message>
-        <location filename="../ui/main/SliceOpener.cpp" line="+23"/>
+        <location filename="../ui/main/SliceOpener.cpp" line="+25"/>
         <source>unknown error opening %1</source>
         <translation>unbekannter Fehler beim Öffnen von %1</translation>
     </message>
@@ -1689,15 +2230,74 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::SlideView</name>
     <message>
-        <location filename="../ui/view/SlideView.cpp" line="+294"/>
+        <location filename="../ui/view/SlideView.cpp" line="+306"/>
         <source>Open a folder of slides (Ctrl+O) or drop slides here</source>
         <translation>Öffnen Sie einen Ordner mit Schnitten (Ctrl+O) oder legen Sie Schnitte hier ab</translation>
+    </message>
+    <message>
+        <location filename="../ui/view/ScaleBar.cpp" line="+33"/>
+        <source>%1 px</source>
+        <translation>%1 px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+1"/>
+        <source>%1 µm</source>
+        <translation>%1 µm</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::StatusLabels</name>
+    <message>
+        <location filename="../ui/main/StatusLabels.cpp" line="+33"/>
+        <source>x %1, y %2 px</source>
+        <translation>x %1, y %2 px</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 · %2, %3 µm</source>
+        <translation>%1 · %2, %3 µm</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Zoom %1 %</source>
+        <translation>Zoom %1 %</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 µm/px</source>
+        <translation>%1 µm/px</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>µm/px unknown</source>
+        <translation>µm/px unbekannt</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Slice %1 / %2</source>
+        <translation>Schnitt %1 / %2</translation>
     </message>
 </context>
 <context>
     <name>wsi::ui::ThumbnailStrip</name>
     <message>
-        <location filename="../ui/main/ThumbnailStrip.cpp" line="+120"/>
+        <location filename="../ui/main/ThumbnailStrip.cpp" line="+85"/>
+        <source>unknown error</source>
+        <translation>unbekannter Fehler</translation>
+    </message>
+    <message>
+        <location line="+61"/>
         <source>%1
 Reference slice: the stack is registered onto it</source>
         <translation>%1
@@ -1740,7 +2340,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
 <context>
     <name>wsi::ui::Vessel3DDocks</name>
     <message>
-        <location filename="../ui/vessel3d/Vessel3DDocks.cpp" line="+11"/>
+        <location filename="../ui/vessel3d/Vessel3DDocks.cpp" line="+12"/>
         <source>3D vessel</source>
         <translation>3D-Gefäß</translation>
     </message>
@@ -1748,7 +2348,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
 <context>
     <name>wsi::ui::VesselDock</name>
     <message>
-        <location filename="../ui/vessel3d/VesselDock.cpp" line="+69"/>
+        <location filename="../ui/vessel3d/VesselDock.cpp" line="+68"/>
         <source> µm</source>
         <translation> µm</translation>
     </message>
@@ -1764,13 +2364,25 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+224"/>
         <source>Segment lumen</source>
         <translation>Lumen segmentieren</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-223"/>
+        <location line="+224"/>
         <source>Find the lumen in every registered section (semi-automatic)</source>
         <translation>Das Lumen in jedem registrierten Schnitt finden (halbautomatisch)</translation>
+    </message>
+    <message>
+        <location line="-222"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the lumen segmentation; the masks stay as they were</source>
+        <translation>Die Lumensegmentierung anhalten; die Masken bleiben wie sie waren</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -1778,14 +2390,25 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Schnittdicke</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+32"/>
+        <location line="+114"/>
         <source>Segmenting the lumen…</source>
         <translation>Lumen wird segmentiert…</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-105"/>
+        <source>Cancelling the lumen segmentation…</source>
+        <translation>Breche die Lumensegmentierung ab…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>The lumen could not be segmented: %1</source>
         <translation>Das Lumen konnte nicht segmentiert werden: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lumen segmentation cancelled; the masks are as they were.</source>
+        <translation>Lumensegmentierung abgebrochen; die Masken sind wie zuvor.</translation>
     </message>
     <message numerus="yes">
         <location line="+2"/>
@@ -1796,14 +2419,49 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         </translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+40"/>
         <source>Building the 3D surface…</source>
         <translation>3D-Oberfläche wird erstellt…</translation>
     </message>
     <message>
         <location line="+25"/>
+        <source>stacking the masks</source>
+        <translation>stapele die Masken</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>extracting the surface</source>
+        <translation>extrahiere die Oberfläche</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>smoothing</source>
+        <translation>glätte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>simplifying</source>
+        <translation>vereinfache</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>shading</source>
+        <translation>schattiere</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Building the 3D surface of %1…</source>
         <translation>3D-Oberfläche von %1 wird erstellt…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Building the 3D surface: %1…</source>
+        <translation>Baue die 3D-Oberfläche: %1…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Building the 3D surface of %1: %2…</source>
+        <translation>Baue die 3D-Oberfläche von %1: %2…</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1811,30 +2469,32 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Schnittbilder von %1 werden gerendert…</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Segmenting the lumen… %1</source>
-        <translation>Lumen wird segmentiert… %1</translation>
+        <location line="+6"/>
+        <source>Segmenting the lumen: section %1 of %2 (%3)…</source>
+        <translation>Segmentiere das Lumen: Schnitt %1 von %2 (%3)…</translation>
     </message>
     <message>
         <location line="+39"/>
         <source>%1: no lumen in the masks</source>
         <translation>%1: kein Lumen in den Masken</translation>
     </message>
-    <message numerus="yes">
-        <location line="+2"/>
-        <source>%1: volume %2 µm³, length %3 µm, %n triangles</source>
-        <translation>
-            <numerusform>%1: Volumen %2 µm³, Länge %3 µm, %n Dreieck</numerusform>
-            <numerusform>%1: Volumen %2 µm³, Länge %3 µm, %n Dreiecke</numerusform>
-        </translation>
-    </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>The 3D surface could not be built: %1</source>
         <translation>Die 3D-Oberfläche konnte nicht erstellt werden: %1</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+19"/>
+        <source>Segment again</source>
+        <translation>Erneut segmentieren</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Segment every ROI again; the masks, including edits, are replaced</source>
+        <translation>Jede ROI erneut segmentieren; die Masken samt Bearbeitungen werden ersetzt</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>No lumen masks yet: segment or import them to see the vessel in 3D.</source>
         <translation>Noch keine Lumenmasken: für die 3D-Ansicht segmentieren oder importieren.</translation>
     </message>
@@ -1866,6 +2526,49 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <location line="+2"/>
         <source>The mesh could not be written: %1</source>
         <translation>Das Netz konnte nicht geschrieben werden: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/vessel3d/MeshSummary.cpp" line="+20"/>
+        <source>%1 px³</source>
+        <translation>%1 px³</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 mm³</source>
+        <translation>%1 mm³</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 µm³</source>
+        <translation>%1 µm³</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 px</source>
+        <translation>%1 px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 µm</source>
+        <translation>%1 µm</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>%1: volume %2, length %3, %n triangles</source>
+        <translation>
+            <numerusform>%1: Volumen %2, Länge %3, %n Dreieck</numerusform>
+            <numerusform>%1: Volumen %2, Länge %3, %n Dreiecke</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>(µm/px unknown: level-0 px)</source>
+        <translation>(µm/px unbekannt: Pixel auf Ebene 0)</translation>
     </message>
 </context>
 <context>

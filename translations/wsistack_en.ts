@@ -4,7 +4,7 @@
 <context>
     <name>wsi::ui::ExportDialog</name>
     <message numerus="yes">
-        <location filename="../ui/export/ExportDialog.cpp" line="+178"/>
+        <location filename="../ui/export/ExportDialog.cpp" line="+179"/>
         <source>Exported %n file(s) to %1 in %2 s.</source>
         <translation>
             <numerusform>Exported %n file to %1 in %2 s.</numerusform>
@@ -13,9 +13,74 @@
     </message>
 </context>
 <context>
+    <name>wsi::ui::GeoJsonImport</name>
+    <message numerus="yes">
+        <location filename="../ui/lumen/GeoJsonImport.cpp" line="+49"/>
+        <source>  %n shape(s) that are not polygons were skipped</source>
+        <translation>
+            <numerusform>  %n shape that is not a polygon was skipped</numerusform>
+            <numerusform>  %n shapes that are not polygons were skipped</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+74"/>
+        <source>%1 → section %2 (%3): %n ROI box(es), </source>
+        <translation>
+            <numerusform>%1 → section %2 (%3): %n ROI box, </numerusform>
+            <numerusform>%1 → section %2 (%3): %n ROI boxes, </numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>%n lumen outline(s)</source>
+        <translation>
+            <numerusform>%n lumen outline</numerusform>
+            <numerusform>%n lumen outlines</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>  %n ROI outline(s) off the reference slide ignored (ROIs are drawn on the reference)</source>
+        <translation>
+            <numerusform>  %n ROI outline off the reference slide ignored (ROIs are drawn on the reference)</numerusform>
+            <numerusform>  %n ROI outlines off the reference slide ignored (ROIs are drawn on the reference)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::ImportActions</name>
+    <message numerus="yes">
+        <location filename="../ui/lumen/ImportActions.cpp" line="+76"/>
+        <source>Importing %n GeoJSON file(s)…</source>
+        <translation>
+            <numerusform>Importing %n GeoJSON file…</numerusform>
+            <numerusform>Importing %n GeoJSON files…</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::MaskImportDialog</name>
+    <message numerus="yes">
+        <location filename="../ui/lumen/MaskImportDialog.cpp" line="+100"/>
+        <source>%n file(s), the first %1</source>
+        <translation>
+            <numerusform>%n file, %1</numerusform>
+            <numerusform>%n files, the first %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+53"/>
+        <source>Imported the masks of %n ROI(s); their Dice is in the Results tab.</source>
+        <translation>
+            <numerusform>Imported the masks of %n ROI; their Dice is in the Results tab.</numerusform>
+            <numerusform>Imported the masks of %n ROIs; their Dice is in the Results tab.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::ProjectController</name>
     <message numerus="yes">
-        <location filename="../ui/project/ProjectController.cpp" line="+204"/>
+        <location filename="../ui/project/ProjectController.cpp" line="+135"/>
         <source>The project %1 refers to %n slide file(s) that do not exist (moved or renamed?):
 %2
 
@@ -32,7 +97,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/project/ProjectState.cpp" line="+127"/>
+        <location filename="../ui/project/ProjectState.cpp" line="+123"/>
         <source>the project has %n active slices</source>
         <translation>
             <numerusform>the project has %n active slice</numerusform>
@@ -52,7 +117,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
 <context>
     <name>wsi::ui::ResultsPanel</name>
     <message numerus="yes">
-        <location filename="../ui/results/ResultsPanel.cpp" line="+178"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+198"/>
         <source>%n slices registered onto slice %1 in %2 s</source>
         <translation>
             <numerusform>%n slice registered onto slice %1 in %2 s</numerusform>
@@ -60,18 +125,26 @@ Put the slides back or correct their paths in the project file.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+6"/>
+        <location line="+7"/>
         <source>%1: Dice %2 ± %3 (%n pairs)</source>
         <translation>
             <numerusform>%1: Dice %2 ± %3 (%n pair)</numerusform>
             <numerusform>%1: Dice %2 ± %3 (%n pairs)</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <location line="+7"/>
+        <source>— Dice drop at pair %1</source>
+        <translation>
+            <numerusform>— Dice drop at pair %1</numerusform>
+            <numerusform>— Dice drop at pairs %1</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>wsi::ui::VesselDock</name>
     <message numerus="yes">
-        <location filename="../ui/vessel3d/VesselDock.cpp" line="+122"/>
+        <location filename="../ui/vessel3d/VesselDock.cpp" line="+137"/>
         <source>Lumen segmented in %n ROI(s).</source>
         <translation>
             <numerusform>Lumen segmented in %n ROI.</numerusform>
@@ -79,19 +152,19 @@ Put the slides back or correct their paths in the project file.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+112"/>
-        <source>%1: volume %2 µm³, length %3 µm, %n triangles</source>
-        <translation>
-            <numerusform>%1: volume %2 µm³, length %3 µm, %n triangle</numerusform>
-            <numerusform>%1: volume %2 µm³, length %3 µm, %n triangles</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <location line="+57"/>
+        <location line="+200"/>
         <source>Exported %n mesh file(s): %1</source>
         <translation>
             <numerusform>Exported %n mesh file: %1</numerusform>
             <numerusform>Exported %n mesh files: %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/vessel3d/MeshSummary.cpp" line="+34"/>
+        <source>%1: volume %2, length %3, %n triangles</source>
+        <translation>
+            <numerusform>%1: volume %2, length %3, %n triangle</numerusform>
+            <numerusform>%1: volume %2, length %3, %n triangles</numerusform>
         </translation>
     </message>
 </context>

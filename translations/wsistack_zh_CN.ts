@@ -24,6 +24,11 @@
         <translation>尺寸</translation>
     </message>
     <message>
+        <location line="+4"/>
+        <source>--roi: a side of %1 px is too small (at least %2 level-0 px)</source>
+        <translation>--roi：边长 %1 px 太小（至少 %2 个第 0 层像素）</translation>
+    </message>
+    <message>
         <location line="+17"/>
         <source>--roi needs a value x,y,w,h[,name]</source>
         <translation>--roi 需要一个值 x,y,w,h[,名称]</translation>
@@ -42,7 +47,7 @@
 <context>
     <name>wsi::ui::AlignmentCheckDock</name>
     <message>
-        <location filename="../ui/check/AlignmentCheckDock.cpp" line="+13"/>
+        <location filename="../ui/check/AlignmentCheckDock.cpp" line="+14"/>
         <source>Alignment check</source>
         <translation>对齐检查</translation>
     </message>
@@ -206,7 +211,7 @@
         <translation>重做（在视图中按 Ctrl+Shift+Z 或 Ctrl+Y）</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+27"/>
         <source>Register the stack to check the alignment here.</source>
         <translation>请先配准切片堆栈，然后在此检查对齐情况。</translation>
     </message>
@@ -216,7 +221,7 @@
         <translation>已标记的切片对；单击其中一项即可显示</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
@@ -231,7 +236,7 @@
         <translation>整个切片堆栈（低倍率）</translation>
     </message>
     <message>
-        <location line="+165"/>
+        <location line="+178"/>
         <source>Rendering section %1…</source>
         <translation>正在渲染切片 %1…</translation>
     </message>
@@ -246,7 +251,7 @@
         <translation>切片 %1 / %2：%3（第一张切片：无可比较对象）</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>Pair %1–%2: no flags</source>
         <translation>切片对 %1–%2：无标记</translation>
     </message>
@@ -271,7 +276,7 @@
         <translation>正在渲染…</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+15"/>
         <source>Pair %1–%2 — %3: %4</source>
         <translation>切片对 %1–%2 — %3：%4</translation>
     </message>
@@ -284,9 +289,42 @@
 <context>
     <name>wsi::ui::CoreJob</name>
     <message>
-        <location filename="../ui/common/CoreJob.cpp" line="+24"/>
+        <location filename="../ui/common/CoreJob.cpp" line="+17"/>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <location line="+25"/>
         <source>unknown error</source>
         <translation>未知错误</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::DiceSeries</name>
+    <message>
+        <location filename="../ui/session/DiceSeries.cpp" line="+70"/>
+        <source>segmented</source>
+        <translation>分割</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>imported</source>
+        <translation>导入</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>drawn</source>
+        <translation>手绘</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>generator truth</source>
+        <translation>生成器真值</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1, edited</source>
+        <translation>%1，已编辑</translation>
     </message>
 </context>
 <context>
@@ -382,6 +420,11 @@
         <translation>Dice 报告（CSV）</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>QuPath annotations (GeoJSON per slide: ROI boxes, lumen outlines)</source>
+        <translation>QuPath 标注（每张切片一个 GeoJSON：ROI 框、管腔轮廓）</translation>
+    </message>
+    <message>
         <location line="+2"/>
         <source>TIFF stack (ImageJ/Fiji)</source>
         <translation>TIFF 切片堆栈（ImageJ/Fiji）</translation>
@@ -393,8 +436,8 @@
     </message>
     <message>
         <location line="+3"/>
-        <source>All ROIs (elastix, masks, Dice)</source>
-        <translation>所有 ROI（elastix、掩膜、Dice）</translation>
+        <source>All ROIs (elastix, masks, Dice, GeoJSON)</source>
+        <translation>所有 ROI（elastix、掩膜、Dice、GeoJSON）</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -492,14 +535,173 @@
     </message>
 </context>
 <context>
+    <name>wsi::ui::GeoJsonImport</name>
+    <message numerus="yes">
+        <location filename="../ui/lumen/GeoJsonImport.cpp" line="+49"/>
+        <source>  %n shape(s) that are not polygons were skipped</source>
+        <translation>
+            <numerusform>  跳过了 %n 个非多边形的形状</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>  the outline “%1” on %2 lies in no ROI: ignored</source>
+        <translation>  %2 上的轮廓“%1”不在任何 ROI 内：已忽略</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>%1: no slide of that name in the stack: skipped</source>
+        <translation>%1：切片堆栈中没有同名切片：已跳过</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>%1 → section %2 (%3): %n ROI box(es), </source>
+        <translation>
+            <numerusform>%1 → 切片 %2（%3）：%n 个 ROI 框，</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>%n lumen outline(s)</source>
+        <translation>
+            <numerusform>%n 个管腔轮廓</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>  %n ROI outline(s) off the reference slide ignored (ROIs are drawn on the reference)</source>
+        <translation>
+            <numerusform>  忽略了参考切片之外的 %n 个 ROI 轮廓（ROI 绘制在参考切片上）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Lumen outlines need a registration: register first, then import them.</source>
+        <translation>管腔轮廓需要配准结果：请先配准，再导入。</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::HelpMenu</name>
+    <message>
+        <location filename="../ui/help/HelpMenu.cpp" line="+40"/>
+        <source>&lt;h3&gt;WSIStack %1&lt;/h3&gt;&lt;p&gt;Regional registration of serial whole-slide image stacks around a vessel, the alignment check, the lumen in 3D and the exports for Fiji, QuPath and ParaView.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on %3), OpenCV %4, VTK %5.&lt;/p&gt;&lt;p&gt;The method: Paknezhad et al., “Regional Registration of Whole Slide Image Stacks Containing Highly Deformed Artefacts”.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;WSIStack %1&lt;/h3&gt;&lt;p&gt;围绕血管对连续全切片图像堆栈进行区域配准，提供对齐检查、三维管腔以及面向 Fiji、QuPath 和 ParaView 的导出。&lt;/p&gt;&lt;p&gt;使用 Qt %2 构建（运行于 %3），OpenCV %4，VTK %5。&lt;/p&gt;&lt;p&gt;方法：Paknezhad 等，“Regional Registration of Whole Slide Image Stacks Containing Highly Deformed Artefacts”。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>WSIStack User Guide</source>
+        <translation>WSIStack 用户指南</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;User Guide</source>
+        <translation>用户指南(&amp;U)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>User Guide</source>
+        <translation>用户指南</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The user guide is not installed. It is docs/user-guide.md in the sources, or /usr/share/doc/wsistack/user-guide.md with the package.</source>
+        <translation>未安装用户指南。它位于源代码的 docs/user-guide.md，或随软件包安装在 /usr/share/doc/wsistack/user-guide.md。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&amp;About WSIStack</source>
+        <translation>关于 WSIStack(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>About WSIStack</source>
+        <translation>关于 WSIStack</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>About &amp;Qt</source>
+        <translation>关于 Qt(&amp;Q)</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::ImportActions</name>
+    <message>
+        <location filename="../ui/lumen/ImportActions.cpp" line="+20"/>
+        <source>Import &amp;Lumen Masks…</source>
+        <translation>导入管腔掩膜(&amp;L)…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Import &amp;QuPath Annotations (GeoJSON)…</source>
+        <translation>导入 QuPath 标注(&amp;Q)（GeoJSON）…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lumen masks drawn elsewhere, one image per section, for the registered ROIs</source>
+        <translation>在别处绘制的管腔掩膜，每个切片一张图像，用于已配准的 ROI</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Rectangles of the reference slide become ROIs; polygons become lumen masks</source>
+        <translation>参考切片上的矩形成为 ROI；多边形成为管腔掩膜</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Import QuPath Annotations</source>
+        <translation>导入 QuPath 标注</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>QuPath annotations, one file per slide</source>
+        <translation>QuPath 标注，每张切片一个文件</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>GeoJSON (*.geojson *.json);;All files (*)</source>
+        <translation>GeoJSON (*.geojson *.json);;所有文件 (*)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+15"/>
+        <source>Importing %n GeoJSON file(s)…</source>
+        <translation>
+            <numerusform>正在导入 %n 个 GeoJSON 文件…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Nothing was imported: %1</source>
+        <translation>未导入任何内容：%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The import was cancelled; nothing changed.</source>
+        <translation>导入已取消；没有任何更改。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The result changed meanwhile: the outlines were not used.</source>
+        <translation>结果在此期间已更改：未使用这些轮廓。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>QuPath annotations imported</source>
+        <translation>已导入 QuPath 标注</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::Language</name>
     <message>
-        <location filename="../ui/main/Language.cpp" line="+66"/>
+        <location filename="../ui/main/Language.cpp" line="+67"/>
         <source>&amp;Settings</source>
         <translation>设置(&amp;S)</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+42"/>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>
@@ -520,9 +722,18 @@
     </message>
 </context>
 <context>
+    <name>wsi::ui::Magnification</name>
+    <message>
+        <location filename="../ui/view/Magnification.cpp" line="+17"/>
+        <source>%1×</source>
+        <comment>objective magnification</comment>
+        <translation>%1×</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::MainActions</name>
     <message>
-        <location filename="../ui/main/MainActions.cpp" line="+24"/>
+        <location filename="../ui/main/MainActions.cpp" line="+27"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -547,22 +758,34 @@
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
+        <location line="+7"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-6"/>
+        <location line="+9"/>
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-3"/>
+        <source>&amp;Undo %1</source>
+        <translation>撤销 %1(&amp;U)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Redo %1</source>
+        <translation>重做 %1(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>&amp;ROI Tool</source>
         <translation>ROI 工具(&amp;R)</translation>
     </message>
@@ -622,12 +845,42 @@
         <translation>上一张切片(&amp;P)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
+        <source>&amp;Magnification</source>
+        <translation>放大倍率(&amp;M)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>This slide does not record its µm per pixel: no magnification.</source>
+        <translation>此切片未记录每像素微米数：无法设置放大倍率。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Show the slide as at %1 (10 µm per screen pixel at 1×)</source>
+        <translation>按 %1 显示切片（1× 时每屏幕像素 10 µm）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Scale &amp;Bar</source>
+        <translation>比例尺(&amp;B)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Overview</source>
+        <translation>概览(&amp;O)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>A thumbnail of the whole slide with the visible part framed; click it to move</source>
+        <translation>整张切片的缩略图，框出可见部分；点击可移动视图</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>%1 files in %2</source>
         <translation>%2 中的 %1 个文件</translation>
     </message>
@@ -635,23 +888,23 @@
 <context>
     <name>wsi::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main/MainWindow.cpp" line="+37"/>
-        <location line="+152"/>
+        <location filename="../ui/main/MainWindow.cpp" line="+39"/>
+        <location line="+128"/>
         <source>WSIStack</source>
         <translation>WSIStack</translation>
     </message>
     <message>
-        <location line="-132"/>
+        <location line="-124"/>
+        <source>Work is running</source>
+        <translation>任务正在运行</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Cannot read tiles: %1</source>
         <translation>无法读取图块：%1</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>x %1, y %2 px</source>
-        <translation>x %1, y %2 像素</translation>
-    </message>
-    <message>
-        <location line="+14"/>
+        <location line="+29"/>
         <source>Slices</source>
         <translation>切片</translation>
     </message>
@@ -666,61 +919,41 @@
         <translation>ROI</translation>
     </message>
     <message>
-        <location line="+43"/>
-        <source>An excluded slice cannot be the reference: include it first.</source>
-        <translation>已排除的切片不能作为参考：请先将其纳入。</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Slice %1 is now the reference; the ROIs keep their level-0 coordinates on it.</source>
-        <translation>切片 %1 现为参考；ROI 在其上保留第 0 层坐标。</translation>
-    </message>
-    <message>
-        <location line="+19"/>
+        <location line="+32"/>
         <source>Cannot open the stack</source>
         <translation>无法打开切片堆栈</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+4"/>
         <source>WSIStack — %1</source>
         <translation>WSIStack — %1</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+37"/>
         <source>%1
 Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>%1
 用法：wsistack [目录 | 文件…] [--roi x,y,w,h[,名称]]…</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+20"/>
         <source>Cannot open this slice:
 %1</source>
         <translation>无法打开此切片：
 %1</translation>
     </message>
     <message>
-        <location line="+63"/>
-        <source>Zoom %1 %</source>
-        <translation>缩放 %1 %</translation>
+        <location line="+83"/>
+        <source>Opening another stack</source>
+        <translation>打开另一个切片堆栈</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>%1 µm/px</source>
-        <translation>%1 µm/像素</translation>
+        <location line="+22"/>
+        <source>Quitting</source>
+        <translation>退出</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>µm/px unknown</source>
-        <translation>µm/像素 未知</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Slice %1 / %2</source>
-        <translation>切片 %1 / %2</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="-63"/>
         <source>Open a folder of slides</source>
         <translation>打开切片文件夹</translation>
     </message>
@@ -749,9 +982,159 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
 </context>
 <context>
+    <name>wsi::ui::MaskImportDialog</name>
+    <message>
+        <location filename="../ui/lumen/MaskImportDialog.cpp" line="+24"/>
+        <source>Import Lumen Masks</source>
+        <translation>导入管腔掩膜</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>From a folder</source>
+        <translation>从文件夹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>These files, one per section in stack order</source>
+        <translation>这些文件，按堆栈顺序每个切片一个</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>no files chosen</source>
+        <translation>未选择文件</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>{stem}: slide file name without extension, {index}: position in the stack (1-based), {index0}: 0-based, {index2}/{index3}: zero-padded, {roi}: ROI name; order: the folder&apos;s images in natural order, one per section</source>
+        <translation>{stem}：不含扩展名的切片文件名，{index}：在堆栈中的位置（从 1 开始），{index0}：从 0 开始，{index2}/{index3}：补零，{roi}：ROI 名称；order：文件夹中的图像按自然顺序，每个切片一张</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Whole slide (any resolution; scaled to level 0)</source>
+        <translation>整张切片（任意分辨率；缩放到第 0 层）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The ROI box of the registered stack</source>
+        <translation>已配准堆栈的 ROI 框</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Every ROI</source>
+        <translation>所有 ROI</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Folder</source>
+        <translation>文件夹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>File names</source>
+        <translation>文件名</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Files</source>
+        <translation>文件</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Masks cover</source>
+        <translation>掩膜覆盖</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ROI</source>
+        <translation>ROI</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The report of the import: which file each section got.</source>
+        <translation>导入报告：每个切片得到了哪个文件。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Import</source>
+        <translation>导入</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Folder of lumen masks</source>
+        <translation>管腔掩膜所在文件夹</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Lumen masks, in section order</source>
+        <translation>按切片顺序的管腔掩膜</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Images (*.png *.tif *.tiff);;All files (*)</source>
+        <translation>图像 (*.png *.tif *.tiff);;所有文件 (*)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+12"/>
+        <source>%n file(s), the first %1</source>
+        <translation>
+            <numerusform>%n 个文件，第一个为 %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Importing…</source>
+        <translation>正在导入…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Cancelled; the masks are as they were.</source>
+        <translation>已取消；掩膜保持不变。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Nothing was imported: %1</source>
+        <translation>未导入任何内容：%1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+11"/>
+        <source>Imported the masks of %n ROI(s); their Dice is in the Results tab.</source>
+        <translation>
+            <numerusform>已导入 %n 个 ROI 的掩膜；其 Dice 见“结果”选项卡。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The result changed during the import: the masks were not used.</source>
+        <translation>导入期间结果已更改：未使用这些掩膜。</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::OverviewNavigator</name>
+    <message>
+        <location filename="../ui/view/OverviewNavigator.cpp" line="+15"/>
+        <source>Overview: click or drag to move the view</source>
+        <translation>概览：点击或拖动以移动视图</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::PairFlags</name>
     <message>
-        <location filename="../ui/check/PairFlags.cpp" line="+17"/>
+        <location filename="../ui/common/PairFlags.cpp" line="+24"/>
         <source>few matches at level %1: %2</source>
         <translation>第 %1 层匹配过少：%2</translation>
     </message>
@@ -809,6 +1192,31 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <location line="+1"/>
         <source>few matches</source>
         <translation>匹配过少</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dice drop</source>
+        <translation>Dice 骤降</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Dice %1, median %2 (%3)</source>
+        <translation>Dice %1，中位数 %2（%3）</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>kept</source>
+        <translation>保留</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 %</source>
+        <translation>%1%</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>level %1: %2 matches of %3 / %4 key points, %5 proposals, %6 % agree</source>
+        <translation>第 %1 层：%3 / %4 个关键点中 %2 个匹配，%5 个候选，%6% 一致</translation>
     </message>
 </context>
 <context>
@@ -1165,7 +1573,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
 <context>
     <name>wsi::ui::ProjectController</name>
     <message>
-        <location filename="../ui/project/ProjectController.cpp" line="+57"/>
+        <location filename="../ui/project/ProjectController.cpp" line="+33"/>
         <source>Unsaved changes</source>
         <translation>未保存的更改</translation>
     </message>
@@ -1191,12 +1599,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+120"/>
         <source>Open Project</source>
         <translation>打开项目</translation>
     </message>
     <message>
-        <location line="-105"/>
+        <location line="+13"/>
         <source>Open &amp;Project…</source>
         <translation>打开项目(&amp;P)…</translation>
     </message>
@@ -1216,12 +1623,12 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>项目另存为(&amp;A)…</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+21"/>
         <source>%1 (not saved as a project)</source>
         <translation>%1（未保存为项目）</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
         <source>WSIStack[*]</source>
         <translation>WSIStack[*]</translation>
     </message>
@@ -1231,24 +1638,21 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>WSIStack — %1[*]</translation>
     </message>
     <message>
-        <location line="+49"/>
-        <source>A registration is running. Wait for it or cancel it before opening a project.</source>
-        <translation>正在进行配准。请等待配准完成或将其取消，然后再打开项目。</translation>
-    </message>
-    <message>
-        <location line="+7"/>
+        <location line="+33"/>
+        <location line="+24"/>
         <source>Cannot open the project</source>
         <translation>无法打开项目</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-23"/>
+        <location line="+24"/>
         <source>Cannot open the project %1:
 %2</source>
         <translation>无法打开项目 %1：
 %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-19"/>
         <source>Slides not found</source>
         <translation>未找到切片文件</translation>
     </message>
@@ -1266,7 +1670,12 @@ Put the slides back or correct their paths in the project file.</source>
         </translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+6"/>
+        <source>Opening a project</source>
+        <translation>打开项目</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>Result not restored</source>
         <translation>结果未恢复</translation>
     </message>
@@ -1296,7 +1705,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>请先打开一个切片堆栈：项目记录的是一个切片堆栈。</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
         <source>Cannot save the project</source>
         <translation>无法保存项目</translation>
     </message>
@@ -1313,7 +1722,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>项目已保存到 %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/project/ProjectState.cpp" line="+127"/>
+        <location filename="../ui/project/ProjectState.cpp" line="+123"/>
         <source>the project has %n active slices</source>
         <translation>
             <numerusform>而项目中有 %n 张活动切片</numerusform>
@@ -1328,7 +1737,7 @@ Put the slides back or correct their paths in the project file.</source>
         </translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+5"/>
         <source>the saved result&apos;s slice %1 is %2, the project&apos;s is %3</source>
         <translation>切片 %1 在保存的结果中为 %2，在项目中为 %3</translation>
     </message>
@@ -1336,12 +1745,13 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::RegisterPanel</name>
     <message>
-        <location filename="../ui/register/RegisterPanel.cpp" line="+16"/>
+        <location filename="../ui/register/RegisterPanel.cpp" line="+17"/>
+        <location line="+133"/>
         <source>Register</source>
         <translation>配准</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-132"/>
         <source>Parameters…</source>
         <translation>参数…</translation>
     </message>
@@ -1376,17 +1786,17 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+30"/>
         <source>Open a stack first.</source>
         <translation>请先打开一个切片堆栈。</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Draw an ROI on the reference slice first.</source>
-        <translation>请先在参考切片上绘制一个 ROI。</translation>
+        <source>Draw an ROI on the reference slice first (ROI tool, R).</source>
+        <translation>请先在参考切片上绘制 ROI（ROI 工具，R）。</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>Starting…</source>
         <translation>正在启动…</translation>
     </message>
@@ -1426,7 +1836,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>%1 — %2（%3）</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+24"/>
         <source>Failed</source>
         <translation>失败</translation>
     </message>
@@ -1439,7 +1849,7 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::RegistrationDocks</name>
     <message>
-        <location filename="../ui/main/RegistrationDocks.cpp" line="+31"/>
+        <location filename="../ui/main/RegistrationDocks.cpp" line="+24"/>
         <source>Register</source>
         <translation>配准</translation>
     </message>
@@ -1449,7 +1859,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+32"/>
         <source>Registration finished; saved to %1</source>
         <translation>配准完成；已保存到 %1</translation>
     </message>
@@ -1462,35 +1872,33 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::ResultsPanel</name>
     <message>
-        <location filename="../ui/results/ResultsPanel.cpp" line="+23"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+27"/>
         <source>ok</source>
         <translation>正常</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+82"/>
         <source>fallback</source>
         <translation>回退</translation>
     </message>
     <message>
-        <location line="-81"/>
-        <location line="+79"/>
+        <location line="+1"/>
         <source>failed</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location line="-78"/>
+        <location line="+1"/>
         <source>skipped</source>
         <translation>已跳过</translation>
     </message>
     <message>
-        <location line="+25"/>
-        <location line="+89"/>
+        <location filename="../ui/results/DiceChart.cpp" line="+93"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+20"/>
         <source>Dice per consecutive pair</source>
         <translation>每对相邻切片的 Dice</translation>
     </message>
     <message>
-        <location line="-83"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+10"/>
         <source>Pair</source>
         <translation>切片对</translation>
     </message>
@@ -1519,13 +1927,20 @@ Put the slides back or correct their paths in the project file.</source>
         <source>Regional</source>
         <translation>区域</translation>
     </message>
-    <message>
-        <location line="+0"/>
-        <source>Matches per level</source>
-        <translation>每层匹配数</translation>
+    <message numerus="yes">
+        <location line="+151"/>
+        <source>— Dice drop at pair %1</source>
+        <translation>
+            <numerusform>— 配对 %1 处 Dice 骤降</numerusform>
+        </translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+5"/>
+        <source>Dice: no lumen masks yet — segment them (3D vessel ▸ Segment lumen) or import them (File ▸ Import Lumen Masks…).</source>
+        <translation>Dice：尚无管腔掩膜——请分割（三维血管 ▸ 分割管腔）或导入（文件 ▸ 导入管腔掩膜…）。</translation>
+    </message>
+    <message>
+        <location line="-156"/>
         <source>Fine</source>
         <translation>精细</translation>
     </message>
@@ -1535,58 +1950,65 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>标记</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+0"/>
+        <source>Agreement per level</source>
+        <translation>各层一致性</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Share of the key-point proposals that agree with the chosen transform, coarse to fine (kept: the level kept the incoming estimate). Hover a cell for the matches per level.</source>
+        <translation>与所选变换一致的关键点候选所占比例，由粗到细（保留：该层保留了输入的估计）。将鼠标悬停在单元格上可查看各层匹配数。</translation>
+    </message>
+    <message>
+        <location line="+42"/>
         <source>No registration yet.</source>
         <translation>尚未配准。</translation>
     </message>
     <message>
-        <location line="+24"/>
-        <source>few matches</source>
-        <translation>匹配过少</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location filename="../ui/results/DiceChart.cpp" line="-68"/>
         <source>consecutive pair (slices)</source>
         <translation>相邻切片对（切片）</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+106"/>
         <source>%1–%2</source>
         <translation>%1–%2</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+11"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="-150"/>
         <source>Dice</source>
         <translation>Dice</translation>
     </message>
     <message>
-        <location line="+17"/>
-        <source>Dice per consecutive pair (no lumen masks known)</source>
-        <translation>每对相邻切片的 Dice（无已知管腔掩膜）</translation>
+        <location line="+11"/>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+18"/>
+        <source>Dice drop</source>
+        <translation>Dice 骤降</translation>
+    </message>
+    <message>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+108"/>
         <source>%1 → %2</source>
         <translation>%1 → %2</translation>
     </message>
     <message numerus="yes">
-        <location line="+23"/>
+        <location line="+29"/>
         <source>%n slices registered onto slice %1 in %2 s</source>
         <translation>
             <numerusform>%n 张切片已在 %2 秒内配准到切片 %1</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+6"/>
+        <location line="+7"/>
         <source>%1: Dice %2 ± %3 (%n pairs)</source>
         <translation>
             <numerusform>%1：Dice %2 ± %3（%n 对）</numerusform>
         </translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Dice: no lumen masks known for this stack.</source>
-        <translation>Dice：此切片堆栈没有已知的管腔掩膜。</translation>
     </message>
 </context>
 <context>
@@ -1630,13 +2052,23 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>删除 %1</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+64"/>
+        <source>An ROI needs an area inside the slide: this box has none.</source>
+        <translation>ROI 需要在切片内有面积：此框没有。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>An ROI must be at least %1 × %1 level-0 px: %2 is too small.</source>
+        <translation>ROI 至少需要 %1 × %1 个第 0 层像素：%2 太小。</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <location line="+1"/>
         <source>ROI %1</source>
         <translation>ROI %1</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Change %1</source>
         <translation>修改 %1</translation>
     </message>
@@ -1651,7 +2083,8 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>x %1, y %2, %3 × %4 像素</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-63"/>
+        <location line="+68"/>
         <source>%1 × %2 px</source>
         <translation>%1 × %2 像素</translation>
     </message>
@@ -1670,9 +2103,109 @@ Put the slides back or correct their paths in the project file.</source>
     </message>
 </context>
 <context>
+    <name>wsi::ui::Session</name>
+    <message>
+        <location filename="../ui/session/Session.cpp" line="+61"/>
+        <source>the order or selection of the slices</source>
+        <translation>切片的顺序或选择</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the reference slice</source>
+        <translation>参考切片</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the ROIs</source>
+        <translation>ROI</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the parameters</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>This result is out of date: %1 changed since it was computed. Register again to update it.</source>
+        <translation>此结果已过时：计算后更改了%1。请重新配准以更新。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+195"/>
+        <source>, </source>
+        <comment>list separator</comment>
+        <translation>、</translation>
+    </message>
+    <message>
+        <location line="-185"/>
+        <source>Opening another stack</source>
+        <translation>打开另一个切片堆栈</translation>
+    </message>
+    <message>
+        <location line="+47"/>
+        <source>An excluded slice cannot be the reference: include it first.</source>
+        <translation>被排除的切片不能作为参考：请先将其包含。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Slice %1 is now the reference; the ROIs keep their level-0 coordinates on it.</source>
+        <translation>切片 %1 现为参考切片；ROI 在其上保留第 0 层坐标。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 cannot be read: %2</source>
+        <translation>无法读取 %1：%2</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 cannot be read and was excluded from the stack: %2</source>
+        <translation>无法读取 %1，已将其从堆栈中排除：%2</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>A registration of another stack finished; its result was dropped.</source>
+        <translation>另一个堆栈的配准已完成；其结果已丢弃。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The new result replaces the previous one; its lumen masks were dropped.</source>
+        <translation>新结果取代了之前的结果；之前的管腔掩膜已丢弃。</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>Lumen masks made for an earlier result were dropped.</source>
+        <translation>为较早结果生成的管腔掩膜已丢弃。</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>a registration</source>
+        <translation>配准</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the lumen segmentation</source>
+        <translation>管腔分割</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a mask import</source>
+        <translation>掩膜导入</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 is running. %2 cancels it. Go on?</source>
+        <translation>%1正在运行。%2将取消它。是否继续？</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>A registration is running on the current slices, reference, ROIs and parameters. Cancel it to make this change?</source>
+        <translation>正在使用当前切片、参考、ROI 和参数进行配准。是否取消配准以进行此更改？</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::SliceOpener</name>
     <message>
-        <location filename="../ui/main/SliceOpener.cpp" line="+23"/>
+        <location filename="../ui/main/SliceOpener.cpp" line="+25"/>
         <source>unknown error opening %1</source>
         <translation>打开 %1 时发生未知错误</translation>
     </message>
@@ -1680,15 +2213,74 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::SlideView</name>
     <message>
-        <location filename="../ui/view/SlideView.cpp" line="+294"/>
+        <location filename="../ui/view/SlideView.cpp" line="+306"/>
         <source>Open a folder of slides (Ctrl+O) or drop slides here</source>
         <translation>打开切片文件夹 (Ctrl+O) 或将切片拖放到此处</translation>
+    </message>
+    <message>
+        <location filename="../ui/view/ScaleBar.cpp" line="+33"/>
+        <source>%1 px</source>
+        <translation>%1 px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+1"/>
+        <source>%1 µm</source>
+        <translation>%1 µm</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::StatusLabels</name>
+    <message>
+        <location filename="../ui/main/StatusLabels.cpp" line="+33"/>
+        <source>x %1, y %2 px</source>
+        <translation>x %1，y %2 px</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 · %2, %3 µm</source>
+        <translation>%1 · %2，%3 µm</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Zoom %1 %</source>
+        <translation>缩放 %1%</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 µm/px</source>
+        <translation>%1 µm/px</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>µm/px unknown</source>
+        <translation>µm/px 未知</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Slice %1 / %2</source>
+        <translation>切片 %1 / %2</translation>
     </message>
 </context>
 <context>
     <name>wsi::ui::ThumbnailStrip</name>
     <message>
-        <location filename="../ui/main/ThumbnailStrip.cpp" line="+120"/>
+        <location filename="../ui/main/ThumbnailStrip.cpp" line="+85"/>
+        <source>unknown error</source>
+        <translation>未知错误</translation>
+    </message>
+    <message>
+        <location line="+61"/>
         <source>%1
 Reference slice: the stack is registered onto it</source>
         <translation>%1
@@ -1731,7 +2323,7 @@ Reference slice: the stack is registered onto it</source>
 <context>
     <name>wsi::ui::Vessel3DDocks</name>
     <message>
-        <location filename="../ui/vessel3d/Vessel3DDocks.cpp" line="+11"/>
+        <location filename="../ui/vessel3d/Vessel3DDocks.cpp" line="+12"/>
         <source>3D vessel</source>
         <translation>三维血管</translation>
     </message>
@@ -1739,7 +2331,7 @@ Reference slice: the stack is registered onto it</source>
 <context>
     <name>wsi::ui::VesselDock</name>
     <message>
-        <location filename="../ui/vessel3d/VesselDock.cpp" line="+69"/>
+        <location filename="../ui/vessel3d/VesselDock.cpp" line="+68"/>
         <source> µm</source>
         <translation> µm</translation>
     </message>
@@ -1755,13 +2347,25 @@ Reference slice: the stack is registered onto it</source>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+224"/>
         <source>Segment lumen</source>
         <translation>分割管腔</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-223"/>
+        <location line="+224"/>
         <source>Find the lumen in every registered section (semi-automatic)</source>
         <translation>在每张已配准切片中查找管腔（半自动）</translation>
+    </message>
+    <message>
+        <location line="-222"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the lumen segmentation; the masks stay as they were</source>
+        <translation>停止管腔分割；掩膜保持不变</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -1769,14 +2373,25 @@ Reference slice: the stack is registered onto it</source>
         <translation>切片厚度</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+32"/>
+        <location line="+114"/>
         <source>Segmenting the lumen…</source>
         <translation>正在分割管腔…</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-105"/>
+        <source>Cancelling the lumen segmentation…</source>
+        <translation>正在取消管腔分割…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>The lumen could not be segmented: %1</source>
         <translation>无法分割管腔：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lumen segmentation cancelled; the masks are as they were.</source>
+        <translation>管腔分割已取消；掩膜保持不变。</translation>
     </message>
     <message numerus="yes">
         <location line="+2"/>
@@ -1786,14 +2401,49 @@ Reference slice: the stack is registered onto it</source>
         </translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+40"/>
         <source>Building the 3D surface…</source>
         <translation>正在构建三维表面…</translation>
     </message>
     <message>
         <location line="+25"/>
+        <source>stacking the masks</source>
+        <translation>堆叠掩膜</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>extracting the surface</source>
+        <translation>提取表面</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>smoothing</source>
+        <translation>平滑</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>simplifying</source>
+        <translation>简化</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>shading</source>
+        <translation>着色</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Building the 3D surface of %1…</source>
         <translation>正在构建 %1 的三维表面…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Building the 3D surface: %1…</source>
+        <translation>正在构建三维表面：%1…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Building the 3D surface of %1: %2…</source>
+        <translation>正在构建 %1 的三维表面：%2…</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1801,29 +2451,32 @@ Reference slice: the stack is registered onto it</source>
         <translation>正在渲染 %1 的切片图像…</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Segmenting the lumen… %1</source>
-        <translation>正在分割管腔… %1</translation>
+        <location line="+6"/>
+        <source>Segmenting the lumen: section %1 of %2 (%3)…</source>
+        <translation>正在分割管腔：第 %1 / %2 个切片（%3）…</translation>
     </message>
     <message>
         <location line="+39"/>
         <source>%1: no lumen in the masks</source>
         <translation>%1：掩膜中没有管腔</translation>
     </message>
-    <message numerus="yes">
-        <location line="+2"/>
-        <source>%1: volume %2 µm³, length %3 µm, %n triangles</source>
-        <translation>
-            <numerusform>%1：体积 %2 µm³，长度 %3 µm，%n 个三角形</numerusform>
-        </translation>
-    </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>The 3D surface could not be built: %1</source>
         <translation>无法构建三维表面：%1</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+19"/>
+        <source>Segment again</source>
+        <translation>重新分割</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Segment every ROI again; the masks, including edits, are replaced</source>
+        <translation>重新分割每个 ROI；掩膜（包括编辑）将被替换</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>No lumen masks yet: segment or import them to see the vessel in 3D.</source>
         <translation>尚无管腔掩膜：请分割或导入管腔掩膜，以查看三维血管。</translation>
     </message>
@@ -1854,6 +2507,48 @@ Reference slice: the stack is registered onto it</source>
         <location line="+2"/>
         <source>The mesh could not be written: %1</source>
         <translation>无法写入网格：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/vessel3d/MeshSummary.cpp" line="+20"/>
+        <source>%1 px³</source>
+        <translation>%1 px³</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 mm³</source>
+        <translation>%1 mm³</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 µm³</source>
+        <translation>%1 µm³</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 px</source>
+        <translation>%1 px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 µm</source>
+        <translation>%1 µm</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>%1: volume %2, length %3, %n triangles</source>
+        <translation>
+            <numerusform>%1：体积 %2，长度 %3，%n 个三角形</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>(µm/px unknown: level-0 px)</source>
+        <translation>（µm/px 未知：第 0 层像素）</translation>
     </message>
 </context>
 <context>
