@@ -1,6 +1,7 @@
 #include "ui/main/RegistrationDocks.h"
 
 #include <QDir>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -45,7 +46,9 @@ void RegistrationDocks::onStackOpened() {
 void RegistrationDocks::onResult(const std::shared_ptr<const StackRegistration>& result,
                                  const std::vector<std::vector<double>>& dice) {
   // The session checks that the result belongs to the open stack; a dropped one is not saved.
-  if (m_window.session()->setResult(result, m_register->runInputs(), dice)) autosave();
+  if (!m_window.session()->setResult(result, m_register->runInputs(), dice)) return;
+  if (auto* dock = qobject_cast<QDockWidget*>(m_results->parentWidget())) dock->raise();  // show what came back
+  autosave();
 }
 
 void RegistrationDocks::autosave() {
