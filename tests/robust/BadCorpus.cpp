@@ -273,7 +273,7 @@ void makeRegistrationJson(const fs::path& tiny, const fs::path& d) {
   writeBytes((d / "project-empty.wsiproj").string(), "");
   writeBytes((d / "project-binary.wsiproj").string(), readBytes((tiny / "section-01.tif").string()).substr(0, 3000));
   writeBytes((d / "project-version.wsiproj").string(),
-             replaceFirst(pj, "\"format_version\": 1", "\"format_version\": 99"));
+             replaceFirst(pj, "\"format_version\": " + std::to_string(Project::kFormatVersion), "\"format_version\": 99"));
   writeBytes((d / "project-inf.wsiproj").string(), replaceFirst(pj, "\"reference\": 0", "\"reference\": 1e999"));
   writeBytes((d / "project-colour.wsiproj").string(), replaceFirst(pj, "#00ff00", "green"));
   const size_t topRois = pj.find("\n  \"rois\": [");  // the project's own ROIs, not the result's
