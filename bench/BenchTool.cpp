@@ -5,12 +5,15 @@
 //   overlay FIXED MOVING M9 X Y W H OUT.png   checkerboard of FIXED and MOVING warped by M9 (9 comma-
 //                                             separated numbers, row-major, moving px -> fixed px), box
 //                                             X,Y,W,H in fixed level-0 px
-//   lumen-dice FIXED MOVING M9 X Y W H        Dice of the bright (lumen) component at the box centre,
-//                                             FIXED vs MOVING warped into FIXED's frame; prints it
+//   lumen-dice FIXED MOVING M9 X Y W H        Dice of the product's lumen masks (core/lumen, seeded at
+//                                             the box centre) of FIXED and MOVING warped into FIXED's frame
+//   lumen-truth STACK REG LUMEN               Dice of the lumen masks in LUMEN (lumen --out of the
+//                                             registration REG) against the generated STACK's truth lumens
 // The .mhd images are inverted luminance (tissue bright, glass dark: elastix's centre-of-gravity
 // initialisation then finds the tissue) with Origin/Spacing set so that elastix's physical
 // coordinates ARE level-0 pixel coordinates of the slide (pixel j of a level with downsample d is
 // centred on level-0 coordinate (j + 0.5) d - 0.5). Elastix transforms are then level-0 maps.
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -22,6 +25,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/io/SlideFactory.h"
+#include "core/lumen/LumenDice.h"
+#include "core/lumen/MaskFolder.h"
+#include "core/lumen/LumenSegmenter.h"
+#include "core/lumen/RoiFrame.h"
+#include "core/lumen/TruthLumen.h"
+#include "core/metrics/Evaluation.h"
+#include "core/metrics/GroundTruth.h"
 
 namespace {
 
@@ -104,24 +114,48 @@ int overlay(const std::string& fixed, const std::string& moving, const cv::Mat& 
   return cv::imwrite(out, bgr) ? 0 : 1;
 }
 
-// The bright component containing the box centre (Otsu on the grey box, then a small opening).
-cv::Mat lumenAtCentre(const cv::Mat& rgb) {
-  cv::Mat grey, bin, labels;
-  cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
-  cv::GaussianBlur(grey, grey, cv::Size(0, 0), 2.0);
-  cv::threshold(grey, bin, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
-  cv::morphologyEx(bin, bin, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(7, 7)));
-  cv::connectedComponents(bin, labels, 8, CV_32S);
-  const int id = labels.at<int>(rgb.rows / 2, rgb.cols / 2);
-  if (id == 0) return cv::Mat::zeros(rgb.size(), CV_8U);
-  return labels == id;
+// The product's lumen segmentation (core/lumen, as `wsistack-cli lumen` runs it) of the two-section
+// stack FIXED, MOVING (M9: moving -> fixed level-0 px) in the box, seeded at its centre; the Dice
+// is the one the product reports. Prints "dice area_fixed area_moving" (mask px), the sections'
+// reports on stderr.
+int lumenDice(const std::string& fixed, const std::string& moving, const cv::Mat& m, const cv::Rect& box) {
+  wsi::LoadedTransforms t;
+  t.files = {fixed, moving};
+  t.rois = {{"roi", box}};
+  wsi::Transform toRef;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) toRef(r, c) = m.at<double>(r, c);
+  t.finalToRef = {{wsi::identity(), toRef}};
+  const wsi::RoiFrame frame = wsi::roiFrame(t, 0, 0);
+  std::vector<wsi::LumenSectionReport> reports;
+  const wsi::RegisteredMasks masks = wsi::segmentLumen(frame, wsi::LumenParams{}, wsi::Progress::none(), {}, &reports);
+  for (size_t k = 0; k < reports.size(); ++k) std::cerr << "section " << k + 1 << ": " << reports[k].text() << '\n';
+  const double d = wsi::consecutiveDice(masks).pairDice.at(0);
+  std::printf("%.4f %d %d\n", std::isfinite(d) ? d : 0.0, cv::countNonZero(masks.sections[0]),
+              cv::countNonZero(masks.sections[1]));
+  return 0;
 }
 
-int lumenDice(const std::string& fixed, const std::string& moving, const cv::Mat& m, const cv::Rect& box) {
-  const cv::Mat a = lumenAtCentre(wsi::openSlide(fixed)->readRegionAt(1.0, box));
-  const cv::Mat b = lumenAtCentre(warpIntoBox(wsi::openSlide(moving), m, box));
-  const double inter = cv::countNonZero(a & b), sum = cv::countNonZero(a) + cv::countNonZero(b);
-  std::printf("%.4f %d %d\n", sum > 0 ? 2 * inter / sum : 0.0, cv::countNonZero(a), cv::countNonZero(b));
+// Dice of every section's mask in LUMEN (a `wsistack-cli lumen --out` folder of the registration
+// REG of the generated STACK) against the truth lumen warped with the same transforms: one line per
+// section, then the medians.
+int lumenTruth(const std::string& stack, const std::string& regDir, const std::string& lumenDir) {
+  const wsi::GroundTruth truth = wsi::readGroundTruth(stack);
+  const wsi::LoadedTransforms t = wsi::readTransformsJson(regDir + "/transforms.json");
+  std::vector<double> own, merged;
+  for (size_t r = 0; r < t.rois.size(); ++r) {
+    const wsi::RegisteredMasks masks = wsi::readMaskFolder(lumenDir + "/" + t.rois[r].name);
+    const wsi::RoiFrame frame = wsi::roiFrame(t, int(r), masks.downsample);
+    const std::string id = wsi::matchVessel(truth, t.rois[r].name, t.rois[r].box0, t.reference);
+    for (size_t k = 0; k < masks.sections.size(); ++k) {
+      const cv::Mat o = wsi::truthLumen(truth, frame, k, id, false), m = wsi::truthLumen(truth, frame, k, id, true);
+      if (o.empty() || masks.sections[k].empty()) continue;
+      own.push_back(wsi::dice(masks.sections[k], o));
+      merged.push_back(wsi::dice(masks.sections[k], m));
+      std::printf("%s %zu own %.4f merged %.4f\n", t.rois[r].name.c_str(), k + 1, own.back(), merged.back());
+    }
+  }
+  std::printf("median own %.4f merged %.4f n %zu\n", wsi::median(own), wsi::median(merged), own.size());
   return 0;
 }
 
@@ -136,8 +170,10 @@ int main(int argc, char** argv) {
     if (cmd == "export-roi" && argc == 8) return exportRoi(argv[2], boxArgs(argv + 3), argv[7]);
     if (cmd == "overlay" && argc == 10) return overlay(argv[2], argv[3], parseMatrix(argv[4]), boxArgs(argv + 5), argv[9]);
     if (cmd == "lumen-dice" && argc == 9) return lumenDice(argv[2], argv[3], parseMatrix(argv[4]), boxArgs(argv + 5));
+    if (cmd == "lumen-truth" && argc == 5) return lumenTruth(argv[2], argv[3], argv[4]);
     std::cerr << "usage: wsi-bench-tool export-level SLIDE MAXSIDE OUT.mhd | export-roi SLIDE X Y W H OUT.mhd |\n"
-                 "       overlay FIXED MOVING M9 X Y W H OUT.png | lumen-dice FIXED MOVING M9 X Y W H\n";
+                 "       overlay FIXED MOVING M9 X Y W H OUT.png | lumen-dice FIXED MOVING M9 X Y W H |\n"
+                 "       lumen-truth STACK REG LUMEN\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "wsi-bench-tool: " << e.what() << '\n';

@@ -56,14 +56,19 @@ RegisteredMasks importFor(const RoiFrame& frame, const LumenOptions& o) {
   return masks;
 }
 
-RegisteredMasks segmentFor(const RoiFrame& frame, const LumenOptions& o, Progress& progress) {
+RegisteredMasks segmentFor(const RoiFrame& frame, const LumenOptions& o, Progress& progress,
+                           std::vector<LumenSectionReport>& reports) {
   LumenParams p;
   if (!o.paramsFile.empty()) p = paramsFromJson<LumenParams>(readJsonFile(o.paramsFile), o.paramsFile);
-  std::vector<std::string> notes;
-  RegisteredMasks masks = segmentLumen(frame, p, progress, parseSeed(o.seed), &notes);
-  std::printf("ROI %s: segmented %zu section(s) at downsample %g\n", frame.roi.name.c_str(), notes.size(),
+  RegisteredMasks masks = segmentLumen(frame, p, progress, parseSeed(o.seed), &reports);
+  std::printf("ROI %s: segmented %zu section(s) at downsample %g\n", frame.roi.name.c_str(), reports.size(),
               frame.downsample);
-  for (size_t k = 0; k < notes.size(); ++k) std::printf("  section %zu: %s\n", k + 1, notes[k].c_str());
+  for (size_t k = 0; k < reports.size(); ++k) std::printf("  section %zu: %s\n", k + 1, reports[k].text().c_str());
+  int missing = 0;
+  for (const auto& r : reports) missing += r.status == LumenStatus::None || r.status == LumenStatus::Unreadable;
+  if (const int flagged = flaggedCount(reports); flagged > 0 || missing > 0)
+    std::fprintf(stderr, "wsistack-cli: warning: ROI %s: %d section(s) flagged, %d without a lumen (see masks.json)\n",
+                 frame.roi.name.c_str(), flagged, missing);
   return masks;
 }
 
@@ -79,8 +84,9 @@ void run(const LumenOptions& o) {
   std::vector<RoiDice> dice;
   for (int r : rois) {
     const RoiFrame frame = roiFrame(t, r, o.downsample);
-    const RegisteredMasks masks = o.importDir.empty() ? segmentFor(frame, o, progress) : importFor(frame, o);
-    writeMaskFolder((fs::path(o.out) / frame.roi.name).string(), masks, frame.files);
+    std::vector<LumenSectionReport> reports;
+    const RegisteredMasks masks = o.importDir.empty() ? segmentFor(frame, o, progress, reports) : importFor(frame, o);
+    writeMaskFolder((fs::path(o.out) / frame.roi.name).string(), masks, frame.files, reports);
     dice.push_back(consecutiveDice(masks));
     std::printf("ROI %s: Dice of consecutive sections %.4f ± %.4f (%d pair(s))\n", frame.roi.name.c_str(),
                 dice.back().stats.mean, dice.back().stats.std, dice.back().stats.count);

@@ -2,129 +2,204 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/Error.h"
 #include "core/common/Validate.h"
 #include "core/io/SlideFactory.h"
+#include "core/lumen/LumenShape.h"
 #include "core/register/WarpedRegion.h"
 
 namespace wsi {
 
 std::vector<std::string> LumenParams::validate() const {
   std::vector<std::string> p;
-  check::range(p, "saturationWeight", saturationWeight, 0.0, 10.0);
-  check::range(p, "thresholdOffset", thresholdOffset, -1.0, 1.0);
+  check::range(p, "scoreSigmaPx", scoreSigmaPx, 0.3, 50.0);
+  check::range(p, "textureWeight", textureWeight, 0.0, 10.0);
+  check::range(p, "thresholdSteps", thresholdSteps, 2, 1000);
+  check::range(p, "wallGapPx", wallGapPx, 0, 50);
+  check::range(p, "minContrast", minContrast, 0.0, 5.0);
+  check::range(p, "edgeReachPx", edgeReachPx, 0, 50);
+  check::range(p, "closeRadiusPx", closeRadiusPx, 0, 50);
   check::range(p, "smoothRadiusPx", smoothRadiusPx, 0, 50);
   check::range(p, "minAreaFraction", minAreaFraction, 0.0, 1.0);
   check::range(p, "maxAreaFraction", maxAreaFraction, 0.0, 1.0);
   if (minAreaFraction >= maxAreaFraction) p.push_back("minAreaFraction: must be below maxAreaFraction");
   check::range(p, "maxSeedDistanceFraction", maxSeedDistanceFraction, 0.0, 2.0);
   check::range(p, "minOverlap", minOverlap, 0.0, 1.0);
+  check::range(p, "maxAreaRatio", maxAreaRatio, 1.0, 100.0);
+  check::range(p, "maxBorderFraction", maxBorderFraction, 0.0, 1.0);
+  check::range(p, "minSolidity", minSolidity, 0.0, 1.0);
   return p;
 }
 
 namespace {
 
-// Bright and unsaturated = high: luminance/255 − w · saturation, as CV_8U (0..255).
-cv::Mat lumenScore(const cv::Mat& rgb, double satWeight) {
-  cv::Mat hsv, lum;
-  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
-  std::vector<cv::Mat> ch;
-  cv::split(hsv, ch);
-  cv::cvtColor(rgb, lum, cv::COLOR_RGB2GRAY);
-  cv::Mat score;
-  cv::addWeighted(lum, 1.0, ch[1], -satWeight, 0.0, score, CV_32F);
-  score.convertTo(score, CV_8U);  // saturates below 0
-  return score;
-}
-
-cv::Mat disk(int r) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)); }
-
-cv::Mat fillHoles(const cv::Mat& mask) {
-  cv::Mat padded;
-  cv::copyMakeBorder(mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::floodFill(padded, cv::Point(0, 0), cv::Scalar(128));
-  cv::Mat outside = padded(cv::Rect(1, 1, mask.cols, mask.rows)) == 128;
-  return ~outside;
-}
+struct Context {
+  cv::Mat score, gradient;
+  cv::Point2d seed;
+  cv::Mat prior;  // the neighbour's lumen, may be empty
+  double priorArea = 0;
+  const LumenParams& p;
+};
 
 struct Choice {
   int label = -1;
   std::string how;
 };
 
-// The component to keep: most overlap with `previous`, else the one under the seed, else nearest.
-Choice chooseComponent(const cv::Mat& labels, const cv::Mat& stats, int n, cv::Point2d seed, const cv::Mat& previous,
-                       const LumenParams& p) {
+// The component to keep: most overlap with the prior, else the one under the seed, else the nearest.
+Choice chooseComponent(const cv::Mat& labels, const cv::Mat& stats, int n, const Context& c) {
+  const LumenParams& p = c.p;
   const double roiArea = double(labels.total()), side = std::max(labels.cols, labels.rows);
   std::vector<bool> ok(size_t(n), false);
   for (int l = 1; l < n; ++l) {
     const double a = stats.at<int>(l, cv::CC_STAT_AREA);
     ok[size_t(l)] = a >= p.minAreaFraction * roiArea && a <= p.maxAreaFraction * roiArea;
   }
-  if (!previous.empty() && cv::countNonZero(previous) > 0) {
+  if (c.priorArea > 0) {
     std::vector<double> inter(size_t(n), 0);
     for (int y = 0; y < labels.rows; ++y)
       for (int x = 0; x < labels.cols; ++x)
-        if (previous.at<uchar>(y, x)) inter[size_t(labels.at<int>(y, x))] += 1;
-    const double prevArea = cv::countNonZero(previous);
+        if (c.prior.at<uchar>(y, x)) inter[size_t(labels.at<int>(y, x))] += 1;
     Choice best;
     double bestIou = p.minOverlap;
     for (int l = 1; l < n; ++l) {
-      const double iou = inter[size_t(l)] / (prevArea + stats.at<int>(l, cv::CC_STAT_AREA) - inter[size_t(l)]);
+      const double iou = inter[size_t(l)] / (c.priorArea + stats.at<int>(l, cv::CC_STAT_AREA) - inter[size_t(l)]);
       if (ok[size_t(l)] && iou >= bestIou) bestIou = iou, best = {l, "overlap"};
     }
     if (best.label > 0) return best;
   }
-  const cv::Point s(std::clamp(int(std::lround(seed.x)), 0, labels.cols - 1),
-                    std::clamp(int(std::lround(seed.y)), 0, labels.rows - 1));
+  const cv::Point s(std::clamp(int(std::lround(c.seed.x)), 0, labels.cols - 1),
+                    std::clamp(int(std::lround(c.seed.y)), 0, labels.rows - 1));
   const int under = labels.at<int>(s);
   if (under > 0 && ok[size_t(under)]) return {under, "seed"};
+  // The seed inside a region larger than maxAreaFraction: that region is a leak, and a region
+  // elsewhere is not what the seed points at.
+  if (under > 0 && stats.at<int>(under, cv::CC_STAT_AREA) > p.maxAreaFraction * roiArea) return {};
   Choice best;
   double bestD = p.maxSeedDistanceFraction * side;
   for (int y = 0; y < labels.rows; ++y)
     for (int x = 0; x < labels.cols; ++x) {
       const int l = labels.at<int>(y, x);
       if (l <= 0 || !ok[size_t(l)]) continue;
-      const double d = std::hypot(x - seed.x, y - seed.y);
+      const double d = std::hypot(x - c.seed.x, y - c.seed.y);
       if (d < bestD) bestD = d, best = {l, "nearest"};
     }
   return best;
 }
 
-cv::Point2d centroid(const cv::Mat& mask) {
-  const cv::Moments m = cv::moments(mask, true);
-  return m.m00 > 0 ? cv::Point2d(m.m10 / m.m00, m.m01 / m.m00) : cv::Point2d(-1, -1);
+// Mean score in a ring just outside `mask` minus the mean inside.
+double ringContrast(const cv::Mat& score, const cv::Mat& mask) {
+  cv::Mat ring;
+  cv::dilate(mask, ring, disk(3));
+  ring &= ~mask;
+  if (cv::countNonZero(ring) == 0) return 0;
+  return cv::mean(score, ring)[0] - cv::mean(score, mask)[0];
+}
+
+struct Candidate {
+  cv::Mat mask;
+  std::string how;
+  double threshold = 0, contrast = 0;
+  MaskShape shape;
+};
+
+// The region {score < t}, holes filled, thin channels cut, at the seed / the prior.
+std::optional<Candidate> candidateAt(const Context& c, double t) {
+  cv::Mat region = fillHoles(c.score < t);
+  if (c.p.wallGapPx > 0) cv::morphologyEx(region, region, cv::MORPH_OPEN, disk(c.p.wallGapPx));
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(region, labels, stats, centroids, 4, CV_32S);
+  const Choice ch = chooseComponent(labels, stats, n, c);
+  if (ch.label < 0) return std::nullopt;
+  Candidate k;
+  k.mask = fillHoles(labels == ch.label);
+  k.contrast = ringContrast(c.score, k.mask);
+  if (k.contrast < c.p.minContrast) return std::nullopt;
+  k.how = ch.how;
+  k.threshold = t;
+  k.shape = measureMask(k.mask, c.gradient);
+  return k;
+}
+
+bool withinPrior(const Candidate& k, const Context& c) {
+  if (c.priorArea <= 0) return true;
+  const double r = k.shape.area / c.priorArea;
+  return r <= c.p.maxAreaRatio && r >= 1 / c.p.maxAreaRatio;
+}
+
+// Thresholds evenly between the score's 0.5th and 99.5th percentile.
+std::vector<double> thresholds(const cv::Mat& score, int steps) {
+  std::vector<float> v(score.begin<float>(), score.end<float>());
+  const auto at = [&v](double q) {
+    auto it = v.begin() + std::ptrdiff_t(q * double(v.size() - 1));
+    std::nth_element(v.begin(), it, v.end());
+    return double(*it);
+  };
+  const double lo = at(0.005), hi = at(0.995);
+  std::vector<double> out;
+  if (!(hi > lo)) return out;
+  for (int i = 1; i <= steps; ++i) out.push_back(lo + (hi - lo) * i / steps);
+  return out;
+}
+
+// How much a candidate is preferred before its edge strength counts: within the prior's area
+// range, then at the seed or the prior rather than merely near the seed.
+int tier(const Candidate& k, const Context& c) { return 2 * withinPrior(k, c) + (k.how != "nearest"); }
+
+// The candidate on the strongest edge among those of the best tier: every 4th threshold first,
+// then the thresholds around the best of those.
+std::optional<Candidate> bestCandidate(const Context& c) {
+  const std::vector<double> ts = thresholds(c.score, c.p.thresholdSteps);
+  std::optional<Candidate> best;
+  int bestTier = -1;
+  size_t bestAt = 0;
+  auto consider = [&](size_t i) {
+    std::optional<Candidate> k = candidateAt(c, ts[i]);
+    if (!k) return;
+    const int kt = tier(*k, c);
+    if (kt > bestTier || (kt == bestTier && k->shape.edgeStrength > best->shape.edgeStrength)) {
+      best = std::move(k);
+      bestTier = kt;
+      bestAt = i;
+    }
+  };
+  constexpr size_t kCoarse = 4;
+  for (size_t i = kCoarse / 2; i < ts.size(); i += kCoarse) consider(i);
+  if (!best) return best;
+  const size_t centre = bestAt;
+  for (size_t i = centre >= kCoarse ? centre - kCoarse + 1 : 0; i < std::min(ts.size(), centre + kCoarse); ++i)
+    if (i != centre) consider(i);
+  return best;
 }
 
 }  // namespace
 
 SectionLumen segmentSection(const cv::Mat& rgb, cv::Point2d seed, const cv::Mat& previous, const LumenParams& p) {
+  const cv::Mat score = tissueScore(rgb, p.scoreSigmaPx, p.textureWeight);
+  const bool havePrior = !previous.empty() && previous.size() == rgb.size() && cv::countNonZero(previous) > 0;
+  const Context c{score, gradientMagnitude(score), seed, havePrior ? previous : cv::Mat(),
+                  havePrior ? double(cv::countNonZero(previous)) : 0.0, p};
   SectionLumen out;
-  const cv::Mat score = lumenScore(rgb, p.saturationWeight);
-  cv::Mat bright;
-  const double otsu = cv::threshold(score, bright, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
-  out.threshold = std::clamp(otsu + 255.0 * p.thresholdOffset, 0.0, 255.0);
-  bright = score > out.threshold;
-  cv::morphologyEx(bright, bright, cv::MORPH_OPEN, disk(1));
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(bright, labels, stats, centroids, 4, CV_32S);
-  const Choice c = chooseComponent(labels, stats, n, seed, previous, p);
-  if (c.label < 0) {
-    out.note = "none: no bright component near the seed";
+  const std::optional<Candidate> best = bestCandidate(c);
+  if (!best) {
+    out.report.how = "no region paler than its surroundings near the seed";
     return out;
   }
-  cv::Mat mask = fillHoles(labels == c.label);
-  if (p.smoothRadiusPx > 0) {
-    cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, disk(p.smoothRadiusPx));
-    cv::morphologyEx(mask, mask, cv::MORPH_OPEN, disk(p.smoothRadiusPx));
-    mask = fillHoles(mask);
-  }
+  cv::Mat mask = growToEdge(opticalDensity(rgb), best->mask, p.edgeReachPx);
+  if (p.closeRadiusPx > 0) cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, disk(p.closeRadiusPx));
+  if (p.smoothRadiusPx > 0) cv::morphologyEx(mask, mask, cv::MORPH_OPEN, disk(p.smoothRadiusPx));
+  mask = fillHoles(mask);
   out.mask = mask;
-  out.note = c.how;
+  out.report.status = LumenStatus::Ok;
+  out.report.how = best->how;
+  out.report.threshold = best->threshold;
+  out.report.contrast = best->contrast;
+  out.report.shape = measureMask(mask, c.gradient);
+  flagShape(out.report, p.flagLimits());
   return out;
 }
 
@@ -143,7 +218,7 @@ cv::Mat renderSection(const RoiFrame& f, int k) {
 }  // namespace
 
 RegisteredMasks segmentLumen(const RoiFrame& frame, const LumenParams& params, Progress& progress,
-                             std::optional<cv::Point2d> seed0, std::vector<std::string>* notes) {
+                             std::optional<cv::Point2d> seed0, std::vector<LumenSectionReport>* reports) {
   check::throwIfInvalid(params.validate(), "lumen parameters");
   const cv::Rect& box = frame.roi.box0;
   const cv::Point2d s0 = seed0.value_or(cv::Point2d(box.x + box.width / 2.0, box.y + box.height / 2.0));
@@ -151,28 +226,31 @@ RegisteredMasks segmentLumen(const RoiFrame& frame, const LumenParams& params, P
   const cv::Point2d seed((s0.x - box.x) / frame.downsample - 0.5, (s0.y - box.y) / frame.downsample - 0.5);
   RegisteredMasks out = emptyMasks(frame);
   const int n = int(frame.files.size());
-  std::vector<std::string> lines(static_cast<size_t>(n));
+  std::vector<LumenSectionReport> rep(static_cast<size_t>(n));
   int done = 0;
-  // Reference first, then outwards: each section from its already segmented neighbour.
+  // Reference first, then outwards: each section seeded deep inside its already segmented
+  // neighbour's lumen, which is also the prior unless it is flagged (a leak must not spread).
   auto run = [&](int k, int neighbour) {
     progress.report("lumen", done++, n, frame.files[size_t(k)]);
     const cv::Mat rgb = renderSection(frame, k);
     if (rgb.empty()) {
-      lines[size_t(k)] = "unreadable slide";
+      rep[size_t(k)].status = LumenStatus::Unreadable;
+      rep[size_t(k)].how = "the slide cannot be read";
       return;
     }
-    const cv::Mat prev = neighbour >= 0 ? out.sections[size_t(neighbour)] : cv::Mat();
-    const cv::Point2d c = prev.empty() ? cv::Point2d(-1, -1) : centroid(prev);
-    const SectionLumen r = segmentSection(rgb, c.x >= 0 ? c : seed, prev, params);
+    const cv::Mat near = neighbour >= 0 ? out.sections[size_t(neighbour)] : cv::Mat();
+    const cv::Point inside = interiorPoint(near);
+    const bool prior = neighbour >= 0 && rep[size_t(neighbour)].status == LumenStatus::Ok;
+    SectionLumen r = segmentSection(rgb, inside.x >= 0 ? cv::Point2d(inside) : seed, prior ? near : cv::Mat(), params);
     out.sections[size_t(k)] = r.mask.empty() ? cv::Mat::zeros(rgb.size(), CV_8UC1) : r.mask;
-    lines[size_t(k)] = r.note + ", threshold " + std::to_string(int(r.threshold)) + ", area " +
-                       std::to_string(r.mask.empty() ? 0 : cv::countNonZero(r.mask)) + " px";
+    rep[size_t(k)] = std::move(r.report);
   };
   run(frame.reference, -1);
   for (int k = frame.reference + 1; k < n; ++k) run(k, k - 1);
   for (int k = frame.reference - 1; k >= 0; --k) run(k, k + 1);
   progress.report("lumen", n, n);
-  if (notes) *notes = lines;
+  flagSections(rep, params.flagLimits());
+  if (reports) *reports = std::move(rep);
   return out;
 }
 

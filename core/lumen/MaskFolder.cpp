@@ -37,7 +37,8 @@ void writePng(const std::string& path, const cv::Mat& m) {
 
 }  // namespace
 
-void writeMaskFolder(const std::string& dir, const RegisteredMasks& masks, const std::vector<std::string>& slides) {
+void writeMaskFolder(const std::string& dir, const RegisteredMasks& masks, const std::vector<std::string>& slides,
+                     const std::vector<LumenSectionReport>& reports) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir, ec)) throw IoError(dir, "cannot create the mask folder");
@@ -45,6 +46,7 @@ void writeMaskFolder(const std::string& dir, const RegisteredMasks& masks, const
   for (size_t k = 0; k < masks.sections.size(); ++k) {
     Json s = {{"index", k}, {"file", nullptr}};
     if (k < slides.size()) s["slide"] = pathToJson(slides[k]);
+    if (k < reports.size()) s["lumen"] = reports[k].toJson();
     if (!masks.sections[k].empty()) {
       writePng((fs::path(dir) / sectionFile(k)).string(), masks.sections[k]);
       s["file"] = sectionFile(k);

@@ -5,12 +5,15 @@
 #include <string>
 #include <vector>
 
+#include "core/lumen/LumenReport.h"
 #include "core/lumen/RegisteredMasks.h"
 
 namespace wsi {
 
-// `slides` (optional) are recorded next to each section. IoError naming the file on failure.
-void writeMaskFolder(const std::string& dir, const RegisteredMasks& masks, const std::vector<std::string>& slides = {});
+// `slides` and `reports` (optional) are recorded next to each section (a report as "lumen": {status,
+// how, flags, area_px, …}). IoError naming the file on failure.
+void writeMaskFolder(const std::string& dir, const RegisteredMasks& masks, const std::vector<std::string>& slides = {},
+                     const std::vector<LumenSectionReport>& reports = {});
 // IoError naming masks.json or a PNG when missing, malformed or of the wrong size.
 RegisteredMasks readMaskFolder(const std::string& dir);
 

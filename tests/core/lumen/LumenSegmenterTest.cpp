@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "core/common/Error.h"
 #include "core/metrics/Dice.h"
@@ -24,7 +25,7 @@ Scores segmentTiny(double downsample) {
   for (size_t v = 0; v < truth.vessels.size(); ++v) {
     RoiFrame f = test::truthFrame(truth, int(v), 0, downsample);
     f.sizes0.assign(f.files.size(), cv::Size(1024, 1024));
-    std::vector<std::string> notes;
+    std::vector<LumenSectionReport> notes;
     const RegisteredMasks masks = segmentLumen(f, LumenParams{}, Progress::none(), std::nullopt, &notes);
     for (size_t k = 0; k < masks.sections.size(); ++k) {
       const cv::Mat own = test::truthMask(truth, f, k, f.roi.name, false);
@@ -33,7 +34,7 @@ Scores segmentTiny(double downsample) {
       s.own.push_back(dice(masks.sections[k], own));
       s.merged.push_back(dice(masks.sections[k], merged));
       std::cout << "[ measured ] " << f.roi.name << " section " << k + 1 << ": dice own " << s.own.back()
-                << ", merged lumen " << s.merged.back() << " (" << notes[k] << ")\n";
+                << ", merged lumen " << s.merged.back() << " (" << notes[k].text() << ")\n";
     }
   }
   return s;
@@ -65,7 +66,8 @@ TEST(LumenSegmenter, SectionFromSeedFillsHolesAndIgnoresOtherLumens) {
   cv::Mat truth;
   const cv::Mat rgb = drawnRoi(&truth);
   const SectionLumen r = segmentSection(rgb, {100, 100}, cv::Mat(), LumenParams{});
-  EXPECT_EQ(r.note, "seed");
+  EXPECT_EQ(r.report.how, "seed");
+  EXPECT_EQ(r.report.status, LumenStatus::Ok) << r.report.text();
   EXPECT_GE(dice(r.mask, truth), 0.97);
   EXPECT_EQ(r.mask.at<uchar>(95, 110), 255);  // the debris blob is a filled hole
   EXPECT_EQ(r.mask.at<uchar>(25, 25), 0);
@@ -75,11 +77,13 @@ TEST(LumenSegmenter, SectionFromSeedFillsHolesAndIgnoresOtherLumens) {
   cv::Mat prev = cv::Mat::zeros(rgb.size(), CV_8UC1);
   cv::circle(prev, {27, 27}, 14, cv::Scalar(255), cv::FILLED);
   const SectionLumen o = segmentSection(rgb, {100, 100}, prev, LumenParams{});
-  EXPECT_EQ(o.note, "overlap");
+  EXPECT_EQ(o.report.how, "overlap");
   EXPECT_EQ(o.mask.at<uchar>(25, 25), 255);
-  // Nothing bright near the seed: no mask.
+  // Nothing paler than its surroundings near the seed: no mask, status none.
   const cv::Mat flat(200, 200, CV_8UC3, cv::Scalar(200, 120, 190));
-  EXPECT_TRUE(segmentSection(flat, {100, 100}, cv::Mat(), LumenParams{}).mask.empty());
+  const SectionLumen none = segmentSection(flat, {100, 100}, cv::Mat(), LumenParams{});
+  EXPECT_TRUE(none.mask.empty());
+  EXPECT_EQ(none.report.status, LumenStatus::None);
 }
 
 TEST(LumenSegmenter, MasksHaveTheContractSizeWhenTheBoxDoesNotDivide) {
@@ -108,8 +112,11 @@ TEST(LumenSegmenter, SeedOutsideTheRoiAndBadParamsAreRefused) {
   EXPECT_THROW(segmentLumen(f, bad, Progress::none()), UsageError);
   const LumenParams p = Json::parse(R"({"smoothRadiusPx": 4})").get<LumenParams>();
   EXPECT_EQ(p.smoothRadiusPx, 4);
-  EXPECT_DOUBLE_EQ(p.saturationWeight, 1.0);
+  EXPECT_DOUBLE_EQ(p.scoreSigmaPx, 2.0);
   EXPECT_TRUE(p.validate().empty());
+  LumenParams zeroSteps;
+  zeroSteps.thresholdSteps = 1;
+  EXPECT_FALSE(zeroSteps.validate().empty());
 }
 
 }  // namespace

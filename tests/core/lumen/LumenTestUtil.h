@@ -7,12 +7,9 @@
 
 #include <unistd.h>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "core/lumen/RoiFrame.h"
+#include "core/lumen/TruthLumen.h"
 #include "core/metrics/GroundTruth.h"
-#include "core/register/WarpedRegion.h"
 #include "core/synth/StackGenerator.h"
 
 namespace wsi::test {
@@ -48,28 +45,9 @@ inline RoiFrame truthFrame(const GroundTruth& truth, int v, int ref, double down
   return f;
 }
 
-// Truth lumen of vessel `id` in section k warped into the frame; with `merged`, the union of every
-// vessel's truth lumen restricted to the connected parts that touch vessel `id`'s lumen (what the
-// image shows when two lumens touch: one bright region).
+// Truth lumen of vessel `id` in section k in the frame (core/lumen/TruthLumen.h).
 inline cv::Mat truthMask(const GroundTruth& truth, const RoiFrame& f, size_t k, const std::string& id, bool merged) {
-  const cv::Rect2d box = frameRect(f);
-  cv::Mat own, all;
-  for (const auto& v : truth.sections[k].vessels) {
-    const cv::Mat m = cv::imread(v.maskPath, cv::IMREAD_GRAYSCALE);
-    const cv::Mat w = renderWarpedMask(m, v.maskOffset, f.toRef[k], f.downsample, box);
-    all = all.empty() ? w.clone() : (all | w);
-    if (v.id == id) own = w;
-  }
-  if (own.empty()) return {};
-  if (!merged) return own;
-  cv::Mat labels;
-  const int n = cv::connectedComponents(all, labels, 8, CV_32S);
-  cv::Mat out = cv::Mat::zeros(own.size(), CV_8UC1);
-  for (int l = 1; l < n; ++l) {
-    const cv::Mat part = labels == l;
-    if (cv::countNonZero(part & own) > 0) out |= part;
-  }
-  return out;
+  return truthLumen(truth, f, k, id, merged);
 }
 
 }  // namespace wsi::test

@@ -1,0 +1,41 @@
+#pragma once
+// Small image helpers of the lumen segmentation (core/lumen/LumenSegmenter.h): the tissue score
+// that separates a lumen (glass, plasma, red cells: smooth) from the vessel wall and the tissue
+// around it (stained, textured), mask morphology and the shape measures that flag a leak.
+#include <opencv2/core.hpp>
+
+namespace wsi {
+
+// Total optical density, Σ over R, G, B of −log10(I / 255) (I clamped to >= 1): 0 on white glass,
+// higher the more stain absorbs. RGB CV_8UC3 in, CV_32FC1 out.
+cv::Mat opticalDensity(const cv::Mat& rgb);
+
+// Tissue score: the local mean of the optical density plus `textureWeight` × its local texture
+// (mean absolute difference from the 5×5 median), both in a Gaussian window of σ = `sigmaPx`. Glass
+// and plasma are low; the stained wall (high density) and tissue (texture) are high. CV_32FC1.
+cv::Mat tissueScore(const cv::Mat& rgb, double sigmaPx, double textureWeight);
+
+// Gradient magnitude (3×3 Sobel) of a CV_32FC1 image.
+cv::Mat gradientMagnitude(const cv::Mat& image);
+
+// `mask` grown by up to `reach` px to the fine-scale edge: outside pixels joined to it whose optical
+// density (`od`, lightly smoothed) is below the midpoint between the mask's median and the median of
+// a ring just outside. Undoes the inward pull of the score's smoothing on the outline.
+cv::Mat growToEdge(const cv::Mat& od, const cv::Mat& mask, int reach);
+
+cv::Mat disk(int radius);
+// `mask` (CV_8UC1, non-zero inside) with every region not connected to the image border filled.
+cv::Mat fillHoles(const cv::Mat& mask);
+// A point deep inside `mask` (the maximum of its distance transform); (-1, -1) for an empty mask.
+cv::Point interiorPoint(const cv::Mat& mask);
+
+struct MaskShape {
+  double area = 0;            // px
+  double solidity = 0;        // area / convex hull area of the largest outline
+  double borderFraction = 0;  // share of the outline's pixels on the image border
+  double edgeStrength = 0;    // mean of `gradient` along the outline (0 without a gradient image)
+};
+// Measures of the largest outer outline of `mask`; all zero for an empty mask.
+MaskShape measureMask(const cv::Mat& mask, const cv::Mat& gradient = cv::Mat());
+
+}  // namespace wsi
