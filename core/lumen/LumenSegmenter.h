@@ -30,7 +30,7 @@ struct LumenParams {
   double scoreSigmaPx = 2.0;             // Gaussian window (mask px) of the tissue score
   double textureWeight = 1.0;            // score = local mean OD + weight × local texture of OD
   int thresholdSteps = 64;               // thresholds tried between the score's 0.5th and 99.5th percentile
-  int wallGapPx = 1;                     // opening radius: channels narrower than 2r+1 px through the wall are cut
+  int wallGapPx = 2;                     // opening radius: channels narrower than 2r+1 px through the wall are cut
   double minContrast = 0.05;             // a lumen's surroundings score at least this much (OD) above it
   int edgeReachPx = 3;                   // the chosen outline may grow this far to the fine-scale edge (0 = not)
   int closeRadiusPx = 5;                 // final closing: notches up to ~2r px wide (a red cell against the wall)

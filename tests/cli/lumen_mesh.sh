@@ -17,6 +17,9 @@ done
 awk -F, '$2 == "mean" { if ($5 + 0 < 0.8) bad = 1; n++ } END { exit (bad || n != 2) }' "$WORK/lumen/dice.csv" ||
   fail "lumen: mean consecutive Dice below 0.8 (or not 2 ROIs): $(grep mean "$WORK/lumen/dice.csv")"
 grep -q "ROI v1: Dice of consecutive sections" "$WORK/lumen.txt" || fail "lumen: summary line missing"
+# Every section has a status line and its report in masks.json (the tiny stack's lumens are clean).
+(($(grep -c '^  section [0-9]: ok (' "$WORK/lumen.txt") == 8)) || fail "lumen: section status lines: $(cat "$WORK/lumen.txt")"
+(($(grep -c '"status": "ok"' "$WORK/lumen/v1/masks.json") == 4)) || fail "lumen: masks.json lacks the section reports"
 
 # Import the written masks back as ROI-local masks, by pattern: the same Dice.
 "$CLI" lumen --registration "$WORK/reg" --roi v1 --import-masks "$WORK/lumen/v1" --pattern 'section-{index2}.png' \

@@ -12,7 +12,8 @@ std::shared_ptr<const LumenSegmentResult> segmentAllRois(const StackRegistration
   const CaughtOutcome caught = runCaught([&] {
     for (size_t roi = 0; roi < registration.rois.size(); ++roi) {
       const RoiFrame frame = roiFrame(registration, static_cast<int>(roi), 0);  // automatic mask size
-      out->masks.push_back(segmentLumen(frame, LumenParams{}, progress));
+      out->reports.emplace_back();
+      out->masks.push_back(segmentLumen(frame, LumenParams{}, progress, std::nullopt, &out->reports.back()));
     }
   });
   out->cancelled = caught.cancelled;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/lumen/LumenReport.h"
 #include "core/lumen/RegisteredMasks.h"
 #include "core/register/StackRegistrar.h"
 
@@ -16,6 +17,7 @@ class CoreJob;
 
 struct LumenSegmentResult {
   std::vector<RegisteredMasks> masks;  // one per ROI, in the registration's ROI order
+  std::vector<std::vector<LumenSectionReport>> reports;  // [roi][section]: status and leak flags
   std::string error;                   // empty when every ROI was segmented
   bool cancelled = false;
 };

@@ -120,7 +120,21 @@ void VesselDock::onSegmented(const std::shared_ptr<const LumenSegmentResult>& re
     m_status->setText(tr("The lumen could not be segmented: %1").arg(QString::fromStdString(result->error)));
   else if (!result->cancelled)
     m_status->setText(tr("Lumen segmented in %n ROI(s).", nullptr, static_cast<int>(result->masks.size())));
-  if (result->error.empty() && !result->cancelled) Q_EMIT lumenSegmented(result->masks);
+  if (result->error.empty() && !result->cancelled) {
+    m_lumenNotes.clear();
+    for (size_t r = 0; r < result->masks.size() && r < result->reports.size(); ++r)
+      for (size_t k = 0; k < result->reports[r].size(); ++k) {
+        const LumenSectionReport& rep = result->reports[r][k];
+        if (rep.status == LumenStatus::Ok) continue;
+        const cv::Mat& mask = result->masks[r].sections[k];
+        const QString what = rep.status == LumenStatus::Flagged
+                                 ? QString::fromStdString(rep.flags.empty() ? std::string() : rep.flags.front())
+                                 : tr("no lumen found");
+        m_lumenNotes.push_back({result->masks[r].roiName, k, mask.data,
+                                tr("%1 section %2: %3").arg(QString::fromStdString(result->masks[r].roiName)).arg(k + 1).arg(what)});
+      }
+    Q_EMIT lumenSegmented(result->masks);
+  }
   Q_EMIT segmentationFinished();
 }
 
@@ -241,9 +255,19 @@ void VesselDock::showMeshes() {
     unreg.push_back({QString::fromStdString(m.roiName), colourFor(m.roiName, i), m.mesh});
   }
   if (!m_meshes->error.empty()) lines << tr("The 3D surface could not be built: %1").arg(QString::fromStdString(m_meshes->error));
+  lines << lumenNotes();
   m_view->setSurfaces(std::move(reg), std::move(unreg));
   m_view->setSectionPlanes(toSectionPlanes(*m_meshes));
   m_status->setText(lines.join(QLatin1Char('\n')));
+}
+
+QStringList VesselDock::lumenNotes() const {
+  QStringList out;
+  for (const LumenNote& n : m_lumenNotes)
+    for (const RegisteredMasks& m : m_masks)
+      if (m.roiName == n.roi && n.section < m.sections.size() && m.sections[n.section].data == n.mask)
+        out << n.text;
+  return out;
 }
 
 void VesselDock::updateState() {

@@ -5,6 +5,7 @@
 // exports the meshes. Section thickness is editable (default 4 µm). Knows nothing of MainWindow:
 // Vessel3DDocks wires it.
 #include <QColor>
+#include <QString>
 #include <QWidget>
 #include <memory>
 #include <vector>
@@ -39,7 +40,8 @@ class VesselDock : public QWidget {
   void setSectionThickness(double um);
   double sectionThickness() const;
   // "Segment lumen" (offered with a registration and no masks): core/lumen's semi-automatic
-  // segmentation of every ROI on a worker; the result comes back through lumenSegmented().
+  // segmentation of every ROI on a worker; the result comes back through lumenSegmented(), the
+  // sections it flags are listed in the status text.
   void segmentLumen();
   bool isSegmenting() const;
 
@@ -63,6 +65,7 @@ class VesselDock : public QWidget {
   void onProgress(const QString& stage, int done, int total, const QString& detail);
   void onSegmented(const std::shared_ptr<const LumenSegmentResult>& result);
   void showMeshes();
+  QStringList lumenNotes() const;
   void onPlanesToggled(bool on);
   void updateState();
   void exportDialog();
@@ -85,6 +88,15 @@ class VesselDock : public QWidget {
   bool m_building = false;
   bool m_pending = false;  // inputs changed while a build was running
   bool m_wantPlanes = false;  // the section planes were asked for: every build renders them
+  // Sections the last segmentation flagged (leak, implausible) or found nothing in, shown under the
+  // mesh figures while the mask shown is still the one segmented (`mask`: its pixel data).
+  struct LumenNote {
+    std::string roi;
+    size_t section = 0;
+    const void* mask = nullptr;
+    QString text;
+  };
+  std::vector<LumenNote> m_lumenNotes;
 };
 
 }  // namespace wsi::ui

@@ -83,5 +83,25 @@ TEST(MaskFolder, RoundTripKeepsFrameAndPixels) {
   EXPECT_THROW(readMaskFolder((dir / "none").string()), IoError);
 }
 
+TEST(MaskFolder, SegmentationReportsGoIntoMasksJson) {
+  const RegisteredMasks m = fourSections();
+  std::vector<LumenSectionReport> reports(4);
+  for (auto& r : reports) r.status = LumenStatus::Ok, r.how = "overlap", r.shape = {100, 0.95, 0, 1};
+  reports[2].shape.area = 400;  // 4 x its neighbours'
+  reports[3] = {};
+  reports[3].how = "no region paler than its surroundings near the seed";
+  flagSections(reports, FlagLimits{});
+  const fs::path dir = fs::path(WSI_TEST_TMP_DIR) / "lumen" / "folder-reports";
+  fs::remove_all(dir);
+  writeMaskFolder(dir.string(), m, {}, reports);
+  const Json j = readJsonFile((dir / "masks.json").string());
+  EXPECT_EQ(j["sections"][0]["lumen"]["status"], "ok");
+  EXPECT_EQ(j["sections"][2]["lumen"]["status"], "flagged");
+  EXPECT_EQ(j["sections"][2]["lumen"]["flags"][0], "area 4.00 x its neighbours'");
+  EXPECT_EQ(j["sections"][3]["lumen"]["status"], "none");
+  EXPECT_FALSE(j["sections"][3]["lumen"].contains("area_px"));
+  EXPECT_EQ(readMaskFolder(dir.string()).sections.size(), 4u);  // the reader does not mind the extra keys
+}
+
 }  // namespace
 }  // namespace wsi

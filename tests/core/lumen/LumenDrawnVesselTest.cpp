@@ -1,6 +1,8 @@
-// A drawn real-looking vessel: liver-like tissue texture, a ragged stained wall, a pale rim and
-// lumen content (plasma, red cells, one against the wall) inside. The lumen is what the wall
-// encloses, whatever the seed lies on; a gap in the wall into glass is flagged as a leak.
+// A drawn real-looking vessel in the colours of the Paknezhad pair: liver-like tissue texture, a
+// ragged stained wall that is thin and broken (2 px) at the top right, a pale rim and lumen content
+// (plasma, in one case against the wall; specks; red cells, one against the wall). The lumen is what
+// the wall encloses, whatever the seed lies on (the earlier bright-component segmenter scored Dice
+// 0.67–0.93 here: it leaks through the breaks); a gap in the wall into glass is flagged as a leak.
 #include <cmath>
 #include <iostream>
 
@@ -16,24 +18,43 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const cv::Point2d kCentre(100, 100);
 
-// Pale pink with dense short dark-red strokes (the texture of the Paknezhad liver at level 0). RGB.
+// Colours sampled from the Paknezhad pair (slice1/2, ROI 580,700,180,200), RGB: the liver's pale
+// gaps and red-brown strokes, the pink wall, the white rim and the beige plasma — which is no
+// brighter than the tissue's gaps and about as dense as the blurred tissue.
+const cv::Scalar kGap(229, 220, 223), kWall(205, 160, 170), kNucleus(150, 100, 150), kRim(232, 232, 232),
+    kPlasma(223, 217, 210), kRedCell(190, 70, 80);
+
+// Liver-like tissue: pale gaps crossed by dense short strokes.
 cv::Mat tissue(cv::Size size, uint64 seed) {
   cv::RNG rng(seed);
-  cv::Mat rgb(size, CV_8UC3, cv::Scalar(238, 218, 226));
+  cv::Mat rgb(size, CV_8UC3, kGap);
   for (int i = 0; i < int(size.area()) / 10; ++i) {
     const cv::Point a(rng.uniform(0, size.width), rng.uniform(0, size.height));
     const cv::Point b = a + cv::Point(rng.uniform(-3, 4), rng.uniform(-3, 4));
-    cv::line(rgb, a, b, cv::Scalar(rng.uniform(120, 190), rng.uniform(40, 90), rng.uniform(60, 110)), 1);
+    cv::line(rgb, a, b, cv::Scalar(rng.uniform(160, 190), rng.uniform(105, 130), rng.uniform(110, 135)), 1);
   }
   return rgb;
 }
 
-// A closed outline around the centre: radius r0 modulated (ragged), scaled by `s`, shifted by `shift`.
-std::vector<cv::Point> outline(double r0, double s = 1.0, cv::Point2d shift = {0, 0}) {
+// What the scanner and the registration's resampling do: a slight blur and noise.
+void scan(cv::Mat& rgb, uint64 seed) {
+  cv::GaussianBlur(rgb, rgb, cv::Size(), 0.6);
+  cv::Mat noise(rgb.size(), CV_16SC3);
+  cv::RNG(seed).fill(noise, cv::RNG::NORMAL, 0, 3);
+  cv::Mat wide;
+  rgb.convertTo(wide, CV_16SC3);
+  wide += noise;
+  wide.convertTo(rgb, CV_8UC3);
+}
+
+// A closed outline around the centre: radius r0 modulated (ragged), scaled by `s`, shifted by
+// `shift`; `thin` (> 0) replaces r0 by it between −70° and −20° (a thin stretch of wall).
+std::vector<cv::Point> outline(double r0, double s = 1.0, cv::Point2d shift = {0, 0}, double thin = 0) {
   std::vector<cv::Point> pts;
   for (int i = 0; i < 180; ++i) {
-    const double a = 2 * kPi * i / 180;
-    const double r = s * (r0 + 3 * std::sin(5 * a) + 1.5 * std::sin(11 * a + 1));
+    const double a = 2 * kPi * i / 180, deg = i * 2.0 > 180 ? i * 2.0 - 360 : i * 2.0;
+    const double base = thin > 0 && deg > -70 && deg < -20 ? thin : r0;
+    const double r = s * (base + 3 * std::sin(5 * a) + 1.5 * std::sin(11 * a + 1));
     pts.emplace_back(int(std::lround(kCentre.x + shift.x + r * std::cos(a) * 1.15)),
                      int(std::lround(kCentre.y + shift.y + r * std::sin(a) * 0.9)));
   }
@@ -44,21 +65,33 @@ std::vector<cv::Point> outline(double r0, double s = 1.0, cv::Point2d shift = {0
 // plasma lies against the wall on the left (the pale rim does not enclose it, as in real vessels).
 cv::Mat drawVessel(cv::Mat& rgb, uint64 seed, bool touching = false) {
   cv::RNG rng(seed);
-  cv::fillPoly(rgb, std::vector<std::vector<cv::Point>>{outline(46)}, cv::Scalar(214, 96, 150));
+  // The wall: thick, but thin (about 2 px) at the top right, with two 2 px breaks there through
+  // which the tissue's pale gaps reach the rim (what made the bright-component segmenter leak).
+  cv::fillPoly(rgb, std::vector<std::vector<cv::Point>>{outline(46, 1.0, {0, 0}, 38)}, kWall);
   for (int i = 0; i < 40; ++i) {  // nuclei in the wall
     const double a = rng.uniform(0.0, 2 * kPi), r = rng.uniform(38.0, 48.0);
     cv::circle(rgb, cv::Point(int(kCentre.x + 1.15 * r * std::cos(a)), int(kCentre.y + 0.9 * r * std::sin(a))), 2,
-               cv::Scalar(110, 60, 140), cv::FILLED);
+               kNucleus, cv::FILLED);
   }
   const std::vector<std::vector<cv::Point>> inner = {outline(36)};
-  cv::fillPoly(rgb, inner, cv::Scalar(246, 244, 245));                                       // pale rim
+  for (const double deg : {-55.0, -35.0}) {
+    const double a = deg * kPi / 180;
+    const cv::Point2d dir(1.15 * std::cos(a), 0.9 * std::sin(a));
+    cv::line(rgb, cv::Point(kCentre + 30 * dir), cv::Point(kCentre + 48 * dir), kGap, 2);
+  }
+  cv::fillPoly(rgb, inner, kRim);
   cv::Mat truth = cv::Mat::zeros(rgb.size(), CV_8UC1), plasma = truth.clone();
   cv::fillPoly(truth, inner, cv::Scalar(255));
   cv::fillPoly(plasma, std::vector<std::vector<cv::Point>>{touching ? outline(36, 0.9, {-8, 1}) : outline(36, 0.8, {4, 3})},
                cv::Scalar(255));
-  rgb.setTo(cv::Scalar(226, 204, 188), plasma & truth);  // inside the wall only
+  rgb.setTo(kPlasma, plasma & truth);  // inside the wall only
+  for (int i = 0; i < 60; ++i) {       // debris specks in the plasma
+    const cv::Point p(rng.uniform(60, 140), rng.uniform(70, 130));
+    if (plasma.at<uchar>(p) && truth.at<uchar>(p)) cv::circle(rgb, p, 1, cv::Scalar(200, 180, 170), cv::FILLED);
+  }
   for (const cv::Point c : {cv::Point(95, 95), cv::Point(112, 104), cv::Point(88, 110), cv::Point(137, 100)})
-    cv::circle(rgb, c, 4, cv::Scalar(196, 52, 62), cv::FILLED);  // red cells; the last one against the wall
+    cv::circle(rgb, c, 4, kRedCell, cv::FILLED);  // red cells; the last one against the wall
+  scan(rgb, seed);
   return truth;
 }
 
@@ -86,7 +119,7 @@ TEST(LumenDrawnVessel, SeedOnContentGivesTheWallsInside) {
 TEST(LumenDrawnVessel, GapInTheWallIntoGlassIsFlaggedAsALeak) {
   cv::Mat rgb = tissue({200, 200}, 7);
   const cv::Mat truth = drawVessel(rgb, 7);
-  const cv::Scalar glass(247, 246, 247);
+  const cv::Scalar glass(240, 240, 240);
   rgb(cv::Rect(165, 0, 35, 200)).setTo(glass);                              // glass along the right side
   cv::rectangle(rgb, cv::Rect(120, 88, 50, 24), glass, cv::FILLED);         // the gap, wide open
   const SectionLumen r = segmentSection(rgb, {100, 100}, cv::Mat(), LumenParams{});

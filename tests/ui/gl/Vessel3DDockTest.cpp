@@ -1,10 +1,11 @@
 // The 3D vessel panel with real core/mesh surfaces: masks in -> surfaces built on a worker ->
 // shown, before/after from the registration's transforms, export round trip, the undo of a
-// registration (unregisteredMasks) moves the lumen back, and the view survives a floating dock
-// (Qt makes a new GL context).
+// registration (unregisteredMasks) moves the lumen back, sections the segmentation flags or finds
+// nothing in are listed, and the view survives a floating dock (Qt makes a new GL context).
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QLabel>
 #include <QMainWindow>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
@@ -204,6 +205,54 @@ class Vessel3DDockTest : public QObject {
     qInfo("pink pixels: %.2f %% without, %.2f %% with the planes", 100 * pink(without), 100 * pink(with));
     QVERIFY(pink(without) < 0.005);
     QVERIFY(pink(with) > 0.02);
+  }
+
+  // A section the segmentation cannot find a lumen in (its ROI lies on glass here) is listed under
+  // the mesh figures while its mask is the segmented one, and no longer once the masks change.
+  void missingOrFlaggedSectionsAreListed() {
+    const QString dir = QStringLiteral(WSI_TEST_TMP_DIR "/vessel3d_flags");
+    QDir(dir).removeRecursively();
+    generateStack(synthPreset("tiny"), dir.toStdString(), Progress::none());
+    const GroundTruth truth = readGroundTruth(dir.toStdString());
+    auto reg = std::make_shared<StackRegistration>();
+    reg->rois.push_back({truth.vessels[0].id, truth.vessels[0].roi});
+    reg->finalToRef.resize(1);
+    for (size_t i = 0; i < truth.sections.size(); ++i) {
+      Transform t = truth.trueToRef(int(i), 0);
+      if (i == 1) t = rigid(0, 5000, 0) * t;  // section 2 far off the slide: the ROI shows glass
+      reg->files.push_back(truth.sections[i].file);
+      reg->wholeToRef.push_back(t);
+      reg->finalToRef[0].push_back(t);
+    }
+    VesselDock dock;
+    dock.resize(800, 500);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    QSignalSpy ready(&dock, &VesselDock::meshesReady);
+    dock.setInputs({}, reg);
+    QVERIFY(ready.wait(10000));
+    QSignalSpy finished(&dock, &VesselDock::segmentationFinished);
+    std::vector<RegisteredMasks> segmented;
+    connect(&dock, &VesselDock::lumenSegmented, &dock, [&](const std::vector<RegisteredMasks>& masks) {
+      segmented = masks;
+      dock.setInputs(masks, reg);
+    });
+    dock.segmentLumen();
+    QVERIFY(finished.wait(120000));
+    QVERIFY(ready.wait(120000));
+    const auto statusText = [&dock] {
+      QString all;
+      for (const QLabel* l : dock.findChildren<QLabel*>()) all += l->text() + QLatin1Char('\n');
+      return all;
+    };
+    const QString name = QString::fromStdString(truth.vessels[0].id);
+    QVERIFY2(statusText().contains(name + QStringLiteral(" section 2: no lumen found")), qPrintable(statusText()));
+    QVERIFY(!statusText().contains(name + QStringLiteral(" section 1:")));
+    // An edited (new) mask for section 2: the note no longer applies.
+    segmented[0].sections[1] = segmented[0].sections[0].clone();
+    dock.setInputs(segmented, reg);
+    QVERIFY(ready.wait(120000));
+    QVERIFY2(!statusText().contains(QStringLiteral("section 2:")), qPrintable(statusText()));
   }
 
   // The wiring: the main window's masks (made, imported or edited) reach the 3D view.
