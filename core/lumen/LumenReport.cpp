@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 #include "core/metrics/Dice.h"
 
@@ -63,6 +64,24 @@ void flagShape(LumenSectionReport& r, const FlagLimits& limits) {
   if (r.shape.solidity < limits.minSolidity) addFlag(r, fmt("ragged: solidity %.2f", r.shape.solidity));
 }
 
+namespace {
+
+// The typical value of `value` around section k: the median over the section and up to two
+// sections with a mask on each side (robust to one leaking neighbour) or, with a single
+// neighbour, that neighbour's value. Nothing without a neighbour.
+template <class Value>
+std::optional<double> typicalNear(const std::vector<LumenSectionReport>& s, int k, Value value) {
+  std::vector<double> near = {value(s[size_t(k)])};
+  for (int j = k - 1, found = 0; j >= 0 && found < 2; --j)
+    if (hasMask(s[size_t(j)])) near.push_back(value(s[size_t(j)])), ++found;
+  for (int j = k + 1, found = 0; j < int(s.size()) && found < 2; ++j)
+    if (hasMask(s[size_t(j)])) near.push_back(value(s[size_t(j)])), ++found;
+  if (near.size() < 2) return std::nullopt;
+  return near.size() == 2 ? near[1] : median(near);
+}
+
+}  // namespace
+
 void flagSections(std::vector<LumenSectionReport>& sections, const FlagLimits& limits) {
   for (auto& r : sections)
     if (hasMask(r)) {  // from scratch: the flags follow from the data alone
@@ -70,23 +89,22 @@ void flagSections(std::vector<LumenSectionReport>& sections, const FlagLimits& l
       r.status = LumenStatus::Ok;
       flagShape(r, limits);
     }
-  const int n = int(sections.size());
-  std::vector<double> areas(sections.size(), 0);
-  for (int k = 0; k < n; ++k) areas[size_t(k)] = hasMask(sections[size_t(k)]) ? sections[size_t(k)].shape.area : 0;
-  for (int k = 0; k < n; ++k) {
-    if (!hasMask(sections[size_t(k)])) continue;
-    // The section and up to two with a mask on each side; their median (robust to one leaking
-    // neighbour) or, with only one neighbour, that neighbour's area.
-    std::vector<double> near = {areas[size_t(k)]};
-    for (int j = k - 1, found = 0; j >= 0 && found < 2; --j)
-      if (areas[size_t(j)] > 0) near.push_back(areas[size_t(j)]), ++found;
-    for (int j = k + 1, found = 0; j < n && found < 2; ++j)
-      if (areas[size_t(j)] > 0) near.push_back(areas[size_t(j)]), ++found;
-    if (near.size() < 2) continue;
-    const double typical = near.size() == 2 ? near[1] : median(near);
-    const double ratio = areas[size_t(k)] / typical;
-    if (ratio > limits.maxAreaRatio || ratio < 1 / limits.maxAreaRatio)
-      addFlag(sections[size_t(k)], fmt("area %.2f x its neighbours'", ratio));
+  const auto area = [](const LumenSectionReport& r) { return r.shape.area; };
+  const auto contrast = [](const LumenSectionReport& r) { return r.contrast; };
+  for (int k = 0; k < int(sections.size()); ++k) {
+    LumenSectionReport& r = sections[size_t(k)];
+    if (!hasMask(r)) continue;
+    const std::optional<double> typicalArea = typicalNear(sections, k, area);
+    if (!typicalArea) continue;
+    const double ratio = r.shape.area / *typicalArea;
+    const bool offArea = ratio > limits.maxAreaRatio || ratio < 1 / limits.maxAreaRatio;
+    if (offArea) addFlag(r, fmt("area %.2f x its neighbours'", ratio));
+    // A wall the stain barely shows: the outline is less sure, so a smaller area mismatch counts.
+    const std::optional<double> typicalContrast = typicalNear(sections, k, contrast);
+    const bool weak = typicalContrast && r.contrast * limits.maxContrastDrop < *typicalContrast;
+    if (weak && !offArea && (ratio > limits.weakWallAreaRatio || ratio < 1 / limits.weakWallAreaRatio))
+      addFlag(r, fmt("weak wall (contrast %.2f", r.contrast) + fmt(", its neighbours' %.2f)", *typicalContrast) +
+                     fmt(" and area %.2f x its neighbours'", ratio));
   }
 }
 

@@ -29,13 +29,16 @@ struct FlagLimits {
                                    // neighbours (up to two with a mask on each side; with a single
                                    // neighbour, that neighbour's area)
   double maxBorderFraction = 0.15; // outline on the ROI border
-  double minSolidity = 0.6;
+  double minSolidity = 0.7;
+  double maxContrastDrop = 3;      // a weak wall: contrast below 1/this × the neighbours'…
+  double weakWallAreaRatio = 1.15; // …flagged with an area outside [1/r, r] × the neighbours'
 };
 
 // Shape flags of one section (border, solidity); does not touch sections without a mask.
 void flagShape(LumenSectionReport& r, const FlagLimits& limits);
 // Shape flags for every section (recomputed from scratch), then the area of each section against
-// its neighbours' (FlagLimits::maxAreaRatio). Sets status Flagged where a flag applies.
+// its neighbours' (FlagLimits::maxAreaRatio; weakWallAreaRatio for a section whose contrast is far
+// below its neighbours'). Sets status Flagged where a flag applies.
 void flagSections(std::vector<LumenSectionReport>& sections, const FlagLimits& limits);
 
 int flaggedCount(const std::vector<LumenSectionReport>& sections);

@@ -9,6 +9,7 @@
 #include "core/common/Error.h"
 #include "core/common/Validate.h"
 #include "core/io/SlideFactory.h"
+#include "core/lumen/LumenRegion.h"
 #include "core/lumen/LumenShape.h"
 #include "core/register/WarpedRegion.h"
 
@@ -32,6 +33,8 @@ std::vector<std::string> LumenParams::validate() const {
   check::range(p, "maxAreaRatio", maxAreaRatio, 1.0, 100.0);
   check::range(p, "maxBorderFraction", maxBorderFraction, 0.0, 1.0);
   check::range(p, "minSolidity", minSolidity, 0.0, 1.0);
+  check::range(p, "maxContrastDrop", maxContrastDrop, 1.0, 100.0);
+  check::range(p, "weakWallAreaRatio", weakWallAreaRatio, 1.0, 100.0);
   return p;
 }
 
@@ -44,52 +47,6 @@ struct Context {
   double priorArea = 0;
   const LumenParams& p;
 };
-
-struct Choice {
-  int label = -1;
-  std::string how;
-};
-
-// The component to keep: most overlap with the prior, else the one under the seed, else the nearest.
-Choice chooseComponent(const cv::Mat& labels, const cv::Mat& stats, int n, const Context& c) {
-  const LumenParams& p = c.p;
-  const double roiArea = double(labels.total()), side = std::max(labels.cols, labels.rows);
-  std::vector<bool> ok(size_t(n), false);
-  for (int l = 1; l < n; ++l) {
-    const double a = stats.at<int>(l, cv::CC_STAT_AREA);
-    ok[size_t(l)] = a >= p.minAreaFraction * roiArea && a <= p.maxAreaFraction * roiArea;
-  }
-  if (c.priorArea > 0) {
-    std::vector<double> inter(size_t(n), 0);
-    for (int y = 0; y < labels.rows; ++y)
-      for (int x = 0; x < labels.cols; ++x)
-        if (c.prior.at<uchar>(y, x)) inter[size_t(labels.at<int>(y, x))] += 1;
-    Choice best;
-    double bestIou = p.minOverlap;
-    for (int l = 1; l < n; ++l) {
-      const double iou = inter[size_t(l)] / (c.priorArea + stats.at<int>(l, cv::CC_STAT_AREA) - inter[size_t(l)]);
-      if (ok[size_t(l)] && iou >= bestIou) bestIou = iou, best = {l, "overlap"};
-    }
-    if (best.label > 0) return best;
-  }
-  const cv::Point s(std::clamp(int(std::lround(c.seed.x)), 0, labels.cols - 1),
-                    std::clamp(int(std::lround(c.seed.y)), 0, labels.rows - 1));
-  const int under = labels.at<int>(s);
-  if (under > 0 && ok[size_t(under)]) return {under, "seed"};
-  // The seed inside a region larger than maxAreaFraction: that region is a leak, and a region
-  // elsewhere is not what the seed points at.
-  if (under > 0 && stats.at<int>(under, cv::CC_STAT_AREA) > p.maxAreaFraction * roiArea) return {};
-  Choice best;
-  double bestD = p.maxSeedDistanceFraction * side;
-  for (int y = 0; y < labels.rows; ++y)
-    for (int x = 0; x < labels.cols; ++x) {
-      const int l = labels.at<int>(y, x);
-      if (l <= 0 || !ok[size_t(l)]) continue;
-      const double d = std::hypot(x - c.seed.x, y - c.seed.y);
-      if (d < bestD) bestD = d, best = {l, "nearest"};
-    }
-  return best;
-}
 
 // Mean score in a ring just outside `mask` minus the mean inside.
 double ringContrast(const cv::Mat& score, const cv::Mat& mask) {
@@ -107,19 +64,32 @@ struct Candidate {
   MaskShape shape;
 };
 
-// The region {score < t}, holes filled, thin channels cut, at the seed / the prior.
+// The region {score < t} with thin channels cut, the component at the prior / the seed with its
+// holes filled (core/lumen/LumenRegion.h), then what the cut took off it given back.
 std::optional<Candidate> candidateAt(const Context& c, double t) {
-  cv::Mat region = fillHoles(c.score < t);
-  if (c.p.wallGapPx > 0) cv::morphologyEx(region, region, cv::MORPH_OPEN, disk(c.p.wallGapPx));
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(region, labels, stats, centroids, 4, CV_32S);
-  const Choice ch = chooseComponent(labels, stats, n, c);
-  if (ch.label < 0) return std::nullopt;
+  const cv::Mat region = c.score < t;
+  cv::Mat opened = region;
+  if (c.p.wallGapPx > 0) cv::morphologyEx(region, opened, cv::MORPH_OPEN, disk(c.p.wallGapPx));
+  const double roiArea = double(region.total());
+  const RegionRules rules{c.seed,
+                          c.prior,
+                          c.priorArea,
+                          c.p.minAreaFraction * roiArea,
+                          c.p.maxAreaFraction * roiArea,
+                          c.p.maxSeedDistanceFraction * std::max(region.cols, region.rows),
+                          c.p.minOverlap};
+  std::optional<LumenRegion> chosen = chooseRegion(opened, rules);
+  if (!chosen) return std::nullopt;
   Candidate k;
-  k.mask = fillHoles(labels == ch.label);
+  k.mask = chosen->mask;
+  if (c.p.wallGapPx > 0) {  // tips and a thin rim back, but no more than wallGapPx into a channel
+    cv::Mat near;
+    cv::dilate(k.mask, near, disk(c.p.wallGapPx));
+    k.mask = fillHoles(connectedTo(k.mask | (region & near), k.mask));
+  }
   k.contrast = ringContrast(c.score, k.mask);
   if (k.contrast < c.p.minContrast) return std::nullopt;
-  k.how = ch.how;
+  k.how = chosen->how;
   k.threshold = t;
   k.shape = measureMask(k.mask, c.gradient);
   return k;
@@ -146,6 +116,10 @@ std::vector<double> thresholds(const cv::Mat& score, int steps) {
   return out;
 }
 
+// Within a tier: the outline on the strongest edge, weighed by solidity — a lumen is compact; a
+// region that stops halfway through the content or escapes through a gap in the wall is not.
+double merit(const Candidate& k) { return k.shape.edgeStrength * k.shape.solidity * k.shape.solidity; }
+
 // How much a candidate is preferred before its edge strength counts: within the prior's area
 // range, then at the seed or the prior rather than merely near the seed.
 int tier(const Candidate& k, const Context& c) { return 2 * withinPrior(k, c) + (k.how != "nearest"); }
@@ -161,7 +135,7 @@ std::optional<Candidate> bestCandidate(const Context& c) {
     std::optional<Candidate> k = candidateAt(c, ts[i]);
     if (!k) return;
     const int kt = tier(*k, c);
-    if (kt > bestTier || (kt == bestTier && k->shape.edgeStrength > best->shape.edgeStrength)) {
+    if (kt > bestTier || (kt == bestTier && merit(*k) > merit(*best))) {
       best = std::move(k);
       bestTier = kt;
       bestAt = i;
@@ -189,7 +163,7 @@ SectionLumen segmentSection(const cv::Mat& rgb, cv::Point2d seed, const cv::Mat&
     out.report.how = "no region paler than its surroundings near the seed";
     return out;
   }
-  cv::Mat mask = growToEdge(opticalDensity(rgb), best->mask, p.edgeReachPx);
+  cv::Mat mask = snapToEdge(opticalDensity(rgb), best->mask, p.edgeReachPx);
   if (p.closeRadiusPx > 0) cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, disk(p.closeRadiusPx));
   if (p.smoothRadiusPx > 0) cv::morphologyEx(mask, mask, cv::MORPH_OPEN, disk(p.smoothRadiusPx));
   mask = fillHoles(mask);

@@ -57,27 +57,32 @@ double maskedMedian(const cv::Mat& values, const cv::Mat& mask) {
 
 }  // namespace
 
-cv::Mat growToEdge(const cv::Mat& od, const cv::Mat& mask, int reach) {
+cv::Mat snapToEdge(const cv::Mat& od, const cv::Mat& mask, int reach) {
   if (reach <= 0 || cv::countNonZero(mask) == 0) return mask;
-  cv::Mat fine, band, ring;
+  cv::Mat fine, outer, core, ring;
   cv::GaussianBlur(od, fine, cv::Size(), 1.0, 1.0, cv::BORDER_REFLECT);
-  cv::dilate(mask, band, disk(reach));
-  band &= ~mask;
+  cv::dilate(mask, outer, disk(reach));
+  cv::erode(mask, core, disk(reach));
+  if (cv::countNonZero(core) == 0) return mask;
   cv::dilate(mask, ring, disk(reach + 2));
   ring &= ~mask;
   const double mid = 0.5 * (maskedMedian(fine, mask) + maskedMedian(fine, ring));
-  const cv::Mat grown = mask | (band & (fine < mid));
-  // Keep only what is connected to the mask.
+  const cv::Mat band = outer & ~core;
+  return connectedTo(core | (band & (fine < mid)), core);
+}
+
+cv::Mat connectedTo(const cv::Mat& mask, const cv::Mat& core) {
   cv::Mat labels;
-  const int n = cv::connectedComponents(grown, labels, 4, CV_32S);
+  const int n = cv::connectedComponents(mask, labels, 4, CV_32S);
   std::vector<bool> keep(size_t(n), false);
   for (int y = 0; y < mask.rows; ++y)
     for (int x = 0; x < mask.cols; ++x)
-      if (mask.at<uchar>(y, x)) keep[size_t(labels.at<int>(y, x))] = true;
+      if (core.at<uchar>(y, x)) keep[size_t(labels.at<int>(y, x))] = true;
+  keep[0] = false;
   cv::Mat out = cv::Mat::zeros(mask.size(), CV_8UC1);
   for (int y = 0; y < mask.rows; ++y)
     for (int x = 0; x < mask.cols; ++x)
-      if (keep[size_t(labels.at<int>(y, x))] && labels.at<int>(y, x) > 0) out.at<uchar>(y, x) = 255;
+      if (keep[size_t(labels.at<int>(y, x))]) out.at<uchar>(y, x) = 255;
   return out;
 }
 

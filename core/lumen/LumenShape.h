@@ -18,12 +18,15 @@ cv::Mat tissueScore(const cv::Mat& rgb, double sigmaPx, double textureWeight);
 // Gradient magnitude (3×3 Sobel) of a CV_32FC1 image.
 cv::Mat gradientMagnitude(const cv::Mat& image);
 
-// `mask` grown by up to `reach` px to the fine-scale edge: outside pixels joined to it whose optical
-// density (`od`, lightly smoothed) is below the midpoint between the mask's median and the median of
-// a ring just outside. Undoes the inward pull of the score's smoothing on the outline.
-cv::Mat growToEdge(const cv::Mat& od, const cv::Mat& mask, int reach);
+// The outline of `mask` moved to the fine-scale edge: within `reach` px of it (inside and out),
+// a pixel is lumen when its optical density (`od`, lightly smoothed) is below the midpoint between
+// the mask's median and the median of a ring just outside; deeper inside the mask stays as it is.
+// Undoes the displacement of the outline by the score's smoothing.
+cv::Mat snapToEdge(const cv::Mat& od, const cv::Mat& mask, int reach);
 
 cv::Mat disk(int radius);
+// The parts of `mask` (4-connected) that touch `core`.
+cv::Mat connectedTo(const cv::Mat& mask, const cv::Mat& core);
 // `mask` (CV_8UC1, non-zero inside) with every region not connected to the image border filled.
 cv::Mat fillHoles(const cv::Mat& mask);
 // A point deep inside `mask` (the maximum of its distance transform); (-1, -1) for an empty mask.

@@ -82,8 +82,8 @@ cv::Mat drawVessel(cv::Mat& rgb, uint64 seed, bool touching = false) {
   cv::fillPoly(rgb, inner, kRim);
   cv::Mat truth = cv::Mat::zeros(rgb.size(), CV_8UC1), plasma = truth.clone();
   cv::fillPoly(truth, inner, cv::Scalar(255));
-  cv::fillPoly(plasma, std::vector<std::vector<cv::Point>>{touching ? outline(36, 0.9, {-8, 1}) : outline(36, 0.8, {4, 3})},
-               cv::Scalar(255));
+  const std::vector<cv::Point> content = touching ? outline(36, 0.9, {-8, 1}) : outline(36, 0.8, {4, 3});
+  cv::fillPoly(plasma, std::vector<std::vector<cv::Point>>{content}, cv::Scalar(255));
   rgb.setTo(kPlasma, plasma & truth);  // inside the wall only
   for (int i = 0; i < 60; ++i) {       // debris specks in the plasma
     const cv::Point p(rng.uniform(60, 140), rng.uniform(70, 130));
@@ -166,6 +166,18 @@ TEST(LumenReport, AreaFarFromTheNeighboursIsFlaggedAndOnlyThere) {
   EXPECT_EQ(s[2].status, LumenStatus::Ok) << s[2].text();
   EXPECT_EQ(s[0].flags, std::vector<std::string>{"ragged: solidity 0.40"});
   EXPECT_EQ(s[4].flags, std::vector<std::string>{"leak: on the ROI border along 30% of its outline"});
+  // A wall the stain barely shows (a nuclear stain): flagged only when the area disagrees as well.
+  std::vector<LumenSectionReport> weak = {withArea(1000), withArea(1000), withArea(780), withArea(1000),
+                                          withArea(1000)};
+  for (auto& r : weak) r.contrast = 0.6;
+  weak[2].contrast = 0.15;
+  flagSections(weak, FlagLimits{});
+  EXPECT_EQ(weak[2].flags, std::vector<std::string>{
+                               "weak wall (contrast 0.15, its neighbours' 0.60) and area 0.78 x its neighbours'"});
+  EXPECT_EQ(flaggedCount(weak), 1);
+  weak[2].shape.area = 950;  // the same weak wall, the area agrees: not flagged
+  flagSections(weak, FlagLimits{});
+  EXPECT_EQ(flaggedCount(weak), 0);
   // Two sections only: the pair disagrees, both are flagged (which one leaks is not known).
   std::vector<LumenSectionReport> two = {withArea(1000), withArea(3000)};
   flagSections(two, FlagLimits{});
