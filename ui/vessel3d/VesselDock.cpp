@@ -130,8 +130,9 @@ void VesselDock::onSegmented(const std::shared_ptr<const LumenSegmentResult>& re
         const QString what = rep.status == LumenStatus::Flagged
                                  ? QString::fromStdString(rep.flags.empty() ? std::string() : rep.flags.front())
                                  : tr("no lumen found");
+        const QString roi = QString::fromStdString(result->masks[r].roiName);
         m_lumenNotes.push_back({result->masks[r].roiName, k, mask.data,
-                                tr("%1 section %2: %3").arg(QString::fromStdString(result->masks[r].roiName)).arg(k + 1).arg(what)});
+                                tr("%1 section %2: %3").arg(roi).arg(k + 1).arg(what)});
       }
     Q_EMIT lumenSegmented(result->masks);
   }
