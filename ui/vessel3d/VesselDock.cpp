@@ -136,7 +136,22 @@ void VesselDock::onSegmented(const std::shared_ptr<const LumenSegmentResult>& re
   else
     m_status->setText(tr("Lumen segmented in %n ROI(s).", nullptr, static_cast<int>(result->masks.size())));
   Q_EMIT segmentationRunning(false);
-  if (result->error.empty() && !result->cancelled) Q_EMIT lumenSegmented(result->masks, result->registration, result->notes);
+  if (result->error.empty() && !result->cancelled) {
+    m_lumenNotes.clear();
+    for (size_t r = 0; r < result->masks.size() && r < result->reports.size(); ++r)
+      for (size_t k = 0; k < result->reports[r].size(); ++k) {
+        const LumenSectionReport& rep = result->reports[r][k];
+        if (rep.status == LumenStatus::Ok) continue;
+        const cv::Mat& mask = result->masks[r].sections[k];
+        const QString what = rep.status == LumenStatus::Flagged
+                                 ? QString::fromStdString(rep.flags.empty() ? std::string() : rep.flags.front())
+                                 : tr("no lumen found");
+        const QString roi = QString::fromStdString(result->masks[r].roiName);
+        m_lumenNotes.push_back({result->masks[r].roiName, k, mask.data,
+                                tr("%1 section %2: %3").arg(roi).arg(k + 1).arg(what)});
+      }
+    Q_EMIT lumenSegmented(result->masks, result->registration, result->notes);
+  }
   Q_EMIT segmentationFinished();
 }
 
@@ -276,6 +291,7 @@ void VesselDock::showMeshes() {
     unreg.push_back({QString::fromStdString(m.roiName), colourFor(m.roiName, i), m.mesh});
   }
   if (!m_meshes->error.empty()) lines << tr("The 3D surface could not be built: %1").arg(QString::fromStdString(m_meshes->error));
+  lines << lumenNotes();
   m_view->setSurfaces(std::move(reg), std::move(unreg));
   m_view->setSectionPlanes(toSectionPlanes(*m_meshes));
   m_status->setText(lines.join(QLatin1Char('\n')));
@@ -285,6 +301,15 @@ bool VesselDock::physicalUnits(const std::string& roi) const {
   for (const RegisteredMasks& m : m_masks)
     if (m.roiName == roi) return m.mppX > 0 && m.mppY > 0;
   return false;
+}
+
+QStringList VesselDock::lumenNotes() const {
+  QStringList out;
+  for (const LumenNote& n : m_lumenNotes)
+    for (const RegisteredMasks& m : m_masks)
+      if (m.roiName == n.roi && n.section < m.sections.size() && m.sections[n.section].data == n.mask)
+        out << n.text;
+  return out;
 }
 
 void VesselDock::updateState() {

@@ -5,6 +5,7 @@
 // exports the meshes. Section thickness is editable (default 4 µm). Knows nothing of MainWindow:
 // Vessel3DDocks wires it.
 #include <QColor>
+#include <QString>
 #include <QWidget>
 #include <memory>
 #include <vector>
@@ -40,7 +41,7 @@ class VesselDock : public QWidget {
   double sectionThickness() const;
   // "Segment lumen" (offered with a registration; "Segment again" when masks exist): core/lumen's
   // semi-automatic segmentation of every ROI on a worker, with Cancel; the result comes back
-  // through lumenSegmented().
+  // through lumenSegmented(), the sections it flags are listed in the status text.
   void segmentLumen();
   void cancelSegmentation();
   bool isSegmenting() const;
@@ -73,6 +74,7 @@ class VesselDock : public QWidget {
   void onProgress(const QString& stage, int done, int total, const QString& detail);
   void onSegmented(const std::shared_ptr<const LumenSegmentResult>& result);
   void showMeshes();
+  QStringList lumenNotes() const;
   void onPlanesToggled(bool on);
   void updateState();
   void exportDialog();
@@ -98,6 +100,15 @@ class VesselDock : public QWidget {
   bool m_building = false;
   bool m_pending = false;  // inputs changed while a build was running
   bool m_wantPlanes = false;  // the section planes were asked for: every build renders them
+  // Sections the last segmentation flagged (leak, implausible) or found nothing in, shown under the
+  // mesh figures while the mask shown is still the one segmented (`mask`: its pixel data).
+  struct LumenNote {
+    std::string roi;
+    size_t section = 0;
+    const void* mask = nullptr;
+    QString text;
+  };
+  std::vector<LumenNote> m_lumenNotes;
 };
 
 }  // namespace wsi::ui
