@@ -163,7 +163,7 @@ SectionLumen segmentSection(const cv::Mat& rgb, cv::Point2d seed, const cv::Mat&
     out.report.how = "no region paler than its surroundings near the seed";
     return out;
   }
-  cv::Mat mask = snapToEdge(opticalDensity(rgb), best->mask, p.edgeReachPx);
+  cv::Mat mask = snapToEdge(totalOpticalDensity(rgb), best->mask, p.edgeReachPx);
   if (p.closeRadiusPx > 0) cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, disk(p.closeRadiusPx));
   if (p.smoothRadiusPx > 0) cv::morphologyEx(mask, mask, cv::MORPH_OPEN, disk(p.smoothRadiusPx));
   mask = fillHoles(mask);

@@ -6,24 +6,14 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/stain/StainSeparation.h"
+
 namespace wsi {
 
-cv::Mat opticalDensity(const cv::Mat& rgb) {
-  CV_Assert(rgb.type() == CV_8UC3);
-  // One table for the 256 grey values, then a sum over the channels.
-  float table[256];
-  for (int i = 0; i < 256; ++i) table[i] = -std::log10(std::max(i, 1) / 255.f);
-  cv::Mat od(rgb.size(), CV_32FC1);
-  for (int y = 0; y < rgb.rows; ++y) {
-    const cv::Vec3b* in = rgb.ptr<cv::Vec3b>(y);
-    float* out = od.ptr<float>(y);
-    for (int x = 0; x < rgb.cols; ++x) out[x] = table[in[x][0]] + table[in[x][1]] + table[in[x][2]];
-  }
-  return od;
-}
+cv::Mat totalOpticalDensity(const cv::Mat& rgb) { return 3.0 * meanOpticalDensity(rgb); }
 
 cv::Mat tissueScore(const cv::Mat& rgb, double sigmaPx, double textureWeight) {
-  const cv::Mat od = opticalDensity(rgb);
+  const cv::Mat od = totalOpticalDensity(rgb);
   // Texture as the local mean of |OD − its 5×5 median|: fine strokes, nuclei and fibres leave a
   // residual, a straight lumen edge does not (a local standard deviation would rise along every
   // edge and pull the outline into the lumen).

@@ -6,9 +6,9 @@
 
 namespace wsi {
 
-// Total optical density, Σ over R, G, B of −log10(I / 255) (I clamped to >= 1): 0 on white glass,
-// higher the more stain absorbs. RGB CV_8UC3 in, CV_32FC1 out.
-cv::Mat opticalDensity(const cv::Mat& rgb);
+// Total optical density, Σ over R, G, B of −log10((I + 1) / 256) (3 × core/stain's mean optical
+// density): 0 on white glass, higher the more stain absorbs. RGB CV_8UC3 in, CV_32FC1 out.
+cv::Mat totalOpticalDensity(const cv::Mat& rgb);
 
 // Tissue score: the local mean of the optical density plus `textureWeight` × its local texture
 // (mean absolute difference from the 5×5 median), both in a Gaussian window of σ = `sigmaPx`. Glass
