@@ -25,6 +25,8 @@ extern "C" void onSignal(int) { wsi::cli::cancelToken().cancel(); }
 
 int main(int argc, char** argv) {
   using namespace wsi::cli;
+  std::signal(SIGINT, onSignal);  // first: Ctrl+C at any point after start-up cancels cleanly
+  std::signal(SIGTERM, onSignal);
   CLI::App app{"WSIStack: regional registration of serial whole-slide image stacks.\n"
                "Exit codes: 0 ok, 1 error (message on stderr), 2 bad usage, 3 cancelled,\n"
                "4 finished with failed pairs (register)."};
@@ -40,8 +42,6 @@ int main(int argc, char** argv) {
   addLumenCommand(app);
   addMeshCommand(app);
 
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,7 +4,8 @@ source "$(dirname "$0")/lib.sh"
 stack=$(tiny_stack)
 "$CLI" register --stack "$stack" --rois-from "$stack" --fine --out "$WORK/out" -q >/dev/null 2>"$WORK/err.txt" &
 pid=$!
-sleep 0.5
+wait_for_sigint_handler $pid || fail "the CLI did not install its SIGINT handler within 20 s"
+sleep 0.3
 kill -INT $pid
 start=$(date +%s.%N)
 wait $pid

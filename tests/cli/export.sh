@@ -80,7 +80,8 @@ mkdir -p "$long"
 } >"$long/transforms.json"
 "$CLI" export --registration "$long" --what roi-stack --out "$WORK/cancelled" -q >/dev/null 2>"$WORK/cancel.err" &
 pid=$!
-sleep 0.5
+wait_for_sigint_handler $pid || fail "the CLI did not install its SIGINT handler within 20 s"
+sleep 0.3
 kill -INT $pid
 wait $pid
 code=$?

@@ -31,3 +31,15 @@ tiny_stack() {
   fi
   echo "$dir"
 }
+# Waits (up to 20 s) until process PID catches SIGINT: a job started with & in a script ignores
+# SIGINT until the CLI installs its handler in main(), which on a loaded machine can be a second
+# after the start (loading the shared libraries), so a signal sent earlier would be lost.
+wait_for_sigint_handler() {
+  local pid=$1 k
+  for ((k = 0; k < 200; k++)); do
+    local caught=$(awk '/^SigCgt:/ { print $2 }' "/proc/$pid/status" 2>/dev/null)
+    [[ -n $caught ]] && (((16#$caught & 2) != 0)) && return 0
+    sleep 0.1
+  done
+  return 1
+}

@@ -141,6 +141,7 @@ TEST(Regional, TissueZssdCostMatchesItsDefinition) {
   cv::cvtColor(texturedImage({300, 300}, 11), fixed, cv::COLOR_RGB2GRAY);
   cv::cvtColor(warp(texturedImage({300, 300}, 11), rigidAbout(0.03, 150, 150, 2, -1)), moving, cv::COLOR_RGB2GRAY);
   RegionalParams p;
+  p.cost = "tissue-zssd";
   p.distancePenalty = 0;
   const RoiCost cost(fixed, moving, p);
   cv::Mat a, b;

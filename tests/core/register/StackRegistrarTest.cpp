@@ -131,6 +131,10 @@ TEST_F(StackRegistrarTest, SliceWithoutTissueIsFlaggedNotFatal) {
 TEST_F(StackRegistrarTest, RegionalJumpFromWholeTissueFallsBackFlagged) {
   RegistrationParams p;
   p.regional.maxPairShiftFraction = 1e-9;  // any regional correction counts as a jump
+  // A coarse whole-tissue estimate (refined at 128 px, 8 level-0 px per px) that the regional stage
+  // must correct on every pair: at the default 512 px it is often kept as it is on this tiny stack.
+  p.wholeTissue.refine.maxSide = 128;
+  p.wholeTissue.refine.levels = 1;
   const StackRegistration reg = registerStack(files(), {roi(1)}, p, Progress::none());
   for (const auto& pair : reg.pairs) {
     ASSERT_EQ(pair.regional.size(), 1u);
