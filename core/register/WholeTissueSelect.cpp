@@ -6,7 +6,9 @@
 //      (amount inside the density tissue mask) and on the edge-density images (texture), the
 //      SIFT + RANSAC pose, and identity;
 //   2. each is refined rigidly by the metric (refine.metric) on the coarsest pyramid level (in parallel);
-//   3. the best goes on through the finer levels (rigid; affine at the finest when model = affine);
+//   3. the best goes on through the finer levels (rigid), then, when model = affine, coarse to fine
+//      again as an affine map; an affine result that scores below the rigid one or scales the
+//      tissue implausibly (an axis by < 0.8 or > 1.25) is dropped for the rigid one;
 //   4. confidence = (s_best − s_rival) / s_best on the coarsest level, s_rival the best candidate
 //      whose pose differs clearly (tissue centre > 5 % of its radius away or > 5° of rotation):
 //      0 when another pose fits as well.
@@ -16,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <Eigen/SVD>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -27,6 +30,13 @@ namespace wsi {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+
+// Sections shrink, stretch and shear by a few per cent when cut and mounted, not by a fifth: an
+// affine map scaling an axis beyond these bounds has locked onto something else.
+bool plausibleAffine(const Transform& t) {
+  const Eigen::Vector2d s = Eigen::JacobiSVD<Eigen::Matrix2d>(t.topLeftCorner<2, 2>()).singularValues();
+  return t.topLeftCorner<2, 2>().determinant() > 0 && s.minCoeff() >= 0.8 && s.maxCoeff() <= 1.25;
+}
 
 WholeTissueResult failed(const std::string& message) {
   WholeTissueResult r;
@@ -123,8 +133,12 @@ WholeTissueResult selectByScore(const PreparedSlice& fixed, const PreparedSlice&
   for (int l = coarsest - 1; l >= 0; --l) pose = scorer.refine(l, pose.movingToFixed, PoseModel::Rigid, progress);
   WholeTissueResult r;
   if (params.model == "affine") {  // from the rigid result, coarse to fine again
-    for (int l = coarsest; l >= 0; --l) pose = scorer.refine(l, pose.movingToFixed, PoseModel::Affine, progress);
-    r.model = "affine";
+    ScoredPose affine = pose;
+    for (int l = coarsest; l >= 0; --l) affine = scorer.refine(l, affine.movingToFixed, PoseModel::Affine, progress);
+    if (affine.score >= pose.score && plausibleAffine(affine.movingToFixed)) {
+      pose = affine;
+      r.model = "affine";
+    }
   }
   r.movingToFixed = pose.movingToFixed;
   r.angleDeg = rotationAngle(r.movingToFixed) / kDeg;
