@@ -1,0 +1,89 @@
+// Morphometry on phantoms rendered from the generator's tube model: the centre line, radius,
+// length and branch points against the model itself.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/vessel/CentrelineScore.h"
+#include "core/vessel/VesselMorphometry.h"
+#include "tests/core/vessel/VesselPhantom.h"
+
+namespace wsi {
+namespace {
+
+CentrelineScore analyseAndScore(const std::vector<synth::VesselTube>& tubes, const test::PhantomStack& s,
+                                VesselAnalysis* out = nullptr, const char* name = "") {
+  const RegisteredMasks masks = test::phantomMasks(tubes, s);
+  const VesselAnalysis a = analyseVessel(masks, VesselAnalysisParams{}, Progress::none());
+  EXPECT_EQ(a.status, StageStatus::Ok) << a.message;
+  const TruthVesselModel truth = test::phantomTruth(tubes, s);
+  const CentrelineScore sc = scoreCentreline(a, truth, 20);
+  std::printf("[ vessel ] %s: %zu branches, %zu branch points, centreline median %.2f um (p90 %.2f), radius error %.1f %%, "
+              "trunk %.1f um vs %.1f um (%+.1f %%), tortuosity %.3f\n",
+              name, a.branches.size(), a.branchPoints.size(), sc.medianDistance, sc.p90Distance,
+              100 * sc.medianRadiusError, sc.trunkLength, sc.trueLength, 100 * sc.lengthError, a.tortuosity);
+  for (size_t k = 0; k < sc.branchPointDistances.size(); ++k)
+    std::printf("[ vessel ] %s: true branch point %zu found within %.1f um\n", name, k + 1, sc.branchPointDistances[k]);
+  if (std::getenv("WSI_VESSEL_DEBUG"))
+    for (const auto& b : a.branches)
+      std::printf("  branch %d parent %d %s->%s len %.1f r %.1f  (%.1f,%.1f,%.1f) -> (%.1f,%.1f,%.1f)\n", b.id, b.parent,
+                  toString(b.startKind), toString(b.endKind), b.length, b.meanRadius, b.points.front().position.x(),
+                  b.points.front().position.y(), b.points.front().position.z(), b.points.back().position.x(),
+                  b.points.back().position.y(), b.points.back().position.z());
+  if (out) *out = a;
+  return sc;
+}
+
+TEST(VesselMorphometry, StraightTiltedTube) {
+  test::PhantomStack s;
+  const auto t = test::phantomTube(s, 40, 0.5);
+  VesselAnalysis a;
+  const CentrelineScore sc = analyseAndScore({t}, s, &a, "straight");
+  EXPECT_EQ(a.branches.size(), 1u);
+  EXPECT_TRUE(a.branchPoints.empty());
+  EXPECT_LE(sc.medianDistance, 2.0);
+  EXPECT_LE(sc.medianRadiusError, 0.05);
+  EXPECT_LE(std::abs(sc.lengthError), 0.05);
+  EXPECT_NEAR(a.tortuosity, 1.0, 0.01);
+}
+
+TEST(VesselMorphometry, CurvedTube) {
+  test::PhantomStack s;
+  s.sections = 40;
+  s.box0 = {0, 0, 480, 400};
+  const auto t = test::phantomTube(s, 30, 0.3, 60, 160);
+  VesselAnalysis a;
+  const CentrelineScore sc = analyseAndScore({t}, s, &a, "curved");
+  EXPECT_TRUE(a.branchPoints.empty());
+  EXPECT_LE(sc.medianDistance, 4.0);
+  EXPECT_LE(sc.medianRadiusError, 0.10);
+  EXPECT_LE(std::abs(sc.lengthError), 0.10);
+  EXPECT_GT(a.tortuosity, 1.02);
+}
+
+TEST(VesselMorphometry, BranchPoint) {
+  test::PhantomStack s;
+  s.sections = 40;
+  s.box0 = {0, 0, 500, 400};
+  synth::VesselTube parent = test::phantomTube(s, 36, 0.0);
+  parent.p0.x() = 170;
+  synth::VesselTube branch = parent;
+  branch.id = "t2";
+  branch.parent = 0;
+  branch.z0 = 40;
+  branch.p0 = parent.centre(branch.z0);
+  branch.r0 = 22;
+  branch.g = {1.2, 0.2};
+  VesselAnalysis a;
+  const CentrelineScore sc = analyseAndScore({parent, branch}, s, &a, "branch");
+  ASSERT_EQ(sc.branchPointDistances.size(), 1u);
+  EXPECT_LE(sc.branchPointDistances[0], 20.0);
+  EXPECT_EQ(sc.spuriousBranchPoints, 0);
+  EXPECT_EQ(a.branches.size(), 3u);
+  EXPECT_LE(sc.medianDistance, 4.0);
+  EXPECT_LE(sc.medianRadiusError, 0.10);
+}
+
+}  // namespace
+}  // namespace wsi
