@@ -1,5 +1,6 @@
 #include "app/cli/CliSupport.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -43,6 +44,25 @@ void prepareOutputDir(const std::string& dir, bool force) {
     throw UsageError(dir, "output folder is not empty (use --force to write into it)");
   fs::create_directories(dir, ec);
   if (ec) throw IoError(dir, "cannot create output folder: " + ec.message());
+}
+
+std::vector<std::string> maskFolders(const std::string& dir, const std::vector<std::string>& rois) {
+  namespace fs = std::filesystem;
+  const fs::path d(dir);
+  if (fs::is_regular_file(d / "masks.json")) return {d.string()};
+  std::vector<std::string> out;
+  for (const auto& r : rois) {
+    if (!fs::is_regular_file(d / r / "masks.json")) throw IoError((d / r / "masks.json").string(), "no masks of ROI " + r);
+    out.push_back((d / r).string());
+  }
+  if (!rois.empty()) return out;
+  std::error_code ec;
+  if (fs::is_directory(d, ec))
+    for (const auto& e : fs::directory_iterator(d))
+      if (fs::is_regular_file(e.path() / "masks.json")) out.push_back(e.path().string());
+  if (out.empty()) throw IoError(dir, "no masks.json here or in a subfolder (run 'wsistack-cli lumen' first)");
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 }  // namespace wsi::cli

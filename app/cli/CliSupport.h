@@ -13,5 +13,9 @@ RoiSpec parseRoi(const std::string& text, int k);
 std::vector<std::string> stackFiles(const std::vector<std::string>& args);
 // Refuses an output folder that already has files unless `force`.
 void prepareOutputDir(const std::string& dir, bool force);
+// The registered mask folders (masks.json) `dir` names: itself, or its ROI subfolders (a 'lumen
+// --out' folder), all of them sorted by name or those of `rois`. IoError when there is none or a
+// named ROI has no masks.
+std::vector<std::string> maskFolders(const std::string& dir, const std::vector<std::string>& rois);
 
 }  // namespace wsi::cli

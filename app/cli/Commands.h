@@ -16,6 +16,8 @@ void addRoisCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
 void addLumenCommand(CLI::App& app);
 void addMeshCommand(CLI::App& app);
+void addAnalyseCommand(CLI::App& app);
+void addSuggestCommand(CLI::App& app);
 
 // Set by the subcommand callbacks; main returns it.
 int& exitCode();

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
 #include "core/common/Error.h"
 #include "core/common/Validate.h"
@@ -24,22 +25,10 @@ struct MeshOptions {
 
 // A mask folder itself, or the ROI's subfolder of a `lumen --out` folder (the only one, or --roi).
 std::string maskFolder(const MeshOptions& o) {
-  const fs::path dir(o.masks);
-  if (fs::is_regular_file(dir / "masks.json")) return dir.string();
-  std::vector<std::string> found;
-  std::error_code ec;
-  if (fs::is_directory(dir, ec))
-    for (const auto& e : fs::directory_iterator(dir))
-      if (fs::is_regular_file(e.path() / "masks.json")) found.push_back(e.path().filename().string());
-  if (!o.roi.empty()) {
-    if (fs::is_regular_file(dir / o.roi / "masks.json")) return (dir / o.roi).string();
-    throw IoError((dir / o.roi / "masks.json").string(), "no masks of ROI " + o.roi);
-  }
-  if (found.size() == 1) return (dir / found[0]).string();
-  if (found.empty()) throw IoError(o.masks, "no masks.json here or in a subfolder (run 'wsistack-cli lumen' first)");
-  std::sort(found.begin(), found.end());
+  const std::vector<std::string> found = maskFolders(o.masks, o.roi.empty() ? std::vector<std::string>{} : std::vector{o.roi});
+  if (found.size() == 1) return found.front();
   std::string names;
-  for (const auto& f : found) names += (names.empty() ? "" : ", ") + f;
+  for (const auto& f : found) names += (names.empty() ? "" : ", ") + fs::path(f).filename().string();
   throw UsageError("--roi", "several ROIs in " + o.masks + " (" + names + "): choose one with --roi");
 }
 

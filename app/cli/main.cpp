@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   addExportCommand(app);
   addLumenCommand(app);
   addMeshCommand(app);
+  addAnalyseCommand(app);
+  addSuggestCommand(app);
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
