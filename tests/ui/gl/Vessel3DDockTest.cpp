@@ -1,11 +1,13 @@
 // The 3D vessel panel with real core/mesh surfaces: masks in -> surfaces built on a worker ->
 // shown, before/after from the registration's transforms, export round trip, the undo of a
-// registration (unregisteredMasks) moves the lumen back, and the view survives a floating dock
-// (Qt makes a new GL context).
+// registration (unregisteredMasks) moves the lumen back, sections the segmentation flags or finds
+// nothing in are listed, and the view survives a floating dock (Qt makes a new GL context).
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QLabel>
 #include <QMainWindow>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QTest>
@@ -17,6 +19,7 @@
 #include "core/metrics/GroundTruth.h"
 #include "core/mesh/VesselMesh.h"
 #include "core/synth/StackGenerator.h"
+#include "tests/ui/SessionTestSupport.h"
 #include "ui/main/MainWindow.h"
 #include "ui/vessel3d/Vessel3DDocks.h"
 #include "ui/vessel3d/VesselDock.h"
@@ -140,7 +143,7 @@ class Vessel3DDockTest : public QObject {
   }
 
   // "Segment lumen" on a generated stack with its true transforms: masks for every ROI come back
-  // (for MainWindow::setLumenMasks) and, fed back in, give one surface per ROI.
+  // (for the session) and, fed back in, give one surface per ROI.
   void segmentsThenMeshes() {
     const QString dir = QStringLiteral(WSI_TEST_TMP_DIR "/vessel3d_segment");
     QDir(dir).removeRecursively();
@@ -180,6 +183,19 @@ class Vessel3DDockTest : public QObject {
     for (const auto& m : dock.meshes()->registered) QVERIFY(m.stats.triangles > 50);
     QTest::qWait(100);  // let the layout follow the status text
     save(dock.grab().toImage(), QStringLiteral("vessel3d_dock_segmented"));
+    // The button stays, now to segment again; readable figures, no e-notation.
+    QVERIFY(dock.segmentButton()->isVisible());
+    QCOMPARE(dock.segmentButton()->text(), QStringLiteral("Segment again"));
+    QVERIFY2(dock.statusText().contains(QStringLiteral(" µm³")) && !dock.statusText().contains(QStringLiteral("e+")),
+             qPrintable(dock.statusText()));
+    // Cancel: the segmentation stops, nothing is handed on.
+    dock.segmentLumen();
+    QVERIFY(dock.cancelButton()->isVisible());
+    dock.cancelSegmentation();
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(segmented.size(), 1);
+    QVERIFY2(dock.statusText().contains(QStringLiteral("cancelled")), qPrintable(dock.statusText()));
+    QVERIFY(!dock.cancelButton()->isVisible());
 
     // Section planes: asking for them rebuilds with each section's registered ROI image.
     const QImage without = dock.view()->grabImage();
@@ -206,26 +222,89 @@ class Vessel3DDockTest : public QObject {
     QVERIFY(pink(with) > 0.02);
   }
 
-  // The wiring: the main window's masks (made, imported or edited) reach the 3D view.
+  // A section the segmentation cannot find a lumen in (its ROI lies on glass here) is listed under
+  // the mesh figures while its mask is the segmented one, and no longer once the masks change.
+  void missingOrFlaggedSectionsAreListed() {
+    const QString dir = QStringLiteral(WSI_TEST_TMP_DIR "/vessel3d_flags");
+    QDir(dir).removeRecursively();
+    generateStack(synthPreset("tiny"), dir.toStdString(), Progress::none());
+    const GroundTruth truth = readGroundTruth(dir.toStdString());
+    auto reg = std::make_shared<StackRegistration>();
+    reg->rois.push_back({truth.vessels[0].id, truth.vessels[0].roi});
+    reg->finalToRef.resize(1);
+    for (size_t i = 0; i < truth.sections.size(); ++i) {
+      Transform t = truth.trueToRef(int(i), 0);
+      if (i == 1) t = rigid(0, 5000, 0) * t;  // section 2 far off the slide: the ROI shows glass
+      reg->files.push_back(truth.sections[i].file);
+      reg->wholeToRef.push_back(t);
+      reg->finalToRef[0].push_back(t);
+    }
+    VesselDock dock;
+    dock.resize(800, 500);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    QSignalSpy ready(&dock, &VesselDock::meshesReady);
+    dock.setInputs({}, reg);
+    QVERIFY(ready.wait(10000));
+    QSignalSpy finished(&dock, &VesselDock::segmentationFinished);
+    std::vector<RegisteredMasks> segmented;
+    connect(&dock, &VesselDock::lumenSegmented, &dock, [&](const std::vector<RegisteredMasks>& masks) {
+      segmented = masks;
+      dock.setInputs(masks, reg);
+    });
+    dock.segmentLumen();
+    QVERIFY(finished.wait(120000));
+    QVERIFY(ready.wait(120000));
+    const auto statusText = [&dock] {
+      QString all;
+      for (const QLabel* l : dock.findChildren<QLabel*>()) all += l->text() + QLatin1Char('\n');
+      return all;
+    };
+    const QString name = QString::fromStdString(truth.vessels[0].id);
+    QVERIFY2(statusText().contains(name + QStringLiteral(" section 2: no lumen found")), qPrintable(statusText()));
+    QVERIFY(!statusText().contains(name + QStringLiteral(" section 1:")));
+    // An edited (new) mask for section 2: the note no longer applies.
+    segmented[0].sections[1] = segmented[0].sections[0].clone();
+    dock.setInputs(segmented, reg);
+    QVERIFY(ready.wait(120000));
+    QVERIFY2(!statusText().contains(QStringLiteral("section 2:")), qPrintable(statusText()));
+  }
+
+  // The wiring: the session's masks (made, imported or edited) reach the 3D view.
   void followsTheMainWindowMasks() {
     MainWindow window;
     auto* docks = new Vessel3DDocks(window);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
+    auto reg = std::make_shared<StackRegistration>();  // a result for the masks to belong to
+    for (int k = 0; k < kSections; ++k) reg->files.push_back("/nonexistent/s" + std::to_string(k) + ".tif");
+    reg->rois = {{"edited", {1000, 2000, 400, 400}}};
+    reg->finalToRef = {std::vector<Transform>(kSections, Transform::Identity())};
+    QVERIFY(sessiontest::attachResult(window, reg));
     QSignalSpy ready(docks->dock(), &VesselDock::meshesReady);
-    window.setLumenMasks({wanderingLumen("edited", 0)});
+    QVERIFY(sessiontest::attachMasks(window, {wanderingLumen("edited", 0)}));
     QVERIFY(ready.wait(60000));
     QVERIFY(docks->dock()->meshes());
     QCOMPARE(docks->dock()->meshes()->registered.size(), size_t(1));
     const long before = docks->dock()->meshes()->registered[0].stats.triangles;
     RegisteredMasks edited = wanderingLumen("edited", 0);
     for (auto& m : edited.sections) cv::circle(m, {150, 150}, 20, cv::Scalar(255), cv::FILLED);  // a brush stroke
-    window.setLumenMasks({edited});
+    window.session()->setEditedMasks({edited});
     QVERIFY(ready.wait(60000));
     QVERIFY(docks->dock()->meshes()->registered[0].stats.triangles != before);
-    window.setLumenMasks({});
+    QVERIFY(sessiontest::attachMasks(window, {}));
     QVERIFY(ready.wait(60000));
     QVERIFY(!docks->dock()->meshes());
+    // "Segment lumen" hands its masks to the session for the result they were made for.
+    Q_EMIT docks->dock()->lumenSegmented({wanderingLumen("edited", 2)}, reg, {{"a", "b", "c", "d"}});
+    QCOMPARE(window.session()->lumen().size(), size_t(1));
+    QVERIFY(window.session()->lumen()[0].origin == MaskOrigin::Segmented);
+    QCOMPARE(window.session()->lumen()[0].notes.size(), size_t(4));
+    QVERIFY(window.session()->isModified());
+    const uchar* kept = window.session()->lumen()[0].masks.sections[0].data;
+    // Masks segmented for another (an earlier) result are dropped.
+    Q_EMIT docks->dock()->lumenSegmented({wanderingLumen("edited", 3)}, std::make_shared<StackRegistration>(*reg), {});
+    QCOMPARE(window.session()->lumen()[0].masks.sections[0].data, kept);
   }
 
   void survivesFloatingDock() {
