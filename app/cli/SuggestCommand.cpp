@@ -60,7 +60,7 @@ void addSuggestCommand(CLI::App& app) {
   cmd->add_option("--min-radius-um", o->minRadiusUm, "Smallest lumen radius sought, um (needs the slide's um/px)");
   cmd->add_option("--min-radius-px", o->minRadiusPx, "Smallest lumen radius sought, level-0 px (default 10)");
   cmd->add_option("--max", o->maxCount, "At most this many suggestions (default 10)");
-  cmd->add_option("--min-score", o->minScore, "Leave out suggestions scoring below this (default 0.3)");
+  cmd->add_option("--min-score", o->minScore, "Leave out suggestions scoring below this (default 0.25)");
   cmd->add_option("--params", o->paramsFile, "Suggestion parameters (JSON, SuggestParams keys)");
   cmd->add_option("--json", o->json, "Also write the suggestions with their score parts to this JSON file");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");

@@ -71,7 +71,7 @@ SuggestResult suggestVesselsInImage(const cv::Mat& rgb, double downsample, cv::S
   for (auto& s : all) {
     if (s.score < params.minScore || int(r.suggestions.size()) >= params.maxCount) break;
     const bool duplicate = std::any_of(r.suggestions.begin(), r.suggestions.end(), [&](const VesselSuggestion& k) {
-      return cv::norm(k.centre0 - s.centre0) < 1.5 * std::max(k.radiusPx, s.radiusPx);
+      return cv::norm(k.centre0 - s.centre0) < std::max(k.radiusPx, s.radiusPx);
     });
     if (duplicate) continue;
     s.box0 = roiBox(s, size0, params);

@@ -9,8 +9,8 @@
 // glass-like the lumen is (0.55 → 0, 0.85 → 1), wall from the ring's density over the tissue's
 // (1 → 0, 1.6 → 1), content from a compact core inside the lumen (0 → 0, 20 % of it → 1),
 // smoothness from the outline's raggedness (1.45 → 0, 1.15 → 1), size from the radius (the
-// smallest sought → 0, ten times it → 1). Candidates whose centre lies within 1.5 radii of a
-// better one are dropped (one vessel, one box).
+// smallest sought → 0, ten times it → 1). Candidates whose centre lies within the lumen of a
+// better one (or the better one's centre within theirs) are dropped (one vessel, one box).
 #include <string>
 #include <vector>
 
@@ -27,7 +27,7 @@ struct SuggestParams {
   double minRadiusPx = 10;         // … in level-0 px, when minRadiusUm is 0 (or the slide has no µm/px)
   double maxRadiusFraction = 0.2;  // largest lumen radius, × the slide's shorter side
   int maxCount = 10;               // suggestions at most
-  double minScore = 0.3;           // suggestions below are not returned
+  double minScore = 0.25;          // suggestions below are not returned (generated slides: tears 0.23..0.29)
   double pxPerMinRadius = 4;       // analysis px across the smallest radius…
   int maxAnalysisSide = 2048;      // …unless the analysis image would be longer than this
   double paleFraction = 0.4;       // pale: OD below glass + this × (tissue − glass)
