@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
   addExportCommand(app);
   addLumenCommand(app);
   addMeshCommand(app);
+  addAnalyseCommand(app);
+  addSuggestCommand(app);
 
   try {
     app.parse(argc, argv);
