@@ -1235,22 +1235,22 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Max. Seitenlänge (Analyse)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Coarse angle step deg</source>
         <translation>Grobe Winkelschrittweite (°)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Coarse max side</source>
         <translation>Max. Seitenlänge (grob)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-1"/>
         <source>Coarse level scale</source>
         <translation>Skalierung der groben Stufe</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Cooling</source>
         <translation>Abkühlung</translation>
     </message>
@@ -1280,7 +1280,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Aktiviert</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>Fine</source>
         <translation>Feinregistrierung</translation>
     </message>
@@ -1335,7 +1335,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Max jump fraction</source>
         <translation>Max. Sprunganteil</translation>
     </message>
@@ -1345,19 +1345,74 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Max. Schlüsselpunkte</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Max pair shift fraction</source>
         <translation>Max. Verschiebungsanteil je Paar</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-1"/>
         <source>Max matches</source>
         <translation>Max. Übereinstimmungen</translation>
     </message>
     <message>
+        <location line="-32"/>
+        <source>Candidate max side</source>
+        <translation>Max. Seitenlänge der Kandidaten</translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>Candidates</source>
+        <translation>Kandidaten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Channel</source>
+        <translation>Kanal</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Estimate hematoxylin</source>
+        <translation>Hämatoxylin schätzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Eta</source>
+        <translation>Eta</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Feature min inliers</source>
+        <translation>Min. Inlier der Merkmale</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Feature search</source>
+        <translation>Merkmalssuche</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Mask margin fraction</source>
+        <translation>Maskenrand (Anteil)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max angle deg</source>
+        <translation>Max. Winkel (Grad)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max iterations</source>
+        <translation>Max. Iterationen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Max roi side</source>
         <translation>Max. ROI-Seitenlänge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max side</source>
+        <translation>Max. Seitenlänge</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1371,6 +1426,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Metric</source>
+        <translation>Metrik</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Min area fraction</source>
         <translation>Min. Flächenanteil</translation>
     </message>
@@ -1378,6 +1438,16 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <location line="+1"/>
         <source>Min matches</source>
         <translation>Min. Übereinstimmungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Min optical density</source>
+        <translation>Min. optische Dichte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Min separation deg</source>
+        <translation>Min. Abstand (Grad)</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1391,6 +1461,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Mu</source>
         <translation>Mu (μ)</translation>
     </message>
@@ -1398,6 +1473,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <location line="+1"/>
         <source>Neighbours</source>
         <translation>Nachbarschaft</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Percentile</source>
+        <translation>Perzentil</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1428,6 +1508,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <location line="+1"/>
         <source>Reference side</source>
         <translation>Referenz-Seitenlänge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refine</source>
+        <translation>Verfeinern</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1486,6 +1571,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Selection</source>
+        <translation>Auswahl</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Separation deg</source>
         <translation>Mindestabstand (°)</translation>
     </message>
@@ -1526,6 +1616,16 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Stain</source>
+        <translation>Färbung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stain search</source>
+        <translation>Suche auf der Färbung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Step a</source>
         <translation>Schrittweite a</translation>
     </message>
@@ -1543,6 +1643,16 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <location line="+1"/>
         <source>Temperature</source>
         <translation>Temperatur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Texture search</source>
+        <translation>Suche auf der Textur</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tissue min od</source>
+        <translation>Gewebe: min. OD</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1863,7 +1973,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::RegistrationDocks</name>
     <message>
-        <location filename="../ui/main/RegistrationDocks.cpp" line="+24"/>
+        <location filename="../ui/main/RegistrationDocks.cpp" line="+25"/>
         <source>Register</source>
         <translation>Registrierung</translation>
     </message>
@@ -1873,7 +1983,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Ergebnisse</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+34"/>
         <source>Registration finished; saved to %1</source>
         <translation>Registrierung abgeschlossen; gespeichert in %1</translation>
     </message>
@@ -2364,18 +2474,18 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+224"/>
+        <location line="+249"/>
         <source>Segment lumen</source>
         <translation>Lumen segmentieren</translation>
     </message>
     <message>
-        <location line="-223"/>
-        <location line="+224"/>
+        <location line="-248"/>
+        <location line="+249"/>
         <source>Find the lumen in every registered section (semi-automatic)</source>
         <translation>Das Lumen in jedem registrierten Schnitt finden (halbautomatisch)</translation>
     </message>
     <message>
-        <location line="-222"/>
+        <location line="-247"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -2391,12 +2501,12 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
     </message>
     <message>
         <location line="+32"/>
-        <location line="+114"/>
+        <location line="+129"/>
         <source>Segmenting the lumen…</source>
         <translation>Lumen wird segmentiert…</translation>
     </message>
     <message>
-        <location line="-105"/>
+        <location line="-120"/>
         <source>Cancelling the lumen segmentation…</source>
         <translation>Breche die Lumensegmentierung ab…</translation>
     </message>
@@ -2419,7 +2529,17 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         </translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+11"/>
+        <source>no lumen found</source>
+        <translation>kein Lumen gefunden</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 section %2: %3</source>
+        <translation>%1 Schnitt %2: %3</translation>
+    </message>
+    <message>
+        <location line="+41"/>
         <source>Building the 3D surface…</source>
         <translation>3D-Oberfläche wird erstellt…</translation>
     </message>
@@ -2484,7 +2604,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Die 3D-Oberfläche konnte nicht erstellt werden: %1</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+29"/>
         <source>Segment again</source>
         <translation>Erneut segmentieren</translation>
     </message>

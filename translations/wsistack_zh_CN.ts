@@ -1227,22 +1227,22 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>分析图像最大边长</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Coarse angle step deg</source>
         <translation>粗略角度步长（°）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Coarse max side</source>
         <translation>粗略搜索最大边长</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-1"/>
         <source>Coarse level scale</source>
         <translation>粗略层级缩放</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Cooling</source>
         <translation>冷却系数</translation>
     </message>
@@ -1272,7 +1272,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>启用</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>Fine</source>
         <translation>精细配准</translation>
     </message>
@@ -1327,7 +1327,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>层数</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Max jump fraction</source>
         <translation>最大跳变比例</translation>
     </message>
@@ -1337,19 +1337,74 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>最大关键点数</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Max pair shift fraction</source>
         <translation>每对最大位移比例</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-1"/>
         <source>Max matches</source>
         <translation>最大匹配数</translation>
     </message>
     <message>
+        <location line="-32"/>
+        <source>Candidate max side</source>
+        <translation>候选最大边长</translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>Candidates</source>
+        <translation>候选数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Channel</source>
+        <translation>通道</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Estimate hematoxylin</source>
+        <translation>估计苏木精</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Eta</source>
+        <translation>Eta</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Feature min inliers</source>
+        <translation>特征最少内点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Feature search</source>
+        <translation>特征搜索</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Mask margin fraction</source>
+        <translation>掩膜边距比例</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max angle deg</source>
+        <translation>最大角度（度）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max iterations</source>
+        <translation>最大迭代次数</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Max roi side</source>
         <translation>ROI 最大边长</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max side</source>
+        <translation>最大边长</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1363,6 +1418,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Metric</source>
+        <translation>度量</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Min area fraction</source>
         <translation>最小面积比例</translation>
     </message>
@@ -1370,6 +1430,16 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <location line="+1"/>
         <source>Min matches</source>
         <translation>最少匹配数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Min optical density</source>
+        <translation>最小光密度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Min separation deg</source>
+        <translation>最小间隔（度）</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1383,6 +1453,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Model</source>
+        <translation>模型</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Mu</source>
         <translation>μ</translation>
     </message>
@@ -1390,6 +1465,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <location line="+1"/>
         <source>Neighbours</source>
         <translation>邻域</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Percentile</source>
+        <translation>百分位</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1420,6 +1500,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <location line="+1"/>
         <source>Reference side</source>
         <translation>参考边长</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refine</source>
+        <translation>细化</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1478,6 +1563,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Selection</source>
+        <translation>选择</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Separation deg</source>
         <translation>间隔角度（°）</translation>
     </message>
@@ -1518,6 +1608,16 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Stain</source>
+        <translation>染色</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stain search</source>
+        <translation>染色搜索</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Step a</source>
         <translation>步长 a</translation>
     </message>
@@ -1535,6 +1635,16 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <location line="+1"/>
         <source>Temperature</source>
         <translation>温度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Texture search</source>
+        <translation>纹理搜索</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tissue min od</source>
+        <translation>组织最小光密度</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1849,7 +1959,7 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::RegistrationDocks</name>
     <message>
-        <location filename="../ui/main/RegistrationDocks.cpp" line="+24"/>
+        <location filename="../ui/main/RegistrationDocks.cpp" line="+25"/>
         <source>Register</source>
         <translation>配准</translation>
     </message>
@@ -1859,7 +1969,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+34"/>
         <source>Registration finished; saved to %1</source>
         <translation>配准完成；已保存到 %1</translation>
     </message>
@@ -2347,18 +2457,18 @@ Reference slice: the stack is registered onto it</source>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+224"/>
+        <location line="+249"/>
         <source>Segment lumen</source>
         <translation>分割管腔</translation>
     </message>
     <message>
-        <location line="-223"/>
-        <location line="+224"/>
+        <location line="-248"/>
+        <location line="+249"/>
         <source>Find the lumen in every registered section (semi-automatic)</source>
         <translation>在每张已配准切片中查找管腔（半自动）</translation>
     </message>
     <message>
-        <location line="-222"/>
+        <location line="-247"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
@@ -2374,12 +2484,12 @@ Reference slice: the stack is registered onto it</source>
     </message>
     <message>
         <location line="+32"/>
-        <location line="+114"/>
+        <location line="+129"/>
         <source>Segmenting the lumen…</source>
         <translation>正在分割管腔…</translation>
     </message>
     <message>
-        <location line="-105"/>
+        <location line="-120"/>
         <source>Cancelling the lumen segmentation…</source>
         <translation>正在取消管腔分割…</translation>
     </message>
@@ -2401,7 +2511,17 @@ Reference slice: the stack is registered onto it</source>
         </translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+11"/>
+        <source>no lumen found</source>
+        <translation>未找到管腔</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 section %2: %3</source>
+        <translation>%1 切片 %2：%3</translation>
+    </message>
+    <message>
+        <location line="+41"/>
         <source>Building the 3D surface…</source>
         <translation>正在构建三维表面…</translation>
     </message>
@@ -2466,7 +2586,7 @@ Reference slice: the stack is registered onto it</source>
         <translation>无法构建三维表面：%1</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+29"/>
         <source>Segment again</source>
         <translation>重新分割</translation>
     </message>
