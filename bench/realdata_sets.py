@@ -204,9 +204,11 @@ def paknezhad(o, engines):
 
 
 def _lumen_dice(o, fixed, moving, m):
-    """`wsi-bench-tool lumen-dice` (its first number); the error text when the call fails."""
+    """`wsi-bench-tool lumen-dice`: the first number of its last line (the lines before it are the
+    product's per-section segmentation notes, kept as "sections"); the error text when it fails."""
     cmd = [o.tool, "lumen-dice", fixed, moving, ",".join("%.10g" % v for r in m for v in r)] + [str(v) for v in PAK_ROI]
     try:
-        return {"dice": float(subprocess.check_output(cmd, stderr=subprocess.STDOUT).split()[0])}
+        lines = subprocess.check_output(cmd, stderr=subprocess.STDOUT).decode().strip().splitlines()
+        return {"dice": float(lines[-1].split()[0]), "sections": lines[:-1]}
     except (subprocess.CalledProcessError, ValueError, IndexError) as e:
         return {"dice": None, "error": str(getattr(e, "output", e))[:300]}

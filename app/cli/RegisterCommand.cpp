@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <string>
 
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
@@ -41,12 +42,29 @@ RegistrationParams collectParams(const RegisterOptions& o) {
   return p;
 }
 
+// Why a pair was flagged, in one line: the pair's own message, else each ROI level that kept its
+// estimate ("v2 level 3 few-matches").
+std::string flagReason(const StackRegistration& reg, const PairReport& p) {
+  if (!p.message.empty()) return p.message;
+  std::string why;
+  for (size_t r = 0; r < p.regional.size(); ++r)
+    for (const auto& l : p.regional[r].levels)
+      if (l.issue != LevelIssue::None)
+        why += (why.empty() ? "" : ", ") + reg.rois[r].name + (l.level >= 0 ? " level " + std::to_string(l.level) : "") +
+               " " + toString(l.issue);
+  return why.empty() ? "a stage fell back" : why;
+}
+
 void printSummary(const StackRegistration& reg) {
   int flagged = 0, failed = 0;
   for (const auto& p : reg.pairs) flagged += p.status == StageStatus::Fallback, failed += p.status == StageStatus::Failed;
   std::printf("registered %zu slices around %zu ROI(s) in %.1f s (%.2f s per pair); %d pair(s) flagged, %d failed\n",
               reg.files.size(), reg.rois.size(), reg.seconds, reg.seconds / std::max<size_t>(1, reg.pairs.size()),
               flagged, failed);
+  for (const auto& p : reg.pairs)
+    if (p.status != StageStatus::Ok)
+      std::printf("  %s: slice %d onto %d: %s\n", p.status == StageStatus::Failed ? "failed" : "check", p.moving + 1,
+                  p.fixed + 1, flagReason(reg, p).c_str());
 }
 
 void run(const RegisterOptions& o) {

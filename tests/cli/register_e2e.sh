@@ -37,4 +37,12 @@ expect_exit 2 "not empty.*--force" -- "$CLI" register --stack "$stack" --roi 100
 # Parameters round-trip: the written params.json is accepted back.
 "$CLI" register --stack "$stack" --rois-from "$stack" --params "$WORK/out/params.json" --whole-only \
   --out "$WORK/whole" -q >/dev/null || fail "register with params.json failed"
+
+# Flagged pairs are listed under the summary with the reason: every regional correction counts as a
+# jump here (and a coarse whole-tissue estimate makes the regional stage correct every pair).
+echo '{"regional": {"maxPairShiftFraction": 1e-9}, "wholeTissue": {"refine": {"maxSide": 128, "levels": 1}}}' >"$WORK/jump.json"
+"$CLI" register --stack "$stack" --roi 300,300,200,200,v --params "$WORK/jump.json" --out "$WORK/jump" -q \
+  >"$WORK/jump.txt" || fail "register with the jump parameters failed"
+grep -Eq "^  check: slice [0-9] onto [0-9]: v pair-shift-too-large" "$WORK/jump.txt" ||
+  fail "flagged pairs not listed with their reason: $(cat "$WORK/jump.txt")"
 finish
