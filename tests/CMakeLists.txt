@@ -29,3 +29,13 @@ add_subdirectory(robust)
 if(WSI_BUILD_GUI)
   add_subdirectory(ui)
 endif()
+
+# The cohort workflow (Snakemake, issue 15): tests/workflow/*.sh, each a ctest labelled workflow;
+# the SLURM one starts a private one-node SLURM (root). Both run -j 2 workloads: 2 processors.
+file(GLOB WSI_WORKFLOW_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/workflow/*.sh)
+list(FILTER WSI_WORKFLOW_TESTS EXCLUDE REGEX "_lib\\.sh$")
+foreach(script ${WSI_WORKFLOW_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME workflow.${name} COMMAND bash ${script} $<TARGET_FILE:wsistack-cli> ${CMAKE_CURRENT_BINARY_DIR}/workflow-${name})
+  set_tests_properties(workflow.${name} PROPERTIES TIMEOUT 600 LABELS workflow SKIP_RETURN_CODE 77 PROCESSORS 2)
+endforeach()

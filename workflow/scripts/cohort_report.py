@@ -31,7 +31,8 @@ def _mtime(path):
 
 
 def stack_state(out, stack, stages):
-    """(status, failed stage, error, usage records): status ok | failed | not run | incomplete."""
+    """(status, failed stage, error, usage records): status ok | failed | not run | incomplete.
+    The summary makes a finished stack with failed pairs (an unreadable section) 'partial'."""
     folder = os.path.join(out, "stacks", stack)
     records, upstream = [], None
     for stage in stages:
@@ -43,12 +44,14 @@ def stack_state(out, stack, stages):
             records.append(record or {})
             upstream = _mtime(output)
             continue
-        if record is None or stale:
+        if stale:
+            record = None
+        note = res.slurm_note(out, stage, stack)  # cancelled, timed out, killed: SLURM says why
+        if record is None and not note:
             return ("not run" if stage == stages[0] else "incomplete"), stage, "", records
-        records.append(record)
-        if record.get("status") == "failed":
+        records.append(record or {})
+        if record and record.get("status") == "failed":
             return "failed", stage, record.get("error", ""), records
-        note = res.slurm_note(out, stage, stack)
         return "failed", stage, note or "the job stopped before it finished (killed or cancelled)", records
     return "ok", "", "", records
 
@@ -71,9 +74,14 @@ def flag_reasons(record, dice, limits):
     return reasons
 
 
+def roi_pairs(records, roi):
+    """One ROI's pair records, with the pairs that failed for every ROI."""
+    return {**records.get("*", {}), **records.get(roi, {})}
+
+
 def _flagged(roi, records, dice, limits):
     """[(a, b, reasons)] of one ROI's flagged pairs."""
-    mine, pair_dice = records.get(roi, {}), dice.get(roi, {}).get("pairs", {})
+    mine, pair_dice = roi_pairs(records, roi), dice.get(roi, {}).get("pairs", {})
     found = []
     for p in sorted(set(mine) | set(pair_dice)):
         reasons = flag_reasons(mine.get(p), pair_dice.get(p), limits)
@@ -94,22 +102,27 @@ def stack_rows(out, row, stages, limits):
     rss = max((u.get("peak_rss_kb", 0) for u in usages), default=0) / 1024
     rows, details = [], {"stack": row.stack, "status": status, "stage": stage, "error": error, "rois": []}
     for roi in rois:
-        flagged = _flagged(roi, records, dice, limits)
+        flagged, pairs = _flagged(roi, records, dice, limits), roi_pairs(records, roi)
+        failed = [f"sections {a + 1}-{b + 1}: {r['message']}" for (a, b), r in sorted(pairs.items())
+                  if r["status"] == "failed"]
+        roi_status, roi_error = ("partial", failed[0]) if status == "ok" and failed else (status, error)
         d, v = dice.get(roi, {}), vessels.get(roi, {})
         rows.append({
-            "stack": row.stack, "roi": roi, "status": status, "stage": stage, "error": error,
-            "pairs": len(records[roi]) if roi in records else "",
-            "flagged_pairs": len(flagged) if roi in records or roi in dice else "",
-            "failed_pairs": sum(r["status"] == "failed" for r in records[roi].values()) if roi in records else "",
+            "stack": row.stack, "roi": roi, "status": roi_status, "stage": stage, "error": roi_error,
+            "pairs": len(pairs) if pairs else "",
+            "flagged_pairs": len(flagged) if pairs or roi in dice else "",
+            "failed_pairs": len(failed) if pairs else "",
             "dice_mean": _num(d.get("mean")), "dice_std": _num(d.get("std")),
             "volume_um3": v.get("volume_um3", ""), "length_um": v.get("length_um", ""),
-            "stack_seconds": f"{seconds:.1f}" if usages else "", "stack_peak_rss_mb": f"{rss:.0f}" if usages else ""})
+            "stack_seconds": f"{seconds:.1f}" if rss else "", "stack_peak_rss_mb": f"{rss:.0f}" if rss else ""})
         details["rois"].append({"roi": roi, "flagged": flagged, "dice": d, "vessel": v})
+        if roi_status == "partial":
+            details["status"], details["error"] = "partial", roi_error
     return rows, details
 
 
 def _num(x):
-    return "" if x is None else f"{x:.4f}"
+    return "" if x is None or x != x else f"{x:.4f}"  # None and NaN (no defined pair) are empty
 
 
 def write_csv(path, rows):

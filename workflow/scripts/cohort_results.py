@@ -6,6 +6,7 @@ files. Missing files are not errors here: a stack that failed or has not run has
 import csv
 import json
 import os
+import re
 
 # The stages of a stack in order, and the file each one writes last (relative to the stack's
 # folder): it exists only when the stage finished. The Snakefile's rules and the report use these.
@@ -42,16 +43,18 @@ def lumen_rois(lumen_dir):
 
 def pair_records(reg_dir):
     """{roi: {(a, b): record}} from report.json; a < b are 0-based section indices; a record has
-    the pair's status, low_whole_confidence, and the ROI's regional status and confidence."""
+    the pair's status and message, low_whole_confidence, and the ROI's regional status and
+    confidence. A pair that failed before any ROI (an unreadable section) is under roi '*'."""
     doc = _load_json(os.path.join(reg_dir, "report.json")) or {}
     out = {}
     for p in doc.get("pairs", []):
         key = tuple(sorted((int(p["fixed"]), int(p["moving"]))))
-        for r in p.get("rois", []):
+        pair = {"status": p.get("status", ""), "message": p.get("message", ""),
+                "low_whole": bool(p.get("low_whole_confidence"))}
+        for r in p.get("rois", []) or [{"roi": "*"}]:
             regional = r.get("regional", {})
-            out.setdefault(r["roi"], {})[key] = {
-                "status": p.get("status", ""), "low_whole": bool(p.get("low_whole_confidence")),
-                "regional_status": regional.get("status", ""), "confidence": regional.get("confidence")}
+            out.setdefault(r["roi"], {})[key] = dict(pair, regional_status=regional.get("status", ""),
+                                                     confidence=regional.get("confidence"))
     return out
 
 
@@ -90,7 +93,7 @@ def slurm_note(out_dir, stage, stack):
         return ""
     newest = max(names, key=lambda n: os.path.getmtime(os.path.join(logs, n)))
     with open(os.path.join(logs, newest), errors="replace") as f:
-        for line in f:
-            if "CANCELLED" in line or "DUE TO TIME LIMIT" in line or "oom-kill" in line.lower():
-                return line.strip().split("slurmstepd: ", 1)[-1].strip(" *")
-    return ""
+        text = f.read()
+    # slurmstepd: error: *** JOB 5 ON node CANCELLED AT 2026-12-17T16:20:00 *** (or DUE TO TIME LIMIT)
+    m = re.search(r"\*\*\* (JOB .*?) \*\*\*", text) or re.search(r".*oom.kill.*", text, re.IGNORECASE)
+    return f"SLURM: {m.group(1) if m.lastindex else m.group(0).strip()}" if m else ""
