@@ -17,6 +17,10 @@ PACKAGES=(
   elastix
   # the libFuzzer targets and the sanitizer build (scripts/ci-sanitize.sh)
   clang libclang-rt-14-dev
+  # cohorts (workflow/, docs/cohorts.md): Snakemake 7.21, the report's pictures (Pillow), a real
+  # one-node SLURM for tests/workflow (slurmctld + slurmd + clients, munge; ss finds free ports),
+  # headless Chromium and a font for the report check, GNU time for the memory measurements
+  snakemake python3-pil slurm-wlm munge iproute2 chromium fonts-dejavu-core time
 )
 # The benchmark needs nothing more (elastix, the paper's baseline, is above for the export test);
 # WSI_SETUP_BENCH=1 is still accepted.

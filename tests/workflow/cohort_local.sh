@@ -64,6 +64,22 @@ run >"$WORK/run2.log" 2>&1
 [[ $(stacks_of_jobs "$WORK/run2.log") == "badrow missing" ]] || fail "rerun redid: '$(stacks_of_jobs "$WORK/run2.log")'"
 [[ $(fingerprint "$out" gen) == "$gen_before" ]] || fail "the rerun touched gen's results"
 
+# Misuse stops before anything runs, with every problem named; the CLI is found on PATH or by cli=.
+printf 'stack\tslides\textra\nA\tx\t\nA\ty\t\n' >"$WORK/bad.tsv"
+(cd "$WORK" && snakemake -s "$SNAKEFILE" --config sheet=bad.tsv out="$WORK/bad" -n) >"$WORK/bad.log" 2>&1 &&
+  fail "a bad sheet should stop the workflow"
+for text in "missing column 'rois'" "unknown column 'extra'"; do
+  grep -qF "$text" "$WORK/bad.log" || fail "bad sheet: no \"$text\" in $(tail -3 "$WORK/bad.log")"
+done
+nocli_path=$(tr ':' '\n' <<<"$PATH" | grep -vxF "$(dirname "$CLI")" | paste -sd:)
+if ! PATH=$nocli_path command -v wsistack-cli >/dev/null; then # (an installed one would be found)
+  (cd "$WORK" && PATH=$nocli_path snakemake -s "$SNAKEFILE" --config sheet=cohort.tsv out="$out" -n) \
+    >"$WORK/nocli.log" 2>&1 && fail "without wsistack-cli on PATH the workflow should stop"
+  grep -q "wsistack-cli is not on PATH" "$WORK/nocli.log" || fail "no CLI: $(tail -3 "$WORK/nocli.log")"
+fi
+(cd "$WORK" && PATH=$nocli_path snakemake -s "$SNAKEFILE" --config sheet=cohort.tsv out="$out" cli="$CLI" -n) \
+  >"$WORK/cli.log" 2>&1 || fail "cli=PATH: $(tail -3 "$WORK/cli.log")"
+
 # The page in a real browser: a screenshot to look at, and the DOM once loaded.
 chrome=(chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking
   --disable-component-update --disable-sync --disable-quic --user-data-dir="$WORK/chromium" --window-size=1280,2400)

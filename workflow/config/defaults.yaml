@@ -4,15 +4,16 @@
 # threads: the CPUs a job asks for (SLURM -c) and the size of OpenCV's thread pool in it
 # (OPENCV_FOR_THREADS_NUM). One per job: stacks run side by side scale better than one stack on
 # several threads (docs/cohorts.md, measured).
-# mem_mb: what a job asks for (SLURM --mem), from the peak RSS measured with /usr/bin/time -v on
-# generated stacks of up to 12 x 8192^2 px (docs/cohorts.md) plus headroom; doubled when Snakemake
-# retries a job (--retries / --restart-times).
+# mem_mb: what a job asks for (SLURM --mem): about twice the largest peak RSS measured with
+# /usr/bin/time -v (workflow/measure/stage_memory.sh, docs/cohorts.md) on generated stacks of
+# 4 x 1024^2, 8 x 4096^2 and 12 x 8192^2 px with 4 ROIs; register 420 MB, lumen 87, mesh 181,
+# export 138, thumbs 74. Doubled each time Snakemake retries a job (--restart-times N).
 resources:
   register: {threads: 1, mem_mb: 1024}
-  lumen: {threads: 1, mem_mb: 512}
+  lumen: {threads: 1, mem_mb: 256}
   mesh: {threads: 1, mem_mb: 512}
-  export: {threads: 1, mem_mb: 1024}
-  thumbs: {threads: 1, mem_mb: 512}
+  export: {threads: 1, mem_mb: 512}
+  thumbs: {threads: 1, mem_mb: 256}
 
 # What the export stage writes (wsistack-cli export --what ...): roi-stack, masks (per ROI),
 # transforms, dice, elastix, whole-stack.
@@ -25,6 +26,8 @@ mesh_options: []
 lumen_options: []
 # Longer side of the report's alignment thumbnails, px.
 thumb_side: 256
-# The report flags a pair whose registration fell back or failed, and a pair whose Dice of
-# consecutive lumen masks is below this.
+# The report flags a pair whose registration fell back or failed, whose whole-tissue confidence is
+# low (the engine's flag), whose regional confidence is below flag_confidence, or whose Dice of
+# consecutive lumen masks is below flag_dice.
 flag_dice: 0.5
+flag_confidence: 0.1

@@ -123,6 +123,7 @@ def parse(argv):
 
 def main(argv):
     a, extra = parse(argv)
+    os.makedirs(os.path.dirname(output(a, a.stage)), exist_ok=True)
     job = cohort_jobs.Job(a.stage, a.log, a.usage, a.threads)
     try:
         text = STAGES[a.stage](job, a, extra)
