@@ -1,5 +1,6 @@
 #pragma once
 // The main window's actions, menus and toolbar (File, Edit, View), with their shortcuts.
+#include <QList>
 #include <QObject>
 #include <QStringList>
 #include <functional>
@@ -37,18 +38,23 @@ class MainActions : public QObject {
   QAction* fit = nullptr;
   QAction* nextSlice = nullptr;
   QAction* previousSlice = nullptr;
+  QAction* scaleBar = nullptr;
+  QAction* overview = nullptr;
+  QList<QAction*> magnifications;  // 5×, 10×, 20×, 40× (Ctrl+1 … Ctrl+4)
 
   // Recent entries: a folder, or files joined by '\n'.
   void setRecent(const QStringList& entries);
-  // Asked before File ▸ Open Folder / Open Files / a recent stack replaces the open one (e.g. the
+  // Asked (after the session's question about running work, see MainWindow::mayReplaceStack)
+  // before File ▸ Open Folder / Open Files / a recent stack replaces the open one (e.g. the
   // project's Save / Discard / Cancel); false cancels the command.
   std::function<bool()> openGuard;
-  bool mayOpen() const { return !openGuard || openGuard(); }
+  bool mayOpen() const;
 
  private:
   void createFileMenu();
   void createEditMenu();
   void createViewMenu();
+  void createViewerActions();
   void createToolBar();
 
   MainWindow* m_window;
