@@ -42,6 +42,8 @@ dice=$(csv_field "$summary" gen v1 dice_mean)
 "$PY" -c "import sys; sys.exit(not float('${dice:-0}') > 0.8)" || fail "gen v1: Dice mean '$dice' not > 0.8"
 [[ $(csv_field "$summary" mixed v1 status) == ok ]] || fail "mixed: should finish: $(grep '^mixed,' "$summary")"
 (($(csv_field "$summary" mixed v1 flagged_pairs) >= 1)) || fail "mixed: the pair across tissues should be flagged"
+[[ $(grep '^gen,' "$summary" | cut -d, -f7 | paste -sd' ') == "0 0 0 0" ]] ||
+  fail "gen (registered as its truth) should have no flagged pair: $(grep '^gen,' "$summary")"
 [[ $(csv_field "$summary" broken v1 status),$(csv_field "$summary" broken v1 failed_pairs) == partial,1 ]] ||
   fail "broken: should finish with its pair failed: $(grep '^broken,' "$summary")"
 csv_field "$summary" broken v1 error | grep -q "section-02.tif: not a slide" || fail "broken: the error should name the slide"

@@ -28,6 +28,9 @@ lumen_options: []
 thumb_side: 256
 # The report flags a pair whose registration fell back or failed, whose whole-tissue confidence is
 # low (the engine's flag), whose regional confidence is below flag_confidence, or whose Dice of
-# consecutive lumen masks is below flag_dice.
+# consecutive lumen masks is below flag_dice. An Ok regional level reports at least 0.05 (the floor
+# for a level whose proposals do not agree); correctly registered pairs of generated stacks sit at
+# that floor often (7 of 12 ROI pairs of 'synth --preset tiny --seed 1', TRE as the truth's), so
+# the default flags only below it; raise it to see low-agreement pairs too.
 flag_dice: 0.5
-flag_confidence: 0.1
+flag_confidence: 0.05

@@ -2,7 +2,7 @@
 """The cohort report: DIR/cohort/summary.csv (one row per stack and ROI) and DIR/cohort/report.html.
 
 The Snakefile writes it at the end of every run (onsuccess and onerror); by hand:
-  workflow/scripts/cohort_report.py --sheet cohort.tsv --out DIR [--flag-dice 0.5] [--flag-confidence 0.1]
+  workflow/scripts/cohort_report.py --sheet cohort.tsv --out DIR [--flag-dice 0.5] [--flag-confidence 0.05]
 
 A stack's status comes from its stages in order: a stage is done when its output exists; else its
 job's usage file says it failed (with the CLI's error) or it was cut off while running (killed,
@@ -138,7 +138,7 @@ def write_report(sheet, out, stages=None, config=None):
     """Writes DIR/cohort/summary.csv and report.html; returns their paths."""
     stages, config = stages or res.STAGES, config or {}
     limits = {"flag_dice": float(config.get("flag_dice", 0.5)),
-              "flag_confidence": float(config.get("flag_confidence", 0.1))}
+              "flag_confidence": float(config.get("flag_confidence", 0.05))}
     rows = cohort_sheet.read_sheet(sheet)
     cohort = os.path.join(out, "cohort")
     os.makedirs(cohort, exist_ok=True)
@@ -158,7 +158,7 @@ def main():
     ap.add_argument("--sheet", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--flag-dice", type=float, default=0.5)
-    ap.add_argument("--flag-confidence", type=float, default=0.1)
+    ap.add_argument("--flag-confidence", type=float, default=0.05)
     a = ap.parse_args()
     try:
         paths = write_report(a.sheet, a.out, res.STAGES, {"flag_dice": a.flag_dice, "flag_confidence": a.flag_confidence})
