@@ -46,7 +46,7 @@ by_hand() { # OUT: every stack one after the other, the workflow's commands
   done <"$work/cohort.tsv"
 }
 workflow() { # OUT JOBS
-  (cd "$work" && snakemake -s "$snakefile" --config sheet=cohort.tsv out="$1" -j "$2" --keep-going -q) \
+  (cd "$work" && snakemake -s "$snakefile" --config sheet=cohort.tsv out="$1" cli="$cli" -j "$2" --keep-going -q) \
     >"$1.log" 2>&1
 }
 timed() { # NAME COMMAND...: prints NAME SECONDS
