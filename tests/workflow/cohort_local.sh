@@ -27,6 +27,7 @@ mixed	data/mixed	$v1
 broken	data/broken	$v1
 missing	data/nowhere	$v1
 badrow	data/gen	$v1	first
+sugg	data/other	suggest	1
 EOF
 out=$WORK/out
 run() { (cd "$WORK" && snakemake -s "$SNAKEFILE" --config sheet=cohort.tsv out="$out" -j 2 --keep-going "$@"); }
@@ -35,7 +36,7 @@ run >"$WORK/run1.log" 2>&1 && fail "run 1 should fail (two stacks cannot run)"
 echo "run 1: $((SECONDS - start_time)) s"
 summary=$out/cohort/summary.csv
 [[ -s $summary && -s $out/cohort/report.html ]] || fail "no cohort report after a failed run: $(tail -5 "$WORK/run1.log")"
-[[ $(cut -d, -f1 "$summary" | tail -n +2 | sort -u | paste -sd' ') == "badrow broken gen missing mixed" ]] ||
+[[ $(cut -d, -f1 "$summary" | tail -n +2 | sort -u | paste -sd' ') == "badrow broken gen missing mixed sugg" ]] ||
   fail "summary should list every stack: $(cut -d, -f1 "$summary" | sort -u | paste -sd' ')"
 [[ $(grep -c '^gen,v[1-4],ok,' "$summary") == 4 ]] || fail "gen: 4 ROIs ok expected: $(grep '^gen,' "$summary")"
 dice=$(csv_field "$summary" gen v1 dice_mean)
@@ -53,10 +54,25 @@ csv_field "$summary" missing v1 error | grep -q "wsistack-cli: .*nowhere" || fai
 csv_field "$summary" badrow v1 error | grep -q "reference 'first'" || fail "badrow: the error should name the reference"
 (($(csv_field "$summary" gen v1 stack_peak_rss_mb) > 50)) || fail "gen: peak RSS not measured"
 
+# rois 'suggest': the boxes 'wsistack-cli suggest' finds on the reference slide (index 1), best 3.
+suggested=$("$CLI" suggest "$data/other/section-02.tif" --max 3 -q | cut -d, -f1-5 | paste -sd' ')
+[[ -n $suggested && $("$CLI" rois "$out/stacks/sugg/register/transforms.json" | paste -sd' ') == "$suggested" ]] ||
+  fail "sugg: registered ROIs '$("$CLI" rois "$out/stacks/sugg/register/transforms.json" | paste -sd' ')' != suggested '$suggested'"
+[[ $(csv_field "$summary" sugg '*' status) == ok ]] || fail "sugg: not ok: $(grep '^sugg,' "$summary")"
+
 # The same transforms as the CLI run by hand on that stack (the workflow gives each job one thread).
 "$CLI" register --stack "$data/gen" --rois-from "$data/gen" --out "$WORK/by-hand" -q >/dev/null
 cmp "$WORK/by-hand/transforms.json" "$out/stacks/gen/register/transforms.json" ||
   fail "gen: transforms.json differs from 'wsistack-cli register' by hand"
+
+# The vessel analysis: the figures 'wsistack-cli analyse' gives on the workflow's masks by hand, in
+# the summary; a ROI with a lumen in one section only (broken) is reported, not measured.
+"$CLI" analyse --masks "$out/stacks/gen/lumen" --out "$WORK/analyse-by-hand/vessels.json" -q >/dev/null
+cmp "$WORK/analyse-by-hand/vessels.csv" "$out/stacks/gen/analyse/vessels.csv" || fail "gen: analyse differs from by hand"
+radius=$("$PY" -c "import csv; print([r['mean_radius'] for r in csv.DictReader(open('$out/stacks/gen/analyse/vessels.csv')) if r['roi'] == 'v2'][0])")
+[[ $(csv_field "$summary" gen v2 mean_radius_um) == "$radius" ]] || fail "gen v2: summary radius != analyse's $radius"
+"$PY" -c "import sys; sys.exit(not 5 < float('${radius:-0}') < 40)" || fail "gen v2: mean radius '$radius' um implausible"
+[[ -z $(csv_field "$summary" broken v1 mean_radius_um) ]] || fail "broken: a one-section lumen should not be measured"
 
 # Resumable: the finished stacks are not run again, the failed ones are.
 gen_before=$(fingerprint "$out" gen)
@@ -93,7 +109,7 @@ timeout 120 "${chrome[@]}" --virtual-time-budget=5000 --dump-dom "$url" >"$WORK/
 images=$(grep -oE 'data-images="[0-9]+/[0-9]+"' "$WORK/dom.html" | grep -oE '[0-9]+/[0-9]+')
 [[ -n $images && ${images%/*} == "${images#*/}" && ${images%/*} -ge 3 ]] ||
   fail "the browser did not load every picture: '${images:-no data-images}'"
-for text in "data-stack=\"missing\"" "section-02.tif" "data-pair=\"mixed-v1-" "<svg id=\"dice\""; do
+for text in "data-stack=\"missing\"" "section-02.tif" "data-pair=\"mixed-v1-" "<svg id=\"dice\"" "tortuosity"; do
   grep -qF "$text" "$WORK/dom.html" || fail "the rendered page lacks $text"
 done
 "$PY" - "$WORK/report.png" <<'EOF' || fail "report.png is not a rendered page"

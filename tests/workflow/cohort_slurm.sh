@@ -66,7 +66,7 @@ run_workflow "$WORK/run2.log" || fail "run 2 failed: $(grep -A3 Error "$WORK/run
 echo "run 2 done after $((SECONDS - start_time)) s"
 [[ $(stacks_of_jobs "$WORK/run2.log") == s2 ]] || fail "run 2: expected only s2's jobs, got '$(stacks_of_jobs "$WORK/run2.log")'"
 submitted=$(grep -c "Submitted job" "$WORK/run2.log")
-((submitted == 5)) || fail "run 2: expected s2's 5 jobs submitted, got $submitted"
+((submitted == 6)) || fail "run 2: expected s2's 6 jobs submitted, got $submitted"
 [[ $(fingerprint "$out" s1; fingerprint "$out" s3) == "$fp1" ]] || fail "run 2 touched s1 or s3's results"
 for s in s1 s2 s3; do
   [[ $(csv_field "$summary" $s '*' status) == ok ]] || fail "run 2: $s not ok: $(grep "^$s," "$summary")"

@@ -62,7 +62,8 @@ stacks_of_jobs() {
 # fingerprint DIR STACK: checksum and mtime of each stage's output of a stack.
 fingerprint() {
   local f
-  for f in register/transforms.json lumen/dice.csv mesh/vessels.tsv export/files.txt thumbs/thumbs.txt; do
+  for f in register/transforms.json lumen/dice.csv mesh/vessels.tsv analyse/files.txt export/files.txt \
+    thumbs/thumbs.txt; do
     [[ -f $1/stacks/$2/$f ]] && echo "$f $(md5sum <"$1/stacks/$2/$f" | cut -c1-32) $(stat -c %Y.%y "$1/stacks/$2/$f")"
   done
 }

@@ -7,11 +7,12 @@
 # mem_mb: what a job asks for (SLURM --mem): about twice the largest peak RSS measured with
 # /usr/bin/time -v (workflow/measure/stage_memory.sh, docs/cohorts.md) on generated stacks of
 # 4 x 1024^2, 8 x 4096^2 and 12 x 8192^2 px with 4 ROIs; register 420 MB, lumen 87, mesh 181,
-# export 138, thumbs 74. Doubled each time Snakemake retries a job (--restart-times N).
+# analyse 185, export 138, thumbs 74. Doubled each time Snakemake retries a job (--restart-times N).
 resources:
   register: {threads: 1, mem_mb: 1024}
   lumen: {threads: 1, mem_mb: 256}
   mesh: {threads: 1, mem_mb: 512}
+  analyse: {threads: 1, mem_mb: 512}
   export: {threads: 1, mem_mb: 512}
   thumbs: {threads: 1, mem_mb: 256}
 
@@ -22,6 +23,11 @@ exports: [roi-stack, masks, dice]
 export_options: []
 # Extra options for every mesh call (e.g. ["--thickness", "5"]).
 mesh_options: []
+analyse_options: []
+# rois 'suggest' in the sheet: register the best suggest_max boxes of 'wsistack-cli suggest' on the
+# reference slide (extra options of suggest, e.g. ['--min-radius-um', '20'], in suggest_options).
+suggest_max: 3
+suggest_options: []
 # Extra options for every lumen call (e.g. ["--downsample", "2"]).
 lumen_options: []
 # Longer side of the report's alignment thumbnails, px.

@@ -19,7 +19,7 @@ for preset in "$@"; do
   rm -rf "$dir" && mkdir -p "$dir/logs"
   rois=$("$cli" rois "$stack" | wc -l)
   size=$(ls "$stack"/section-*.tif | wc -l)x$("$cli" info "$stack/section-01.tif" | grep -oE '[0-9]+ x [0-9]+' | head -1 | tr -d ' ')
-  for stage in register lumen mesh export thumbs; do
+  for stage in register lumen mesh analyse export thumbs; do
     extra=()
     [[ $stage == register ]] && extra=(-- --stack "$stack" --rois-from "$stack")
     [[ $stage == export ]] && extra=(--kinds roi-stack,masks,dice)

@@ -17,7 +17,8 @@ body{font:14px/1.4 system-ui,sans-serif;margin:24px;color:#222;max-width:1200px}
 h1{font-size:22px}h2{font-size:18px;margin-top:28px;border-bottom:1px solid #ccc}
 table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 7px;text-align:right;white-space:nowrap}
 td.t,th.t{text-align:left}.ok{color:#16702e}.failed{color:#b00020;font-weight:bold}.other{color:#8a6d00}
-.err{color:#b00020;text-align:left;max-width:420px;font-size:12px;white-space:normal}
+th{white-space:normal}.err{color:#b00020;text-align:left;min-width:220px;max-width:320px;font-size:12px;
+white-space:normal;overflow-wrap:anywhere}
 .pairs{display:flex;flex-wrap:wrap;gap:16px}.pair{border:1px solid #ddd;padding:8px}
 .pair img{width:200px;height:auto;image-rendering:pixelated;margin-right:4px}
 .vessel{display:inline-block;margin:0 18px 14px 0;vertical-align:top}.small{font-size:12px;color:#555}
@@ -42,7 +43,7 @@ def _status_class(status):
 
 def summary_table(rows):
     head = ["stack", "ROI", "status", "pairs", "flagged", "failed", "Dice mean ± std", "volume µm³", "length µm",
-            "seconds", "peak RSS MB", "error"]
+            "mean radius µm", "seconds", "peak RSS MB", "error"]
     out = ["<table id='summary'><tr>" + "".join(f"<th class='t'>{h}</th>" for h in head) + "</tr>"]
     for r in rows:
         dice = f"{float(r['dice_mean']):.3f} ± {float(r['dice_std']):.3f}" if r["dice_mean"] else ""
@@ -51,7 +52,8 @@ def summary_table(rows):
                  f"<td class='t {_status_class(r['status'])}'>{esc(status)}</td>"]
         cells += [f"<td>{esc(r[k])}</td>" for k in ("pairs", "flagged_pairs", "failed_pairs")]
         cells += [f"<td>{esc(dice)}</td>", f"<td>{esc(_short(r['volume_um3']))}</td>",
-                  f"<td>{esc(_short(r['length_um']))}</td>", f"<td>{esc(r['stack_seconds'])}</td>",
+                  f"<td>{esc(_short(r['length_um']))}</td>", f"<td>{esc(_short(r['mean_radius_um']))}</td>",
+                  f"<td>{esc(r['stack_seconds'])}</td>",
                   f"<td>{esc(r['stack_peak_rss_mb'])}</td>", f"<td class='err'>{esc(r['error'])}</td>"]
         out.append(f"<tr data-stack='{esc(r['stack'])}'>" + "".join(cells) + "</tr>")
     return "\n".join(out + ["</table>"])
@@ -156,6 +158,14 @@ def flagged_section(out, details, img_dir):
     return legend + "<div class='pairs'>" + "\n".join(blocks) + "</div>"
 
 
+def _analysis_line(m):
+    """The vessel analysis of one ROI (wsistack-cli analyse), or why there is none."""
+    if m.get("status") != "ok":
+        return esc(f"analysis: {m['status']}" if m.get("status") else "no analysis")
+    return esc(f"centre line {_short(m['length'])} µm, mean radius {_short(m['mean_radius'])} µm, "
+               f"tortuosity {float(m['tortuosity']):.3f}, {m['branch_points']} branch point(s)")
+
+
 def vessels_section(out, details, img_dir):
     blocks = []
     for d in details:
@@ -170,6 +180,7 @@ def vessels_section(out, details, img_dir):
             v = r["vessel"]
             figures = (f"volume {_short(v['volume_um3'])} µm³, length {_short(v['length_um'])} µm, "
                        f"area {_short(v['area_um2'])} µm²") if v.get("volume_um3") else esc(v.get("status", "no mesh"))
+            figures += "<br>" + _analysis_line(r.get("analysis", {}))
             z = f", z ×{stretch:.1f}" if stretch > 1 else ""
             blocks.append(f"<div class='vessel'><b>{esc(d['stack'])} · {esc(r['roi'])}</b><br><img src='img/{esc(name)}' "
                           f"alt='side views {esc(name)}'><br><span class='small'>{figures}<br>along y | along x, "

@@ -20,7 +20,8 @@ import cohort_results as res  # noqa: E402
 import cohort_sheet  # noqa: E402
 
 COLUMNS = ["stack", "roi", "status", "stage", "error", "pairs", "flagged_pairs", "failed_pairs", "dice_mean",
-           "dice_std", "volume_um3", "length_um", "stack_seconds", "stack_peak_rss_mb"]
+           "dice_std", "volume_um3", "length_um", "centreline_um", "mean_radius_um", "tortuosity", "branch_points",
+           "stack_seconds", "stack_peak_rss_mb"]
 
 
 def _mtime(path):
@@ -97,7 +98,7 @@ def stack_rows(out, row, stages, limits):
     reg, lumen = os.path.join(folder, "register"), os.path.join(folder, "lumen")
     rois = [name for name, _ in res.registered_rois(reg)] or row.roi_names() or [""]
     records, dice = res.pair_records(reg), res.dice_pairs(lumen)
-    vessels = res.vessels(os.path.join(folder, "mesh"))
+    vessels, analysis = res.vessels(os.path.join(folder, "mesh")), res.analysis(os.path.join(folder, "analyse"))
     seconds = sum(u.get("seconds", 0) for u in usages)
     rss = max((u.get("peak_rss_kb", 0) for u in usages), default=0) / 1024
     rows, details = [], {"stack": row.stack, "status": status, "stage": stage, "error": error, "rois": []}
@@ -106,7 +107,7 @@ def stack_rows(out, row, stages, limits):
         failed = [f"sections {a + 1}-{b + 1}: {r['message']}" for (a, b), r in sorted(pairs.items())
                   if r["status"] == "failed"]
         roi_status, roi_error = ("partial", failed[0]) if status == "ok" and failed else (status, error)
-        d, v = dice.get(roi, {}), vessels.get(roi, {})
+        d, v, m = dice.get(roi, {}), vessels.get(roi, {}), _measured(analysis.get(roi, {}))
         rows.append({
             "stack": row.stack, "roi": roi, "status": roi_status, "stage": stage, "error": roi_error,
             "pairs": len(pairs) if pairs else "",
@@ -114,11 +115,19 @@ def stack_rows(out, row, stages, limits):
             "failed_pairs": len(failed) if pairs else "",
             "dice_mean": _num(d.get("mean")), "dice_std": _num(d.get("std")),
             "volume_um3": v.get("volume_um3", ""), "length_um": v.get("length_um", ""),
+            "centreline_um": m.get("length", ""), "mean_radius_um": m.get("mean_radius", ""),
+            "tortuosity": m.get("tortuosity", ""), "branch_points": m.get("branch_points", ""),
             "stack_seconds": f"{seconds:.1f}" if rss else "", "stack_peak_rss_mb": f"{rss:.0f}" if rss else ""})
-        details["rois"].append({"roi": roi, "flagged": flagged, "dice": d, "vessel": v})
+        details["rois"].append({"roi": roi, "flagged": flagged, "dice": d, "vessel": v,
+                                "analysis": analysis.get(roi, {})})
         if roi_status == "partial":
             details["status"], details["error"] = "partial", roi_error
     return rows, details
+
+
+def _measured(row):
+    """An analyse CSV row's figures, only when that ROI was measured (status ok)."""
+    return row if row.get("status") == "ok" else {}
 
 
 def _num(x):

@@ -10,11 +10,12 @@ import re
 
 # The stages of a stack in order, and the file each one writes last (relative to the stack's
 # folder): it exists only when the stage finished. The Snakefile's rules and the report use these.
-STAGES = ["register", "lumen", "mesh", "export", "thumbs"]
+STAGES = ["register", "lumen", "mesh", "analyse", "export", "thumbs"]
 STAGE_OUTPUTS = {
     "register": "register/transforms.json",
     "lumen": "lumen/dice.csv",
     "mesh": "mesh/vessels.tsv",
+    "analyse": "analyse/files.txt",
     "export": "export/files.txt",
     "thumbs": "thumbs/thumbs.txt",
 }
@@ -73,6 +74,15 @@ def vessels(mesh_dir):
     try:
         with open(os.path.join(mesh_dir, "vessels.tsv"), newline="") as f:
             return {r["roi"]: r for r in csv.DictReader(f, delimiter="\t")}
+    except (OSError, KeyError):
+        return {}
+
+
+def analysis(analyse_dir):
+    """{roi: row of the 'wsistack-cli analyse' CSV (status, length, tortuosity, mean_radius, ...)}."""
+    try:
+        with open(os.path.join(analyse_dir, "vessels.csv"), newline="") as f:
+            return {r["roi"]: r for r in csv.DictReader(f)}
     except (OSError, KeyError):
         return {}
 

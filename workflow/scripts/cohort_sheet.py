@@ -3,9 +3,9 @@
 Columns (a header line names them; '#' lines and blank lines are ignored):
   stack      id of the stack: letters, digits, '.', '_', '-' (used in paths and SLURM job names)
   slides     a folder of slides, or slide files separated by ';' (paths relative to the sheet's folder)
-  rois       'x,y,w,h[,name];...' in level-0 px of the reference slice, or 'generated' (the boxes a
-             'wsistack-cli synth' stack suggests, --rois-from); 'suggest' is reserved for the ROI
-             suggestion of issue 13, which the CLI does not have yet
+  rois       'x,y,w,h[,name];...' in level-0 px of the reference slice, 'generated' (the boxes a
+             'wsistack-cli synth' stack suggests, --rois-from), or 'suggest' (the best boxes
+             'wsistack-cli suggest' finds on the reference slide; config suggest_max)
   reference  optional: 0-based index of the reference slice
   params     optional: a registration parameter file (JSON, as register writes params.json)
 
@@ -24,6 +24,12 @@ from dataclasses import dataclass, field
 REQUIRED = ("stack", "slides", "rois")
 OPTIONAL = ("reference", "params")
 STACK_ID = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
+SLIDE_EXTENSIONS = {".svs", ".tif", ".tiff", ".ndpi", ".vms", ".vmu", ".mrxs", ".scn", ".bif", ".svslide", ".png",
+                    ".jpg", ".jpeg", ".bmp"}
+
+
+def _natural_key(name):
+    return [(0, int(t), "") if t.isdigit() else (1, 0, t) for t in re.split(r"(\d+)", name.lower()) if t]
 
 
 class SheetError(Exception):
@@ -40,8 +46,8 @@ class StackRow:
     problems: list = field(default_factory=list)  # row-level problems: this stack fails with them
 
     def roi_specs(self):
-        """The ROI boxes as --roi values, or [] for 'generated'."""
-        if self.rois == "generated":
+        """The ROI boxes as --roi values, or [] for 'generated' and 'suggest'."""
+        if self.rois in ("generated", "suggest"):
             return []
         return [r.strip() for r in self.rois.split(";") if r.strip()]
 
@@ -59,6 +65,22 @@ class StackRow:
             parts = spec.split(",")
             names.append(parts[4] if len(parts) == 5 else f"roi{k}")
         return names
+
+    def reference_slide(self):
+        """The reference slide's path as 'wsistack-cli register' orders the stack: the files in the
+        sheet's order, or a folder's slides in natural order (core/io/Stack.cpp: its extensions, no
+        hidden or .part files, case-insensitive, digit runs as numbers). '' when there is none."""
+        files = self.slides
+        if len(files) == 1 and os.path.isdir(files[0]):
+            try:
+                names = [n for n in os.listdir(files[0]) if not n.startswith(".") and
+                         os.path.splitext(n)[1].lower() in SLIDE_EXTENSIONS and
+                         os.path.isfile(os.path.join(files[0], n))]
+            except OSError:
+                return ""
+            files = [os.path.join(files[0], n) for n in sorted(names, key=lambda n: (_natural_key(n), n))]
+        index = int(self.reference) if self.reference.isdigit() else 0
+        return files[index] if index < len(files) else ""
 
     def register_args(self):
         """The arguments of 'wsistack-cli register' for this stack (without --out)."""
@@ -80,9 +102,7 @@ def _row_problems(cells):
         problems.append("the slides cell is empty")
     rois = cells["rois"]
     if not rois:
-        problems.append("the rois cell is empty (give x,y,w,h[,name];... or 'generated')")
-    elif rois == "suggest":
-        problems.append("rois 'suggest': ROI suggestion is not in wsistack-cli yet (issue 13); give the boxes")
+        problems.append("the rois cell is empty (give x,y,w,h[,name];..., 'generated' or 'suggest')")
     if cells["reference"] and not cells["reference"].isdigit():
         problems.append(f"reference '{cells['reference']}' is not a 0-based slice index")
     if rois == "generated" and ";" in cells["slides"]:

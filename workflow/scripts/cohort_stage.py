@@ -24,9 +24,23 @@ def output(a, stage):
     return os.path.join(a.dir, res.STAGE_OUTPUTS[stage])
 
 
+def suggested_rois(job, a):
+    """--roi arguments for the boxes 'wsistack-cli suggest' finds on the reference slide (best first,
+    at most a.suggest_max; lines x,y,w,h,name,score). None found fails the stack."""
+    if not a.suggest:
+        job.fail("rois 'suggest': the stack has no reference slide")
+    lines = job.run(a.cli, ["suggest", a.suggest, "--max", str(a.suggest_max), "-q", *a.suggest_option]).splitlines()
+    boxes = [",".join(line.split(",")[:5]) for line in lines if line.count(",") == 5]
+    if not boxes:
+        job.fail(f"rois 'suggest': wsistack-cli suggest found no vessel on {a.suggest}")
+    return [arg for box in boxes for arg in ("--roi", box)]
+
+
 def register(job, a, extra):
     if a.problem:
         job.fail("cohort sheet: " + "; ".join(a.problem))
+    if a.suggest is not None:
+        extra = extra + suggested_rois(job, a)
     out = os.path.dirname(output(a, "register"))
     # Exit 4: finished, some pairs failed (e.g. an unreadable section): a result, in the report.
     job.run(a.cli, ["register", *extra, "--out", out, "--force", "-q"], ok_codes=(0, 4))
@@ -60,6 +74,23 @@ def mesh(job, a, extra):
             figures, status, stl = [""] * 5, "no lumen", ""
         rows.append("\t".join([roi, status, *figures, stl]))
     return "\n".join(rows) + "\n"
+
+
+def analyse(job, a, extra):
+    """Vessel morphometry of every ROI's lumen masks (wsistack-cli analyse: analyse/vessels.json,
+    .csv, -centreline.csv). Exit 1 with the CSV written means no ROI could be measured (e.g. a lumen
+    in one section only): a result, each ROI's status is in the CSV. Without the CSV it failed."""
+    lumen_dir, out = os.path.dirname(output(a, "lumen")), os.path.dirname(output(a, "analyse"))
+    result, table = os.path.join(out, "vessels.json"), os.path.join(out, "vessels.csv")
+    for path in (result, table):
+        if os.path.exists(path):
+            os.remove(path)
+    stdout = job.run(a.cli, ["analyse", "--masks", lumen_dir, "--out", result, "--force", "-q", *extra],
+                     ok_codes=(0, 1))
+    if not os.path.isfile(table):
+        with open(job.log) as f:
+            job.fail("analyse: " + cohort_jobs.error_line(f.read()))
+    return "\n".join(line for line in stdout.splitlines() if line.strip()) + "\n"
 
 
 PER_ROI_EXPORTS = {"roi-stack", "masks"}
@@ -102,7 +133,8 @@ def thumbs(job, a, extra):
     return "\n".join(lines) + "\n"
 
 
-STAGES = {"register": register, "lumen": lumen, "mesh": mesh, "export": export, "thumbs": thumbs}
+STAGES = {"register": register, "lumen": lumen, "mesh": mesh, "analyse": analyse, "export": export,
+          "thumbs": thumbs}
 
 
 def parse(argv):
@@ -116,6 +148,9 @@ def parse(argv):
     ap.add_argument("--usage", required=True)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--problem", action="append", default=[], help="a cohort sheet problem of this row")
+    ap.add_argument("--suggest", help="register: rois 'suggest' on this reference slide")
+    ap.add_argument("--suggest-max", type=int, default=3)
+    ap.add_argument("--suggest-option", action="append", default=[], help="register: an option of suggest")
     ap.add_argument("--kinds", default="roi-stack", help="export: comma-separated --what kinds")
     ap.add_argument("--side", type=int, default=256, help="thumbs: longer side in px")
     return ap.parse_args(own), extra
