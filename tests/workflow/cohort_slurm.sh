@@ -26,10 +26,12 @@ for k in 1 2 3; do
   printf 's%s\tdata/s%s\t%s\n' "$k" "$k" "$(roi_boxes "$WORK/data/s$k" 'v1|v3')" >>"$WORK/cohort.tsv"
 done
 out=$WORK/out
+# CI=true for snakemake: Snakemake 7 then polls the cluster jobs every second instead of every 10 s
+# (snakemake/executors/__init__.py, sleep()); in CI it is set anyway.
 run_workflow() { # LOG [snakemake options]: the workflow on SLURM through the profile
   local log=$1
   shift
-  (cd "$WORK" && exec snakemake -s "$SNAKEFILE" --config sheet=cohort.tsv out="$out" \
+  (cd "$WORK" && CI=true exec snakemake -s "$SNAKEFILE" --config sheet=cohort.tsv out="$out" \
     --profile "$REPO/workflow/profiles/slurm" -j 4 --latency-wait 5 "$@") >"$log" 2>&1
 }
 
