@@ -56,8 +56,8 @@ csv_field "$summary" badrow v1 error | grep -q "reference 'first'" || fail "badr
 
 # rois 'suggest': the boxes 'wsistack-cli suggest' finds on the reference slide (index 1), best 3.
 suggested=$("$CLI" suggest "$data/other/section-02.tif" --max 3 -q | cut -d, -f1-5 | paste -sd' ')
-[[ -n $suggested && $("$CLI" rois "$out/stacks/sugg/register/transforms.json" | paste -sd' ') == "$suggested" ]] ||
-  fail "sugg: registered ROIs '$("$CLI" rois "$out/stacks/sugg/register/transforms.json" | paste -sd' ')' != suggested '$suggested'"
+registered=$("$CLI" rois "$out/stacks/sugg/register/transforms.json" | paste -sd' ')
+[[ -n $suggested && $registered == "$suggested" ]] || fail "sugg: registered ROIs '$registered' != suggested '$suggested'"
 [[ $(csv_field "$summary" sugg '*' status) == ok ]] || fail "sugg: not ok: $(grep '^sugg,' "$summary")"
 
 # The same transforms as the CLI run by hand on that stack (the workflow gives each job one thread).
@@ -68,8 +68,9 @@ cmp "$WORK/by-hand/transforms.json" "$out/stacks/gen/register/transforms.json" |
 # The vessel analysis: the figures 'wsistack-cli analyse' gives on the workflow's masks by hand, in
 # the summary; a ROI with a lumen in one section only (broken) is reported, not measured.
 "$CLI" analyse --masks "$out/stacks/gen/lumen" --out "$WORK/analyse-by-hand/vessels.json" -q >/dev/null
-cmp "$WORK/analyse-by-hand/vessels.csv" "$out/stacks/gen/analyse/vessels.csv" || fail "gen: analyse differs from by hand"
-radius=$("$PY" -c "import csv; print([r['mean_radius'] for r in csv.DictReader(open('$out/stacks/gen/analyse/vessels.csv')) if r['roi'] == 'v2'][0])")
+analysed=$out/stacks/gen/analyse/vessels.csv
+cmp "$WORK/analyse-by-hand/vessels.csv" "$analysed" || fail "gen: analyse differs from by hand"
+radius=$("$PY" -c "import csv; print([r['mean_radius'] for r in csv.DictReader(open('$analysed')) if r['roi'] == 'v2'][0])")
 [[ $(csv_field "$summary" gen v2 mean_radius_um) == "$radius" ]] || fail "gen v2: summary radius != analyse's $radius"
 "$PY" -c "import sys; sys.exit(not 5 < float('${radius:-0}') < 40)" || fail "gen v2: mean radius '$radius' um implausible"
 [[ -z $(csv_field "$summary" broken v1 mean_radius_um) ]] || fail "broken: a one-section lumen should not be measured"

@@ -28,6 +28,8 @@ by_hand() { # OUT: every stack one after the other, the workflow's commands
     for box in "${boxes[@]}"; do args+=(--roi "$box"); done
     "$cli" register --stack "$slides" "${args[@]}" --out "$o/register" --force -q >/dev/null
     "$cli" lumen --registration "$o/register" --out "$o/lumen" --force -q >/dev/null
+    mkdir -p "$o/analyse"
+    "$cli" analyse --masks "$o/lumen" --out "$o/analyse/vessels.json" --force -q >/dev/null || true # exit 1: none measurable
     for box in "${boxes[@]}"; do
       roi=${box##*,}
       mkdir -p "$o/mesh"

@@ -182,7 +182,8 @@ def vessels_section(out, details, img_dir):
                        f"area {_short(v['area_um2'])} µm²") if v.get("volume_um3") else esc(v.get("status", "no mesh"))
             figures += "<br>" + _analysis_line(r.get("analysis", {}))
             z = f", z ×{stretch:.1f}" if stretch > 1 else ""
-            blocks.append(f"<div class='vessel'><b>{esc(d['stack'])} · {esc(r['roi'])}</b><br><img src='img/{esc(name)}' "
+            blocks.append(f"<div class='vessel'><b>{esc(d['stack'])} · {esc(r['roi'])}</b><br>"
+                          f"<img src='img/{esc(name)}' "
                           f"alt='side views {esc(name)}'><br><span class='small'>{figures}<br>along y | along x, "
                           f"sections top to bottom{z}</span></div>")
     return "\n".join(blocks) or "<p>No lumen masks yet.</p>"

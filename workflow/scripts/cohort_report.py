@@ -170,7 +170,8 @@ def main():
     ap.add_argument("--flag-confidence", type=float, default=0.05)
     a = ap.parse_args()
     try:
-        paths = write_report(a.sheet, a.out, res.STAGES, {"flag_dice": a.flag_dice, "flag_confidence": a.flag_confidence})
+        limits = {"flag_dice": a.flag_dice, "flag_confidence": a.flag_confidence}
+        paths = write_report(a.sheet, a.out, res.STAGES, limits)
     except cohort_sheet.SheetError as e:
         sys.exit(f"cohort_report: {e}")
     print("\n".join(paths))
