@@ -29,7 +29,8 @@ by_hand() { # OUT: every stack one after the other, the workflow's commands
     "$cli" register --stack "$slides" "${args[@]}" --out "$o/register" --force -q >/dev/null
     "$cli" lumen --registration "$o/register" --out "$o/lumen" --force -q >/dev/null
     mkdir -p "$o/analyse"
-    "$cli" analyse --masks "$o/lumen" --out "$o/analyse/vessels.json" --force -q >/dev/null || true # exit 1: none measurable
+    # (exit 1: no ROI measurable, a result as in the workflow)
+    "$cli" analyse --masks "$o/lumen" --out "$o/analyse/vessels.json" --force -q >/dev/null || true
     for box in "${boxes[@]}"; do
       roi=${box##*,}
       mkdir -p "$o/mesh"
