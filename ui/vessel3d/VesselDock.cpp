@@ -8,6 +8,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSplitter>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -16,6 +17,7 @@
 #include "ui/roi/RoiModel.h"
 #include "ui/vessel3d/LumenSegmentRunner.h"
 #include "ui/vessel3d/MeshSummary.h"
+#include "ui/vessel3d/VesselAnalysisPanel.h"
 #include "ui/vessel3d/VesselView.h"
 
 namespace wsi::ui {
@@ -34,7 +36,7 @@ QString safeName(const std::string& roi) {
 VesselDock::VesselDock(QWidget* parent)
     : QWidget(parent), m_view(new VesselView), m_debounce(new QTimer(this)),
       m_build(new CoreJob(QStringLiteral("mesh"), this)),
-      m_segmenter(new LumenSegmentRunner(this)) {
+      m_segmenter(new LumenSegmentRunner(this)), m_analysis(new VesselAnalysisPanel) {
   m_debounce->setSingleShot(true);
   m_debounce->setInterval(300);
   connect(m_debounce, &QTimer::timeout, this, &VesselDock::startBuild);
@@ -48,9 +50,16 @@ VesselDock::VesselDock(QWidget* parent)
   connect(m_segmenter, &LumenSegmentRunner::progress, this, &VesselDock::onProgress);
   connect(m_segmenter, &LumenSegmentRunner::finished, this, &VesselDock::onSegmented);
   connect(m_view, &VesselView::sectionPlanesToggled, this, &VesselDock::onPlanesToggled);
+  connect(m_analysis, &VesselAnalysisPanel::centrelinesChanged, m_view, &VesselView::setCentrelines);
+  auto* split = new QSplitter(Qt::Vertical);
+  split->addWidget(m_view);
+  split->addWidget(m_analysis);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 1);
+  split->setChildrenCollapsible(false);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
-  layout->addWidget(m_view, 1);
+  layout->addWidget(split, 1);
   layout->addWidget(createControls());
   updateState();
 }
@@ -68,6 +77,7 @@ QWidget* VesselDock::createControls() {
   m_thickness->setSuffix(tr(" µm"));
   m_thickness->setToolTip(tr("Distance between consecutive sections"));
   connect(m_thickness, &QDoubleSpinBox::valueChanged, this, &VesselDock::scheduleBuild);
+  connect(m_thickness, &QDoubleSpinBox::valueChanged, this, &VesselDock::updateAnalysisInputs);
   m_export = new QPushButton(tr("Export mesh…"));
   connect(m_export, &QPushButton::clicked, this, &VesselDock::exportDialog);
   m_segment = new QPushButton(tr("Segment lumen"));
@@ -101,7 +111,12 @@ void VesselDock::setInputs(std::vector<RegisteredMasks> masks, std::shared_ptr<c
   m_masks = std::move(masks);
   m_registration = std::move(registration);
   m_colours = std::move(colours);
+  updateAnalysisInputs();
   scheduleBuild();
+}
+
+void VesselDock::updateAnalysisInputs() {
+  if (m_analysis) m_analysis->setInputs(m_masks, m_thickness->value(), m_colours);
 }
 
 void VesselDock::setSectionThickness(double um) { m_thickness->setValue(um); }

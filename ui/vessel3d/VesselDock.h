@@ -2,7 +2,7 @@
 // The "3D vessel" panel: the VesselView plus what feeds it. Given the lumen masks and the
 // registration, it builds the surfaces on a worker thread (debounced: edits in a row make one
 // rebuild, a newer request cancels the running one), shows progress and the mesh figures, and
-// exports the meshes. Section thickness is editable (default 4 µm). Knows nothing of MainWindow:
+// exports the meshes; below the view the vessel analysis (VesselAnalysisPanel). Section thickness is editable (default 4 µm). Knows nothing of MainWindow:
 // Vessel3DDocks wires it.
 #include <QColor>
 #include <QString>
@@ -24,6 +24,7 @@ namespace wsi::ui {
 
 class CoreJob;
 class LumenSegmentRunner;
+class VesselAnalysisPanel;
 class VesselView;
 struct LumenSegmentResult;
 
@@ -50,6 +51,7 @@ class VesselDock : public QWidget {
   QString statusText() const;
 
   VesselView* view() const { return m_view; }
+  VesselAnalysisPanel* analysis() const { return m_analysis; }
   std::shared_ptr<const VesselMeshes> meshes() const { return m_meshes; }
   bool isBuilding() const { return m_building; }
   // Writes every registered mesh: `path` as given for one ROI, `name_<roi>.ext` for several.
@@ -77,6 +79,7 @@ class VesselDock : public QWidget {
   QStringList lumenNotes() const;
   void onPlanesToggled(bool on);
   void updateState();
+  void updateAnalysisInputs();
   void exportDialog();
   QColor colourFor(const std::string& roi, size_t index) const;
   bool physicalUnits(const std::string& roi) const;  // its masks know µm per pixel
@@ -92,6 +95,7 @@ class VesselDock : public QWidget {
   QTimer* m_debounce = nullptr;
   CoreJob* m_build = nullptr;  // the surfaces (buildVesselMeshes)
   LumenSegmentRunner* m_segmenter = nullptr;
+  VesselAnalysisPanel* m_analysis = nullptr;  // centre line, diameter chart, figures (below the view)
 
   std::vector<RegisteredMasks> m_masks;
   std::shared_ptr<const StackRegistration> m_registration;

@@ -80,6 +80,40 @@ vtkSmartPointer<vtkActor> planeActor(const SectionPlane& plane) {
   return actor;
 }
 
+vtkSmartPointer<vtkActor> lineActor(const CentrelineShape& s) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(s.line);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  // The ROI's colour lightened: the line must stand out inside the translucent surface.
+  const QColor c = (s.colour.isValid() ? s.colour : QColor(220, 80, 80)).lighter(170);
+  vtkProperty* p = actor->GetProperty();
+  p->SetColor(c.redF(), c.greenF(), c.blueF());
+  p->SetLineWidth(3);
+  p->RenderLinesAsTubesOn();
+  p->SetLighting(false);
+  return actor;
+}
+
+vtkSmartPointer<vtkActor> branchPointActor(const CentrelineShape& s) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  for (const auto& b : s.branchPoints) verts->InsertNextCell(1, std::array<vtkIdType, 1>{points->InsertNextPoint(b.data())}.data());
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetVerts(verts);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(poly);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  vtkProperty* p = actor->GetProperty();
+  p->SetColor(1.0, 0.85, 0.1);  // yellow: a branch point on any ROI colour
+  p->SetPointSize(12);
+  p->RenderPointsAsSpheresOn();
+  return actor;
+}
+
 }  // namespace
 
 VesselScene::VesselScene() : m_renderer(vtkSmartPointer<vtkRenderer>::New()) {
@@ -106,6 +140,25 @@ void VesselScene::setSurfaces(const std::vector<VesselSurface>& surfaces) {
     m_renderer->AddActor(actor);
     m_surfaces.push_back(actor);
   }
+  applySurfaceOpacity();
+}
+
+void VesselScene::applySurfaceOpacity() {
+  for (auto& a : m_surfaces) a->GetProperty()->SetOpacity(m_centrelines.empty() ? 1.0 : 0.35);
+}
+
+void VesselScene::setCentrelines(const std::vector<CentrelineShape>& lines) {
+  for (auto& a : m_centrelines) m_renderer->RemoveActor(a);
+  m_centrelines.clear();
+  for (const auto& s : lines) {
+    if (s.line && s.line->GetNumberOfPoints() > 0) m_centrelines.push_back(lineActor(s));
+    if (!s.branchPoints.empty()) m_centrelines.push_back(branchPointActor(s));
+  }
+  for (auto& a : m_centrelines) {
+    applyScale(a);
+    m_renderer->AddActor(a);
+  }
+  applySurfaceOpacity();
 }
 
 void VesselScene::setPlanes(const std::vector<SectionPlane>& planes) {
@@ -130,6 +183,7 @@ void VesselScene::setZScale(double s) {
   m_zScale = s;
   for (auto& a : m_surfaces) applyScale(a);
   for (auto& a : m_planes) applyScale(a);
+  for (auto& a : m_centrelines) applyScale(a);
 }
 
 long VesselScene::triangleCount() const {

@@ -6,6 +6,7 @@
 #include <QImage>
 #include <QRectF>
 #include <QString>
+#include <array>
 #include <vector>
 
 #include <vtkSmartPointer.h>
@@ -32,6 +33,14 @@ struct SectionPlane {
   double zUm = 0;
 };
 
+// One ROI's centre line (analysis units = mesh coordinates at z-scale 1) and its branch points,
+// drawn inside its surface (the surfaces turn translucent while a centre line is shown).
+struct CentrelineShape {
+  QColor colour;
+  vtkSmartPointer<vtkPolyData> line;                // polylines (core/mesh/VesselCentreline.h)
+  std::vector<std::array<double, 3>> branchPoints;  // drawn as spheres
+};
+
 class VesselScene {
  public:
   VesselScene();
@@ -45,6 +54,8 @@ class VesselScene {
   void setSurfaces(const std::vector<VesselSurface>& surfaces);
   void setPlanes(const std::vector<SectionPlane>& planes);
   void setPlanesVisible(bool on);
+  void setCentrelines(const std::vector<CentrelineShape>& lines);
+  bool hasCentrelines() const { return !m_centrelines.empty(); }
   void setZScale(double s);
   bool hasSurfaces() const { return !m_surfaces.empty(); }
   long triangleCount() const;
@@ -53,10 +64,12 @@ class VesselScene {
 
  private:
   void applyScale(vtkActor* actor) const;
+  void applySurfaceOpacity();
 
   vtkSmartPointer<vtkRenderer> m_renderer;
   std::vector<vtkSmartPointer<vtkActor>> m_surfaces;
   std::vector<vtkSmartPointer<vtkActor>> m_planes;
+  std::vector<vtkSmartPointer<vtkActor>> m_centrelines;  // lines and branch points
   double m_zScale = 1;
   bool m_planesVisible = false;
 };

@@ -121,6 +121,11 @@ void VesselView::setSectionPlanes(const std::vector<SectionPlane>& planes) {
   m_regView->requestRender();
 }
 
+void VesselView::setCentrelines(const std::vector<CentrelineShape>& lines) {
+  m_registered.setCentrelines(lines);
+  m_regView->requestRender();
+}
+
 void VesselView::setSectionPlanesAvailable(bool on) { m_planesBox->setEnabled(on); }
 
 bool VesselView::sectionPlanesVisible() const { return m_planesBox->isChecked(); }

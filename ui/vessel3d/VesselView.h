@@ -31,6 +31,9 @@ class VesselView : public QWidget {
   void setSurfaces(std::vector<VesselSurface> registered, std::vector<VesselSurface> unregistered = {});
   void setSectionPlanes(const std::vector<SectionPlane>& planes);  // registered view only
   void setSectionPlanesVisible(bool on);
+  // The analysis's centre lines in the registered view (empty: none; the surfaces opaque again).
+  void setCentrelines(const std::vector<CentrelineShape>& lines);
+  bool hasCentrelines() const { return m_registered.hasCentrelines(); }
   bool sectionPlanesVisible() const;
   void setSectionPlanesAvailable(bool on);  // enables the "Sections" box (planes may come later)
   void setBeforeAfter(bool on);
