@@ -16,6 +16,7 @@
 #include "ui/main/MainWindow.h"
 #include "ui/main/RegistrationDocks.h"
 #include "ui/project/ProjectController.h"
+#include "ui/suggest/VesselSuggestActions.h"
 #include "ui/vessel3d/Vessel3DDocks.h"
 #include "ui/vessel3d/VtkOpenGLBridge.h"
 
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   new wsi::ui::ExportActions(window);  // File > Export…; owned by the window
   new wsi::ui::ImportActions(window);  // File > Import Lumen Masks… / QuPath Annotations…; owned by the window
   new wsi::ui::Vessel3DDocks(window);  // owned by the window
+  new wsi::ui::VesselSuggestActions(window);  // Edit > Suggest Vessels; owned by the window
   auto* projects = new wsi::ui::ProjectController(window);  // owned by the window
   new wsi::ui::AlignmentCheckDock(window);  // owned by the window
   wsi::ui::addLanguageMenu(window);

@@ -77,6 +77,16 @@ void SlideView::setOverlay(ViewOverlay* overlay) {
   update();
 }
 
+void SlideView::addOverlay(ViewOverlay* overlay) {
+  if (std::find(m_above.begin(), m_above.end(), overlay) == m_above.end()) m_above.push_back(overlay);
+  update();
+}
+
+void SlideView::removeOverlay(ViewOverlay* overlay) {
+  m_above.erase(std::remove(m_above.begin(), m_above.end(), overlay), m_above.end());
+  update();
+}
+
 QPointF SlideView::widgetToLevel0(QPointF w) const {
   const QPointF c(width() / 2.0, height() / 2.0);
   return (w - c) / m_scale + m_center0;
@@ -323,6 +333,7 @@ void SlideView::paintEvent(QPaintEvent* e) {
     painter.restore();
   }
   if (m_overlay) m_overlay->paintOverlay(painter, *this);
+  for (ViewOverlay* o : m_above) o->paintOverlay(painter, *this);
   if (m_scaleBarVisible) paintScaleBar(painter, rect(), scaleBar());
   if (missing.isEmpty() && m_waitingReady) {
     m_waitingReady = false;
@@ -347,6 +358,9 @@ void SlideView::wheelEvent(QWheelEvent* e) {
 
 void SlideView::mousePressEvent(QMouseEvent* e) {
   const bool panButton = e->button() == Qt::MiddleButton || (e->button() == Qt::LeftButton && m_spaceHeld);
+  if (!panButton)
+    for (auto it = m_above.rbegin(); it != m_above.rend(); ++it)
+      if ((*it)->mousePress(e, *this)) return;
   if (!panButton && m_overlay && m_overlay->mousePress(e, *this)) return;
   if (panButton || e->button() == Qt::LeftButton) {
     m_panning = true;
@@ -366,6 +380,8 @@ void SlideView::mouseMoveEvent(QMouseEvent* e) {
     m_lastPan = e->position();
     return;
   }
+  for (auto it = m_above.rbegin(); it != m_above.rend(); ++it)
+    if ((*it)->mouseMove(e, *this)) return;
   if (m_overlay) m_overlay->mouseMove(e, *this);
 }
 
@@ -375,6 +391,8 @@ void SlideView::mouseReleaseEvent(QMouseEvent* e) {
     unsetCursor();
     return;
   }
+  for (auto it = m_above.rbegin(); it != m_above.rend(); ++it)
+    if ((*it)->mouseRelease(e, *this)) return;
   if (m_overlay) m_overlay->mouseRelease(e, *this);
 }
 

@@ -9,6 +9,7 @@
 #include <QRectF>
 #include <QRegion>
 #include <QWidget>
+#include <vector>
 #include <memory>
 
 #include "core/io/SlideSource.h"
@@ -36,6 +37,10 @@ class SlideView : public QWidget {
   void setSlide(SlidePtr slide, bool keepView = false);
   const SlidePtr& slide() const { return m_slide; }
   void setOverlay(ViewOverlay* overlay);
+  // A further overlay drawn above the first, and asked for the mouse before it (e.g. the vessel
+  // suggestions over the ROI tool). Not owned; removeOverlay before it is destroyed.
+  void addOverlay(ViewOverlay* overlay);
+  void removeOverlay(ViewOverlay* overlay);
   // Text shown instead of a slide (empty: the default hint to open a stack).
   void setPlaceholderText(const QString& text);
 
@@ -110,6 +115,7 @@ class SlideView : public QWidget {
   QTimer* m_repaintTimer = nullptr;
   QRegion m_dirty;  // where tiles arrived since the last repaint
   ViewOverlay* m_overlay = nullptr;
+  std::vector<ViewOverlay*> m_above;  // addOverlay's, bottom to top
   QPointF m_center0;
   double m_scale = 1.0;
   bool m_fitMode = true;
