@@ -5,6 +5,7 @@
 #include <QLineSeries>
 #include <QValueAxis>
 #include <algorithm>
+#include <cmath>
 
 #include "ui/results/DiceChart.h"
 
@@ -25,6 +26,17 @@ QValueAxis* axis(const QString& title, double max) {
   return a;
 }
 
+// Three ticks (0, half, top) at a round top: a short chart in a narrow dock elides more labels.
+QValueAxis* diameterAxis(const QString& title, double max) {
+  auto* a = new QValueAxis;
+  a->setTitleText(title);
+  const double step = max > 100 ? 50 : max > 20 ? 10 : max > 4 ? 2 : 0.5;
+  a->setRange(0, std::max(step, 2 * step * std::ceil(max / (2 * step))));
+  a->setTickCount(3);
+  a->setLabelFormat(step < 1 ? QStringLiteral("%.1f") : QStringLiteral("%.0f"));
+  return a;
+}
+
 }  // namespace
 
 void fillDiameterChart(QChart& chart, const std::vector<DiameterSeries>& series, bool micrometres) {
@@ -35,7 +47,7 @@ void fillDiameterChart(QChart& chart, const std::vector<DiameterSeries>& series,
     for (double d : s.profile.diameter) maxY = std::max(maxY, d);
   }
   auto* x = axis(micrometres ? Text::tr("along the vessel (µm)") : Text::tr("along the vessel (px)"), maxX);
-  auto* y = axis(micrometres ? Text::tr("diameter (µm)") : Text::tr("diameter (px)"), 1.1 * maxY);
+  auto* y = diameterAxis(micrometres ? Text::tr("diameter (µm)") : Text::tr("diameter (px)"), 1.05 * maxY);
   chart.addAxis(x, Qt::AlignBottom);
   chart.addAxis(y, Qt::AlignLeft);
   for (const DiameterSeries& s : series) {

@@ -7,12 +7,13 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QLocale>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QHeaderView>
 #include <QVBoxLayout>
-#include <cmath>
 
 #include "core/common/Error.h"
 #include "core/common/Json.h"
@@ -21,7 +22,7 @@
 #include "ui/common/CoreJob.h"
 #include "ui/roi/RoiModel.h"
 #include "ui/vessel3d/DiameterChart.h"
-#include "ui/vessel3d/MeshSummary.h"
+#include "ui/vessel3d/VesselFiguresTable.h"
 
 namespace wsi::ui {
 
@@ -42,26 +43,6 @@ QString besidePath(const QString& path, const QString& suffix) {
 
 }  // namespace
 
-QString vesselFiguresLine(const VesselAnalysis& a) {
-  const QString roi = QString::fromStdString(a.roiName);
-  if (a.status != StageStatus::Ok)
-    return VesselAnalysisPanel::tr("%1: not analysed: %2").arg(roi, QString::fromStdString(a.message));
-  const bool um = a.units.micrometres;
-  const QLocale locale;
-  // Volume and surface in analysis units (µm³ / px³); z in px assumes 1 µm per px (as the mesh).
-  QString line = VesselAnalysisPanel::tr("%1: length %2 (trunk %3), tortuosity %4, diameter %5 (smallest %6), volume %7")
-                     .arg(roi, lengthText(a.length, um), lengthText(a.trunkLength, um),
-                          locale.toString(a.tortuosity, 'f', 3), lengthText(2 * a.meanRadius, um),
-                          lengthText(2 * a.minRadius, um), volumeText(a.volume, um));
-  if (std::isfinite(a.surface))
-    line += VesselAnalysisPanel::tr(", surface %1")
-                .arg(um ? VesselAnalysisPanel::tr("%1 µm²").arg(locale.toString(a.surface, 'f', 0))
-                        : VesselAnalysisPanel::tr("%1 px²").arg(locale.toString(a.surface, 'f', 0)));
-  line += VesselAnalysisPanel::tr(", %n branch point(s)", nullptr, static_cast<int>(a.branchPoints.size()));
-  if (!um) line += QLatin1Char(' ') + VesselAnalysisPanel::tr("(µm/px unknown: level-0 px)");
-  return line;
-}
-
 VesselAnalysisPanel::VesselAnalysisPanel(QWidget* parent)
     : QWidget(parent), m_chart(new QChart), m_job(new CoreJob(QStringLiteral("vessel"), this)) {
   m_job->setCancelWins(true);  // a result finished after Cancel is dropped
@@ -70,19 +51,21 @@ VesselAnalysisPanel::VesselAnalysisPanel(QWidget* parent)
     finish(tr("The vessels could not be analysed: %1").arg(message));
   });
   connect(m_job, &CoreJob::cancelled, this, [this] { finish(tr("Vessel analysis cancelled.")); });
-  m_figures = new QLabel;
-  m_figures->setWordWrap(true);
-  m_figures->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  m_table = new QTableWidget;
+  m_table->verticalHeader()->hide();
+  m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_chart->setMargins(QMargins(2, 2, 2, 2));
   m_chart->legend()->setAlignment(Qt::AlignRight);  // beside the plot: the height is for the curves
   m_chartView = new QChartView(m_chart);
   m_chartView->setRenderHint(QPainter::Antialiasing);
-  m_chartView->setMinimumHeight(220);
+  m_chartView->setMinimumHeight(180);
+  m_tabs = new QTabWidget;
+  m_tabs->addTab(m_chartView, tr("Diameter"));
+  m_tabs->addTab(m_table, tr("Figures"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(createButtons());
-  layout->addWidget(m_figures);
-  layout->addWidget(m_chartView, 1);
+  layout->addWidget(m_tabs, 1);
   updateState();
 }
 
@@ -150,7 +133,7 @@ void VesselAnalysisPanel::cancel() {
   m_status->setText(tr("Cancelling the vessel analysis…"));
 }
 
-QString VesselAnalysisPanel::figuresText() const { return m_figures->text(); }
+QString VesselAnalysisPanel::figuresText() const { return m_figuresText; }
 QString VesselAnalysisPanel::statusText() const { return m_status->text(); }
 
 void VesselAnalysisPanel::onProgress(const QString& stage, int done, int total, const QString& detail) {
@@ -204,6 +187,7 @@ std::vector<CentrelineShape> VesselAnalysisPanel::shapes() const {
 void VesselAnalysisPanel::showResults() {
   QStringList lines;
   std::vector<DiameterSeries> series;
+  fillFiguresTable(*m_table, m_results->rois);
   bool micrometres = true;
   for (size_t i = 0; i < m_results->rois.size(); ++i) {
     const VesselAnalysis& a = m_results->rois[i];
@@ -212,8 +196,12 @@ void VesselAnalysisPanel::showResults() {
     micrometres = micrometres && a.units.micrometres;
     series.push_back({QString::fromStdString(a.roiName), colourFor(a.roiName, i), trunkDiameterProfile(a)});
   }
-  if (m_outOfDate) lines.prepend(tr("Out of date: the masks or the section thickness changed since; analyse again."));
-  m_figures->setText(lines.join(QLatin1Char('\n')));
+  if (m_outOfDate) {
+    const QString note = tr("Out of date: the masks or the section thickness changed since; analyse again.");
+    lines.prepend(note);
+    m_status->setText(note);
+  }
+  m_figuresText = lines.join(QLatin1Char('\n'));
   fillDiameterChart(*m_chart, series, micrometres);
   Q_EMIT centrelinesChanged(shapes());
 }
@@ -233,8 +221,7 @@ void VesselAnalysisPanel::updateState() {
   m_cancel->setEnabled(running);
   m_progress->setVisible(running);
   m_export->setEnabled(!running && m_results != nullptr);
-  m_chartView->setVisible(m_results != nullptr);
-  m_figures->setVisible(m_results != nullptr);
+  m_tabs->setVisible(m_results != nullptr);
   if (!running && !m_results && m_masks.empty()) m_status->setText(tr("Vessel analysis: needs lumen masks."));
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The 3D dock's vessel analysis: "Analyse" runs core/vessel's morphometry of every ROI's lumen
 // masks on a worker (progress, Cancel), then shows the figures (length, tortuosity, mean and
-// smallest diameter, volume, surface, branch points) in µm where the slides' µm/px is known (else
-// level-0 px, said so), the diameter along each vessel as a chart, and hands the centre lines to
+// smallest diameter, volume, surface, branch points; a table on the "Figures" tab) in µm where the slides' µm/px is known (else
+// level-0 px, said so), the diameter along each vessel as a chart ("Diameter" tab), and hands the centre lines to
 // the 3D view (centrelinesChanged). "Export analysis…" writes JSON + CSV, the figures as CSV or
 // the centre lines as VTP. New masks or another section thickness make the shown analysis out of
 // date: its centre lines leave the view and the figures say so.
@@ -24,6 +24,8 @@ class QChartView;
 class QLabel;
 class QProgressBar;
 class QPushButton;
+class QTabWidget;
+class QTableWidget;
 
 namespace wsi::ui {
 
@@ -48,7 +50,8 @@ class VesselAnalysisPanel : public QWidget {
   // -centreline.csv beside it), .vtp (centre lines; name_<roi>.vtp for several ROIs). Returns the
   // files written; IoError/UsageError from core.
   QStringList exportAnalysis(const QString& path) const;
-  QString figuresText() const;
+  QString figuresText() const;  // one line per ROI (vesselFiguresLine), "Out of date…" first when it is
+  QTableWidget* figuresTable() const { return m_table; }
   QString statusText() const;
   QPushButton* analyseButton() const { return m_analyse; }
   QPushButton* cancelButton() const { return m_cancel; }
@@ -76,7 +79,9 @@ class VesselAnalysisPanel : public QWidget {
   QPushButton* m_export = nullptr;
   QProgressBar* m_progress = nullptr;
   QLabel* m_status = nullptr;
-  QLabel* m_figures = nullptr;
+  QTabWidget* m_tabs = nullptr;    // "Diameter" (the chart) and "Figures" (the table)
+  QTableWidget* m_table = nullptr;
+  QString m_figuresText;            // the figures as lines of text (figuresText)
   QChart* m_chart = nullptr;
   QChartView* m_chartView = nullptr;
   CoreJob* m_job = nullptr;
@@ -87,9 +92,5 @@ class VesselAnalysisPanel : public QWidget {
   std::shared_ptr<const VesselAnalysisResults> m_results;
   bool m_outOfDate = false;
 };
-
-// One line of figures for a person: "v1: length 412.3 µm, tortuosity 1.052, diameter 38.2 µm
-// (smallest 31.0 µm), volume 0.412 mm³, surface …, 1 branch point". No e-notation.
-QString vesselFiguresLine(const VesselAnalysis& a);
 
 }  // namespace wsi::ui

@@ -1,13 +1,17 @@
 // The 3D dock's vessel analysis on a generated stack's true masks (through its true transforms):
+// and on a branching phantom (core's tube model, tests/core/vessel), with and without µm/px.
 // "Analyse" runs on a worker and what the dock shows — the figures, the diameter chart, the centre
 // lines in the view — is the core analysis of the same masks; the export writes what core writes;
 // Cancel stops a run without a result; new masks make the analysis out of date.
 #include <QChart>
 #include <QDir>
+#include <QDockWidget>
 #include <QFile>
 #include <QLineSeries>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QTableWidget>
+#include <QTabWidget>
 #include <QTest>
 #include <QValueAxis>
 #include <cmath>
@@ -19,9 +23,14 @@
 #include "core/register/RegistrationIo.h"
 #include "core/synth/StackGenerator.h"
 #include "core/vessel/VesselMorphometry.h"
+#include "tests/core/vessel/VesselPhantom.h"
+#include "tests/ui/SessionTestSupport.h"
+#include "ui/main/MainWindow.h"
+#include "ui/vessel3d/Vessel3DDocks.h"
 #include "ui/vessel3d/MeshSummary.h"
 #include "ui/vessel3d/VesselAnalysisPanel.h"
 #include "ui/vessel3d/VesselDock.h"
+#include "ui/vessel3d/VesselFiguresTable.h"
 #include "ui/vessel3d/VesselView.h"
 
 using namespace wsi;
@@ -62,6 +71,37 @@ TrueStack trueStack(const QString& dir) {
   for (int r = 0; r < int(t.rois.size()); ++r)
     out.masks.push_back(registeredTruthMasks(truth, t, r, roiFrame(t, r, 0).downsample));
   return out;
+}
+
+// A parent tube with a side branch leaving it at z = 40 µm (core's VesselMorphometry.BranchPoint).
+RegisteredMasks branchingPhantom(double mpp) {
+  test::PhantomStack s;
+  s.sections = 40;
+  s.box0 = {0, 0, 500, 400};
+  synth::VesselTube parent = test::phantomTube(s, 36, 0.0);
+  parent.p0.x() = 170;
+  synth::VesselTube branch = parent;
+  branch.id = "t2";
+  branch.parent = 0;
+  branch.z0 = 40;
+  branch.p0 = parent.centre(branch.z0);
+  branch.r0 = 22;
+  branch.g = {1.2, 0.2};
+  RegisteredMasks m = test::phantomMasks({parent, branch}, s);
+  m.roiName = "Y";
+  m.mppX = m.mppY = mpp;
+  return m;
+}
+
+// Analyses `masks` in a dock of its own; returns the figures text (the dock's result in *out).
+QString analyseInDock(VesselDock& dock, const RegisteredMasks& masks) {
+  QSignalSpy ready(&dock, &VesselDock::meshesReady);
+  dock.setInputs({masks}, nullptr);
+  if (!ready.wait(120000)) return QStringLiteral("no mesh");
+  QSignalSpy finished(dock.analysis(), &VesselAnalysisPanel::analysisFinished);
+  dock.analysis()->analyse();
+  if (!finished.wait(240000)) return QStringLiteral("no analysis");
+  return dock.analysis()->figuresText();
 }
 
 }  // namespace
@@ -110,6 +150,15 @@ class Vessel3DAnalysisTest : public QObject {
       QVERIFY2(figures.contains(lengthText(core.length, true)), qPrintable(figures));
       QVERIFY2(figures.contains(lengthText(2 * core.meanRadius, true)), qPrintable(figures));
       QVERIFY2(figures.contains(volumeText(core.volume, true)), qPrintable(figures));
+      // …and so does its row of the Figures table.
+      const QTableWidget* table = panel->figuresTable();
+      QCOMPARE(table->item(int(i), kColRoi)->text(), QString::fromStdString(core.roiName));
+      QCOMPARE(table->item(int(i), kColLength)->text(), lengthText(core.length, true));
+      QCOMPARE(table->item(int(i), kColDiameter)->text(), lengthText(2 * core.meanRadius, true));
+      QCOMPARE(table->item(int(i), kColSmallest)->text(), lengthText(2 * core.minRadius, true));
+      QCOMPARE(table->item(int(i), kColVolume)->text(), volumeText(core.volume, true));
+      QCOMPARE(table->item(int(i), kColTortuosity)->text(), QLocale().toString(core.tortuosity, 'f', 3));
+      QCOMPARE(table->item(int(i), kColBranchPoints)->text(), QString::number(core.branchPoints.size()));
     }
     QVERIFY(ok >= 1);
 
@@ -148,6 +197,81 @@ class Vessel3DAnalysisTest : public QObject {
     QVERIFY(panel->isOutOfDate());
     QVERIFY(!dock.view()->hasCentrelines());
     QVERIFY(panel->figuresText().startsWith(QStringLiteral("Out of date")));
+  }
+
+  void branchPointShown() {
+    const RegisteredMasks masks = branchingPhantom(0.5);
+    VesselDock dock;
+    dock.resize(900, 800);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    const QString figures = analyseInDock(dock, masks);
+    QVERIFY2(dock.analysis()->results(), qPrintable(figures));
+    const VesselAnalysis& shown = dock.analysis()->results()->rois.at(0);
+    const VesselAnalysis core = analyseVessel(masks, VesselAnalysisParams{}, Progress::none());
+    QCOMPARE(core.branchPoints.size(), size_t(1));
+    QCOMPARE(shown.branchPoints.size(), core.branchPoints.size());
+    QVERIFY((shown.branchPoints[0] - core.branchPoints[0]).norm() < 1e-9);
+    QVERIFY2(figures.contains(QStringLiteral("1 branch point")), qPrintable(figures));
+    QVERIFY2(figures.contains(QStringLiteral(" µm")), qPrintable(figures));
+    QVERIFY(dock.view()->hasCentrelines());
+    dock.view()->setZScale(0.5);
+    QTest::qWait(200);
+    save(dock.grab().toImage(), QStringLiteral("vessel3d_analysis_branch"));
+  }
+
+  // Without µm/px: the figures and the chart say px.
+  void pixelUnits() {
+    VesselDock dock;
+    dock.resize(900, 700);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    const QString figures = analyseInDock(dock, branchingPhantom(0));
+    QVERIFY2(dock.analysis()->results(), qPrintable(figures));
+    QVERIFY(!dock.analysis()->results()->rois.at(0).units.micrometres);
+    QVERIFY2(figures.contains(QStringLiteral(" px")) && !figures.contains(QStringLiteral("µm ")) &&
+                 figures.contains(QStringLiteral("µm/px unknown")),
+             qPrintable(figures));
+    const auto axes = dock.analysis()->chart()->axes(Qt::Vertical);
+    QVERIFY(!axes.isEmpty());
+    QCOMPARE(axes.at(0)->titleText(), QStringLiteral("diameter (px)"));
+  }
+
+  // In the main window, as the user sees it: the session's masks, Analyse in the 3D dock.
+  void inTheMainWindow() {
+    const GroundTruth truth = readGroundTruth(WSI_TEST_TMP_DIR "/vessel3d_analysis");
+    MainWindow window;
+    auto* docks = new Vessel3DDocks(window);
+    window.resize(1500, 950);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    for (QWidget* w = docks->dock(); w; w = w->parentWidget())
+      if (auto* d = qobject_cast<QDockWidget*>(w)) d->raise();  // the 3D tab in front of the ROI list
+    QVERIFY(sessiontest::attachResult(window, sessiontest::registrationFromTruth(truth)));
+    QSignalSpy ready(docks->dock(), &VesselDock::meshesReady);
+    QVERIFY(sessiontest::attachMasks(window, m_stack.masks, MaskOrigin::Imported));
+    QVERIFY(ready.wait(120000));
+    QSignalSpy finished(docks->dock()->analysis(), &VesselAnalysisPanel::analysisFinished);
+    docks->dock()->analysis()->analyseButton()->click();
+    QVERIFY(finished.wait(240000));
+    QCOMPARE(docks->dock()->analysis()->results()->rois.size(), truth.vessels.size());
+    QTest::qWait(300);
+    save(window.grab().toImage(), QStringLiteral("vessel3d_analysis_window"));
+    auto* tabs = docks->dock()->analysis()->findChild<QTabWidget*>();
+    QVERIFY(tabs);
+    tabs->setCurrentIndex(1);  // Figures
+    QTest::qWait(100);
+    save(window.grab().toImage(), QStringLiteral("vessel3d_analysis_window_figures"));
+  }
+
+  // The work itself stops at its first check of a cancelled token: no ROI analysed.
+  void cancelledWorkStops() {
+    CancelToken token;
+    token.cancel();
+    Progress progress(nullptr, &token);
+    const auto r = analyseVessels(m_stack.masks, VesselAnalysisParams{}, progress);
+    QVERIFY(r->cancelled);
+    QVERIFY(r->rois.empty());
   }
 
   void cancelStops() {
