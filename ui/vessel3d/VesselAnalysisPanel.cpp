@@ -2,7 +2,6 @@
 
 #include <QChart>
 #include <QChartView>
-#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -22,26 +21,10 @@
 #include "ui/common/CoreJob.h"
 #include "ui/roi/RoiModel.h"
 #include "ui/vessel3d/DiameterChart.h"
+#include "ui/vessel3d/ExportPaths.h"
 #include "ui/vessel3d/VesselFiguresTable.h"
 
 namespace wsi::ui {
-
-namespace {
-
-QString safeName(const std::string& roi) {
-  QString s = QString::fromStdString(roi);
-  for (QChar& c : s)
-    if (!c.isLetterOrNumber() && c != QLatin1Char('-')) c = QLatin1Char('_');
-  return s.isEmpty() ? QStringLiteral("roi") : s;
-}
-
-// "FILE-centreline.csv" beside FILE.ext.
-QString besidePath(const QString& path, const QString& suffix) {
-  const QFileInfo info(path);
-  return info.dir().filePath(info.completeBaseName() + suffix);
-}
-
-}  // namespace
 
 VesselAnalysisPanel::VesselAnalysisPanel(QWidget* parent)
     : QWidget(parent), m_chart(new QChart), m_job(new CoreJob(QStringLiteral("vessel"), this)) {
@@ -242,8 +225,7 @@ QStringList VesselAnalysisPanel::exportAnalysis(const QString& path) const {
     for (const VesselAnalysis& a : m_results->rois)
       if (a.status == StageStatus::Ok) ok.push_back(&a);
     for (const VesselAnalysis* a : ok) {
-      const QString file = ok.size() == 1 ? path
-                                          : besidePath(path, QLatin1Char('_') + safeName(a->roiName) + QStringLiteral(".vtp"));
+      const QString file = ok.size() == 1 ? path : perRoiPath(path, a->roiName);
       writeCentrelineVtp(*a, file.toStdString());
       written << file;
     }
@@ -260,10 +242,7 @@ void VesselAnalysisPanel::exportDialog() {
       tr("Figures and centre lines, JSON + CSV (*.json);;Figures, CSV (*.csv);;Centre lines, VTK XML polydata (*.vtp)"),
       &filter);
   if (path.isEmpty()) return;
-  if (QFileInfo(path).suffix().isEmpty()) {
-    const int star = filter.indexOf(QLatin1String("*."));
-    path += filter.mid(star + 1, filter.indexOf(QLatin1Char(')'), star) - star - 1);
-  }
+  path = withFilterSuffix(path, filter);
   try {
     const QStringList files = exportAnalysis(path);
     m_status->setText(tr("Exported %n file(s): %1", nullptr, static_cast<int>(files.size())).arg(files.join(QStringLiteral(", "))));

@@ -15,23 +15,13 @@
 #include "core/common/Progress.h"
 #include "ui/common/CoreJob.h"
 #include "ui/roi/RoiModel.h"
+#include "ui/vessel3d/ExportPaths.h"
 #include "ui/vessel3d/LumenSegmentRunner.h"
 #include "ui/vessel3d/MeshSummary.h"
 #include "ui/vessel3d/VesselAnalysisPanel.h"
 #include "ui/vessel3d/VesselView.h"
 
 namespace wsi::ui {
-
-namespace {
-
-QString safeName(const std::string& roi) {
-  QString s = QString::fromStdString(roi);
-  for (QChar& c : s)
-    if (!c.isLetterOrNumber() && c != QLatin1Char('-')) c = QLatin1Char('_');
-  return s.isEmpty() ? QStringLiteral("roi") : s;
-}
-
-}  // namespace
 
 VesselDock::VesselDock(QWidget* parent)
     : QWidget(parent), m_view(new VesselView), m_debounce(new QTimer(this)),
@@ -351,11 +341,8 @@ QStringList VesselDock::exportMeshes(const QString& path) const {
   std::vector<const RoiMesh*> meshes;
   for (const auto& m : m_meshes->registered)
     if (m.mesh && m.mesh->GetNumberOfPoints() > 0) meshes.push_back(&m);
-  const QFileInfo info(path);
   for (const RoiMesh* m : meshes) {
-    const QString file = meshes.size() == 1 ? path
-                                            : info.dir().filePath(info.completeBaseName() + QLatin1Char('_') +
-                                                                  safeName(m->roiName) + QLatin1Char('.') + info.suffix());
+    const QString file = meshes.size() == 1 ? path : perRoiPath(path, m->roiName);
     writeMesh(m->mesh, file.toStdString());
     written << file;
   }
@@ -368,10 +355,7 @@ void VesselDock::exportDialog() {
       this, tr("Export mesh"), QString(),
       tr("STL (*.stl);;PLY (*.ply);;VTK XML polydata (*.vtp);;Wavefront OBJ (*.obj)"), &filter);
   if (path.isEmpty()) return;
-  if (QFileInfo(path).suffix().isEmpty()) {
-    const int star = filter.indexOf(QLatin1String("*."));
-    path += filter.mid(star + 1, filter.indexOf(QLatin1Char(')'), star) - star - 1);
-  }
+  path = withFilterSuffix(path, filter);
   try {
     const QStringList files = exportMeshes(path);
     m_status->setText(tr("Exported %n mesh file(s): %1", nullptr, static_cast<int>(files.size())).arg(files.join(QStringLiteral(", "))));

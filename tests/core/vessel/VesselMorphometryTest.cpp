@@ -64,19 +64,9 @@ TEST(VesselMorphometry, CurvedTube) {
 
 TEST(VesselMorphometry, BranchPoint) {
   test::PhantomStack s;
-  s.sections = 40;
-  s.box0 = {0, 0, 500, 400};
-  synth::VesselTube parent = test::phantomTube(s, 36, 0.0);
-  parent.p0.x() = 170;
-  synth::VesselTube branch = parent;
-  branch.id = "t2";
-  branch.parent = 0;
-  branch.z0 = 40;
-  branch.p0 = parent.centre(branch.z0);
-  branch.r0 = 22;
-  branch.g = {1.2, 0.2};
+  const std::vector<synth::VesselTube> tubes = test::branchingTubes(s);
   VesselAnalysis a;
-  const CentrelineScore sc = analyseAndScore({parent, branch}, s, &a, "branch");
+  const CentrelineScore sc = analyseAndScore(tubes, s, &a, "branch");
   ASSERT_EQ(sc.branchPointDistances.size(), 1u);
   EXPECT_LE(sc.branchPointDistances[0], 20.0);
   EXPECT_EQ(sc.spuriousBranchPoints, 0);

@@ -85,4 +85,21 @@ inline synth::VesselTube phantomTube(const PhantomStack& s, double radiusPx, dou
   return t;
 }
 
+// A parent tube (radius 36 px, straight through the stack) with a side branch (radius 22 px) leaving
+// it at z = 40 µm: 40 sections in a 500 × 400 px box.
+inline std::vector<synth::VesselTube> branchingTubes(PhantomStack& s) {
+  s.sections = 40;
+  s.box0 = {0, 0, 500, 400};
+  synth::VesselTube parent = phantomTube(s, 36, 0.0);
+  parent.p0.x() = 170;
+  synth::VesselTube branch = parent;
+  branch.id = "t2";
+  branch.parent = 0;
+  branch.z0 = 40;
+  branch.p0 = parent.centre(branch.z0);
+  branch.r0 = 22;
+  branch.g = {1.2, 0.2};
+  return {parent, branch};
+}
+
 }  // namespace wsi::test

@@ -73,21 +73,11 @@ TrueStack trueStack(const QString& dir) {
   return out;
 }
 
-// A parent tube with a side branch leaving it at z = 40 µm (core's VesselMorphometry.BranchPoint).
+// core's VesselMorphometry.BranchPoint phantom, µm/px `mpp` (0: unknown).
 RegisteredMasks branchingPhantom(double mpp) {
   test::PhantomStack s;
-  s.sections = 40;
-  s.box0 = {0, 0, 500, 400};
-  synth::VesselTube parent = test::phantomTube(s, 36, 0.0);
-  parent.p0.x() = 170;
-  synth::VesselTube branch = parent;
-  branch.id = "t2";
-  branch.parent = 0;
-  branch.z0 = 40;
-  branch.p0 = parent.centre(branch.z0);
-  branch.r0 = 22;
-  branch.g = {1.2, 0.2};
-  RegisteredMasks m = test::phantomMasks({parent, branch}, s);
+  const std::vector<synth::VesselTube> tubes = test::branchingTubes(s);
+  RegisteredMasks m = test::phantomMasks(tubes, s);
   m.roiName = "Y";
   m.mppX = m.mppY = mpp;
   return m;
