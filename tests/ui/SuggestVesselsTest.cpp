@@ -9,6 +9,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "core/common/Error.h"
 #include "core/io/SlideFactory.h"
 #include "core/synth/StackGenerator.h"
 #include "core/vessel/VesselSuggest.h"
@@ -93,6 +94,15 @@ class SuggestVesselsTest : public QObject {
     suggest->dismissAction()->trigger();
     QVERIFY(suggest->overlay()->suggestions().empty());
     QVERIFY(!suggest->dismissAction()->isEnabled());
+  }
+
+  // The work itself stops at its first check of a cancelled token (Cancel does not merely drop a result).
+  void cancelledWorkStops() {
+    CancelToken token;
+    token.cancel();
+    Progress progress(nullptr, &token);
+    const SlidePtr slide = openSlide((m_stackDir + QStringLiteral("/section-01.tif")).toStdString());
+    QVERIFY_THROWS_EXCEPTION(Cancelled, suggestVessels(*slide, SuggestParams{}, progress));
   }
 
   void cancelStops() {

@@ -205,7 +205,9 @@ void VesselAnalysisPanel::updateState() {
   m_progress->setVisible(running);
   m_export->setEnabled(!running && m_results != nullptr);
   m_tabs->setVisible(m_results != nullptr);
-  if (!running && !m_results && m_masks.empty()) m_status->setText(tr("Vessel analysis: needs lumen masks."));
+  const QString needsMasks = tr("Vessel analysis: needs lumen masks.");
+  if (!running && !m_results && m_masks.empty()) m_status->setText(needsMasks);
+  else if (m_status->text() == needsMasks) m_status->clear();
 }
 
 QStringList VesselAnalysisPanel::exportAnalysis(const QString& path) const {

@@ -111,6 +111,7 @@ class Vessel3DAnalysisTest : public QObject {
     QVERIFY(ready.wait(120000));
     VesselAnalysisPanel* panel = dock.analysis();
     QVERIFY(panel->analyseButton()->isEnabled());
+    QVERIFY2(!panel->statusText().contains(QStringLiteral("needs")), qPrintable(panel->statusText()));
     QVERIFY(!panel->exportButton()->isEnabled());  // nothing to export yet
     QSignalSpy finished(panel, &VesselAnalysisPanel::analysisFinished);
     panel->analyse();
@@ -267,6 +268,8 @@ class Vessel3DAnalysisTest : public QObject {
   void cancelStops() {
     VesselAnalysisPanel panel;
     panel.show();
+    QVERIFY(!panel.analyseButton()->isEnabled());  // no masks yet
+    QVERIFY(panel.statusText().contains(QStringLiteral("needs lumen masks")));
     panel.setInputs(m_stack.masks, 4, {});
     QSignalSpy finished(&panel, &VesselAnalysisPanel::analysisFinished);
     panel.analyse();
