@@ -8,33 +8,25 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSplitter>
 #include <QTimer>
 #include <QVBoxLayout>
 
 #include "core/common/Progress.h"
 #include "ui/common/CoreJob.h"
 #include "ui/roi/RoiModel.h"
+#include "ui/vessel3d/ExportPaths.h"
 #include "ui/vessel3d/LumenSegmentRunner.h"
 #include "ui/vessel3d/MeshSummary.h"
+#include "ui/vessel3d/VesselAnalysisPanel.h"
 #include "ui/vessel3d/VesselView.h"
 
 namespace wsi::ui {
 
-namespace {
-
-QString safeName(const std::string& roi) {
-  QString s = QString::fromStdString(roi);
-  for (QChar& c : s)
-    if (!c.isLetterOrNumber() && c != QLatin1Char('-')) c = QLatin1Char('_');
-  return s.isEmpty() ? QStringLiteral("roi") : s;
-}
-
-}  // namespace
-
 VesselDock::VesselDock(QWidget* parent)
     : QWidget(parent), m_view(new VesselView), m_debounce(new QTimer(this)),
       m_build(new CoreJob(QStringLiteral("mesh"), this)),
-      m_segmenter(new LumenSegmentRunner(this)) {
+      m_segmenter(new LumenSegmentRunner(this)), m_analysis(new VesselAnalysisPanel) {
   m_debounce->setSingleShot(true);
   m_debounce->setInterval(300);
   connect(m_debounce, &QTimer::timeout, this, &VesselDock::startBuild);
@@ -48,9 +40,16 @@ VesselDock::VesselDock(QWidget* parent)
   connect(m_segmenter, &LumenSegmentRunner::progress, this, &VesselDock::onProgress);
   connect(m_segmenter, &LumenSegmentRunner::finished, this, &VesselDock::onSegmented);
   connect(m_view, &VesselView::sectionPlanesToggled, this, &VesselDock::onPlanesToggled);
+  connect(m_analysis, &VesselAnalysisPanel::centrelinesChanged, m_view, &VesselView::setCentrelines);
+  auto* split = new QSplitter(Qt::Vertical);
+  split->addWidget(m_view);
+  split->addWidget(m_analysis);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 1);
+  split->setChildrenCollapsible(false);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
-  layout->addWidget(m_view, 1);
+  layout->addWidget(split, 1);
   layout->addWidget(createControls());
   updateState();
 }
@@ -68,6 +67,7 @@ QWidget* VesselDock::createControls() {
   m_thickness->setSuffix(tr(" µm"));
   m_thickness->setToolTip(tr("Distance between consecutive sections"));
   connect(m_thickness, &QDoubleSpinBox::valueChanged, this, &VesselDock::scheduleBuild);
+  connect(m_thickness, &QDoubleSpinBox::valueChanged, this, &VesselDock::updateAnalysisInputs);
   m_export = new QPushButton(tr("Export mesh…"));
   connect(m_export, &QPushButton::clicked, this, &VesselDock::exportDialog);
   m_segment = new QPushButton(tr("Segment lumen"));
@@ -101,7 +101,12 @@ void VesselDock::setInputs(std::vector<RegisteredMasks> masks, std::shared_ptr<c
   m_masks = std::move(masks);
   m_registration = std::move(registration);
   m_colours = std::move(colours);
+  updateAnalysisInputs();
   scheduleBuild();
+}
+
+void VesselDock::updateAnalysisInputs() {
+  if (m_analysis) m_analysis->setInputs(m_masks, m_thickness->value(), m_colours);
 }
 
 void VesselDock::setSectionThickness(double um) { m_thickness->setValue(um); }
@@ -336,11 +341,8 @@ QStringList VesselDock::exportMeshes(const QString& path) const {
   std::vector<const RoiMesh*> meshes;
   for (const auto& m : m_meshes->registered)
     if (m.mesh && m.mesh->GetNumberOfPoints() > 0) meshes.push_back(&m);
-  const QFileInfo info(path);
   for (const RoiMesh* m : meshes) {
-    const QString file = meshes.size() == 1 ? path
-                                            : info.dir().filePath(info.completeBaseName() + QLatin1Char('_') +
-                                                                  safeName(m->roiName) + QLatin1Char('.') + info.suffix());
+    const QString file = meshes.size() == 1 ? path : perRoiPath(path, m->roiName);
     writeMesh(m->mesh, file.toStdString());
     written << file;
   }
@@ -353,10 +355,7 @@ void VesselDock::exportDialog() {
       this, tr("Export mesh"), QString(),
       tr("STL (*.stl);;PLY (*.ply);;VTK XML polydata (*.vtp);;Wavefront OBJ (*.obj)"), &filter);
   if (path.isEmpty()) return;
-  if (QFileInfo(path).suffix().isEmpty()) {
-    const int star = filter.indexOf(QLatin1String("*."));
-    path += filter.mid(star + 1, filter.indexOf(QLatin1Char(')'), star) - star - 1);
-  }
+  path = withFilterSuffix(path, filter);
   try {
     const QStringList files = exportMeshes(path);
     m_status->setText(tr("Exported %n mesh file(s): %1", nullptr, static_cast<int>(files.size())).arg(files.join(QStringLiteral(", "))));
