@@ -2340,7 +2340,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::SlideView</name>
     <message>
-        <location filename="../ui/view/SlideView.cpp" line="+306"/>
+        <location filename="../ui/view/SlideView.cpp" line="+316"/>
         <source>Open a folder of slides (Ctrl+O) or drop slides here</source>
         <translation>Öffnen Sie einen Ordner mit Schnitten (Ctrl+O) oder legen Sie Schnitte hier ab</translation>
     </message>
@@ -2400,6 +2400,14 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
     </message>
 </context>
 <context>
+    <name>wsi::ui::SuggestionOverlay</name>
+    <message>
+        <location filename="../ui/suggest/SuggestionOverlay.cpp" line="+59"/>
+        <source>%1 · score %2</source>
+        <translation>%1 · Wert %2</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::ThumbnailStrip</name>
     <message>
         <location filename="../ui/main/ThumbnailStrip.cpp" line="+85"/>
@@ -2456,9 +2464,231 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
     </message>
 </context>
 <context>
+    <name>wsi::ui::VesselAnalysisPanel</name>
+    <message>
+        <location filename="../ui/vessel3d/DiameterChart.cpp" line="+49"/>
+        <source>along the vessel (µm)</source>
+        <translation>entlang des Gefäßes (µm)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>along the vessel (px)</source>
+        <translation>entlang des Gefäßes (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>diameter (µm)</source>
+        <translation>Durchmesser (µm)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>diameter (px)</source>
+        <translation>Durchmesser (px)</translation>
+    </message>
+    <message>
+        <location filename="../ui/vessel3d/VesselAnalysisPanel.cpp" line="+34"/>
+        <location line="+98"/>
+        <source>The vessels could not be analysed: %1</source>
+        <translation>Die Gefäße konnten nicht analysiert werden: %1</translation>
+    </message>
+    <message>
+        <location line="-96"/>
+        <location line="+100"/>
+        <source>Vessel analysis cancelled.</source>
+        <translation>Gefäßanalyse abgebrochen.</translation>
+    </message>
+    <message>
+        <location line="-90"/>
+        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="+49"/>
+        <source>Diameter</source>
+        <translation>Durchmesser</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Figures</source>
+        <translation>Kennzahlen</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <location line="+141"/>
+        <source>Analyse</source>
+        <translation>Analysieren</translation>
+    </message>
+    <message>
+        <location line="-140"/>
+        <source>Centre line, diameter, length, tortuosity and branch points of every ROI&apos;s lumen</source>
+        <translation>Mittellinie, Durchmesser, Länge, Tortuosität und Verzweigungspunkte des Lumens jeder ROI</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the vessel analysis</source>
+        <translation>Die Gefäßanalyse anhalten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export analysis…</source>
+        <translation>Analyse exportieren…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write the figures (JSON, CSV) or the centre lines (VTP)</source>
+        <translation>Die Kennzahlen (JSON, CSV) oder die Mittellinien (VTP) schreiben</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>Analysing the vessels…</source>
+        <translation>Die Gefäße werden analysiert…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Cancelling the vessel analysis…</source>
+        <translation>Die Gefäßanalyse wird abgebrochen…</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Analysing %1…</source>
+        <translation>%1 wird analysiert…</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+17"/>
+        <source>Analysed %n ROI(s).</source>
+        <translation>
+            <numerusform>%n ROI analysiert.</numerusform>
+            <numerusform>%n ROIs analysiert.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>Out of date: the masks or the section thickness changed since; analyse again.</source>
+        <translation>Veraltet: Masken oder Schnittdicke haben sich seitdem geändert; erneut analysieren.</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Analyse again</source>
+        <translation>Erneut analysieren</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Vessel analysis: needs lumen masks.</source>
+        <translation>Gefäßanalyse: benötigt Lumenmasken.</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <location line="+9"/>
+        <source>Export vessel analysis</source>
+        <translation>Gefäßanalyse exportieren</translation>
+    </message>
+    <message>
+        <location line="-8"/>
+        <source>Figures and centre lines, JSON + CSV (*.json);;Figures, CSV (*.csv);;Centre lines, VTK XML polydata (*.vtp)</source>
+        <translation>Kennzahlen und Mittellinien, JSON + CSV (*.json);;Kennzahlen, CSV (*.csv);;Mittellinien, VTK-XML-Polydata (*.vtp)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>Exported %n file(s): %1</source>
+        <translation>
+            <numerusform>%n Datei exportiert: %1</numerusform>
+            <numerusform>%n Dateien exportiert: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The analysis could not be written: %1</source>
+        <translation>Die Analyse konnte nicht geschrieben werden: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="-29"/>
+        <source>%1 µm²</source>
+        <translation>%1 µm²</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 px²</source>
+        <translation>%1 px²</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1: not analysed: %2</source>
+        <translation>%1: nicht analysiert: %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: length %2 (trunk %3), tortuosity %4, diameter %5 (smallest %6), volume %7</source>
+        <translation>%1: Länge %2 (Stamm %3), Tortuosität %4, Durchmesser %5 (kleinster %6), Volumen %7</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>, surface %1</source>
+        <translation>, Oberfläche %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>, %n branch point(s)</source>
+        <translation>
+            <numerusform>, %n Verzweigungspunkt</numerusform>
+            <numerusform>, %n Verzweigungspunkte</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>(µm/px unknown: level-0 px)</source>
+        <translation>(µm/px unbekannt: Pixel auf Ebene 0)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>ROI</source>
+        <translation>ROI</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Length</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Trunk</source>
+        <translation>Stamm</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Tortuosity</source>
+        <translation>Tortuosität</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smallest</source>
+        <translation>Kleinster</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Volume</source>
+        <translation>Volumen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Surface</source>
+        <translation>Oberfläche</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Branch points</source>
+        <translation>Verzweigungspunkte</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>not analysed: %1</source>
+        <translation>nicht analysiert: %1</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::VesselDock</name>
     <message>
-        <location filename="../ui/vessel3d/VesselDock.cpp" line="+68"/>
+        <location filename="../ui/vessel3d/VesselDock.cpp" line="+67"/>
         <source> µm</source>
         <translation> µm</translation>
     </message>
@@ -2468,24 +2698,24 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Abstand zwischen benachbarten Schnitten</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Export mesh…</source>
         <translation>Netz exportieren…</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+249"/>
+        <location line="+254"/>
         <source>Segment lumen</source>
         <translation>Lumen segmentieren</translation>
     </message>
     <message>
-        <location line="-248"/>
-        <location line="+249"/>
+        <location line="-253"/>
+        <location line="+254"/>
         <source>Find the lumen in every registered section (semi-automatic)</source>
         <translation>Das Lumen in jedem registrierten Schnitt finden (halbautomatisch)</translation>
     </message>
     <message>
-        <location line="-247"/>
+        <location line="-252"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -2500,7 +2730,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Schnittdicke</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+37"/>
         <location line="+129"/>
         <source>Segmenting the lumen…</source>
         <translation>Lumen wird segmentiert…</translation>
@@ -2624,18 +2854,18 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Für die 3D-Ansicht den Stapel registrieren und Lumenmasken hinzufügen.</translation>
     </message>
     <message>
-        <location line="+23"/>
-        <location line="+11"/>
+        <location line="+20"/>
+        <location line="+8"/>
         <source>Export mesh</source>
         <translation>Netz exportieren</translation>
     </message>
     <message>
-        <location line="-10"/>
+        <location line="-7"/>
         <source>STL (*.stl);;PLY (*.ply);;VTK XML polydata (*.vtp);;Wavefront OBJ (*.obj)</source>
         <translation>STL (*.stl);;PLY (*.ply);;VTK-XML-PolyData (*.vtp);;Wavefront OBJ (*.obj)</translation>
     </message>
     <message numerus="yes">
-        <location line="+8"/>
+        <location line="+5"/>
         <source>Exported %n mesh file(s): %1</source>
         <translation>
             <numerusform>%n Netzdatei exportiert: %1</numerusform>
@@ -2689,6 +2919,68 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <location line="+2"/>
         <source>(µm/px unknown: level-0 px)</source>
         <translation>(µm/px unbekannt: Pixel auf Ebene 0)</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::VesselSuggestActions</name>
+    <message>
+        <location filename="../ui/suggest/VesselSuggestActions.cpp" line="+31"/>
+        <source>Suggest &amp;Vessels</source>
+        <translation>&amp;Gefäße vorschlagen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Find candidate vessel lumens on the reference slice (Ctrl+Shift+V)</source>
+        <translation>Mögliche Gefäßlumen auf dem Referenzschnitt finden (Strg+Umschalt+V)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dismiss Suggestions</source>
+        <translation>Vorschläge verwerfen</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>No vessels suggested: %1</source>
+        <translation>Keine Gefäße vorgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Vessel suggestion cancelled.</source>
+        <translation>Gefäßvorschlag abgebrochen.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <location line="+33"/>
+        <source>Suggesting vessels…</source>
+        <translation>Gefäße werden gesucht…</translation>
+    </message>
+    <message>
+        <location line="-30"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the vessel suggestion</source>
+        <translation>Den Gefäßvorschlag anhalten</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>No vessels found on the reference slice.</source>
+        <translation>Auf dem Referenzschnitt wurden keine Gefäße gefunden.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n vessel(s) suggested: ✓ makes one an ROI, ✕ dismisses it.</source>
+        <translation>
+            <numerusform>%n Gefäß vorgeschlagen: ✓ macht es zur ROI, ✕ verwirft es.</numerusform>
+            <numerusform>%n Gefäße vorgeschlagen: ✓ macht eines zur ROI, ✕ verwirft es.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>The suggestion was not made an ROI (the ROIs cannot change now).</source>
+        <translation>Der Vorschlag wurde nicht zur ROI (die ROIs können jetzt nicht geändert werden).</translation>
     </message>
 </context>
 <context>
@@ -2750,7 +3042,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+53"/>
+        <location line="+58"/>
         <source>×%1</source>
         <translation>×%1</translation>
     </message>

@@ -142,9 +142,36 @@ Put the slides back or correct their paths in the project file.</numerusform>
     </message>
 </context>
 <context>
+    <name>wsi::ui::VesselAnalysisPanel</name>
+    <message numerus="yes">
+        <location filename="../ui/vessel3d/VesselAnalysisPanel.cpp" line="+143"/>
+        <source>Analysed %n ROI(s).</source>
+        <translation>
+            <numerusform>Analysed %n ROI.</numerusform>
+            <numerusform>Analysed %n ROIs.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+107"/>
+        <source>Exported %n file(s): %1</source>
+        <translation>
+            <numerusform>Exported %n file: %1</numerusform>
+            <numerusform>Exported %n files: %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="+40"/>
+        <source>, %n branch point(s)</source>
+        <translation>
+            <numerusform>, %n branch point</numerusform>
+            <numerusform>, %n branch points</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::VesselDock</name>
     <message numerus="yes">
-        <location filename="../ui/vessel3d/VesselDock.cpp" line="+137"/>
+        <location filename="../ui/vessel3d/VesselDock.cpp" line="+142"/>
         <source>Lumen segmented in %n ROI(s).</source>
         <translation>
             <numerusform>Lumen segmented in %n ROI.</numerusform>
@@ -152,7 +179,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+200"/>
+        <location line="+219"/>
         <source>Exported %n mesh file(s): %1</source>
         <translation>
             <numerusform>Exported %n mesh file: %1</numerusform>
@@ -165,6 +192,17 @@ Put the slides back or correct their paths in the project file.</numerusform>
         <translation>
             <numerusform>%1: volume %2, length %3, %n triangle</numerusform>
             <numerusform>%1: volume %2, length %3, %n triangles</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::VesselSuggestActions</name>
+    <message numerus="yes">
+        <location filename="../ui/suggest/VesselSuggestActions.cpp" line="+112"/>
+        <source>%n vessel(s) suggested: ✓ makes one an ROI, ✕ dismisses it.</source>
+        <translation>
+            <numerusform>%n vessel suggested: ✓ makes it an ROI, ✕ dismisses it.</numerusform>
+            <numerusform>%n vessels suggested: ✓ makes one an ROI, ✕ dismisses it.</numerusform>
         </translation>
     </message>
 </context>

@@ -2323,7 +2323,7 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::SlideView</name>
     <message>
-        <location filename="../ui/view/SlideView.cpp" line="+306"/>
+        <location filename="../ui/view/SlideView.cpp" line="+316"/>
         <source>Open a folder of slides (Ctrl+O) or drop slides here</source>
         <translation>打开切片文件夹 (Ctrl+O) 或将切片拖放到此处</translation>
     </message>
@@ -2383,6 +2383,14 @@ Put the slides back or correct their paths in the project file.</source>
     </message>
 </context>
 <context>
+    <name>wsi::ui::SuggestionOverlay</name>
+    <message>
+        <location filename="../ui/suggest/SuggestionOverlay.cpp" line="+59"/>
+        <source>%1 · score %2</source>
+        <translation>%1 · 评分 %2</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::ThumbnailStrip</name>
     <message>
         <location filename="../ui/main/ThumbnailStrip.cpp" line="+85"/>
@@ -2439,9 +2447,228 @@ Reference slice: the stack is registered onto it</source>
     </message>
 </context>
 <context>
+    <name>wsi::ui::VesselAnalysisPanel</name>
+    <message>
+        <location filename="../ui/vessel3d/DiameterChart.cpp" line="+49"/>
+        <source>along the vessel (µm)</source>
+        <translation>沿血管 (µm)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>along the vessel (px)</source>
+        <translation>沿血管 (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>diameter (µm)</source>
+        <translation>直径 (µm)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>diameter (px)</source>
+        <translation>直径 (px)</translation>
+    </message>
+    <message>
+        <location filename="../ui/vessel3d/VesselAnalysisPanel.cpp" line="+34"/>
+        <location line="+98"/>
+        <source>The vessels could not be analysed: %1</source>
+        <translation>无法分析血管：%1</translation>
+    </message>
+    <message>
+        <location line="-96"/>
+        <location line="+100"/>
+        <source>Vessel analysis cancelled.</source>
+        <translation>血管分析已取消。</translation>
+    </message>
+    <message>
+        <location line="-90"/>
+        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="+49"/>
+        <source>Diameter</source>
+        <translation>直径</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Figures</source>
+        <translation>数值</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <location line="+141"/>
+        <source>Analyse</source>
+        <translation>分析</translation>
+    </message>
+    <message>
+        <location line="-140"/>
+        <source>Centre line, diameter, length, tortuosity and branch points of every ROI&apos;s lumen</source>
+        <translation>每个 ROI 管腔的中心线、直径、长度、迂曲度和分支点</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the vessel analysis</source>
+        <translation>停止血管分析</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export analysis…</source>
+        <translation>导出分析…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write the figures (JSON, CSV) or the centre lines (VTP)</source>
+        <translation>写出数值（JSON、CSV）或中心线（VTP）</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>Analysing the vessels…</source>
+        <translation>正在分析血管…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Cancelling the vessel analysis…</source>
+        <translation>正在取消血管分析…</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Analysing %1…</source>
+        <translation>正在分析 %1…</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+17"/>
+        <source>Analysed %n ROI(s).</source>
+        <translation>
+            <numerusform>已分析 %n 个 ROI。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>Out of date: the masks or the section thickness changed since; analyse again.</source>
+        <translation>已过期：掩膜或切片厚度已更改，请重新分析。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Analyse again</source>
+        <translation>重新分析</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Vessel analysis: needs lumen masks.</source>
+        <translation>血管分析：需要管腔掩膜。</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <location line="+9"/>
+        <source>Export vessel analysis</source>
+        <translation>导出血管分析</translation>
+    </message>
+    <message>
+        <location line="-8"/>
+        <source>Figures and centre lines, JSON + CSV (*.json);;Figures, CSV (*.csv);;Centre lines, VTK XML polydata (*.vtp)</source>
+        <translation>数值和中心线，JSON + CSV (*.json);;数值，CSV (*.csv);;中心线，VTK XML 多边形数据 (*.vtp)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+6"/>
+        <source>Exported %n file(s): %1</source>
+        <translation>
+            <numerusform>已导出 %n 个文件：%1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The analysis could not be written: %1</source>
+        <translation>无法写出分析：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="-29"/>
+        <source>%1 µm²</source>
+        <translation>%1 µm²</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 px²</source>
+        <translation>%1 px²</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1: not analysed: %2</source>
+        <translation>%1：未分析：%2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: length %2 (trunk %3), tortuosity %4, diameter %5 (smallest %6), volume %7</source>
+        <translation>%1：长度 %2（主干 %3），迂曲度 %4，直径 %5（最小 %6），体积 %7</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>, surface %1</source>
+        <translation>，表面积 %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>, %n branch point(s)</source>
+        <translation>
+            <numerusform>，%n 个分支点</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>(µm/px unknown: level-0 px)</source>
+        <translation>（µm/px 未知：第 0 层像素）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>ROI</source>
+        <translation>ROI</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Length</source>
+        <translation>长度</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Trunk</source>
+        <translation>主干</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Tortuosity</source>
+        <translation>迂曲度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smallest</source>
+        <translation>最小</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Volume</source>
+        <translation>体积</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Surface</source>
+        <translation>表面积</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Branch points</source>
+        <translation>分支点</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>not analysed: %1</source>
+        <translation>未分析：%1</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::VesselDock</name>
     <message>
-        <location filename="../ui/vessel3d/VesselDock.cpp" line="+68"/>
+        <location filename="../ui/vessel3d/VesselDock.cpp" line="+67"/>
         <source> µm</source>
         <translation> µm</translation>
     </message>
@@ -2451,24 +2678,24 @@ Reference slice: the stack is registered onto it</source>
         <translation>相邻切片之间的距离</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Export mesh…</source>
         <translation>导出网格…</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+249"/>
+        <location line="+254"/>
         <source>Segment lumen</source>
         <translation>分割管腔</translation>
     </message>
     <message>
-        <location line="-248"/>
-        <location line="+249"/>
+        <location line="-253"/>
+        <location line="+254"/>
         <source>Find the lumen in every registered section (semi-automatic)</source>
         <translation>在每张已配准切片中查找管腔（半自动）</translation>
     </message>
     <message>
-        <location line="-247"/>
+        <location line="-252"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
@@ -2483,7 +2710,7 @@ Reference slice: the stack is registered onto it</source>
         <translation>切片厚度</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+37"/>
         <location line="+129"/>
         <source>Segmenting the lumen…</source>
         <translation>正在分割管腔…</translation>
@@ -2606,18 +2833,18 @@ Reference slice: the stack is registered onto it</source>
         <translation>请配准切片堆栈并添加管腔掩膜，以查看三维血管。</translation>
     </message>
     <message>
-        <location line="+23"/>
-        <location line="+11"/>
+        <location line="+20"/>
+        <location line="+8"/>
         <source>Export mesh</source>
         <translation>导出网格</translation>
     </message>
     <message>
-        <location line="-10"/>
+        <location line="-7"/>
         <source>STL (*.stl);;PLY (*.ply);;VTK XML polydata (*.vtp);;Wavefront OBJ (*.obj)</source>
         <translation>STL (*.stl);;PLY (*.ply);;VTK XML PolyData (*.vtp);;Wavefront OBJ (*.obj)</translation>
     </message>
     <message numerus="yes">
-        <location line="+8"/>
+        <location line="+5"/>
         <source>Exported %n mesh file(s): %1</source>
         <translation>
             <numerusform>已导出 %n 个网格文件：%1</numerusform>
@@ -2669,6 +2896,67 @@ Reference slice: the stack is registered onto it</source>
         <location line="+2"/>
         <source>(µm/px unknown: level-0 px)</source>
         <translation>（µm/px 未知：第 0 层像素）</translation>
+    </message>
+</context>
+<context>
+    <name>wsi::ui::VesselSuggestActions</name>
+    <message>
+        <location filename="../ui/suggest/VesselSuggestActions.cpp" line="+31"/>
+        <source>Suggest &amp;Vessels</source>
+        <translation>建议血管(&amp;V)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Find candidate vessel lumens on the reference slice (Ctrl+Shift+V)</source>
+        <translation>在参考切片上查找候选血管管腔（Ctrl+Shift+V）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dismiss Suggestions</source>
+        <translation>忽略建议</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>No vessels suggested: %1</source>
+        <translation>未建议血管：%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Vessel suggestion cancelled.</source>
+        <translation>血管建议已取消。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <location line="+33"/>
+        <source>Suggesting vessels…</source>
+        <translation>正在建议血管…</translation>
+    </message>
+    <message>
+        <location line="-30"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the vessel suggestion</source>
+        <translation>停止血管建议</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>No vessels found on the reference slice.</source>
+        <translation>参考切片上未找到血管。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n vessel(s) suggested: ✓ makes one an ROI, ✕ dismisses it.</source>
+        <translation>
+            <numerusform>已建议 %n 条血管：✓ 将其设为 ROI，✕ 忽略。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>The suggestion was not made an ROI (the ROIs cannot change now).</source>
+        <translation>该建议未设为 ROI（现在无法更改 ROI）。</translation>
     </message>
 </context>
 <context>
@@ -2730,7 +3018,7 @@ Reference slice: the stack is registered onto it</source>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+53"/>
+        <location line="+58"/>
         <source>×%1</source>
         <translation>×%1</translation>
     </message>
