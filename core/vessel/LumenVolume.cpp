@@ -90,16 +90,9 @@ long flood(std::vector<uint8_t>& v, const VoxelGrid& g, size_t seed, uint8_t fro
     const size_t i = queue.front();
     queue.pop_front();
     ++n;
-    int x, y, z;
-    g.coords(i, x, y, z);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int X = x + dx, Y = y + dy, Z = z + dz;
-          if (X < 0 || Y < 0 || Z < 0 || X >= g.nx || Y >= g.ny || Z >= g.nz) continue;
-          const size_t j = g.index(X, Y, Z);
-          if (v[j] == from) v[j] = to, queue.push_back(j);
-        }
+    g.forEachNeighbour(i, [&](size_t j) {
+      if (v[j] == from) v[j] = to, queue.push_back(j);
+    });
   }
   return n;
 }

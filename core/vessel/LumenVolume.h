@@ -8,6 +8,7 @@
 // Voxel (x, y, z) is centred on the mask pixel centre it came from, with the pixel-centre
 // convention of core/common/Transform.h (level-0 pixel i centred on i): x = (box0.x + col·downsample
 // + (downsample − 1)/2)·xPerPx, z = section·zPerSection (section 1 at z = 0).
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -37,6 +38,15 @@ struct VoxelGrid {
   Eigen::Vector3d centre(int x, int y, int z) const { return {ox + x * sx, oy + y * sy, oz + z * sz}; }
   Eigen::Vector3d centre(size_t i) const;
   void coords(size_t i, int& x, int& y, int& z) const;
+  // Calls f(j) for the index j of each of voxel i's 26 neighbours inside the grid (i itself included).
+  template <class F>
+  void forEachNeighbour(size_t i, F&& f) const {
+    int x, y, z;
+    coords(i, x, y, z);
+    for (int Z = std::max(z - 1, 0); Z <= std::min(z + 1, nz - 1); ++Z)
+      for (int Y = std::max(y - 1, 0); Y <= std::min(y + 1, ny - 1); ++Y)
+        for (int X = std::max(x - 1, 0); X <= std::min(x + 1, nx - 1); ++X) f(index(X, Y, Z));
+  }
 };
 
 enum Face { kFaceMinX, kFaceMaxX, kFaceMinY, kFaceMaxY, kFaceMinZ, kFaceMaxZ };

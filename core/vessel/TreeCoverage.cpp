@@ -103,16 +103,9 @@ std::vector<TreeCoverage::Region> TreeCoverage::unexplained(const MinimalPathFie
       if (field.cost[i] > r.farCost) r.farCost = field.cost[i], r.far = i;
       int face;
       if (onOpenFace(m_vol, i, face) && m_dist[i] > r.faceDist) r.faceDist = m_dist[i], r.faceBest = i, r.face = face;
-      int x, y, z;
-      g.coords(i, x, y, z);
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int X = x + dx, Y = y + dy, Z = z + dz;
-            if (X < 0 || Y < 0 || Z < 0 || X >= g.nx || Y >= g.ny || Z >= g.nz) continue;
-            const size_t j = g.index(X, Y, Z);
-            if (m_vol.lumen[j] && !m_covered[j] && !seen[j]) seen[j] = 1, queue.push_back(j);
-          }
+      g.forEachNeighbour(i, [&](size_t j) {
+        if (m_vol.lumen[j] && !m_covered[j] && !seen[j]) seen[j] = 1, queue.push_back(j);
+      });
     }
     if (double(r.voxels) * voxelVolume < kPi * std::pow(r.maxDist, 3)) continue;
     Region reg;
