@@ -7,6 +7,8 @@
 
 #include "core/common/Error.h"
 #include "core/common/Json.h"
+#include "core/common/Validate.h"
+#include "core/register/TransformPlausibility.h"
 
 namespace wsi {
 namespace fs = std::filesystem;
@@ -33,6 +35,23 @@ void writePng(const std::string& path, const cv::Mat& m) {
     fs::remove(part, ec);
     throw IoError(path, "cannot write mask image");
   }
+}
+
+// The numbers of masks.json that the mesh and the exports scale by: refused (field named) when no
+// lumen run writes them, with the scale bounds of transforms.json (core/register/TransformPlausibility.h).
+void checkMaskFolderFields(const RegisteredMasks& m, const std::string& index) {
+  std::vector<std::string> problems;
+  if (m.box0.width <= 0 || m.box0.height <= 0 || m.box0.x < 0 || m.box0.y < 0)
+    problems.push_back("box: must lie in the reference slice with a positive size, got [" + check::str(m.box0.x) +
+                       ", " + check::str(m.box0.y) + ", " + check::str(m.box0.width) + ", " +
+                       check::str(m.box0.height) + "]");
+  check::range(problems, "downsample", m.downsample, kMinPlausibleScale, kMaxPlausibleScale);
+  check::range(problems, "mpp[0]", m.mppX, 0.0, kMaxPlausibleScale);  // 0: unknown
+  check::range(problems, "mpp[1]", m.mppY, 0.0, kMaxPlausibleScale);
+  if (problems.empty()) return;
+  std::string text;
+  for (const auto& p : problems) text += (text.empty() ? "" : "; ") + p;
+  throw IoError(index, text);
 }
 
 }  // namespace
@@ -76,7 +95,7 @@ RegisteredMasks readMaskFolder(const std::string& dir) {
   } catch (const UsageError& e) {
     throw IoError(index, e.reason());
   }
-  if (!(m.downsample > 0) || m.box0.area() <= 0) throw IoError(index, "box and downsample must be positive");
+  checkMaskFolderFields(m, index);
   for (const auto& f : files) {
     if (f.empty()) {
       m.sections.emplace_back();

@@ -14,7 +14,8 @@ namespace wsi {
 // how, flags, area_px, …}). IoError naming the file on failure.
 void writeMaskFolder(const std::string& dir, const RegisteredMasks& masks, const std::vector<std::string>& slides = {},
                      const std::vector<LumenSectionReport>& reports = {});
-// IoError naming masks.json or a PNG when missing, malformed or of the wrong size.
+// IoError naming masks.json or a PNG when missing, malformed or of the wrong size, and naming the
+// field when the box, downsample or mpp is absurd (negative, zero, beyond 10^3).
 RegisteredMasks readMaskFolder(const std::string& dir);
 
 }  // namespace wsi

@@ -1,9 +1,11 @@
 #include "core/register/RegistrationIo.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
 #include "core/common/Error.h"
+#include "core/register/TransformPlausibility.h"
 
 namespace wsi {
 namespace {
@@ -54,6 +56,28 @@ const PairReport* pairOf(const StackRegistration& reg, int slice) {
   for (const auto& p : reg.pairs)
     if (p.moving == slice) return &p;
   return nullptr;
+}
+
+// The slide extent the translation bound is measured in (core/register/TransformPlausibility.h).
+double slideExtentOf(const std::vector<RoiSpec>& rois) {
+  double extent = kLargestSlidePx;
+  for (const auto& r : rois)
+    extent = std::max({extent, double(r.box0.x) + r.box0.width, double(r.box0.y) + r.box0.height});
+  return extent;
+}
+
+// One matrix of transforms.json: a 3x3 array of finite numbers that a registration can produce;
+// IoError naming the file and the field otherwise.
+Transform storedMatrix(const Json& j, const std::string& subject, const std::string& field, double extentPx) {
+  Transform t;
+  try {
+    t = transformFromJson(j, subject);
+  } catch (const UsageError& e) {
+    throw IoError(subject, "transforms." + field + ": " + e.reason());
+  }
+  const std::string problem = transformProblem(t, extentPx);
+  if (!problem.empty()) throw IoError(subject, "transforms." + field + ": " + problem);
+  return t;
 }
 
 }  // namespace
@@ -128,14 +152,19 @@ LoadedTransforms transformsFromJson(const Json& j, const std::string& subject) {
     for (const auto& r : j.at("rois")) t.rois.push_back({r.at("name"), rectFromJson(r.at("box"), subject)});
     t.regionalToRef.resize(t.rois.size());
     t.finalToRef.resize(t.rois.size());
-    for (const auto& s : j.at("slices")) {
+    const double extent = slideExtentOf(t.rois);
+    const Json& slices = j.at("slices");
+    for (size_t i = 0; i < slices.size(); ++i) {
+      const Json& s = slices[i];
+      const std::string field = "slices[" + std::to_string(i) + "]";
       t.files.push_back(pathFromJson(s.at("file"), subject));
-      t.wholeToRef.push_back(transformFromJson(s.at("whole_tissue"), subject));
+      t.wholeToRef.push_back(storedMatrix(s.at("whole_tissue"), subject, field + ".whole_tissue", extent));
       const auto& rois = s.at("rois");
       if (rois.size() != t.rois.size()) throw IoError(subject, "transforms: a slice lists a different number of ROIs");
       for (size_t r = 0; r < rois.size(); ++r) {
-        t.regionalToRef[r].push_back(transformFromJson(rois[r].at("regional"), subject));
-        t.finalToRef[r].push_back(transformFromJson(rois[r].at("matrix"), subject));
+        const std::string roiField = field + ".rois[" + std::to_string(r) + "]";
+        t.regionalToRef[r].push_back(storedMatrix(rois[r].at("regional"), subject, roiField + ".regional", extent));
+        t.finalToRef[r].push_back(storedMatrix(rois[r].at("matrix"), subject, roiField + ".matrix", extent));
       }
     }
   } catch (const nlohmann::json::exception& e) {

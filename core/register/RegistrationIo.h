@@ -21,7 +21,9 @@ struct LoadedTransforms {
   std::vector<Transform> wholeToRef;
   std::vector<std::vector<Transform>> regionalToRef, finalToRef;  // [roi][slice]
 };
-// Throws IoError (file named) on malformed content, NaN/inf or inconsistent counts.
+// Throws IoError (file named) on malformed content, NaN/inf or inconsistent counts, and (field
+// named) on a matrix no registration produces: singular, scale or shift absurd
+// (core/register/TransformPlausibility.h).
 LoadedTransforms readTransformsJson(const std::string& path);
 // The same from JSON in memory (a project file embeds transforms.json); `subject` names the source.
 LoadedTransforms transformsFromJson(const Json& j, const std::string& subject);

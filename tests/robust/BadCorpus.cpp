@@ -4,10 +4,12 @@
 //                    a folder named like a slide, an unreadable file, an all-white slide
 //   stacks/<case>/   stacks: one section, very different sizes, a white section, a white
 //                    reference, a damaged middle section, a folder named like a slide
-//   json/            params, transforms and project files: valid ones and damaged copies
+//   json/            params, transforms and project files: valid ones and damaged copies, and
+//                    implausible matrices (BadResults.h), also as registration folders reg-<case>/
 //   paths/           the tiny stack under a path with spaces and one with non-UTF-8 bytes
 //   eval/            the tiny stack with a wrong-size and an empty lumen mask (evaluation)
 //   masks/<case>/    lumen mask folders for import (core/lumen/MaskImport.h) onto json/reg-valid
+//   maskfolders/<case>/  mask folders as `lumen` writes them, valid and with absurd numbers
 #include "tests/robust/BadCorpus.h"
 
 #include <fcntl.h>
@@ -32,6 +34,7 @@
 #include "core/project/Project.h"
 #include "core/register/RegistrationIo.h"
 #include "core/synth/StackGenerator.h"
+#include "tests/robust/BadResults.h"
 
 namespace wsi::robust {
 namespace fs = std::filesystem;
@@ -353,9 +356,11 @@ std::string makeBadCorpus(const std::string& rootDir) {
   fs::create_directories(root / "json");
   makeParams(root / "json");
   makeRegistrationJson(root / "tiny", root / "json");
+  makeImplausibleTransforms(root / "json");
   makeOddPaths(root / "tiny", root / "paths");
   makeEval(root / "tiny", root / "eval");
   makeMasks(root / "masks");
+  makeMaskFolders(root / "maskfolders");
   writeBytes((root / ".complete").string(), "");
   return rootDir;
 }

@@ -4,7 +4,7 @@
 set(WSI_ROBUST_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/bad-corpus)
 set(WSI_ROBUST_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
-add_library(wsistack_bad_corpus_lib STATIC BadCorpus.cpp)
+add_library(wsistack_bad_corpus_lib STATIC BadCorpus.cpp BadResults.cpp)
 target_link_libraries(wsistack_bad_corpus_lib PUBLIC wsi::core TIFF::TIFF)
 target_include_directories(wsistack_bad_corpus_lib PUBLIC ${CMAKE_SOURCE_DIR})
 wsi_set_warnings(wsistack_bad_corpus_lib)

@@ -117,6 +117,32 @@ check "register eval/ (3x3 and empty lumen mask)" 0 "" -- "$CLI" register --stac
 check "evaluate eval/ (empty mask file)" 1 "masks/section-03_v1.png: cannot read lumen mask" -- \
   "$CLI" evaluate --stack "$C/eval" --out "$WORK/eval"
 
+# --- results no registration produces (issue 16): refused by every reader, file and field named ---
+for c in singular 1e300; do
+  case $c in
+    singular) field="transforms.slices[1].rois[0].matrix: singular matrix" ;;
+    1e300) field="transforms.slices[1].whole_tissue: scale 1e+300 outside [0.001, 1000]" ;;
+  esac
+  check "export --registration reg-$c" 1 "$J/reg-$c/transforms.json: $field" -- "$CLI" export \
+    --registration "$J/reg-$c" --what roi-stack --roi v1 --out "$WORK/export-$c" -q
+  check "lumen --registration reg-$c" 1 "$J/reg-$c/transforms.json: $field" -- "$CLI" lumen \
+    --registration "$J/reg-$c" --out "$WORK/lumen-$c" -q
+  check "evaluate reg-$c" 1 "transforms.json: $field" -- bash -c \
+    "cp -r '$J/reg-$c' '$WORK/ev-$c' && '$CLI' evaluate --stack '$T' --out '$WORK/ev-$c'"
+  check "rois reg-$c/transforms.json" 1 "$J/reg-$c/transforms.json: $field" -- "$CLI" rois "$J/reg-$c/transforms.json"
+  [[ -z $(find "$WORK/export-$c" "$WORK/lumen-$c" -type f 2>/dev/null) ]] || fail "reg-$c: files written"
+done
+F=$C/maskfolders
+check "mesh maskfolders/valid" 0 "" -- "$CLI" mesh --masks "$F/valid" --out "$WORK/mesh-valid.stl" -q
+[[ -s $WORK/mesh-valid.stl ]] || fail "mesh of the valid mask folder: no STL"
+check "mesh maskfolders/downsample-1e300" 1 "$F/downsample-1e300/masks.json: downsample: must be in [0.001, 1000]" \
+  -- "$CLI" mesh --masks "$F/downsample-1e300" --out "$WORK/mesh-ds.stl" -q
+check "mesh maskfolders/box-negative" 1 "$F/box-negative/masks.json: box: must lie in the reference slice" \
+  -- "$CLI" mesh --masks "$F/box-negative" --out "$WORK/mesh-box.stl" -q
+check "export --masks maskfolders/mpp-negative" 1 "$F/mpp-negative/masks.json: mpp[0]: must be in [0, 1000], got -0.5" \
+  -- "$CLI" export --registration "$J/reg-valid" --what masks --masks "$F/mpp-negative" --out "$WORK/export-mpp" -q
+for o in mesh-ds.stl mesh-box.stl export-mpp; do [[ -e $WORK/$o ]] && fail "$o: written from an absurd mask folder"; done
+
 # --- lumen mask import (core/lumen) onto the two-section registration json/reg-valid ---
 M=$C/masks
 check "lumen --import-masks good" 0 "" -- "$CLI" lumen --registration "$J/reg-valid" --import-masks "$M/good" \

@@ -210,7 +210,8 @@ TEST(Project, NonFiniteNumbersAreRejected) {
       << fromJsonError(a);
   Json b = projectToJson(sampleProject());
   b["result"]["transforms"]["slices"][0]["whole_tissue"][0][0] = inf;
-  EXPECT_NE(fromJsonError(b).find("result.transforms: transform holds a non-finite number"), std::string::npos)
+  EXPECT_NE(fromJsonError(b).find("result.transforms.slices[0].whole_tissue: transform holds a non-finite number"),
+            std::string::npos)
       << fromJsonError(b);
 }
 
