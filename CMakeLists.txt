@@ -8,6 +8,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+# Release is -O2, not CMake's -O3: the time goes to OpenCV's own (prebuilt) kernels, and -O3 costs
+# compile time on a 2-core machine without a measurable gain (docs/benchmark.md, issue 16).
+if(CMAKE_CXX_FLAGS_RELEASE STREQUAL "-O3 -DNDEBUG")  # CMake's default; a value of one's own stays
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags used by the Release build type" FORCE)
+endif()
 
 option(WSI_BUILD_GUI "Build the Qt 6 desktop application" ON)
 option(WSI_BUILD_TESTS "Build the tests" ON)
@@ -19,6 +24,7 @@ option(WSI_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)
 include(Dependencies)
+include(Pch)
 
 add_subdirectory(core)
 add_subdirectory(app)

@@ -2,5 +2,6 @@ file(GLOB WSI_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cp
 add_executable(wsistack-cli ${WSI_CLI_SOURCES})
 target_link_libraries(wsistack-cli PRIVATE wsi::core wsi::mesh CLI11::CLI11)
 wsi_set_warnings(wsistack-cli)
+wsi_precompile(wsistack-cli CLI)
 include(GNUInstallDirs)
 install(TARGETS wsistack-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

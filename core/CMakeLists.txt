@@ -10,6 +10,7 @@ target_link_libraries(wsistack_core
   PRIVATE PkgConfig::OPENSLIDE TIFF::TIFF JPEG::JPEG)
 target_compile_definitions(wsistack_core PUBLIC WSI_VERSION="${PROJECT_VERSION}")
 wsi_set_warnings(wsistack_core)
+wsi_precompile(wsistack_core)
 
 # core/mesh: masks -> volume -> surface with VTK (no rendering modules). A library of its own so
 # that only the CLI, the GUI and their tests link VTK.
@@ -23,4 +24,5 @@ if(WSI_MESH_SOURCES)
             VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::IOGeometry VTK::IOPLY
             VTK::IOXML)
   wsi_set_warnings(wsistack_mesh)
+  wsi_precompile(wsistack_mesh)
 endif()

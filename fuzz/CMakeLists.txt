@@ -5,7 +5,8 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "WSI_FUZZ needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
 endif()
-set(WSI_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+# Debug info comes from the build type (scripts/ci-sanitize.sh: line tables only).
+set(WSI_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 target_compile_options(wsistack_core PRIVATE -fsanitize=fuzzer-no-link ${WSI_FUZZ_FLAGS})
 target_link_options(wsistack_core INTERFACE -fsanitize=address,undefined)
 

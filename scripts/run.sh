@@ -14,21 +14,26 @@ jobs=${JOBS:-$(nproc)}
 
 bash scripts/setup.sh
 
-configure_and_build() {
+configure_and_build() {  # configure_and_build [TARGET…]: every target when none is named
   cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWSI_WERROR=ON >/dev/null
-  cmake --build "$build" -j "$jobs"
+  local targets=()
+  (($#)) && targets=(--target "$@")
+  cmake --build "$build" -j "$jobs" "${targets[@]}"
 }
 
 case "$mode" in
   demo)
-    configure_and_build
+    # Only what the demo runs: the CLI, and the GUI when there is a display to open it on.
+    open_gui=false
+    [[ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" && "${CI:-}" != true ]] && open_gui=true
+    if $open_gui; then configure_and_build wsistack-cli wsistack; else configure_and_build wsistack-cli; fi
     cli="$build/app/wsistack-cli"
     demo="$build/demo/stack"
     if [[ ! -f "$demo/ground_truth.json" ]]; then
       "$cli" synth --preset demo --out "$demo" --force
     fi
     gui="$build/ui/wsistack"
-    if [[ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" && -x "$gui" && "${CI:-}" != true ]]; then
+    if $open_gui && [[ -x "$gui" ]]; then
       # A display: open the GUI on the demo stack with the vessels' ROIs placed; press Register.
       mapfile -t rois < <("$cli" rois "$demo")
       args=()
@@ -53,7 +58,7 @@ case "$mode" in
     # The Debian package: built, its contents and metadata checked, the extracted CLI run.
     bash scripts/ci-package.sh "$build"
     # ASan+UBSan build with a labelled test subset and LeakSanitizer, then the fuzz targets.
-    bash scripts/ci-sanitize.sh "$build-asan" --fuzz-dir "$build-fuzz" --fuzz-seconds "${WSI_FUZZ_SECONDS:-30}"
+    bash scripts/ci-sanitize.sh "$build-asan" --fuzz-seconds "${WSI_FUZZ_SECONDS:-30}"
     ;;
   *)
     echo "usage: scripts/run.sh demo|test" >&2

@@ -11,6 +11,7 @@ get_filename_component(WSI_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSO
 target_compile_definitions(wsistack_core_tests PRIVATE WSI_SHARED_DATA_DIR="${WSI_SHARED_DATA}"
                                                        WSI_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 wsi_set_warnings(wsistack_core_tests)
+wsi_precompile(wsistack_core_tests GTEST)
 gtest_discover_tests(wsistack_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # End-to-end CLI tests: shell scripts in tests/cli, each a ctest.

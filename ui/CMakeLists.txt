@@ -14,6 +14,7 @@ if(TARGET Qt6::Concurrent)
   target_link_libraries(wsistack_ui PUBLIC Qt6::Concurrent)
 endif()
 wsi_set_warnings(wsistack_ui)
+wsi_precompile(wsistack_ui QT)
 # Help ▸ User Guide falls back to the guide of the source tree the program was built from.
 target_compile_definitions(wsistack_ui PRIVATE WSI_DOCS_SOURCE_DIR="${CMAKE_SOURCE_DIR}/docs")
 

@@ -168,7 +168,8 @@ VoxelTree centrelineTree(const LumenVolume& vol, const std::vector<float>& dist,
     if (int(paths.size()) + 1 >= params.maxEndpoints) break;
   }
   std::sort(paths.begin(), paths.end(), [](const auto& a, const auto& c) { return a.first > c.first; });
-  for (const auto& [len, p] : paths) {
+  for (const auto& lengthAndPath : paths) {
+    const std::vector<size_t>& p = lengthAndPath.second;  // clang 14 cannot capture a structured binding
     const auto o = std::find_if(openings.begin(), openings.end(), [&](const TreeNode& n) { return n.voxel == p.front(); });
     const int node = b.addNode(*o);
     if (b.addPath(node, p) < 0) b.tree.nodes.pop_back();

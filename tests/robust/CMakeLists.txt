@@ -19,6 +19,7 @@ target_link_libraries(wsistack_robust_tests PRIVATE wsistack_bad_corpus_lib GTes
 target_compile_definitions(wsistack_robust_tests PRIVATE WSI_ROBUST_CORPUS_DIR="${WSI_ROBUST_CORPUS}"
                                                          WSI_TEST_TMP_DIR="${WSI_ROBUST_TMP}")
 wsi_set_warnings(wsistack_robust_tests)
+wsi_precompile(wsistack_robust_tests GTEST)
 
 add_test(NAME robust.corpus COMMAND wsistack_bad_corpus ${WSI_ROBUST_CORPUS})
 set_tests_properties(robust.corpus PROPERTIES FIXTURES_SETUP robust_corpus LABELS "robust;sanitize" TIMEOUT 300)
