@@ -8,11 +8,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# Release is -O2, not CMake's -O3: the time goes to OpenCV's own (prebuilt) kernels, and -O3 costs
-# compile time on a 2-core machine without a measurable gain (docs/benchmark.md, issue 16).
-if(CMAKE_CXX_FLAGS_RELEASE STREQUAL "-O3 -DNDEBUG")  # CMake's default; a value of one's own stays
-  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags used by the Release build type" FORCE)
-endif()
+# Release stays at CMake's -O3: with the precompiled headers a file compiles as fast as at -O2
+# (3.9 s either way for core/register/RoiLevelAligner.cpp), and GCC 12 at -O2 reports false
+# -Warray-bounds / -Wstringop-overflow positives in inlined libstdc++ string code (issue 16).
 
 option(WSI_BUILD_GUI "Build the Qt 6 desktop application" ON)
 option(WSI_BUILD_TESTS "Build the tests" ON)

@@ -347,7 +347,10 @@ std::string makeBadCorpus(const std::string& rootDir) {
     int fd;
     ~Unlock() { ::close(fd); }
   } unlock{lock};
-  if (fs::exists(root / ".complete")) return rootDir;
+  // The marker holds the corpus version: a build folder's older corpus is made again, not reused
+  // with cases missing. Raise it whenever a case is added or changed.
+  const std::string version = "3: implausible results and mask folders (issue 16)";
+  if (fs::exists(root / ".complete") && readBytes((root / ".complete").string()) == version) return rootDir;
   fs::remove_all(root);
   fs::create_directories(root);
   generateStack(synthPreset("tiny"), (root / "tiny").string(), Progress::none());
@@ -361,7 +364,7 @@ std::string makeBadCorpus(const std::string& rootDir) {
   makeEval(root / "tiny", root / "eval");
   makeMasks(root / "masks");
   makeMaskFolders(root / "maskfolders");
-  writeBytes((root / ".complete").string(), "");
+  writeBytes((root / ".complete").string(), version);
   return rootDir;
 }
 

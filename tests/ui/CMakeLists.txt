@@ -14,12 +14,9 @@ foreach(source ${WSI_UI_TESTS})
                                              WSI_SCREENSHOT_DIR="${WSI_UI_SCREENSHOT_DIR}"
                                              WSI_TRANSLATIONS_SOURCE_DIR="${CMAKE_SOURCE_DIR}/translations")
   wsi_set_warnings(${name})
-  if(NOT WSI_UI_TEST_PCH)  # the first Qt test owns the PCH the others reuse (cmake/Pch.cmake)
-    set(WSI_UI_TEST_PCH ${name})
-    wsi_precompile(${name} QTEST)
-  else()
-    wsi_precompile(${name} REUSE_FROM ${WSI_UI_TEST_PCH})
-  endif()
+  # The folder's first Qt test owns the PCH the others reuse (cmake/Pch.cmake). One per folder:
+  # Qt Test defines QT_TESTCASE_BUILDDIR, the folder, which the PCH must match.
+  wsi_precompile_shared(${name} WSI_UI_TEST_PCH QTEST)
   add_test(NAME ui.${name} COMMAND ${name})
   set_tests_properties(ui.${name} PROPERTIES TIMEOUT 300 LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endforeach()

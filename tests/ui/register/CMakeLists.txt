@@ -13,7 +13,7 @@ foreach(source ${WSI_UI_REGISTER_TESTS})
   target_compile_definitions(${name} PRIVATE WSI_TEST_TMP_DIR="${CMAKE_BINARY_DIR}/tests/ui/register/tmp"
                                              WSI_SCREENSHOT_DIR="${WSI_UI_REGISTER_SCREENSHOTS}")
   wsi_set_warnings(${name})
-  wsi_precompile(${name} REUSE_FROM ${WSI_UI_TEST_PCH})
+  wsi_precompile_shared(${name} WSI_UI_TEST_PCH QTEST)  # one PCH per folder (tests/ui/CMakeLists.txt)
   add_test(NAME ui.${name} COMMAND ${name})
   set_tests_properties(ui.${name} PROPERTIES TIMEOUT 300 LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endforeach()
