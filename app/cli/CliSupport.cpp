@@ -5,27 +5,14 @@
 #include <sstream>
 
 #include "core/common/Error.h"
+#include "core/common/RoiBoxText.h"
 #include "core/io/Stack.h"
 
 namespace wsi::cli {
 
 RoiSpec parseRoi(const std::string& text, int k) {
-  std::vector<std::string> parts;
-  std::stringstream ss(text);
-  for (std::string p; std::getline(ss, p, ',');) parts.push_back(p);
-  if (parts.size() != 4 && parts.size() != 5) throw UsageError("--roi " + text, "expected x,y,w,h[,name]");
-  int v[4];
-  for (int i = 0; i < 4; ++i) {
-    size_t used = 0;
-    try {
-      v[i] = std::stoi(parts[i], &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != parts[i].size()) throw UsageError("--roi " + text, "'" + parts[i] + "' is not a whole number");
-  }
-  if (v[2] <= 0 || v[3] <= 0) throw UsageError("--roi " + text, "width and height must be positive");
-  return {parts.size() == 5 ? parts[4] : "roi" + std::to_string(k), cv::Rect(v[0], v[1], v[2], v[3])};
+  RoiBoxText r = parseRoiBoxText(text);
+  return {r.name.empty() ? "roi" + std::to_string(k) : std::move(r.name), r.box0};
 }
 
 std::vector<std::string> stackFiles(const std::vector<std::string>& args) {

@@ -7,7 +7,8 @@
 
 namespace wsi::cli {
 
-// "x,y,w,h" or "x,y,w,h,name" -> RoiSpec (name defaults to "roi<k>"). UsageError when malformed.
+// "x,y,w,h[,name]" -> RoiSpec (core/common/RoiBoxText.h; the name defaults to "roi<k>").
+// UsageError when malformed.
 RoiSpec parseRoi(const std::string& text, int k);
 // The slices of `args`: one folder (natural-sorted slides in it) or a list of files.
 std::vector<std::string> stackFiles(const std::vector<std::string>& args);

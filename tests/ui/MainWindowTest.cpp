@@ -48,6 +48,7 @@ class MainWindowTest : public QObject {
   void opensFromCommandLineWithRois();
   void opensDroppedFolder();
   void showsUnreadableSlice();
+  void opensTwoStacksInTurn();
   void remembersRecentStacksAndGeometry();
   void cleanupTestCase();
 
@@ -296,8 +297,15 @@ void MainWindowTest::parsesCommandLine() {
   // A box that could not be registered is refused with the limit (no 0 × 0 or 3 × 4 px ROI).
   for (const char* tiny : {"1,2,0,0", "1,2,3,4"})
     QVERIFY2(!parseLaunchArguments({QStringLiteral("--roi"), QLatin1String(tiny)}).error.isEmpty(), tiny);
-  QVERIFY(parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral("1,2,x,4")})
-              .error.contains(QStringLiteral("\"x\"")));
+  // The box syntax is the CLI's (core/common/RoiBoxText.h): the same messages, a name may hold commas.
+  QCOMPARE(parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral("1,2,x,4")}).error,
+           QStringLiteral("--roi 1,2,x,4: 'x' is not a whole number"));
+  QVERIFY(parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral("-5,2,30,40")}).error.contains(
+      QStringLiteral("must not be negative")));
+  const LaunchOptions comma = parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral(" 1, 2, 30, 40, artery, left")});
+  QVERIFY2(comma.error.isEmpty(), qPrintable(comma.error));
+  QCOMPARE(comma.rois.at(0).name, QStringLiteral("artery, left"));
+  QCOMPARE(comma.rois.at(0).box0, QRect(1, 2, 30, 40));
   QVERIFY(parseLaunchArguments({QStringLiteral("--roi")}).error.contains(QStringLiteral("--roi")));
   QVERIFY(parseLaunchArguments({QStringLiteral("--frobnicate")}).error.contains(QStringLiteral("--frobnicate")));
 }
@@ -376,6 +384,28 @@ void MainWindowTest::showsUnreadableSlice() {
   shot(QStringLiteral("09-unreadable-slice"));
   QVERIFY(m_window->openPaths({m_stackDir}));
   waitForTiles();
+}
+
+// A second stack (two of the first's sections as files): the first's tiles are dropped when it opens
+// (TileCache keyed by slide identity, cleared on a new stack), and its slides have ids of their own.
+void MainWindowTest::opensTwoStacksInTurn() {
+  QVERIFY(m_window->openPaths({m_stackDir}));
+  waitForTiles();
+  QVERIFY(m_view->cache().size() > 0);
+  const std::uint64_t firstId = m_view->slideId();
+  QVERIFY(firstId != 0);
+  const QDir dir(m_stackDir);
+  const QStringList files = dir.entryList({QStringLiteral("section-*.tif")}, QDir::Files, QDir::Name);
+  QVERIFY(files.size() >= 4);
+  QVERIFY(m_window->openPaths({dir.filePath(files[2]), dir.filePath(files[3])}));
+  QCOMPARE(m_window->stack()->size(), size_t(2));
+  QCOMPARE(m_view->cache().size(), size_t(0));  // the first stack's tiles are gone
+  waitForTiles();
+  QVERIFY(m_view->cache().size() > 0);
+  QVERIFY(m_view->slideId() != 0 && m_view->slideId() != firstId);
+  QVERIFY(m_window->openPaths({m_stackDir}));  // back to the first stack (recent list below)
+  waitForTiles();
+  QVERIFY(m_view->slideId() != firstId);  // reopened: new slide objects, new ids
 }
 
 void MainWindowTest::remembersRecentStacksAndGeometry() {

@@ -74,6 +74,7 @@ class SlideViewTest : public QObject {
   void convertsRgbInRgbOrder();
   void cacheIsBoundedInBytesAndLru();
   void loaderDropsStaleRequests();
+  void aNewSlideAtAFreedAddressGetsItsOwnTiles();
   void paintsTheSlideThroughTheTransform();
   void wheelZoomKeepsThePointUnderTheCursor();
   void dragPans();
@@ -95,13 +96,13 @@ void SlideViewTest::convertsRgbInRgbOrder() {
 void SlideViewTest::cacheIsBoundedInBytesAndLru() {
   const size_t tileBytes = 64 * 64 * 4;
   TileCache cache(tileBytes * 4 + 1000);
-  for (int i = 0; i < 4; ++i) cache.put(TileKey{nullptr, 0, i, 0}, tileOf(64));
-  QVERIFY(cache.get(TileKey{nullptr, 0, 0, 0}));  // tile 0 becomes the most recent
-  for (int i = 4; i < 10; ++i) cache.put(TileKey{nullptr, 0, i, 0}, tileOf(64));
+  for (int i = 0; i < 4; ++i) cache.put(TileKey{0, 0, i, 0}, tileOf(64));
+  QVERIFY(cache.get(TileKey{0, 0, 0, 0}));  // tile 0 becomes the most recent
+  for (int i = 4; i < 10; ++i) cache.put(TileKey{0, 0, i, 0}, tileOf(64));
   QVERIFY(cache.bytes() <= cache.maxBytes());
   QVERIFY(cache.size() >= 2 && cache.size() <= 4);
-  QVERIFY(cache.contains(TileKey{nullptr, 0, 9, 0}));
-  QVERIFY(!cache.contains(TileKey{nullptr, 0, 1, 0}));
+  QVERIFY(cache.contains(TileKey{0, 0, 9, 0}));
+  QVERIFY(!cache.contains(TileKey{0, 0, 1, 0}));
 }
 
 void SlideViewTest::loaderDropsStaleRequests() {
@@ -111,9 +112,9 @@ void SlideViewTest::loaderDropsStaleRequests() {
   connect(&loader, &TileLoader::tileLoaded, this, [&](const TileKey& k, const TilePtr&) { got << k; });
   std::vector<TileRequest> old, fresh;
   for (int i = 0; i < 20; ++i)
-    old.push_back(TileRequest{TileKey{slide.get(), 0, i, 0}, slide, cv::Rect(i * 256, 0, 256, 256)});
+    old.push_back(TileRequest{TileKey{1, 0, i, 0}, slide, cv::Rect(i * 256, 0, 256, 256)});
   for (int i = 0; i < 3; ++i)
-    fresh.push_back(TileRequest{TileKey{slide.get(), 0, i, 5}, slide, cv::Rect(i * 256, 1280, 256, 256)});
+    fresh.push_back(TileRequest{TileKey{1, 0, i, 5}, slide, cv::Rect(i * 256, 1280, 256, 256)});
   loader.setWanted(old);
   QTest::qWait(10);
   loader.setWanted(fresh);  // the view moved: the old queue is dropped
@@ -123,6 +124,49 @@ void SlideViewTest::loaderDropsStaleRequests() {
   // At most the two reads already running when the view moved come from the old request.
   QVERIFY2(slide->reads <= 3 + 2, qPrintable(QString::number(slide->reads)));
   QCOMPARE(loader.queued(), 0);
+}
+
+namespace {
+// A slide of one colour, to tell its tiles from a GradientSlide's.
+class FlatSlide : public GradientSlide {
+ public:
+  FlatSlide() : GradientSlide(4096, 0) {}
+  cv::Mat readRegion(int, const cv::Rect& rect) const override { return cv::Mat(rect.size(), CV_8UC3, cv::Scalar(0, 0, 255)); }
+};
+}  // namespace
+
+// Issue 16: the cache was keyed by the slide's address. A slide destroyed and a new one built in the
+// same memory (placement new: the address is the same for sure) must not be shown with the old
+// slide's tiles; the same living slide shown again keeps its id (and its tiles).
+void SlideViewTest::aNewSlideAtAFreedAddressGetsItsOwnTiles() {
+  alignas(std::max_align_t) static unsigned char storage[std::max(sizeof(GradientSlide), sizeof(FlatSlide))];
+  const auto inPlace = [](SlideSource* s) { s->~SlideSource(); };  // the memory stays for the next one
+  SlideView view;
+  view.resize(400, 300);
+  view.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&view));
+  std::shared_ptr<const SlideSource> first(new (storage) GradientSlide(4096, 0), inPlace);
+  view.setSlide(first);
+  QTRY_VERIFY_WITH_TIMEOUT(view.pendingTiles() == 0, 10000);
+  const std::uint64_t firstId = view.slideId();
+  const size_t tiles = view.cache().size();
+  QVERIFY(tiles > 0);
+  view.setSlide(nullptr);
+  view.setSlide(first);  // the same living slide: same id, its tiles are still there
+  QCOMPARE(view.slideId(), firstId);
+  QCOMPARE(view.pendingTiles(), 0);
+  view.setSlide(nullptr);
+  first.reset();
+  std::shared_ptr<const SlideSource> second(new (storage) FlatSlide(), inPlace);
+  QCOMPARE(static_cast<const void*>(second.get()), static_cast<const void*>(storage));
+  view.setSlide(second);
+  QVERIFY(view.slideId() != firstId);
+  QTRY_VERIFY_WITH_TIMEOUT(view.pendingTiles() == 0, 10000);
+  const QColor c = view.grab().toImage().pixelColor(200, 150);
+  QVERIFY2(c == QColor(0, 0, 255), qPrintable(c.name()));  // the flat slide's blue, not the old gradient
+  view.clearTiles();
+  QCOMPARE(view.cache().size(), size_t(0));
+  second.reset();
 }
 
 void SlideViewTest::paintsTheSlideThroughTheTransform() {

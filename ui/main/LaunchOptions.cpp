@@ -2,32 +2,32 @@
 
 #include <QCoreApplication>
 
+#include "core/common/Error.h"
+#include "core/common/RoiBoxText.h"
+
 namespace wsi::ui {
 namespace {
 // The context lupdate gives a free tr() in namespace wsi::ui.
 QString tr(const char* s) { return QCoreApplication::translate("wsi::ui", s); }
 
+// The box syntax is core's (core/common/RoiBoxText.h, the same as wsistack-cli register --roi);
+// the GUI adds RoiModel's smallest side.
 bool parseRoi(const QString& text, RoiItem& roi, QString& error) {
-  const QStringList parts = text.split(QLatin1Char(','));
-  if (parts.size() < 4) {
-    error = tr("--roi needs x,y,w,h[,name], got \"%1\"").arg(text);
+  RoiBoxText r;
+  try {
+    r = parseRoiBoxText(text.toStdString());
+  } catch (const UsageError& e) {
+    error = QString::fromStdString(e.subject() + ": " + e.reason());  // "--roi 1,2,x,4: 'x' is not …"
     return false;
   }
-  int v[4];
-  for (int i = 0; i < 4; ++i) {
-    bool ok = false;
-    v[i] = parts[i].trimmed().toInt(&ok);
-    if (!ok || v[i] < 0 || (i >= 2 && v[i] == 0)) {
-      error = tr("--roi: \"%1\" is not a valid %2").arg(parts[i], i < 2 ? tr("coordinate") : tr("size"));
-      return false;
-    }
-    if (i >= 2 && v[i] < RoiModel::kMinSide) {
-      error = tr("--roi: a side of %1 px is too small (at least %2 level-0 px)").arg(v[i]).arg(RoiModel::kMinSide);
+  for (const int side : {r.box0.width, r.box0.height}) {
+    if (side < RoiModel::kMinSide) {
+      error = tr("--roi: a side of %1 px is too small (at least %2 level-0 px)").arg(side).arg(RoiModel::kMinSide);
       return false;
     }
   }
-  roi.box0 = QRect(v[0], v[1], v[2], v[3]);
-  roi.name = parts.size() > 4 ? parts.mid(4).join(QLatin1Char(',')).trimmed() : QString();
+  roi.box0 = QRect(r.box0.x, r.box0.y, r.box0.width, r.box0.height);
+  roi.name = QString::fromStdString(r.name);
   return true;
 }
 }  // namespace

@@ -135,6 +135,7 @@ bool MainWindow::openPaths(const QStringList& paths) {
 
 void MainWindow::onStackOpened() {
   m_view->setSlide(nullptr);  // until the new stack's first slice is open
+  m_view->clearTiles();        // the old stack's tiles: never shown again, memory back
   m_referenceShown.clear();
   m_currentPath.clear();
   m_current = -1;

@@ -57,6 +57,7 @@ SlideView::~SlideView() = default;
 
 void SlideView::setSlide(SlidePtr slide, bool keepView) {
   m_slide = std::move(slide);
+  m_slideId = m_ids.idOf(m_slide);
   m_errorShown = false;
   if (!m_slide || !keepView) {
     m_fitMode = true;
@@ -65,6 +66,11 @@ void SlideView::setSlide(SlidePtr slide, bool keepView) {
     setView(m_center0, m_scale);
   }
   viewModified();
+}
+
+void SlideView::clearTiles() {
+  m_loader->setWanted({});
+  m_cache->clear();
 }
 
 void SlideView::setPlaceholderText(const QString& text) {
@@ -224,7 +230,7 @@ void SlideView::requestTiles() {
     std::vector<TileRequest> part;
     for (int ty = r.ty0; ty <= r.ty1; ++ty) {
       for (int tx = r.tx0; tx <= r.tx1; ++tx) {
-        const TileKey key{m_slide.get(), level, tx, ty};
+        const TileKey key{m_slideId, level, tx, ty};
         const bool isInner = tx >= inner.tx0 && tx <= inner.tx1 && ty >= inner.ty0 && ty <= inner.ty1;
         if (m_cache->contains(key) || (margin > 0 && isInner)) continue;
         if (countPending) ++m_pending;
@@ -250,7 +256,7 @@ void SlideView::requestTiles() {
 
 void SlideView::onTileLoaded(const TileKey& key, const TilePtr& tile) {
   m_cache->put(key, tile);
-  if (!m_slide || key.slide != m_slide.get()) return;
+  if (!m_slide || key.slide != m_slideId) return;
   const int before = m_pending;
   const TileRange r = visibleTiles(key.level);
   const bool visible = key.tx >= r.tx0 && key.tx <= r.tx1 && key.ty >= r.ty0 && key.ty <= r.ty1;
@@ -276,7 +282,7 @@ int SlideView::countPending() const {
   int n = 0;
   const TileRange r = visibleTiles(currentLevel());
   for (int ty = r.ty0; ty <= r.ty1; ++ty)
-    for (int tx = r.tx0; tx <= r.tx1; ++tx) n += m_cache->contains(TileKey{m_slide.get(), r.level, tx, ty}) ? 0 : 1;
+    for (int tx = r.tx0; tx <= r.tx1; ++tx) n += m_cache->contains(TileKey{m_slideId, r.level, tx, ty}) ? 0 : 1;
   return n;
 }
 
@@ -291,7 +297,7 @@ QRegion SlideView::paintLevel(QPainter& painter, int level, const QRegion& regio
   for (int ty = r.ty0; ty <= r.ty1; ++ty) {
     for (int tx = r.tx0; tx <= r.tx1; ++tx) {
       const QRect target = tileTargetRect(level, tx, ty);
-      const TileKey key{m_slide.get(), level, tx, ty};
+      const TileKey key{m_slideId, level, tx, ty};
       if (!region.intersects(target)) {  // not repainted now (the rest of the window is kept)
         if (!m_cache->contains(key)) missing += target;
         continue;

@@ -74,6 +74,9 @@ class SlideView : public QWidget {
   // How many times the viewport became complete after a change (for tests and benchmarks).
   quint64 viewportsReady() const { return m_readyCount; }
   const TileCache& cache() const { return *m_cache; }
+  // Drops every cached tile and every pending request (the stack was closed or replaced).
+  void clearTiles();
+  std::uint64_t slideId() const { return m_slideId; }  // the tiles' key (TileCache.h, SlideIds)
 
  Q_SIGNALS:
   void viewChanged();
@@ -110,6 +113,8 @@ class SlideView : public QWidget {
   QPointF clampCenter(QPointF c, double scale) const;
 
   SlidePtr m_slide;
+  SlideIds m_ids;
+  std::uint64_t m_slideId = 0;  // m_ids.idOf(m_slide): the tiles' key
   std::unique_ptr<TileCache> m_cache;
   TileLoader* m_loader = nullptr;
   QTimer* m_repaintTimer = nullptr;

@@ -2,6 +2,14 @@
 
 namespace wsi::ui {
 
+std::uint64_t SlideIds::idOf(const SlidePtr& slide) {
+  if (!slide) return 0;
+  Known& k = m_known[slide.get()];
+  if (k.id == 0 || k.slide.expired() || k.slide.lock() != slide) k = Known{slide, m_next++};
+  if (m_known.size() > 256) std::erase_if(m_known, [](const auto& e) { return e.second.slide.expired(); });
+  return k.id;
+}
+
 TilePtr TileCache::get(const TileKey& key) {
   auto it = m_index.find(key);
   if (it == m_index.end()) return nullptr;

@@ -8,10 +8,29 @@
 #include <memory>
 #include <unordered_map>
 
+#include "core/io/SlideSource.h"
+
 namespace wsi::ui {
 
+// Which slide a tile comes from (issue 16). A slide's address alone is not its identity: once a
+// stack is closed, a new slide can be allocated where an old one was, and the cache would serve
+// the old slide's tiles. The id stays the same while the same slide object lives (switching
+// between sections keeps their tiles) and is new for a slide at a freed address.
+class SlideIds {
+ public:
+  std::uint64_t idOf(const SlidePtr& slide);  // 0 for none
+
+ private:
+  struct Known {
+    std::weak_ptr<const SlideSource> slide;
+    std::uint64_t id = 0;
+  };
+  std::unordered_map<const SlideSource*, Known> m_known;
+  std::uint64_t m_next = 1;
+};
+
 struct TileKey {
-  const void* slide = nullptr;  // the SlideSource the tile comes from
+  std::uint64_t slide = 0;  // SlideIds::idOf the SlideSource the tile comes from
   int level = 0;
   int tx = 0, ty = 0;  // tile column/row in the level's own coordinates
   bool operator==(const TileKey&) const = default;
@@ -19,7 +38,7 @@ struct TileKey {
 
 struct TileKeyHash {
   size_t operator()(const TileKey& k) const {
-    size_t h = std::hash<const void*>()(k.slide);
+    size_t h = std::hash<std::uint64_t>()(k.slide);
     for (int v : {k.level, k.tx, k.ty}) h = h * 1000003u ^ std::hash<int>()(v);
     return h;
   }

@@ -1,0 +1,20 @@
+#pragma once
+// The one parser of an ROI box given as text, "x,y,w,h[,name]" (issue 16), behind both
+// `wsistack-cli register --roi` and `wsistack --roi`, so that the two accept the same boxes.
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace wsi {
+
+struct RoiBoxText {
+  cv::Rect box0;     // level-0 px of the reference slice
+  std::string name;  // empty when the text gives none (each front end has its default name)
+};
+
+// x, y, w, h: whole numbers (spaces around them allowed), x, y >= 0, w, h > 0. The name is the
+// rest of the text after the fourth comma, trimmed (it may hold commas). UsageError("--roi TEXT",
+// reason) otherwise, e.g. "'1e3' is not a whole number".
+RoiBoxText parseRoiBoxText(const std::string& text);
+
+}  // namespace wsi
