@@ -12,7 +12,8 @@ double dice(const cv::Mat& a, const cv::Mat& b) {
   if (a.size() != b.size()) throw UsageError("dice", "masks differ in size");
   const int na = cv::countNonZero(a), nb = cv::countNonZero(b);
   if (na + nb == 0) return std::numeric_limits<double>::quiet_NaN();
-  const int both = cv::countNonZero(a & b);
+  // Non-zero = inside for any values: a bitwise a & b would count 1 and 2 as disjoint.
+  const int both = cv::countNonZero((a != 0) & (b != 0));
   return 2.0 * both / double(na + nb);
 }
 
