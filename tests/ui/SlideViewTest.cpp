@@ -156,7 +156,9 @@ void SlideViewTest::aNewSlideAtAFreedAddressGetsItsOwnTiles() {
   QCOMPARE(view.slideId(), firstId);
   QCOMPARE(view.pendingTiles(), 0);
   view.setSlide(nullptr);
-  first.reset();
+  view.clearTiles();  // drops the queued requests, which hold the slide too
+  QTRY_VERIFY_WITH_TIMEOUT(first.use_count() == 1, 5000);  // and the running reads are done
+  first.reset();  // destroyed now: the memory is free for the next slide
   std::shared_ptr<const SlideSource> second(new (storage) FlatSlide(), inPlace);
   QCOMPARE(static_cast<const void*>(second.get()), static_cast<const void*>(storage));
   view.setSlide(second);
