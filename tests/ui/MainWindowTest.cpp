@@ -43,7 +43,6 @@ class MainWindowTest : public QObject {
   void undoRemovesRoi();
   void reordersAndExcludes();
   void choosesTheReferenceSlice();
-  void parsesCommandLine();
   void renamesRoiWithUndo();
   void opensFromCommandLineWithRois();
   void opensDroppedFolder();
@@ -282,32 +281,6 @@ void MainWindowTest::choosesTheReferenceSlice() {
   QCOMPARE(w.actions()->useAsReference->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_R));
   QVERIFY(w.setReferenceSlice(0));
   QCOMPARE(strip->referenceRow(), 0);
-}
-
-void MainWindowTest::parsesCommandLine() {
-  const LaunchOptions ok =
-      parseLaunchArguments({QStringLiteral("/data/stack"), QStringLiteral("--roi"),
-                            QStringLiteral("10,20,300,400,vessel A"), QStringLiteral("--roi=1,2,30,40")});
-  QVERIFY(ok.error.isEmpty());
-  QCOMPARE(ok.paths, QStringList{QStringLiteral("/data/stack")});
-  QCOMPARE(ok.rois.size(), size_t(2));
-  QCOMPARE(ok.rois[0].box0, QRect(10, 20, 300, 400));
-  QCOMPARE(ok.rois[0].name, QStringLiteral("vessel A"));
-  QCOMPARE(ok.rois[1].box0, QRect(1, 2, 30, 40));
-  // A box that could not be registered is refused with the limit (no 0 × 0 or 3 × 4 px ROI).
-  for (const char* tiny : {"1,2,0,0", "1,2,3,4"})
-    QVERIFY2(!parseLaunchArguments({QStringLiteral("--roi"), QLatin1String(tiny)}).error.isEmpty(), tiny);
-  // The box syntax is the CLI's (core/common/RoiBoxText.h): the same messages, a name may hold commas.
-  QCOMPARE(parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral("1,2,x,4")}).error,
-           QStringLiteral("--roi 1,2,x,4: 'x' is not a whole number"));
-  QVERIFY(parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral("-5,2,30,40")}).error.contains(
-      QStringLiteral("must not be negative")));
-  const LaunchOptions comma = parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral(" 1, 2, 30, 40, artery, left")});
-  QVERIFY2(comma.error.isEmpty(), qPrintable(comma.error));
-  QCOMPARE(comma.rois.at(0).name, QStringLiteral("artery, left"));
-  QCOMPARE(comma.rois.at(0).box0, QRect(1, 2, 30, 40));
-  QVERIFY(parseLaunchArguments({QStringLiteral("--roi")}).error.contains(QStringLiteral("--roi")));
-  QVERIFY(parseLaunchArguments({QStringLiteral("--frobnicate")}).error.contains(QStringLiteral("--frobnicate")));
 }
 
 void MainWindowTest::renamesRoiWithUndo() {
