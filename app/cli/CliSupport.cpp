@@ -10,9 +10,19 @@
 
 namespace wsi::cli {
 
-RoiSpec parseRoi(const std::string& text, int k) {
-  RoiBoxText r = parseRoiBoxText(text);
-  return {r.name.empty() ? "roi" + std::to_string(k) : std::move(r.name), r.box0};
+std::vector<RoiSpec> parseRois(const std::vector<std::string>& texts) {
+  std::vector<RoiBoxText> parsed;
+  std::vector<std::string> taken;
+  for (const std::string& t : texts) {
+    parsed.push_back(parseRoiBoxText(t));
+    if (!parsed.back().name.empty()) taken.push_back(parsed.back().name);
+  }
+  std::vector<RoiSpec> out;
+  for (size_t k = 0; k < parsed.size(); ++k) {
+    if (parsed[k].name.empty()) taken.push_back(parsed[k].name = defaultRoiName(int(k) + 1, taken));
+    out.push_back({parsed[k].name, parsed[k].box0});
+  }
+  return out;
 }
 
 std::vector<std::string> stackFiles(const std::vector<std::string>& args) {

@@ -7,9 +7,9 @@
 
 namespace wsi::cli {
 
-// "x,y,w,h[,name]" -> RoiSpec (core/common/RoiBoxText.h; the name defaults to "roi<k>").
-// UsageError when malformed.
-RoiSpec parseRoi(const std::string& text, int k);
+// The --roi values "x,y,w,h[,name]" -> RoiSpecs (core/common/RoiBoxText.h); an unnamed box at
+// position k gets defaultRoiName(k, the names given). UsageError when one is malformed.
+std::vector<RoiSpec> parseRois(const std::vector<std::string>& texts);
 // The slices of `args`: one folder (natural-sorted slides in it) or a list of files.
 std::vector<std::string> stackFiles(const std::vector<std::string>& args);
 // Refuses an output folder that already has files unless `force`.

@@ -24,8 +24,7 @@ struct RegisterOptions {
 };
 
 std::vector<RoiSpec> collectRois(const RegisterOptions& o) {
-  std::vector<RoiSpec> rois;
-  for (size_t k = 0; k < o.rois.size(); ++k) rois.push_back(parseRoi(o.rois[k], int(k) + 1));
+  std::vector<RoiSpec> rois = parseRois(o.rois);
   if (!o.roisFrom.empty())
     for (const auto& v : readGroundTruth(o.roisFrom).vessels) rois.push_back({v.id, v.roi});
   if (rois.empty()) throw UsageError("register", "give at least one --roi x,y,w,h[,name] (or --rois-from DIR)");

@@ -1,5 +1,6 @@
 #include "core/common/RoiBoxText.h"
 
+#include <algorithm>
 #include <charconv>
 #include <vector>
 
@@ -41,6 +42,13 @@ RoiBoxText parseRoiBoxText(const std::string& text) {
   if (v[0] < 0 || v[1] < 0) throw UsageError(subject, "x and y must not be negative (level-0 px of the slide)");
   if (v[2] <= 0 || v[3] <= 0) throw UsageError(subject, "width and height must be positive");
   return {cv::Rect(v[0], v[1], v[2], v[3]), start == std::string::npos ? std::string() : trimmed(text.substr(start))};
+}
+
+std::string defaultRoiName(int position, const std::vector<std::string>& taken) {
+  for (int n = std::max(1, position);; ++n) {
+    std::string name = "ROI " + std::to_string(n);
+    if (std::find(taken.begin(), taken.end(), name) == taken.end()) return name;
+  }
 }
 
 }  // namespace wsi

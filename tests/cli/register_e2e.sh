@@ -34,9 +34,14 @@ sum=$(md5sum <"$WORK/out/transforms.json")
 expect_exit 2 "not empty.*--force" -- "$CLI" register --stack "$stack" --roi 100,100,200,200 --out "$WORK/out"
 [[ $(md5sum <"$WORK/out/transforms.json") == "$sum" ]] || fail "refused run changed the earlier result"
 
-# Parameters round-trip: the written params.json is accepted back.
+# Parameters round-trip: the written params.json is accepted back. An unnamed --roi is named as the
+# GUI names it ("ROI k", never a name another box has).
 "$CLI" register --stack "$stack" --rois-from "$stack" --params "$WORK/out/params.json" --whole-only \
-  --out "$WORK/whole" -q >/dev/null || fail "register with params.json failed"
+  --roi 100,100,200,200 --roi 400,400,200,200,"ROI 2" --roi 600,600,200,200 --out "$WORK/whole" -q >/dev/null ||
+  fail "register with params.json failed"
+names=$(python3 -c 'import json,sys; print(",".join(r["name"] for r in json.load(open(sys.argv[1]))["rois"]))' \
+  "$WORK/whole/transforms.json")
+[[ $names == "ROI 1,ROI 2,ROI 3,"* ]] || fail "default ROI names: $names"
 
 # Flagged pairs are listed under the summary with the reason: every regional correction counts as a
 # jump here (and a coarse whole-tissue estimate makes the regional stage correct every pair).

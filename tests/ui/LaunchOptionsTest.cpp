@@ -22,6 +22,12 @@ void LaunchOptionsTest::parsesCommandLine() {
   QCOMPARE(ok.rois[0].box0, QRect(10, 20, 300, 400));
   QCOMPARE(ok.rois[0].name, QStringLiteral("vessel A"));
   QCOMPARE(ok.rois[1].box0, QRect(1, 2, 30, 40));
+  QCOMPARE(ok.rois[1].name, QStringLiteral("ROI 2"));  // unnamed: as the CLI names it (defaultRoiName)
+  // A default never repeats a name given to another box.
+  const LaunchOptions clash = parseLaunchArguments(
+      {QStringLiteral("--roi=1,2,30,40"), QStringLiteral("--roi=5,6,30,40,ROI 1")});
+  QCOMPARE(clash.rois.at(0).name, QStringLiteral("ROI 2"));
+  QCOMPARE(clash.rois.at(1).name, QStringLiteral("ROI 1"));
   // A box that could not be registered is refused with the limit (no 0 × 0 or 3 × 4 px ROI).
   for (const char* tiny : {"1,2,0,0", "1,2,3,4"})
     QVERIFY2(!parseLaunchArguments({QStringLiteral("--roi"), QLatin1String(tiny)}).error.isEmpty(), tiny);

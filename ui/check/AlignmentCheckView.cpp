@@ -14,6 +14,7 @@
 #include <QUndoStack>
 #include <algorithm>
 
+#include "core/common/RoiBoxText.h"
 #include "ui/check/CheckCanvas.h"
 #include "ui/check/MaskContours.h"
 #include "ui/check/MaskEditor.h"
@@ -86,7 +87,7 @@ void AlignmentCheckView::setRegistration(std::shared_ptr<const StackRegistration
   if (m_registration) {
     for (size_t i = 0; i < m_registration->rois.size(); ++i) {
       const QString name = QString::fromStdString(m_registration->rois[i].name);  // already "ROI 1", "vessel 2"…
-      m_roiBox->addItem(name.isEmpty() ? tr("ROI %1").arg(i + 1) : name, int(i));
+      m_roiBox->addItem(name.isEmpty() ? QString::fromStdString(defaultRoiName(int(i) + 1, {})) : name, int(i));
     }
     m_roiBox->addItem(tr("Whole stack (low magnification)"), -1);
   }

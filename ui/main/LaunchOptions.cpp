@@ -53,11 +53,16 @@ LaunchOptions parseLaunchArguments(const QStringList& args) {
       continue;
     }
     RoiItem roi;
-    if (parseRoi(roiText, roi, out.error)) {
-      if (roi.name.isEmpty()) roi.name = tr("ROI %1").arg(out.rois.size() + 1);
-      out.rois.push_back(roi);
-    }
+    if (parseRoi(roiText, roi, out.error)) out.rois.push_back(roi);
   }
+  std::vector<std::string> taken;  // the names given, then each default as it is chosen
+  for (const RoiItem& r : out.rois)
+    if (!r.name.isEmpty()) taken.push_back(r.name.toStdString());
+  for (size_t k = 0; k < out.rois.size(); ++k)
+    if (out.rois[k].name.isEmpty()) {
+      taken.push_back(defaultRoiName(int(k) + 1, taken));
+      out.rois[k].name = QString::fromStdString(taken.back());
+    }
   return out;
 }
 

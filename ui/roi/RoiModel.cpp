@@ -4,6 +4,10 @@
 #include <QUndoStack>
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/common/RoiBoxText.h"
 
 namespace wsi::ui {
 namespace {
@@ -105,12 +109,9 @@ bool RoiModel::addRoi(QRect box0, QString name) {
   const QRect box = clampBox(box0);
   if (tooSmall(box) || !mayEdit()) return false;
   if (name.isEmpty()) {
-    int n = count() + 1;
-    auto taken = [&](const QString& s) {
-      return std::any_of(m_items.begin(), m_items.end(), [&](const RoiItem& r) { return r.name == s; });
-    };
-    while (taken(tr("ROI %1").arg(n))) ++n;
-    name = tr("ROI %1").arg(n);
+    std::vector<std::string> taken;
+    for (const RoiItem& r : m_items) taken.push_back(r.name.toStdString());
+    name = QString::fromStdString(defaultRoiName(count() + 1, taken));
   }
   m_undo->push(new AddRoiCommand(this, count(), RoiItem{name, box, nextColour()}));
   return true;

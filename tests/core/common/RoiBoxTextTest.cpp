@@ -40,5 +40,12 @@ TEST(RoiBoxText, RefusesWithTheReason) {
   EXPECT_EQ(reasonOf("1,2,3,-4"), "width and height must be positive");
 }
 
+TEST(RoiBoxText, AnUnnamedBoxIsNumberedByItsPositionSkippingNamesInUse) {
+  EXPECT_EQ(defaultRoiName(1, {}), "ROI 1");
+  EXPECT_EQ(defaultRoiName(3, {"vessel", "ROI 1"}), "ROI 3");
+  EXPECT_EQ(defaultRoiName(2, {"ROI 2", "ROI 3"}), "ROI 4");
+  EXPECT_EQ(defaultRoiName(0, {}), "ROI 1");
+}
+
 }  // namespace
 }  // namespace wsi
