@@ -1,6 +1,7 @@
 // wsistack-cli mesh: registered lumen masks -> closed vessel surface (STL, PLY, VTP, OBJ).
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -64,9 +65,12 @@ void run(const MeshOptions& o) {
   if (mesh->GetNumberOfPoints() == 0) throw UsageError(o.masks, "no lumen in any section: nothing to mesh");
   const MeshStats s = meshStats(mesh);
   writeMesh(mesh, o.out);
-  std::printf("ROI %s: %ld triangles, %lld points; volume %.6g um^3 (%.6g mm^3), length %.6g um, area %.6g um^2\n",
+  // Plain decimals, never e-notation: mm^3 with three significant digits however small.
+  const double mm3 = s.volumeUm3 * 1e-9;
+  const int mm3Digits = mm3 > 0 ? std::clamp(2 - int(std::floor(std::log10(mm3))), 0, 15) : 0;
+  std::printf("ROI %s: %ld triangles, %lld points; volume %.0f um^3 (%.*f mm^3), length %.1f um, area %.0f um^2\n",
               masks.roiName.c_str(), s.triangles, static_cast<long long>(mesh->GetNumberOfPoints()), s.volumeUm3,
-              s.volumeUm3 * 1e-9, s.lengthUm, s.areaUm2);
+              mm3Digits, mm3, s.lengthUm, s.areaUm2);
   std::printf("wrote %s\n", o.out.c_str());
 }
 

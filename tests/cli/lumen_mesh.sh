@@ -33,7 +33,7 @@ for ext in stl ply vtp obj; do
   "$CLI" mesh --masks "$WORK/lumen" --roi v1 --out "$WORK/v1.$ext" -q >"$WORK/mesh-$ext.txt" || fail "mesh .$ext failed"
   [[ -s $WORK/v1.$ext ]] || fail "mesh: no $ext file"
 done
-grep -Eq "ROI v1: [0-9]+ triangles, [0-9]+ points; volume [0-9.e+]+ um\^3.*length [0-9.e+]+ um" "$WORK/mesh-stl.txt" ||
+grep -Eq "ROI v1: [0-9]+ triangles, [0-9]+ points; volume [0-9]+ um\^3 \([0-9.]+ mm\^3\), length [0-9.]+ um" "$WORK/mesh-stl.txt" ||
   fail "mesh: summary line: $(cat "$WORK/mesh-stl.txt")"
 cmp -s "$WORK/mesh-stl.txt" <(sed 's/v1\.vtp/v1.stl/' "$WORK/mesh-vtp.txt") || fail "mesh: stats differ between formats"
 "$CLI" mesh --masks "$WORK/lumen/v1" --z-scale 0.5 --max-triangles 2000 --out "$WORK/small.vtp" -q >"$WORK/small.txt" ||
