@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <exception>
 
+#include "ui/common/RecentList.h"
 #include "ui/main/LaunchOptions.h"
 #include "ui/main/MainActions.h"
 #include "ui/main/SliceOpener.h"
@@ -30,7 +31,7 @@ static void initResources() { Q_INIT_RESOURCE(wsistack); }
 
 namespace wsi::ui {
 namespace {
-constexpr int kMaxRecent = 8;
+const QString kRecentStacksKey = QStringLiteral("recentStacks");
 constexpr int kNoticeMs = 10000;
 }
 
@@ -251,13 +252,7 @@ void MainWindow::addRecent(const QStringList& paths) {
   QStringList absolute;
   for (const QString& p : paths) absolute << QFileInfo(p).absoluteFilePath();
   const QString entry = absolute.join(QLatin1Char('\n'));
-  QSettings settings;
-  QStringList recent = settings.value(QStringLiteral("recentStacks")).toStringList();
-  recent.removeAll(entry);
-  recent.prepend(entry);
-  while (recent.size() > kMaxRecent) recent.removeLast();
-  settings.setValue(QStringLiteral("recentStacks"), recent);
-  m_actions->setRecent(recent);
+  m_actions->setRecent(RecentList(kRecentStacksKey).add(entry));
 }
 
 void MainWindow::restoreSettings() {
@@ -265,7 +260,7 @@ void MainWindow::restoreSettings() {
   if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) resize(1280, 860);
   if (!restoreState(settings.value(QStringLiteral("window/state")).toByteArray()))
     resizeDocks({m_roiDock}, {int(kSideDockShare * width())}, Qt::Horizontal);
-  m_actions->setRecent(settings.value(QStringLiteral("recentStacks")).toStringList());
+  m_actions->setRecent(RecentList(kRecentStacksKey).entries());
 }
 
 bool MainWindow::mayReplaceStack() {

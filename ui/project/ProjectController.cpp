@@ -13,15 +13,15 @@
 #include "core/common/Error.h"
 #include "core/io/Stack.h"
 #include "core/project/Project.h"
+#include "ui/common/CoreJob.h"
+#include "ui/common/RecentList.h"
 #include "ui/main/MainActions.h"
 #include "ui/main/MainWindow.h"
-#include "ui/common/CoreJob.h"
 #include "ui/project/ProjectState.h"
 
 namespace wsi::ui {
 namespace {
 
-constexpr int kMaxRecent = 8;
 const QString kRecentKey = QStringLiteral("recentProjects");
 const QString kDirKey = QStringLiteral("project/lastDir");
 const QString kSuffix = QStringLiteral("wsiproj");
@@ -220,18 +220,13 @@ void ProjectController::rememberDir(const QString& path) {
 }
 
 void ProjectController::addRecent(const QString& path) {
-  QSettings settings;
-  QStringList recent = settings.value(kRecentKey).toStringList();
-  recent.removeAll(path);
-  recent.prepend(path);
-  while (recent.size() > kMaxRecent) recent.removeLast();
-  settings.setValue(kRecentKey, recent);
+  RecentList(kRecentKey).add(path);
   fillRecentMenu();
 }
 
 void ProjectController::fillRecentMenu() {
   m_recentMenu->clear();
-  for (const QString& path : QSettings().value(kRecentKey).toStringList()) {
+  for (const QString& path : RecentList(kRecentKey).entries()) {
     QAction* a = m_recentMenu->addAction(QDir::toNativeSeparators(path));
     connect(a, &QAction::triggered, this, [this, path] { openProject(path); });
   }
