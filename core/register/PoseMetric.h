@@ -17,9 +17,10 @@ class PoseMetric {
 };
 
 // "mi": mutual information (MiMetric) | "ngf": normalised gradient fields (NgfMetric). Images CV_32F
-// (stain amounts), masks CV_8U; `sigma` smooths before the gradients (ngf) or the histogram (mi).
+// (stain amounts), masks CV_8U; `sigma` smooths before the gradients (ngf) or the histogram (mi);
+// `maxSamples` > 0 lets mi visit a regular grid of at most that many fixed tissue pixels.
 std::unique_ptr<PoseMetric> makePoseMetric(const std::string& kind, const cv::Mat& fixed, const cv::Mat& fixedMask,
                                            const cv::Mat& moving, const cv::Mat& movingMask, double sigma,
-                                           double eta);
+                                           double eta, int maxSamples = 0);
 
 }  // namespace wsi

@@ -18,6 +18,7 @@ std::vector<std::string> PoseRefineParams::validate() const {
   check::range(p, "sigmaPx", sigmaPx, 0.0, 20.0);
   check::range(p, "eta", eta, 0.001, 10.0);
   check::range(p, "maxIterations", maxIterations, 1, 10000);
+  if (samples != 0) check::range(p, "samples", samples, 1000, 100000000);
   check::range(p, "candidates", candidates, 1, 20);
   check::range(p, "maskMarginFraction", maskMarginFraction, 0.0, 0.5);
   return p;
@@ -51,7 +52,7 @@ PosePairScorer::PosePairScorer(const PosePyramid& fixed, const PosePyramid& movi
   const size_t n = std::min(fixed.image.size(), moving.image.size());
   for (size_t l = 0; l < n; ++l)
     m_metrics.push_back(
-        makePoseMetric(p.metric, fixed.image[l], fixed.mask[l], moving.image[l], moving.mask[l], p.sigmaPx, p.eta));
+        makePoseMetric(p.metric, fixed.image[l], fixed.mask[l], moving.image[l], moving.mask[l], p.sigmaPx, p.eta, p.samples));
 }
 
 Transform PosePairScorer::toLevel(int l, const Transform& t0) const {

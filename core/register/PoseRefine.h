@@ -24,12 +24,13 @@ struct PoseRefineParams {
   double sigmaPx = 1.0;     // Gaussian before the gradients (ngf) or the histogram (mi), px of every level
   double eta = 0.3;         // ngf: ε = eta × the RMS gradient
   int maxIterations = 120;  // simplex iterations per level
+  int samples = 30000;      // mi: a regular grid of at most this many tissue px per level is scored (0 = all)
   int candidates = 3;       // best candidates (by the coarsest level's score) refined to the finest
   double maskMarginFraction = 0.03;  // the tissue mask grown by this × the long side (the outline counts)
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PoseRefineParams, metric, maxSide, levels, sigmaPx, eta,
-                                                maxIterations, candidates, maskMarginFraction)
+                                                maxIterations, samples, candidates, maskMarginFraction)
 
 // One slice's stain image (amount, CV_32F) and tissue mask (CV_8U) at a few scales, finest first.
 struct PosePyramid {

@@ -23,6 +23,7 @@ std::vector<std::string> RegionalParams::validate() const {
   check::oneOf(out, "cost", cost, {"mi", "ngf", "tissue-zssd", "ssd"});
   check::range(out, "tissueMinOd", tissueMinOd, 0.0, 2.0);
   check::range(out, "costMaxSide", costMaxSide, 32, 8192);
+  if (costSamples != 0) check::range(out, "costSamples", costSamples, 1000, 100000000);
   check::range(out, "tissueThreshold", tissueThreshold, 1.0, 255.0);
   check::range(out, "distancePenalty", distancePenalty, 0.0, 10.0);
   check::range(out, "maxJumpFraction", maxJumpFraction, 0.0, 10.0);

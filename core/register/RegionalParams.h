@@ -44,6 +44,7 @@ struct RegionalParams {
   // paper's plain SSD over the whole ROI ("ssd").
   std::string cost = "mi";
   int costMaxSide = 384;            // proposals are scored on the ROI resampled to at most this side
+  int costSamples = 30000;          // mi: a regular grid of at most this many tissue px is scored (0 = all)
   double tissueThreshold = 215.0;   // tissue-zssd, ssd: grey below this is tissue (white lumen/background above)
   double tissueMinOd = 0.05;        // mi, ngf: mean optical density above this is tissue
   double distancePenalty = 0.002;   // cost added per px (at the level) that a proposal moves the ROI centre
@@ -63,7 +64,7 @@ struct RegionalParams {
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegionalParams, levels, coarseLevelScale, siftOctaveLayers, siftContrastThreshold,
                                                 siftEdgeThreshold, siftSigma, maxKeypoints, siftUpsample, maxRoiSide, spatialWeight, ratioTest,
-                                                maxMatches, fit, channel, cost, costMaxSide, tissueThreshold, tissueMinOd, distancePenalty,
+                                                maxMatches, fit, channel, cost, costMaxSide, costSamples, tissueThreshold, tissueMinOd, distancePenalty,
                                                 maxJumpFraction, maxPairShiftFraction, minMatches, refineInliers, inlierTolerancePx,
                                                 reuseFixedImages, reuseMaxShiftFraction)
 

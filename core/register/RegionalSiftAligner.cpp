@@ -127,6 +127,23 @@ LevelResult runLevel(const RegionalInput& in, const LevelSpec& spec, const Regio
 
 }  // namespace
 
+bool confirmCoarseMisses(std::vector<LevelResult>& levels, const std::vector<size_t>& misses) {
+  if (misses.empty()) return true;
+  bool confirmed = false, refuted = false;
+  for (size_t i = misses.front() + 1; i < levels.size(); ++i) {
+    const LevelResult& l = levels[i];
+    const bool miss = std::find(misses.begin(), misses.end(), i) != misses.end();
+    if (miss || l.status == StageStatus::Skipped) continue;  // skipped: a level-0 refinement, never flags
+    (l.status == StageStatus::Ok && l.agreement >= kConfirmingAgreement ? confirmed : refuted) = true;
+  }
+  if (!confirmed || refuted) return false;
+  for (size_t i : misses) {
+    levels[i].status = StageStatus::Skipped;
+    levels[i].message += "; the finer levels confirm the estimate";
+  }
+  return true;
+}
+
 RegionalResult registerRegion(const RegionalInput& in, const RegionalParams& params, Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   const cv::Rect& roi0 = in.roi0;
@@ -144,6 +161,7 @@ RegionalResult registerRegion(const RegionalInput& in, const RegionalParams& par
   // floor the coarsest level of a 368 px box on the tiny stack found 2 matches and fell back).
   const double roiSide = std::max(roi0.width, roi0.height) / std::ldexp(1.0, base);
   const double coarseScale = std::max(params.coarseLevelScale, std::min(1.0, kMinCoarseSidePx / roiSide));
+  std::vector<size_t> coarseMisses;  // levels above the base one that found too few matches
   for (int r = base + params.levels - 1; r >= 0; --r) {
     progress.check();
     const bool refinement = r < base;
@@ -166,9 +184,18 @@ RegionalResult registerRegion(const RegionalInput& in, const RegionalParams& par
       result.levels.push_back(level);
       continue;
     }
+    if (r > base && level.issue == LevelIssue::FewMatches) {  // judged once the finer levels have run
+      coarseMisses.push_back(result.levels.size());
+      result.levels.push_back(level);
+      continue;
+    }
     if (level.status != StageStatus::Ok) result.status = StageStatus::Fallback;
     confidence = std::min(confidence, level.status == StageStatus::Ok ? std::max(level.agreement, 0.05) : 0.0);
     result.levels.push_back(level);
+  }
+  if (!confirmCoarseMisses(result.levels, coarseMisses)) {
+    result.status = StageStatus::Fallback;
+    confidence = 0;
   }
   // A pair whose regional result moved the ROI centre far from the whole-tissue estimate most likely
   // locked onto a look-alike structure: keep the incoming estimate, flagged (DESIGN.md, lessons).

@@ -93,4 +93,12 @@ struct RegionalInput {
 // around the ROI. The result carries the moving slice's level images for the next pair.
 RegionalResult registerRegion(const RegionalInput& input, const RegionalParams& params, Progress& progress);
 
+// A level above the base one only steers the next, so too few matches there (a small box seen at
+// half its px size holds little texture) costs nothing when the finer levels confirm the estimate:
+// every one that ran is Ok with at least kConfirmingAgreement of its proposals agreeing. Then the
+// `misses` (indices into `levels`, coarse to fine) become Skipped and this returns true; false when
+// a finer level did not confirm (the ROI is then flagged, as before).
+constexpr double kConfirmingAgreement = 0.5;
+bool confirmCoarseMisses(std::vector<LevelResult>& levels, const std::vector<size_t>& misses);
+
 }  // namespace wsi

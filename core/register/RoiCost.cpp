@@ -40,7 +40,7 @@ void RoiCost::init(const cv::Mat& fixedGrey8, const cv::Mat& movingGrey8, const 
     cv::Mat a, b;
     f.convertTo(a, CV_32F, -1.0, 255.0);  // stain amount-like: glass 0
     m.convertTo(b, CV_32F, -1.0, 255.0);
-    m_metric = makePoseMetric(params.cost, a, ft, b, mt, 1.0, 0.3);
+    m_metric = makePoseMetric(params.cost, a, ft, b, mt, 1.0, 0.3, params.costSamples);
   }
 }
 
@@ -49,12 +49,12 @@ double RoiCost::centreShift(const Transform& t) const {
   return cv::norm(apply(t, c) - c);
 }
 
+// The cost images are the ROI resized by m_scale: a level 1/m_scale px coarser (pixel centres as
+// cv::resize maps them).
+Transform RoiCost::toCostPx(const Transform& t) const { return level0ToLevel(t, 1.0 / m_scale); }
+
 double RoiCost::evaluate(const Transform& t) const {
-  // ROI px -> cost-image px, pixel centres as cv::resize maps them: c = (p + 0.5)·s − 0.5.
-  Transform s = Transform::Identity();
-  s(0, 0) = s(1, 1) = m_scale;
-  s(0, 2) = s(1, 2) = 0.5 * m_scale - 0.5;
-  return evaluateScaled(s * t * s.inverse()) + m_params.distancePenalty * centreShift(t);
+  return evaluateScaled(toCostPx(t)) + m_params.distancePenalty * centreShift(t);
 }
 
 // The cost without the distance penalty, `t` in px of the resampled cost images.
@@ -91,17 +91,14 @@ double RoiCost::evaluateScaled(const Transform& t) const {
 }
 
 double RoiCost::sharpness(const Transform& t) const {
-  Transform s = Transform::Identity();
-  s(0, 0) = s(1, 1) = m_scale;
-  s(0, 2) = s(1, 2) = 0.5 * m_scale - 0.5;
   const double side = std::max(m_roiSize.width, m_roiSize.height), d = std::max(1.0, 0.015 * side);
   const cv::Point2d c(m_roiSize.width / 2.0, m_roiSize.height / 2.0);
   const double turn = d / (0.5 * side);
   const Transform nudges[] = {rigid(0, d, 0), rigid(0, -d, 0), rigid(0, 0, d), rigid(0, 0, -d),
                               rigidAbout(turn, c.x, c.y, 0, 0), rigidAbout(-turn, c.x, c.y, 0, 0)};
-  const double at = evaluateScaled(s * t * s.inverse());
+  const double at = evaluateScaled(toCostPx(t));
   double around = 0;
-  for (const Transform& n : nudges) around += evaluateScaled(s * n * t * s.inverse());
+  for (const Transform& n : nudges) around += evaluateScaled(toCostPx(n * t));
   around /= std::size(nudges);
   if (!std::isfinite(at) || !std::isfinite(around)) return 0;
   return (around - at) / std::max(std::abs(around), 1e-9);

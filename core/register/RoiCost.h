@@ -46,6 +46,7 @@ class RoiCost {
   double cornerDistance(const Transform& a, const Transform& b) const;  // largest ROI-corner distance, px
   void init(const cv::Mat& fixedGrey8, const cv::Mat& movingGrey8, const cv::Mat& fixedTissue,
             const cv::Mat& movingTissue);
+  Transform toCostPx(const Transform& roiPx) const;  // the same map in px of the resampled cost images
   double evaluateScaled(const Transform& t) const;
   double m_scale = 1.0;         // cost image px per ROI px (<= 1)
   cv::Size m_roiSize;

@@ -157,3 +157,36 @@ TEST(Regional, TissueZssdCostMatchesItsDefinition) {
   EXPECT_GT(expected, 0.05);
   EXPECT_NEAR(cost.evaluate(Transform::Identity()), expected, 1e-6 * expected);
 }
+
+namespace {
+LevelResult levelWith(int level, StageStatus status, LevelIssue issue, double agreement) {
+  LevelResult l;
+  l.level = level, l.status = status, l.issue = issue, l.agreement = agreement;
+  return l;
+}
+}  // namespace
+
+// The scanner pairs of the real-data benchmark: level 3 of a 512 px box found 1 match, levels 2-0
+// matched with 95-100 % of the proposals agreeing and the result was right to 0.2 px — yet the pair
+// was flagged. A coarse miss is forgiven only when the finer levels agree.
+TEST(Regional, ACoarseLevelWithTooFewMatchesIsForgivenOnlyWhenTheFinerLevelsAgree) {
+  const auto few = [](int r) { return levelWith(r, StageStatus::Fallback, LevelIssue::FewMatches, 0); };
+  const auto ok = [](int r, double a) { return levelWith(r, StageStatus::Ok, LevelIssue::None, a); };
+  std::vector<LevelResult> agreeing{few(3), ok(2, 1.0), ok(1, 0.95), ok(0, 1.0)};
+  EXPECT_TRUE(confirmCoarseMisses(agreeing, {0}));
+  EXPECT_EQ(agreeing[0].status, StageStatus::Skipped);
+  EXPECT_NE(agreeing[0].message.find("confirm"), std::string::npos);
+  // A frame-filling crop whose regional result was worse than the whole-tissue one: weak agreement.
+  std::vector<LevelResult> weak{few(3), ok(2, 0.29), ok(1, 0.47), ok(0, 0.13)};
+  EXPECT_FALSE(confirmCoarseMisses(weak, {0}));
+  EXPECT_EQ(weak[0].status, StageStatus::Fallback);
+  // The base level failing too, or nothing finer having run, is never a confirmation.
+  std::vector<LevelResult> baseFails{few(3), few(2), ok(1, 1.0), few(0)};
+  EXPECT_FALSE(confirmCoarseMisses(baseFails, {0, 1}));
+  std::vector<LevelResult> alone{few(1)};
+  EXPECT_FALSE(confirmCoarseMisses(alone, {0}));
+  std::vector<LevelResult> twoMisses{few(3), few(2), ok(1, 0.9), ok(0, 0.8)};
+  EXPECT_TRUE(confirmCoarseMisses(twoMisses, {0, 1}));
+  std::vector<LevelResult> none{ok(1, 0.1)};
+  EXPECT_TRUE(confirmCoarseMisses(none, {}));
+}
