@@ -198,7 +198,7 @@ RegionalResult registerRegion(const RegionalInput& in, const RegionalParams& par
     confidence = 0;
   }
   // A pair whose regional result moved the ROI centre far from the whole-tissue estimate most likely
-  // locked onto a look-alike structure: keep the incoming estimate, flagged (DESIGN.md, lessons).
+  // locked onto a look-alike structure: keep the incoming estimate, flagged (docs/architecture.md, stage 3).
   const cv::Point2d c(roi0.x + roi0.width / 2.0, roi0.y + roi0.height / 2.0);
   const double shift = cv::norm(apply(result.movingToRef, apply(Transform(movingToRef.inverse()), c)) - c);
   if (shift > params.maxPairShiftFraction * std::max(roi0.width, roi0.height)) {
