@@ -23,6 +23,7 @@
 #include "tests/ui/SessionTestSupport.h"
 #include "ui/check/AlignmentCheckDock.h"
 #include "ui/check/AlignmentCheckView.h"
+#include "ui/common/RecentList.h"
 #include "ui/export/ExportActions.h"
 #include "ui/help/HelpMenu.h"
 #include "ui/lumen/ImportActions.h"
@@ -68,6 +69,7 @@ class LayoutTest : public QObject {
   void initTestCase();
   void docksKeepTheirWidth();
   void savedHugeDockIsBroughtBack();
+  void recentListKeepsTheNewestFirst();
   void roiColoursAreTheSameInTheChart();
   void noRoiWithoutArea();
   void readableUnitsAndHints();
@@ -154,6 +156,14 @@ void LayoutTest::savedHugeDockIsBroughtBack() {
   App again;
   QVERIFY(QTest::qWaitForWindowExposed(&again.window));
   QTRY_VERIFY(again.rightWidth() <= MainWindow::kMaxSideDockShare * again.window.width() + 2);
+}
+
+// The list behind both recent menus (ui/common/RecentList): newest first, no duplicates, capped.
+void LayoutTest::recentListKeepsTheNewestFirst() {
+  const RecentList scratch(QStringLiteral("test/recent"));
+  for (int i = 0; i < 10; ++i) scratch.add(QString::number(i));
+  QCOMPARE(scratch.add(QStringLiteral("5")), (QStringList{"5", "9", "8", "7", "6", "4", "3", "2"}));
+  QCOMPARE(scratch.entries().size(), RecentList::kMaxEntries);
 }
 
 void LayoutTest::roiColoursAreTheSameInTheChart() {

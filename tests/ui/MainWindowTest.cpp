@@ -17,7 +17,6 @@
 
 #include "core/common/Progress.h"
 #include "core/synth/StackGenerator.h"
-#include "ui/common/RecentList.h"
 #include "ui/main/LaunchOptions.h"
 #include "ui/main/MainActions.h"
 #include "ui/main/MainWindow.h"
@@ -394,11 +393,6 @@ void MainWindowTest::remembersRecentStacksAndGeometry() {
   MainWindow again;
   QCOMPARE(again.size(), QSize(1100, 760));
   QCOMPARE(again.actions()->recentMenu->actions().size(), recent.size());
-  // The list both recent menus keep (ui/common/RecentList): newest first, no duplicates, capped.
-  const RecentList scratch(QStringLiteral("test/recent"));
-  for (int i = 0; i < 10; ++i) scratch.add(QString::number(i));
-  scratch.add(QStringLiteral("5"));
-  QCOMPARE(scratch.entries(), (QStringList{"5", "9", "8", "7", "6", "4", "3", "2"}));
 }
 
 QTEST_MAIN(MainWindowTest)
