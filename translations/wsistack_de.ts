@@ -4,27 +4,7 @@
 <context>
     <name>wsi::ui</name>
     <message>
-        <location filename="../ui/main/LaunchOptions.cpp" line="+13"/>
-        <source>--roi needs x,y,w,h[,name], got &quot;%1&quot;</source>
-        <translation>--roi erwartet x,y,w,h[,Name], erhalten: „%1“</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>--roi: &quot;%1&quot; is not a valid %2</source>
-        <translation>--roi: „%1“ ist keine gültige %2</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>coordinate</source>
-        <translation>Koordinate</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>size</source>
-        <translation>Größe</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location filename="../ui/main/LaunchOptions.cpp" line="+25"/>
         <source>--roi: a side of %1 px is too small (at least %2 level-0 px)</source>
         <translation>--roi: eine Seite von %1 px ist zu klein (mindestens %2 Pixel auf Ebene 0)</translation>
     </message>
@@ -37,11 +17,6 @@
         <location line="+7"/>
         <source>unknown option %1</source>
         <translation>unbekannte Option %1</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>ROI %1</source>
-        <translation>ROI %1</translation>
     </message>
 </context>
 <context>
@@ -226,12 +201,7 @@
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../ui/check/AlignmentCheckView.cpp" line="+89"/>
-        <source>ROI %1</source>
-        <translation>ROI %1</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location filename="../ui/check/AlignmentCheckView.cpp" line="+92"/>
         <source>Whole stack (low magnification)</source>
         <translation>Gesamter Stapel (geringe Vergrößerung)</translation>
     </message>
@@ -894,13 +864,13 @@
 <context>
     <name>wsi::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main/MainWindow.cpp" line="+39"/>
-        <location line="+128"/>
+        <location filename="../ui/main/MainWindow.cpp" line="+40"/>
+        <location line="+129"/>
         <source>WSIStack</source>
         <translation>WSIStack</translation>
     </message>
     <message>
-        <location line="-124"/>
+        <location line="-125"/>
         <source>Work is running</source>
         <translation>Eine Arbeit läuft</translation>
     </message>
@@ -935,7 +905,7 @@
         <translation>WSIStack — %1</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+38"/>
         <source>%1
 Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>%1
@@ -949,7 +919,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
 %1</translation>
     </message>
     <message>
-        <location line="+83"/>
+        <location line="+77"/>
         <source>Opening another stack</source>
         <translation>Einen anderen Stapel zu öffnen</translation>
     </message>
@@ -959,7 +929,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Beenden</translation>
     </message>
     <message>
-        <location line="-63"/>
+        <location line="-57"/>
         <source>Open a folder of slides</source>
         <translation>Ordner mit Schnitten öffnen</translation>
     </message>
@@ -1265,7 +1235,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Max. Seitenlänge (Kostenfunktion)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Disk radius px</source>
         <translation>Scheibenradius (px)</translation>
     </message>
@@ -1355,7 +1325,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Max. Übereinstimmungen</translation>
     </message>
     <message>
-        <location line="-32"/>
+        <location line="-33"/>
         <source>Candidate max side</source>
         <translation>Max. Seitenlänge der Kandidaten</translation>
     </message>
@@ -1370,7 +1340,12 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+7"/>
+        <source>Cost samples</source>
+        <translation>Abtastpunkte (Kostenfunktion)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Estimate hematoxylin</source>
         <translation>Hämatoxylin schätzen</translation>
     </message>
@@ -2169,7 +2144,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::RoiModel</name>
     <message>
-        <location filename="../ui/roi/RoiModel.cpp" line="+14"/>
+        <location filename="../ui/roi/RoiModel.cpp" line="+18"/>
         <source>Add %1</source>
         <translation>%1 hinzufügen</translation>
     </message>
@@ -2189,13 +2164,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Eine ROI muss mindestens %1 × %1 Pixel auf Ebene 0 groß sein: %2 ist zu klein.</translation>
     </message>
     <message>
-        <location line="+20"/>
-        <location line="+1"/>
-        <source>ROI %1</source>
-        <translation>ROI %1</translation>
-    </message>
-    <message>
-        <location line="+16"/>
+        <location line="+34"/>
         <source>Change %1</source>
         <translation>%1 ändern</translation>
     </message>
@@ -2210,8 +2179,8 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>x %1, y %2, %3 × %4 px</translation>
     </message>
     <message>
-        <location line="-63"/>
-        <location line="+68"/>
+        <location line="-60"/>
+        <location line="+65"/>
         <source>%1 × %2 px</source>
         <translation>%1 × %2 px</translation>
     </message>
@@ -2340,7 +2309,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::SlideView</name>
     <message>
-        <location filename="../ui/view/SlideView.cpp" line="+316"/>
+        <location filename="../ui/view/SlideView.cpp" line="+320"/>
         <source>Open a folder of slides (Ctrl+O) or drop slides here</source>
         <translation>Öffnen Sie einen Ordner mit Schnitten (Ctrl+O) oder legen Sie Schnitte hier ab</translation>
     </message>

@@ -4,27 +4,7 @@
 <context>
     <name>wsi::ui</name>
     <message>
-        <location filename="../ui/main/LaunchOptions.cpp" line="+13"/>
-        <source>--roi needs x,y,w,h[,name], got &quot;%1&quot;</source>
-        <translation>--roi 需要 x,y,w,h[,名称]，实际为“%1”</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>--roi: &quot;%1&quot; is not a valid %2</source>
-        <translation>--roi：“%1”不是有效的%2</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>coordinate</source>
-        <translation>坐标</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>size</source>
-        <translation>尺寸</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location filename="../ui/main/LaunchOptions.cpp" line="+25"/>
         <source>--roi: a side of %1 px is too small (at least %2 level-0 px)</source>
         <translation>--roi：边长 %1 px 太小（至少 %2 个第 0 层像素）</translation>
     </message>
@@ -37,11 +17,6 @@
         <location line="+7"/>
         <source>unknown option %1</source>
         <translation>未知选项 %1</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>ROI %1</source>
-        <translation>ROI %1</translation>
     </message>
 </context>
 <context>
@@ -226,12 +201,7 @@
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../ui/check/AlignmentCheckView.cpp" line="+89"/>
-        <source>ROI %1</source>
-        <translation>ROI %1</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location filename="../ui/check/AlignmentCheckView.cpp" line="+92"/>
         <source>Whole stack (low magnification)</source>
         <translation>整个切片堆栈（低倍率）</translation>
     </message>
@@ -888,13 +858,13 @@
 <context>
     <name>wsi::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main/MainWindow.cpp" line="+39"/>
-        <location line="+128"/>
+        <location filename="../ui/main/MainWindow.cpp" line="+40"/>
+        <location line="+129"/>
         <source>WSIStack</source>
         <translation>WSIStack</translation>
     </message>
     <message>
-        <location line="-124"/>
+        <location line="-125"/>
         <source>Work is running</source>
         <translation>任务正在运行</translation>
     </message>
@@ -929,7 +899,7 @@
         <translation>WSIStack — %1</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+38"/>
         <source>%1
 Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>%1
@@ -943,7 +913,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
 %1</translation>
     </message>
     <message>
-        <location line="+83"/>
+        <location line="+77"/>
         <source>Opening another stack</source>
         <translation>打开另一个切片堆栈</translation>
     </message>
@@ -953,7 +923,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>退出</translation>
     </message>
     <message>
-        <location line="-63"/>
+        <location line="-57"/>
         <source>Open a folder of slides</source>
         <translation>打开切片文件夹</translation>
     </message>
@@ -1257,7 +1227,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>代价计算最大边长</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Disk radius px</source>
         <translation>圆盘半径（像素）</translation>
     </message>
@@ -1347,7 +1317,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>最大匹配数</translation>
     </message>
     <message>
-        <location line="-32"/>
+        <location line="-33"/>
         <source>Candidate max side</source>
         <translation>候选最大边长</translation>
     </message>
@@ -1362,7 +1332,12 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>通道</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+7"/>
+        <source>Cost samples</source>
+        <translation>代价计算采样点数</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Estimate hematoxylin</source>
         <translation>估计苏木精</translation>
     </message>
@@ -2152,7 +2127,7 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::RoiModel</name>
     <message>
-        <location filename="../ui/roi/RoiModel.cpp" line="+14"/>
+        <location filename="../ui/roi/RoiModel.cpp" line="+18"/>
         <source>Add %1</source>
         <translation>添加 %1</translation>
     </message>
@@ -2172,13 +2147,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>ROI 至少需要 %1 × %1 个第 0 层像素：%2 太小。</translation>
     </message>
     <message>
-        <location line="+20"/>
-        <location line="+1"/>
-        <source>ROI %1</source>
-        <translation>ROI %1</translation>
-    </message>
-    <message>
-        <location line="+16"/>
+        <location line="+34"/>
         <source>Change %1</source>
         <translation>修改 %1</translation>
     </message>
@@ -2193,8 +2162,8 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>x %1, y %2, %3 × %4 像素</translation>
     </message>
     <message>
-        <location line="-63"/>
-        <location line="+68"/>
+        <location line="-60"/>
+        <location line="+65"/>
         <source>%1 × %2 px</source>
         <translation>%1 × %2 像素</translation>
     </message>
@@ -2323,7 +2292,7 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::SlideView</name>
     <message>
-        <location filename="../ui/view/SlideView.cpp" line="+316"/>
+        <location filename="../ui/view/SlideView.cpp" line="+320"/>
         <source>Open a folder of slides (Ctrl+O) or drop slides here</source>
         <translation>打开切片文件夹 (Ctrl+O) 或将切片拖放到此处</translation>
     </message>

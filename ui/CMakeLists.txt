@@ -17,6 +17,8 @@ wsi_set_warnings(wsistack_ui)
 wsi_precompile(wsistack_ui QT)
 # Help ▸ User Guide falls back to the guide of the source tree the program was built from.
 target_compile_definitions(wsistack_ui PRIVATE WSI_DOCS_SOURCE_DIR="${CMAKE_SOURCE_DIR}/docs")
+# One Qt keyword style: Q_SIGNALS, Q_SLOTS, Q_EMIT (signals, slots and emit do not compile).
+target_compile_definitions(wsistack_ui PUBLIC QT_NO_KEYWORDS)
 
 file(GLOB WSI_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/gui/*.cpp)
 add_executable(wsistack ${WSI_GUI_SOURCES})

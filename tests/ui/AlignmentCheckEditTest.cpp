@@ -19,7 +19,7 @@ using namespace wsi::test;
 
 class AlignmentCheckEditTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void initTestCase();
   void contoursBlueAndGreen();
   void brushStrokeAndUndo();

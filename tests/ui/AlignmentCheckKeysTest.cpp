@@ -24,7 +24,7 @@ using namespace wsi::test;
 
 class AlignmentCheckKeysTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void initTestCase();
   void keysWorkOnEveryChild();
   void keysBeatTheMainWindowShortcuts();

@@ -22,7 +22,7 @@ using namespace wsi::test;
 
 class AlignmentCheckTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void initTestCase();
   void rendersEveryRegisteredSection();
   void modesDrawDifferentImages();
@@ -163,7 +163,7 @@ void AlignmentCheckTest::listsFlaggedPairs() {
   QVERIFY(view.pairFlagsLabel()->text().contains(QStringLiteral("few matches at level 0: 2")));
   // Clicking a flag shows its pair.
   view.setSection(0);
-  emit view.flagList()->itemClicked(view.flagList()->item(0));
+  Q_EMIT view.flagList()->itemClicked(view.flagList()->item(0));
   QCOMPARE(view.section(), 2);
 }
 

@@ -43,7 +43,7 @@ struct ExitFlag {
 
 class CoreJobTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void resultArrivesOnTheGuiThread();
   void exceptionBecomesAnErrorMessage();
   void runCaughtSortsTheOutcome();

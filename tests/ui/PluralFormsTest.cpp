@@ -11,7 +11,7 @@
 
 class PluralFormsTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void germanHasTwoForms();
   void chineseHasOneForm();
   void exportRolesAreTranslatedApart();

@@ -24,7 +24,7 @@ using namespace wsi::ui;
 
 class SuggestVesselsTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void initTestCase() {
     QStandardPaths::setTestModeEnabled(true);
     QVERIFY(m_tmp.isValid());

@@ -26,7 +26,7 @@ using namespace wsi::ui;
 
 class WorkflowTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void registersAndAutosaves();
 };
 

@@ -81,12 +81,12 @@ void CoreJob::end(const CaughtOutcome& outcome, const std::function<void()>& del
   delete m_thread;
   m_thread = nullptr;
   if (outcome.cancelled || (m_cancelWins && m_cancel->cancelled() && !outcome.failed)) {
-    emit cancelled();
+    Q_EMIT cancelled();
   } else if (outcome.failed) {
-    emit failed(outcome.message);
+    Q_EMIT failed(outcome.message);
   } else {
     deliver();
-    emit finished();
+    Q_EMIT finished();
   }
 }
 

@@ -62,7 +62,7 @@ class CoreJob : public QObject {
   void cancel();
   bool isRunning() const { return m_thread != nullptr; }
 
- signals:
+ Q_SIGNALS:
   void progress(const QString& stage, int done, int total, const QString& detail);
   void finished();  // after onResult
   void failed(const QString& message);

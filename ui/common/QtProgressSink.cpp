@@ -18,7 +18,7 @@ void QtProgressSink::report(const std::string& stage, int done, int total, const
   m_any = true;
   m_last = now;
   m_lastStage = stage;
-  emit progress(QString::fromStdString(stage), done, total, QString::fromStdString(detail));
+  Q_EMIT progress(QString::fromStdString(stage), done, total, QString::fromStdString(detail));
 }
 
 }  // namespace wsi::ui

@@ -22,7 +22,7 @@ class QtProgressSink : public QObject, public ProgressSink {
   // most one report per interval otherwise.
   void report(const std::string& stage, int done, int total, const std::string& detail) override;
 
- signals:
+ Q_SIGNALS:
   void progress(const QString& stage, int done, int total, const QString& detail);
 
  private:

@@ -181,7 +181,7 @@ void ExportDialog::onFinished(const QStringList& files, const QStringList& warni
                      .arg(seconds, 0, 'f', 1);
   if (!warnings.isEmpty()) text += QLatin1Char('\n') + warnings.join(QLatin1Char('\n'));
   m_status->setText(text);
-  emit exportFinished(files);
+  Q_EMIT exportFinished(files);
 }
 
 void ExportDialog::onFailed(const QString& message) {

@@ -45,7 +45,7 @@ class ExportDialog : public QDialog {
   void setConfirmOverwrite(std::function<bool(const QString& folder)> ask) { m_confirm = std::move(ask); }
   void setShowError(std::function<void(const QString& message)> show) { m_showError = std::move(show); }
 
- signals:
+ Q_SIGNALS:
   void exportFinished(const QStringList& files);
 
  private:

@@ -23,7 +23,7 @@ bool ExportWorker::start(std::shared_ptr<const ExportInput> input, ExportParams 
     QStringList files, warnings;
     for (const auto& f : result.files) files << QString::fromStdString(f);
     for (const auto& w : result.warnings) warnings << QString::fromStdString(w);
-    emit finished(files, warnings, result.seconds);
+    Q_EMIT finished(files, warnings, result.seconds);
   });
 }
 

@@ -27,7 +27,7 @@ class ExportWorker : public QObject {
   void cancel();
   bool isRunning() const;
 
- signals:
+ Q_SIGNALS:
   void progress(const QString& stage, int done, int total, const QString& detail);
   void finished(const QStringList& files, const QStringList& warnings, double seconds);
   void failed(const QString& message);

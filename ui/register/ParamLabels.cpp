@@ -18,6 +18,7 @@ const std::vector<const char*>& paramLabels() {
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Cooling"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Cost"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Cost max side"),
+      QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Cost samples"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Disk radius px"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Distance penalty"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Enabled"),

@@ -27,7 +27,7 @@ class ParamsDialog : public QDialog {
   // Allowed values of the string parameters, found by asking validate() about an impossible value.
   static std::map<std::string, QStringList> stringChoices();
 
- public slots:
+ public Q_SLOTS:
   void accept() override;
   void restoreDefaults();
 

@@ -45,7 +45,7 @@ RegisterPanel::RegisterPanel(QWidget* parent)
     m_bar->setFormat(tr("Done"));
     m_state->setText(m_worker->lastDiceError().isEmpty() ? QString()
                                                          : tr("Dice not computed: %1").arg(m_worker->lastDiceError()));
-    emit resultReady(std::move(result), m_worker->lastDice());
+    Q_EMIT resultReady(std::move(result), m_worker->lastDice());
   });
   connect(m_worker, &RegistrationWorker::cancelled, this, [this] {
     setRunning(false);
@@ -61,7 +61,7 @@ void RegisterPanel::setGroundTruthDir(const QString& dir) { m_worker->setGroundT
 
 void RegisterPanel::setSession(Session* session) {
   m_session = session;
-  if (m_session) connect(m_session, &Session::paramsChanged, this, [this] { emit paramsChanged(params()); });
+  if (m_session) connect(m_session, &Session::paramsChanged, this, [this] { Q_EMIT paramsChanged(params()); });
 }
 
 const RegistrationParams& RegisterPanel::params() const { return m_session ? m_session->params() : m_params; }
@@ -103,7 +103,7 @@ void RegisterPanel::editParams() {
   ParamsDialog dialog(params(), this);
   if (dialog.exec() != QDialog::Accepted) return;
   setParams(dialog.params());
-  if (!m_session) emit paramsChanged(m_params);  // the session's signal says it otherwise
+  if (!m_session) Q_EMIT paramsChanged(m_params);  // the session's signal says it otherwise
 }
 
 namespace {
@@ -141,12 +141,12 @@ void RegisterPanel::setRunning(bool running) {
   m_paramsButton->setEnabled(!running);
   m_cancel->setEnabled(running);
   if (m_session) m_session->setWorkRunning(Work::Registration, running, [this] { cancel(); });
-  emit runningChanged(running);
+  Q_EMIT runningChanged(running);
 }
 
 void RegisterPanel::hint(const QString& message) {
   m_state->setText(message);
-  emit failed(message);
+  Q_EMIT failed(message);
   if (!m_quiet) QMessageBox::information(this, tr("Register"), message);
 }
 
@@ -156,7 +156,7 @@ void RegisterPanel::onFailed(const QString& message) {
   m_bar->setValue(0);
   m_bar->setFormat(tr("Failed"));
   m_state->setText(message);
-  emit failed(message);
+  Q_EMIT failed(message);
   if (!m_quiet) QMessageBox::warning(this, tr("Registration failed"), message);
 }
 

@@ -49,13 +49,13 @@ class RegisterPanel : public QWidget {
   QPushButton* cancelButton() const { return m_cancel; }
   QProgressBar* progressBar() const { return m_bar; }
 
- public slots:
+ public Q_SLOTS:
   // Starts the registration (does nothing while one runs). Emits failed() for missing input.
   void run();
   void cancel();
   void editParams();
 
- signals:
+ Q_SIGNALS:
   void resultReady(std::shared_ptr<const wsi::StackRegistration> result,
                    const std::vector<std::vector<double>>& dicePerRoi);
   void failed(const QString& message);  // also shown in a message box unless quiet

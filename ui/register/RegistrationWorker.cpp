@@ -44,7 +44,7 @@ bool RegistrationWorker::start(std::vector<std::string> files, std::vector<RoiSp
   return m_job->start(std::move(work), [this](Outcome outcome) {
     m_dice = std::move(outcome.dice);
     m_diceError = outcome.diceError;
-    emit finished(outcome.result);
+    Q_EMIT finished(outcome.result);
   });
 }
 

@@ -36,7 +36,7 @@ class RegistrationWorker : public QObject {
   const std::vector<std::vector<double>>& lastDice() const { return m_dice; }
   const QString& lastDiceError() const { return m_diceError; }
 
- signals:
+ Q_SIGNALS:
   void progress(const QString& stage, int done, int total, const QString& detail);
   void finished(std::shared_ptr<const wsi::StackRegistration> result);
   void failed(const QString& message);

@@ -40,7 +40,7 @@ class ResultsPanel : public QWidget {
   // The flag names of one pair and ROI as shown in the Flags column ("few matches", "Dice drop").
   QStringList flags(const PairReport& pair, size_t roi) const;
 
- public slots:
+ public Q_SLOTS:
   // `dicePerRoi[r][k]` = Dice(slice k, slice k+1) of ROI r from the generator's truth (what the
   // registration worker computes for a generated stack); empty: no chart data.
   void setResult(std::shared_ptr<const wsi::StackRegistration> result,

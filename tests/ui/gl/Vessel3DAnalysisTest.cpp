@@ -98,7 +98,7 @@ QString analyseInDock(VesselDock& dock, const RegisteredMasks& masks) {
 
 class Vessel3DAnalysisTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void initTestCase() { m_stack = trueStack(QStringLiteral(WSI_TEST_TMP_DIR "/vessel3d_analysis")); }
 
   void showsTheCoreAnalysis() {

@@ -71,7 +71,7 @@ void save(const QImage& image, const QString& name) {
 
 class Vessel3DDockTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void unregisteredMasksUndoTheTransform() {
     RegisteredMasks m = wanderingLumen("v", 0);
     std::vector<Transform> toRef(kSections, Transform::Identity());

@@ -50,7 +50,7 @@ std::vector<VesselSurface> oneVessel(double shift = 0) {
 
 class Vessel3DViewTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void init() {
     m_view = std::make_unique<VesselView>();
     m_view->resize(700, 520);

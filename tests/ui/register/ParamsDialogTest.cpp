@@ -21,7 +21,7 @@ using namespace wsi::ui;
 
 class ParamsDialogTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void defaultsRoundTrip();
   void editorsFollowTheJsonTypes();
   void changedValuesComeBack();

@@ -31,7 +31,7 @@ using RegPtr = std::shared_ptr<const StackRegistration>;
 
 class RegistrationWorkerTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void initTestCase();
   void cleanupTestCase();
   void finishesWithOkPairs();

@@ -64,7 +64,7 @@ std::shared_ptr<const StackRegistration> fakeRegistration(int slices, int rois) 
 
 class ResultsPanelTest : public QObject {
   Q_OBJECT
- private slots:
+ private Q_SLOTS:
   void rowsSeriesAndStats();
   void noDiceStillShowsTheTable();
   void flagsDiceDrops();
