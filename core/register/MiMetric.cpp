@@ -71,7 +71,7 @@ double MiMetric::score(const Transform& movingToFixed) const {
   const double a10 = inv(1, 0), a11 = inv(1, 1), a12 = inv(1, 2) + 1.0;
   const int nb = m_bins;
   const int cols = m_moving.cols, rows = m_moving.rows;
-  const size_t step = m_moving.step1();
+  const size_t step = m_moving.step1(), maskStep = m_movingMask.step1();
   const float* mv = m_moving.ptr<float>();
   const uchar* mm = m_movingMask.ptr<uchar>();
   std::vector<double> joint(size_t(nb * nb), 0.0);
@@ -80,7 +80,7 @@ double MiMetric::score(const Transform& movingToFixed) const {
     const double x = a00 * s.x + a01 * s.y + a02, y = a10 * s.x + a11 * s.y + a12;
     // The nearest pixel must lie inside the unpadded frame; x, y >= 0.5 there, so int() is floor().
     if (!(x >= 0.5 && y >= 0.5 && x < cols - 1.5 && y < rows - 1.5)) continue;
-    if (!mm[size_t(y + 0.5) * step + size_t(x + 0.5)]) continue;
+    if (!mm[size_t(y + 0.5) * maskStep + size_t(x + 0.5)]) continue;
     const int x0 = int(x), y0 = int(y);
     const double fx = x - x0, fy = y - y0;
     const float* p = mv + size_t(y0) * step + size_t(x0);
