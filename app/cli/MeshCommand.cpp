@@ -71,6 +71,8 @@ void run(const MeshOptions& o) {
   std::printf("ROI %s: %ld triangles, %lld points; volume %.0f um^3 (%.*f mm^3), length %.1f um, area %.0f um^2\n",
               masks.roiName.c_str(), s.triangles, static_cast<long long>(mesh->GetNumberOfPoints()), s.volumeUm3,
               mm3Digits, mm3, s.lengthUm, s.areaUm2);
+  if (masks.mppX <= 0 || masks.mppY <= 0)
+    std::printf("note: the slides give no um per px: 1 um per level-0 px was taken in x and y (z: --thickness)\n");
   std::printf("wrote %s\n", o.out.c_str());
 }
 

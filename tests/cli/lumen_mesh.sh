@@ -36,6 +36,15 @@ done
 grep -Eq "ROI v1: [0-9]+ triangles, [0-9]+ points; volume [0-9]+ um\^3 \([0-9.]+ mm\^3\), length [0-9.]+ um" "$WORK/mesh-stl.txt" ||
   fail "mesh: summary line: $(cat "$WORK/mesh-stl.txt")"
 cmp -s "$WORK/mesh-stl.txt" <(sed 's/v1\.vtp/v1.stl/' "$WORK/mesh-vtp.txt") || fail "mesh: stats differ between formats"
+grep -q "^note:" "$WORK/mesh-stl.txt" && fail "mesh: a note about um per px on a stack that gives them"
+# Slides without um per px (PNG, JPEG): the figures are in level-0 px taken as 1 um, and it says so.
+cp -r "$WORK/lumen/v1" "$WORK/nompp"
+python3 - "$WORK/nompp/masks.json" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1])); m["mpp"] = [0.0, 0.0]; json.dump(m, open(sys.argv[1], "w"))
+PY
+"$CLI" mesh --masks "$WORK/nompp" --out "$WORK/nompp.stl" -q >"$WORK/nompp.txt" || fail "mesh without um per px failed"
+grep -q "^note: the slides give no um per px" "$WORK/nompp.txt" || fail "mesh: no note on unknown um per px: $(cat "$WORK/nompp.txt")"
 "$CLI" mesh --masks "$WORK/lumen/v1" --z-scale 0.5 --max-triangles 2000 --out "$WORK/small.vtp" -q >"$WORK/small.txt" ||
   fail "mesh with options failed"
 tri=$(head -1 "$WORK/small.txt" | sed -E 's/.*: ([0-9]+) triangles.*/\1/')
