@@ -16,12 +16,6 @@ namespace wsi {
 
 using check::num;
 
-namespace {
-void prefixed(std::vector<std::string>& out, const std::string& prefix, const std::vector<std::string>& in) {
-  for (const auto& s : in) out.push_back(prefix + s);
-}
-}  // namespace
-
 std::vector<std::string> WholeTissueSearchParams::validate() const {
   std::vector<std::string> p;
   if (!(coarseAngleStepDeg > 0 && coarseAngleStepDeg <= 45))
@@ -42,11 +36,11 @@ std::vector<std::string> WholeTissueSearchParams::validate() const {
 std::vector<std::string> WholeTissueParams::validate() const {
   std::vector<std::string> p;
   if (analysisMaxSide < 64) p.push_back("analysisMaxSide: must be >= 64, got " + num(analysisMaxSide));
-  prefixed(p, "preprocess.", preprocess.validate());
-  prefixed(p, "segment.", segment.validate());
-  prefixed(p, "search.", search.validate());
-  prefixed(p, "stain.", stain.validate());
-  prefixed(p, "refine.", refine.validate());
+  check::nested(p, "preprocess", preprocess.validate());
+  check::nested(p, "segment", segment.validate());
+  check::nested(p, "search", search.validate());
+  check::nested(p, "stain", stain.validate());
+  check::nested(p, "refine", refine.validate());
   check::oneOf(p, "selection", selection, {"scored", "shape"});
   check::oneOf(p, "model", model, {"rigid", "affine"});
   check::range(p, "featureMinInliers", featureMinInliers, 3, 1000);
