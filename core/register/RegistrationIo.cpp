@@ -177,6 +177,10 @@ LoadedTransforms transformsFromJson(const Json& j, const std::string& subject) {
   return t;
 }
 
+LoadedTransforms loadedTransformsOf(const StackRegistration& reg) {
+  return {reg.reference, reg.files, reg.rois, reg.wholeToRef, reg.regionalToRef, reg.finalToRef};
+}
+
 LoadedTransforms readTransformsJson(const std::string& path) { return transformsFromJson(readJsonFile(path), path); }
 
 void writeRegistration(const std::string& dir, const StackRegistration& reg, const RegistrationParams& params) {

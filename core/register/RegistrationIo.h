@@ -27,6 +27,9 @@ struct LoadedTransforms {
 LoadedTransforms readTransformsJson(const std::string& path);
 // The same from JSON in memory (a project file embeds transforms.json); `subject` names the source.
 LoadedTransforms transformsFromJson(const Json& j, const std::string& subject);
+// The transforms of a result in memory: what reading its transforms.json back gives, without the
+// detour through JSON (and without the plausibility checks, which are for files).
+LoadedTransforms loadedTransformsOf(const StackRegistration& reg);
 
 // Writes the four files into `dir` (created if missing), each atomically.
 void writeRegistration(const std::string& dir, const StackRegistration& reg, const RegistrationParams& params);

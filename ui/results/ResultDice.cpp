@@ -2,15 +2,11 @@
 
 #include "core/metrics/RegistrationEvaluation.h"
 #include "core/register/RegistrationIo.h"
-#include "core/register/RegistrationIo.h"
 
 namespace wsi::ui {
 
 std::vector<std::vector<double>> diceFromGroundTruth(const StackRegistration& reg, const std::string& truthDir) {
-  RegistrationParams params;
-  params.reference = reg.reference;
-  const LoadedTransforms t = transformsFromJson(transformsToJson(reg, params), "registration result");
-  const RegistrationEvaluation ev = evaluateRegistration(readGroundTruth(truthDir), t, false);
+  const RegistrationEvaluation ev = evaluateRegistration(readGroundTruth(truthDir), loadedTransformsOf(reg), false);
   std::vector<std::vector<double>> out;
   for (const auto& v : ev.vessels) {
     const VariantScore* best = nullptr;

@@ -49,16 +49,12 @@ class StackRegistrarTest : public ::testing::Test {
 std::string StackRegistrarTest::s_dir;
 GroundTruth StackRegistrarTest::s_truth;
 
-LoadedTransforms asLoaded(const StackRegistration& reg) {
-  return {reg.reference, reg.files, reg.rois, reg.wholeToRef, reg.regionalToRef, reg.finalToRef};
-}
-
 }  // namespace
 
 TEST_F(StackRegistrarTest, RecoversTheStackAroundAVessel) {
   const StackRegistration reg = registerStack(files(), {roi(1)}, RegistrationParams{}, Progress::none());
   ASSERT_EQ(reg.pairs.size(), 3u);
-  const RegistrationEvaluation ev = evaluateRegistration(s_truth, asLoaded(reg), false);
+  const RegistrationEvaluation ev = evaluateRegistration(s_truth, loadedTransformsOf(reg), false);
   const auto& v = ev.vessels.at(0).variants;
   auto find = [&](const std::string& name) {
     for (const auto& s : v)
@@ -78,7 +74,7 @@ TEST_F(StackRegistrarTest, ReferenceInTheMiddleChainsBothWays) {
   p.reference = 2;
   const StackRegistration reg = registerStack(files(), {roi(0)}, p, Progress::none());
   EXPECT_TRUE(reg.finalToRef[0][2].isApprox(Transform::Identity()));
-  const RegistrationEvaluation ev = evaluateRegistration(s_truth, asLoaded(reg), false);
+  const RegistrationEvaluation ev = evaluateRegistration(s_truth, loadedTransformsOf(reg), false);
   for (const auto& s : ev.vessels[0].variants)
     if (s.variant == "regional") {
       EXPECT_LE(s.treMedian, 2.5);
@@ -167,6 +163,17 @@ TEST_F(StackRegistrarTest, TransformsFileRoundTrips) {
   ASSERT_EQ(t.files.size(), reg.files.size());
   for (size_t i = 0; i < t.files.size(); ++i) EXPECT_TRUE(t.finalToRef[0][i].isApprox(reg.finalToRef[0][i], 1e-12));
   EXPECT_EQ(t.rois[0].box0, reg.rois[0].box0);
+  // The result in memory converts to what the file reads back (one type for a loaded result).
+  const LoadedTransforms m = loadedTransformsOf(reg);
+  EXPECT_EQ(m.reference, t.reference);
+  EXPECT_EQ(m.files, t.files);
+  ASSERT_EQ(m.rois.size(), t.rois.size());
+  EXPECT_EQ(m.rois[0].name, t.rois[0].name);
+  for (size_t i = 0; i < t.files.size(); ++i) {
+    EXPECT_TRUE(m.wholeToRef[i].isApprox(t.wholeToRef[i], 1e-12));
+    EXPECT_TRUE(m.regionalToRef[0][i].isApprox(t.regionalToRef[0][i], 1e-12));
+    EXPECT_TRUE(m.finalToRef[0][i].isApprox(t.finalToRef[0][i], 1e-12));
+  }
   EXPECT_TRUE(fs::exists(out + "/report.csv") && fs::exists(out + "/params.json"));
   // A malformed or non-finite transforms file is a clear error naming the file.
   { std::ofstream(out + "/bad.json") << R"({"reference":0,"rois":[],"slices":[{"file":"a","whole_tissue":[[1,0,NaN]]}]})"; }
