@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <utility>
 #include <sstream>
 
 #include "core/common/Error.h"
@@ -12,16 +13,14 @@ namespace wsi::cli {
 
 std::vector<RoiSpec> parseRois(const std::vector<std::string>& texts) {
   std::vector<RoiBoxText> parsed;
-  std::vector<std::string> taken;
+  std::vector<std::string> names;
   for (const std::string& t : texts) {
     parsed.push_back(parseRoiBoxText(t));
-    if (!parsed.back().name.empty()) taken.push_back(parsed.back().name);
+    names.push_back(parsed.back().name);
   }
+  names = withDefaultRoiNames(std::move(names));
   std::vector<RoiSpec> out;
-  for (size_t k = 0; k < parsed.size(); ++k) {
-    if (parsed[k].name.empty()) taken.push_back(parsed[k].name = defaultRoiName(int(k) + 1, taken));
-    out.push_back({parsed[k].name, parsed[k].box0});
-  }
+  for (size_t k = 0; k < parsed.size(); ++k) out.push_back({names[k], parsed[k].box0});
   return out;
 }
 

@@ -51,4 +51,13 @@ std::string defaultRoiName(int position, const std::vector<std::string>& taken) 
   }
 }
 
+std::vector<std::string> withDefaultRoiNames(std::vector<std::string> names) {
+  std::vector<std::string> taken;
+  for (const std::string& n : names)
+    if (!n.empty()) taken.push_back(n);
+  for (size_t k = 0; k < names.size(); ++k)
+    if (names[k].empty()) taken.push_back(names[k] = defaultRoiName(int(k) + 1, taken));
+  return names;
+}
+
 }  // namespace wsi

@@ -22,5 +22,8 @@ RoiBoxText parseRoiBoxText(const std::string& text);
 // (1-based) that no name in `taken` already has. Not translated: names are data (transforms.json,
 // projects, export folders) and must not depend on the language of the session that drew the box.
 std::string defaultRoiName(int position, const std::vector<std::string>& taken);
+// The names of a list of boxes in order, each empty one replaced by defaultRoiName of its position,
+// never repeating a name given to another box or chosen before it.
+std::vector<std::string> withDefaultRoiNames(std::vector<std::string> names);
 
 }  // namespace wsi

@@ -1,6 +1,9 @@
 #include "ui/main/LaunchOptions.h"
 
 #include <QCoreApplication>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/common/Error.h"
 #include "core/common/RoiBoxText.h"
@@ -55,14 +58,10 @@ LaunchOptions parseLaunchArguments(const QStringList& args) {
     RoiItem roi;
     if (parseRoi(roiText, roi, out.error)) out.rois.push_back(roi);
   }
-  std::vector<std::string> taken;  // the names given, then each default as it is chosen
-  for (const RoiItem& r : out.rois)
-    if (!r.name.isEmpty()) taken.push_back(r.name.toStdString());
-  for (size_t k = 0; k < out.rois.size(); ++k)
-    if (out.rois[k].name.isEmpty()) {
-      taken.push_back(defaultRoiName(int(k) + 1, taken));
-      out.rois[k].name = QString::fromStdString(taken.back());
-    }
+  std::vector<std::string> names;
+  for (const RoiItem& r : out.rois) names.push_back(r.name.toStdString());
+  names = withDefaultRoiNames(std::move(names));
+  for (size_t k = 0; k < out.rois.size(); ++k) out.rois[k].name = QString::fromStdString(names[k]);
   return out;
 }
 
