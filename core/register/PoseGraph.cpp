@@ -1,0 +1,149 @@
+#include "core/register/PoseGraph.h"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+namespace wsi {
+namespace {
+
+constexpr double kPrior = 1e-6;
+
+// Each unknown slice i is a similarity written about its own anchor o_i (where the ROI centre lies
+// in slice i by the initial placement): X_i(o_i + d) = s_i + [a −b; b a] d, parameters (a, b, s).
+// Anchored so, the parameters are of one size (d is at most a box, s a position) and the normal
+// equations stay well conditioned whatever the slide size.
+struct Anchored {
+  std::vector<int> column;         // slice -> first of its 4 columns, -1 when fixed
+  std::vector<Eigen::Vector2d> o;  // anchor per slice (slice level-0 px)
+};
+
+// Row coefficients of X_i applied to slice point p: value = c · θ_i, for x and y.
+void coefficients(const Eigen::Vector2d& d, Eigen::Vector4d& cx, Eigen::Vector4d& cy) {
+  cx << d.x(), -d.y(), 1, 0;
+  cy << d.y(), d.x(), 0, 1;
+}
+
+Eigen::Vector4d paramsOf(const Transform& t, const Eigen::Vector2d& o) {
+  const Eigen::Vector2d s = apply(t, o);
+  // The similarity closest to t's linear part: a = (m00 + m11)/2, b = (m10 − m01)/2.
+  return {(t(0, 0) + t(1, 1)) / 2, (t(1, 0) - t(0, 1)) / 2, s.x(), s.y()};
+}
+
+// The rigid transform with the rotation of θ that puts o where θ puts it.
+Transform rigidOf(const Eigen::Vector4d& th, const Eigen::Vector2d& o) {
+  const double n = std::hypot(th(0), th(1));
+  const double c = n > 0 ? th(0) / n : 1, s = n > 0 ? th(1) / n : 0;
+  Transform t = Transform::Identity();
+  t(0, 0) = c, t(0, 1) = -s, t(1, 0) = s, t(1, 1) = c;
+  t(0, 2) = th(2) - (c * o.x() - s * o.y());
+  t(1, 2) = th(3) - (s * o.x() + c * o.y());
+  return t;
+}
+
+}  // namespace
+
+PoseGraphResult solvePoseGraph(const std::vector<Transform>& initial, int reference, const std::vector<PoseEdge>& edges,
+                               const std::vector<cv::Point2d>& points, double scalePx, int iterations) {
+  const int n = int(initial.size());
+  PoseGraphResult out;
+  out.toRef = initial;
+  out.edgeResidual.assign(edges.size(), 0.0);
+  out.edgeWeight.assign(edges.size(), 0.0);
+  if (edges.empty() || points.empty() || n == 0) return out;
+
+  Eigen::Vector2d centre(0, 0);
+  for (const auto& p : points) centre += Eigen::Vector2d(p.x, p.y);
+  centre /= double(points.size());
+  Anchored a;
+  a.column.assign(n, -1);
+  a.o.resize(n);
+  int unknowns = 0;
+  for (const auto& e : edges)
+    for (int s : {e.fixed, e.moving})
+      if (s != reference && a.column[s] < 0) a.column[s] = 4 * unknowns++;
+  for (int i = 0; i < n; ++i) a.o[i] = apply(Transform(initial[i].inverse()), centre);
+  std::vector<Eigen::Vector4d> theta(n);
+  for (int i = 0; i < n; ++i) theta[i] = paramsOf(initial[i], a.o[i]);
+  const std::vector<Eigen::Vector4d> theta0 = theta;
+  if (unknowns == 0) return out;
+
+  // The points of each edge in its moving slice, and where the edge puts them in the fixed slice.
+  std::vector<std::vector<Eigen::Vector2d>> pm(edges.size()), pf(edges.size());
+  for (size_t k = 0; k < edges.size(); ++k) {
+    const Transform back = initial[edges[k].moving].inverse();
+    for (const auto& q : points) {
+      const Eigen::Vector2d p = apply(back, Eigen::Vector2d(q.x, q.y));
+      pm[k].push_back(p);
+      pf[k].push_back(apply(edges[k].movingToFixed, p));
+    }
+  }
+  auto residualOf = [&](size_t k, const std::vector<Transform>& x) {
+    double sum = 0;
+    for (size_t j = 0; j < pm[k].size(); ++j)
+      sum += (apply(x[edges[k].moving], pm[k][j]) - apply(x[edges[k].fixed], pf[k][j])).squaredNorm();
+    return std::sqrt(sum / double(pm[k].size()));
+  };
+
+  std::vector<double> w(edges.size());
+  for (size_t k = 0; k < edges.size(); ++k) w[k] = edges[k].weight;
+  for (int it = 0; it < std::max(1, iterations); ++it) {
+    Eigen::MatrixXd ata = Eigen::MatrixXd::Zero(4 * unknowns, 4 * unknowns);
+    Eigen::VectorXd atb = Eigen::VectorXd::Zero(4 * unknowns);
+    for (size_t k = 0; k < edges.size(); ++k) {
+      const int m = edges[k].moving, f = edges[k].fixed;
+      for (size_t j = 0; j < pm[k].size(); ++j) {
+        Eigen::Vector4d mx, my, fx, fy;
+        coefficients(pm[k][j] - a.o[m], mx, my);
+        coefficients(pf[k][j] - a.o[f], fx, fy);
+        // Residual X_m(p) − X_f(R p) = 0, one row for x and one for y.
+        for (int axis = 0; axis < 2; ++axis) {
+          Eigen::VectorXd row = Eigen::VectorXd::Zero(4 * unknowns);
+          double rhs = 0;
+          const Eigen::Vector4d& cm = axis == 0 ? mx : my;
+          const Eigen::Vector4d& cf = axis == 0 ? fx : fy;
+          if (a.column[m] >= 0)
+            row.segment<4>(a.column[m]) += cm;
+          else
+            rhs -= cm.dot(theta[m]);
+          if (a.column[f] >= 0)
+            row.segment<4>(a.column[f]) -= cf;
+          else
+            rhs += cf.dot(theta[f]);
+          ata.noalias() += w[k] * row * row.transpose();
+          atb.noalias() += w[k] * rhs * row;
+        }
+      }
+    }
+    // A faint pull towards the chain's placement keeps a slice solvable that only a down-weighted
+    // edge reaches; against the data's terms (at least 1 per point) it moves nothing measurable.
+    for (int i = 0; i < n; ++i)
+      if (a.column[i] >= 0)
+        for (int c = 0; c < 4; ++c)
+          ata(a.column[i] + c, a.column[i] + c) += kPrior, atb(a.column[i] + c) += kPrior * theta0[i](c);
+    const Eigen::VectorXd x = ata.ldlt().solve(atb);
+    if (!x.allFinite()) break;  // a disconnected part: keep the last good placements
+    for (int i = 0; i < n; ++i)
+      if (a.column[i] >= 0) theta[i] = x.segment<4>(a.column[i]);
+    std::vector<Transform> similarity(n);
+    for (int i = 0; i < n; ++i) {
+      similarity[i] = rigidOf(theta[i], a.o[i]);
+      const double scale = std::hypot(theta[i](0), theta[i](1));
+      similarity[i].topLeftCorner<2, 2>() *= scale;
+      similarity[i].col(2).head<2>() = theta[i].tail<2>() - similarity[i].topLeftCorner<2, 2>() * a.o[i];
+    }
+    for (size_t k = 0; k < edges.size(); ++k) {
+      const double r = residualOf(k, similarity);
+      w[k] = edges[k].weight / (1 + (r / scalePx) * (r / scalePx));
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    if (a.column[i] >= 0) out.toRef[i] = rigidOf(theta[i], a.o[i]);
+  for (size_t k = 0; k < edges.size(); ++k) {
+    out.edgeResidual[k] = residualOf(k, out.toRef);
+    out.edgeWeight[k] = w[k];
+  }
+  return out;
+}
+
+}  // namespace wsi
