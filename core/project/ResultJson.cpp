@@ -39,6 +39,17 @@ void roiFromJson(const Json& jr, PairReport& p, const std::string& subject, cons
       rr.levels.push_back(levelFromJson(g["levels"][k], subject, field + ".regional.levels[" + std::to_string(k) + "]"));
     p.regional.push_back(std::move(rr));
   }
+  if (jr.contains("stack")) {  // absent in older files and when the stack-level solution was off
+    const Json& k = jr["stack"];
+    StackCheck c;
+    c.skipFixed = k.at("skip_fixed").get<int>();
+    c.skipStatus = stageStatusFromString(k.at("skip_status").get<std::string>(), subject, field + ".stack.skip_status");
+    c.skipSeconds = k.at("skip_seconds").get<double>();
+    c.skipToRef = transformFromJson(k.at("skip_matrix"), subject);
+    c.residualPx = k.at("residual_px").get<double>();
+    c.skipResidualPx = k.at("skip_residual_px").get<double>();
+    p.stack.push_back(c);
+  }
   if (jr.contains("fine")) {
     const Json& f = jr["fine"];
     FineResult fr;

@@ -15,13 +15,14 @@ const char* toString(LevelIssue issue) {
     case LevelIssue::JumpRejected: return "jump-rejected";
     case LevelIssue::RoiTooSmall: return "roi-too-small";
     case LevelIssue::PairShiftTooLarge: return "pair-shift-too-large";
+    case LevelIssue::Inconsistent: return "inconsistent";
   }
   return "none";
 }
 
 LevelIssue levelIssueFromString(const std::string& s) {
   for (LevelIssue i : {LevelIssue::FewMatches, LevelIssue::JumpRejected, LevelIssue::RoiTooSmall,
-                       LevelIssue::PairShiftTooLarge})
+                       LevelIssue::PairShiftTooLarge, LevelIssue::Inconsistent})
     if (s == toString(i)) return i;
   return LevelIssue::None;
 }

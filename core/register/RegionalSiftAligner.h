@@ -18,7 +18,8 @@
 namespace wsi {
 
 // Why a level kept the incoming estimate, machine-readable (LevelResult::message says it in words).
-enum class LevelIssue { None, FewMatches, JumpRejected, RoiTooSmall, PairShiftTooLarge };
+// Inconsistent: the pair disagrees with the stack-level solution over the skip pairs (StackParams).
+enum class LevelIssue { None, FewMatches, JumpRejected, RoiTooSmall, PairShiftTooLarge, Inconsistent };
 const char* toString(LevelIssue issue);
 LevelIssue levelIssueFromString(const std::string& s);  // unknown text -> None
 

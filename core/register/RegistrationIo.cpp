@@ -43,6 +43,12 @@ Json pairToJson(const StackRegistration& reg, const PairReport& p) {
       jr["regional"] = {{"status", toString(rr.status)}, {"confidence", rr.confidence}, {"seconds", rr.seconds},
                         {"levels", levels}};
     }
+    if (r < p.stack.size()) {
+      const StackCheck& c = p.stack[r];
+      jr["stack"] = {{"skip_fixed", c.skipFixed},           {"skip_status", toString(c.skipStatus)},
+                     {"skip_seconds", c.skipSeconds},       {"skip_matrix", transformToJson(c.skipToRef)},
+                     {"residual_px", c.residualPx},         {"skip_residual_px", c.skipResidualPx}};
+    }
     if (r < p.fine.size())
       jr["fine"] = {{"status", toString(p.fine[r].status)}, {"mi_before", p.fine[r].miBefore},
                     {"mi_after", p.fine[r].miAfter}, {"seconds", p.fine[r].seconds}, {"message", p.fine[r].message}};

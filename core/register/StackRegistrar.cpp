@@ -1,6 +1,8 @@
 #include "core/register/StackRegistrar.h"
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <exception>
 
 #include <opencv2/core/utility.hpp>
@@ -9,6 +11,7 @@
 #include "core/common/Validate.h"
 #include "core/io/SlideFactory.h"
 #include "core/register/FineStage.h"
+#include "core/register/PoseGraph.h"
 
 namespace wsi {
 
@@ -19,6 +22,16 @@ std::vector<std::string> RegistrationParams::validate() const {
   check::nested(out, "wholeTissue", wholeTissue.validate());
   check::nested(out, "regional", regional.validate());
   check::nested(out, "fine", fine.validate());
+  check::nested(out, "stack", stack.validate());
+  return out;
+}
+
+std::vector<std::string> StackParams::validate() const {
+  std::vector<std::string> out;
+  check::range(out, "skipLevels", skipLevels, 1, 8);
+  check::range(out, "skipWeight", skipWeight, 0.0, 10.0);
+  check::range(out, "robustScalePx", robustScalePx, 0.1, 100.0);
+  check::range(out, "flagResidualPx", flagResidualPx, 0.1, 1000.0);
   return out;
 }
 
@@ -47,6 +60,10 @@ Loaded load(const StackRegistration& out, int index, const RegistrationParams& p
 
 StageStatus worst(StageStatus a, StageStatus b) { return int(a) >= int(b) ? a : b; }
 
+// The stack-level solution replaces the chain's regional placements; the fine stage's results are
+// per pair on top of them, so with fine on the chain stands.
+bool stackLevel(const RegistrationParams& p) { return p.stack.skipPairs && p.regionalEnabled && !p.fine.enabled; }
+
 class Chain {
  public:
   Chain(StackRegistration& out, const RegistrationParams& params, Progress& progress)
@@ -55,6 +72,7 @@ class Chain {
   // Registers slices reference+step, reference+2·step, … each onto the last readable one.
   void run(const Loaded& reference, int step) {
     Loaded fixed = reference;
+    Loaded previous;  // the slice before `fixed` in this direction: the skip pair's fixed slice
     const int n = int(m_out.files.size());
     for (int i = reference.index + step; i >= 0 && i < n; i += step) {
       m_progress.report("register", m_pairsDone++, n - 1, "slice " + std::to_string(i + 1) + " of " + std::to_string(n));
@@ -78,10 +96,12 @@ class Chain {
         // when the broken file is the fixed one, the chain goes on from the readable moving slice.
         const bool fixedBroken = e.subject() == m_out.files[fixed.index];
         failSlice(pair, e.what());
-        if (fixedBroken) fixed = std::move(moving);
+        if (fixedBroken) fixed = std::move(moving), previous = Loaded();
         continue;
       }
+      if (previous.index >= 0) registerSkipPair(previous, moving, pair);
       m_out.pairs.push_back(std::move(pair));
+      if (stackLevel(m_params)) previous = std::move(fixed);
       fixed = std::move(moving);
     }
   }
@@ -134,6 +154,40 @@ class Chain {
     for (const auto& rr : pair.regional) pair.status = worst(pair.status, rr.status);
   }
 
+  // The moving slice once more, onto `before` (two back in the chain), from its chain placement and
+  // on the finest levels only: an edge of the stack-level solution (solveStack).
+  void registerSkipPair(const Loaded& before, const Loaded& moving, PairReport& pair) {
+    RegionalParams p = m_params.regional;
+    p.levels = std::min(p.levels, m_params.stack.skipLevels);
+    const size_t rois = m_out.rois.size();
+    pair.stack.assign(rois, StackCheck());
+    std::vector<std::exception_ptr> errors(rois);
+    cv::parallel_for_(cv::Range(0, int(rois)), [&](const cv::Range& range) {
+      for (int r = range.start; r < range.end; ++r) {
+        try {
+          StackCheck& c = pair.stack[size_t(r)];
+          RegionalInput in;
+          in.fixed = {before.slide.get(), m_out.finalToRef[r][before.index], before.prepared.stain,
+                      size_t(r) < before.roiImages.size() ? &before.roiImages[r] : nullptr};
+          // The moving slice is rendered afresh: its own pair's images would tie the skip pair to
+          // that pair's measurement (measured: the joint solution then gained nothing).
+          in.moving = {moving.slide.get(), m_out.finalToRef[r][moving.index], moving.prepared.stain, nullptr};
+          in.roi0 = m_out.rois[r].box0;
+          in.refSize0 = m_out.sizes0[m_out.reference];
+          const RegionalResult skip = registerRegion(in, p, m_progress);
+          c.skipFixed = before.index;
+          c.skipStatus = skip.status;
+          c.skipToRef = skip.movingToRef;
+          c.skipSeconds = skip.seconds;
+        } catch (...) {
+          errors[r] = std::current_exception();
+        }
+      }
+    });
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
+  }
+
   void registerRoi(const Loaded& fixed, Loaded& moving, const Transform& w, size_t r, PairReport& pair) {
     const int f = fixed.index, m = moving.index;
     const cv::Rect& box = m_out.rois[r].box0;
@@ -162,6 +216,65 @@ class Chain {
   Progress& m_progress;
   int m_pairsDone = 0;
 };
+
+// The ROI's reference-frame points at which pairs are compared: its centre and the corners of its
+// central half, where the vessel is (the outer corners would let rotation noise, which the vessel
+// hardly sees, decide the solution).
+std::vector<cv::Point2d> roiPoints(const cv::Rect& b) {
+  const double cx = b.x + b.width / 2.0, cy = b.y + b.height / 2.0, hx = b.width / 4.0, hy = b.height / 4.0;
+  return {{cx, cy}, {cx - hx, cy - hy}, {cx + hx, cy - hy}, {cx - hx, cy + hy}, {cx + hx, cy + hy}};
+}
+
+// Every ROI's placements solved over its consecutive and skip pairs (core/register/PoseGraph.h);
+// a pair left far from the solution is flagged. Tolerances scale with the ROI's base level: a box
+// registered at downsample 2^b is only that precise.
+void solveStack(StackRegistration& out, const RegistrationParams& params) {
+  for (size_t r = 0; r < out.rois.size(); ++r) {
+    std::vector<Transform>& placement = out.finalToRef[r];
+    std::vector<PoseEdge> edges;
+    std::vector<std::pair<PairReport*, bool>> owner;  // the pair each edge came from; true = its skip edge
+    bool anySkip = false;
+    for (PairReport& p : out.pairs) {
+      if (p.status == StageStatus::Failed) continue;
+      edges.push_back({p.fixed, p.moving, Transform(placement[p.fixed].inverse() * placement[p.moving]), 1.0});
+      owner.push_back({&p, false});
+      if (r < p.stack.size() && p.stack[r].skipStatus == StageStatus::Ok) {
+        const StackCheck& c = p.stack[r];
+        edges.push_back({c.skipFixed, p.moving, Transform(placement[c.skipFixed].inverse() * c.skipToRef),
+                         params.stack.skipWeight});
+        owner.push_back({&p, true});
+        anySkip = true;
+      }
+    }
+    if (!anySkip) continue;  // a chain alone is its own solution
+    const double unit = std::ldexp(1.0, roiBaseLevel(out.rois[r].box0, params.regional.maxRoiSide));
+    const PoseGraphResult g =
+        solvePoseGraph(placement, out.reference, edges, roiPoints(out.rois[r].box0), params.stack.robustScalePx * unit);
+    placement = g.toRef;
+    out.regionalToRef[r] = g.toRef;
+    for (size_t k = 0; k < edges.size(); ++k) {
+      PairReport& p = *owner[k].first;
+      if (p.stack.size() <= r) p.stack.resize(out.rois.size());  // the first pair of a direction has no skip pair
+      StackCheck& c = p.stack[r];
+      (owner[k].second ? c.skipResidualPx : c.residualPx) = g.edgeResidual[k];
+    }
+    for (PairReport& p : out.pairs) {
+      if (r >= p.stack.size() || r >= p.regional.size() || p.stack[r].residualPx <= params.stack.flagResidualPx * unit)
+        continue;
+      LevelResult note;
+      note.level = -1;
+      note.status = StageStatus::Fallback;
+      note.issue = LevelIssue::Inconsistent;
+      char text[160];
+      std::snprintf(text, sizeof text, "disagrees with the skip pairs by %.1f px; the stack-level placement was kept",
+                    p.stack[r].residualPx);
+      note.message = text;
+      p.regional[r].levels.push_back(note);
+      p.regional[r].status = StageStatus::Fallback;
+      if (p.status == StageStatus::Ok) p.status = StageStatus::Fallback;
+    }
+  }
+}
 
 void checkInputs(const std::vector<std::string>& files, const std::vector<RoiSpec>& rois,
                  const RegistrationParams& params, cv::Size refSize) {
@@ -203,6 +316,7 @@ StackRegistration registerStack(const std::vector<std::string>& files, const std
   Chain chain(out, params, progress);
   chain.run(reference, +1);
   chain.run(reference, -1);
+  if (stackLevel(params)) solveStack(out, params);
   progress.report("register", int(n) - 1, int(n) - 1, "done");
   out.seconds = since(t0);
   return out;

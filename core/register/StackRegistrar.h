@@ -19,6 +19,21 @@ struct RoiSpec {
   cv::Rect box0;  // level-0 px of the reference slice
 };
 
+// Stack-level consistency (core/register/PoseGraph.h): each slice is also registered onto the one
+// two before it in the chain, and every ROI's placements are solved jointly over all pairs.
+struct StackParams {
+  // Off by default: on the generated bench it lowers the drift from the reference (to-reference TRE
+  // median 2.72 -> 1.90 px, 3 seeds) but raises the pair TRE (0.88 -> 1.02 px) and the time (1.3-1.4x);
+  // docs/benchmark.md, "Stack-level consistency".
+  bool skipPairs = false;
+  int skipLevels = 1;             // the skip pair starts from the chain's placement: its finest level suffices
+  double skipWeight = 1.0;        // a skip pair's weight against a consecutive pair's 1
+  double robustScalePx = 2.0;     // a pair disagreeing by this much (level-0 px × 2^base level) counts half
+  double flagResidualPx = 4.0;    // a pair left this far from the joint solution is flagged
+  std::vector<std::string> validate() const;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(StackParams, skipPairs, skipLevels, skipWeight, robustScalePx, flagResidualPx)
+
 struct RegistrationParams {
   int reference = 0;            // index into the stack (active slices)
   bool regionalEnabled = true;  // false: whole-tissue only
@@ -28,10 +43,21 @@ struct RegistrationParams {
   WholeTissueParams wholeTissue;
   RegionalParams regional;
   FineParams fine;
+  StackParams stack;              // used when regional is on and fine is off
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegistrationParams, reference, regionalEnabled,
-                                                minWholeTissueConfidence, wholeTissue, regional, fine)
+                                                minWholeTissueConfidence, wholeTissue, regional, fine, stack)
+
+// One ROI of one pair as the stack-level solution saw it.
+struct StackCheck {
+  int skipFixed = -1;                              // the slice `moving` was also registered onto; -1: none
+  StageStatus skipStatus = StageStatus::Skipped;   // only an Ok skip pair is an edge
+  Transform skipToRef = Transform::Identity();     // the skip pair's placement of `moving`
+  double skipSeconds = 0;
+  double residualPx = 0;      // RMS disagreement of this pair with the joint solution (level-0 px)
+  double skipResidualPx = 0;  // the same for the skip pair
+};
 
 // One consecutive pair: `moving` registered onto the already registered `fixed`.
 struct PairReport {
@@ -39,6 +65,7 @@ struct PairReport {
   WholeTissueResult whole;
   std::vector<RegionalResult> regional;  // per ROI (empty when regional is off)
   std::vector<FineResult> fine;          // per ROI (status Skipped when fine is off)
+  std::vector<StackCheck> stack;         // per ROI (empty when the stack-level solution is off)
   double prepareSeconds = 0;             // preparing the moving slice for whole-tissue work
   StageStatus status = StageStatus::Ok;  // worst of the stages; Failed when the slice was unreadable
   bool lowWholeConfidence = false;       // flagged: the whole-tissue search found no clearly best angle

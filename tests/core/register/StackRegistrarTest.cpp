@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -12,6 +13,7 @@
 #include "core/common/Error.h"
 #include "core/metrics/GroundTruth.h"
 #include "core/metrics/RegistrationEvaluation.h"
+#include "core/project/ResultJson.h"
 #include "core/register/RegistrationIo.h"
 #include "core/register/StackRegistrar.h"
 #include "core/synth/StackGenerator.h"
@@ -213,5 +215,42 @@ TEST_F(StackRegistrarTest, SmallBoxesFindMatchesAtEveryLevel) {
     EXPECT_EQ(pair.status, StageStatus::Ok) << pair.moving << ": " << pair.message;
     for (const auto& rr : pair.regional)
       for (const auto& l : rr.levels) EXPECT_GE(l.matches, 7) << "pair " << pair.moving << " level " << l.level;
+  }
+}
+
+// Stack-level consistency: every pair after the first of a direction is also registered onto the
+// slice two back, the placements are solved over both kinds of pair, the result stays as accurate
+// as the chain's, and the checks read back from report.json (projects embed it).
+TEST_F(StackRegistrarTest, SkipPairsAreSolvedJointlyAndReadBack) {
+  RegistrationParams p;
+  p.stack.skipPairs = true;
+  const StackRegistration reg = registerStack(files(), {roi(1)}, p, Progress::none());
+  ASSERT_EQ(reg.pairs.size(), 3u);
+  int skips = 0;
+  for (const PairReport& pair : reg.pairs) {
+    ASSERT_EQ(pair.stack.size(), 1u) << "pair " << pair.moving;
+    const StackCheck& c = pair.stack[0];
+    if (c.skipFixed >= 0) {
+      ++skips;
+      EXPECT_EQ(c.skipFixed, pair.fixed - 1);
+      EXPECT_EQ(c.skipStatus, StageStatus::Ok);
+      EXPECT_LT(c.skipResidualPx, 3.0);
+    }
+    EXPECT_TRUE(std::isfinite(c.residualPx));
+    EXPECT_LT(c.residualPx, 3.0) << "pair " << pair.moving;
+  }
+  EXPECT_EQ(skips, 2);  // slices 2 and 3 (onto 0 and 1)
+  const RegistrationEvaluation ev = evaluateRegistration(s_truth, loadedTransformsOf(reg), false);
+  for (const auto& s : ev.vessels[0].variants)
+    if (s.variant == "regional") {
+      EXPECT_LE(s.treMedian, 2.0);
+    }
+  const StackRegistration back = registrationFromJson(transformsToJson(reg, p), reportToJson(reg), "test");
+  ASSERT_EQ(back.pairs.size(), reg.pairs.size());
+  for (size_t i = 0; i < reg.pairs.size(); ++i) {
+    ASSERT_EQ(back.pairs[i].stack.size(), 1u);
+    EXPECT_EQ(back.pairs[i].stack[0].skipFixed, reg.pairs[i].stack[0].skipFixed);
+    EXPECT_DOUBLE_EQ(back.pairs[i].stack[0].residualPx, reg.pairs[i].stack[0].residualPx);
+    EXPECT_TRUE(back.pairs[i].stack[0].skipToRef.isApprox(reg.pairs[i].stack[0].skipToRef, 1e-12));
   }
 }
