@@ -106,4 +106,11 @@ std::string matchVessel(const GroundTruth& truth, const std::string& name, const
   return best;
 }
 
+int pairsWorseThanTruth(const VariantScore& s, const VariantScore& truth, double marginPx) {
+  int n = 0;
+  for (size_t i = 0; i < s.pairTre.size() && i < truth.pairTre.size(); ++i)
+    n += std::isfinite(s.pairTre[i]) && std::isfinite(truth.pairTre[i]) && s.pairTre[i] > truth.pairTre[i] + marginPx;
+  return n;
+}
+
 }  // namespace wsi

@@ -26,6 +26,12 @@ struct VesselEvaluation {
   std::vector<VariantScore> variants;
 };
 
+// The pairs of `s` whose pair TRE exceeds the true rigid transforms' (`truth`) by more than
+// `marginPx`. The generator deforms tissue within a section (folds, compression, warps), so a large
+// pair TRE is often the same for the truth: no rigid transform follows the tissue there. These are
+// the pairs a registration got wrong.
+int pairsWorseThanTruth(const VariantScore& s, const VariantScore& truth, double marginPx);
+
 using NamedTransforms = std::pair<std::string, std::vector<Transform>>;  // per slice, into the ref frame
 
 // `roiBox` is the ROI in level-0 px of section `ref`. Masks are read from the truth folder.
