@@ -4,7 +4,7 @@
 <context>
     <name>wsi::ui</name>
     <message>
-        <location filename="../ui/main/LaunchOptions.cpp" line="+25"/>
+        <location filename="../ui/main/LaunchOptions.cpp" line="+28"/>
         <source>--roi: a side of %1 px is too small (at least %2 level-0 px)</source>
         <translation>--roi: eine Seite von %1 px ist zu klein (mindestens %2 Pixel auf Ebene 0)</translation>
     </message>
@@ -1118,6 +1118,16 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>inconsistent with the skip pairs: %1</source>
+        <translation>widerspricht den Sprungpaaren: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>regional: %1</source>
+        <translation>regional: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>regional level %1 kept the incoming estimate: %2</source>
         <translation>regionale Registrierung hat auf Ebene %1 die eingehende Schätzung beibehalten: %2</translation>
     </message>
@@ -1177,12 +1187,17 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Dice-Einbruch</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>inconsistent</source>
+        <translation>widersprüchlich</translation>
+    </message>
+    <message>
         <location line="+10"/>
         <source>Dice %1, median %2 (%3)</source>
         <translation>Dice %1, Median %2 (%3)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>kept</source>
         <translation>beibehalten</translation>
     </message>
@@ -1192,7 +1207,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>level %1: %2 matches of %3 / %4 key points, %5 proposals, %6 % agree</source>
         <translation>Ebene %1: %2 Übereinstimmungen aus %3 / %4 Schlüsselpunkten, %5 Vorschläge, %6 % stimmen überein</translation>
     </message>
@@ -1270,7 +1285,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Transformationsmodell</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Guard samples</source>
         <translation>Kontrollstichproben</translation>
     </message>
@@ -1325,7 +1340,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Max. Übereinstimmungen</translation>
     </message>
     <message>
-        <location line="-33"/>
+        <location line="-34"/>
         <source>Candidate max side</source>
         <translation>Max. Seitenlänge der Kandidaten</translation>
     </message>
@@ -1365,7 +1380,12 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Merkmalssuche</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+5"/>
+        <source>Flag residual px</source>
+        <translation>Markierungsrest px</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Mask margin fraction</source>
         <translation>Maskenrand (Anteil)</translation>
     </message>
@@ -1526,6 +1546,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Robust scale px</source>
+        <translation>Robuste Skala px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Samples</source>
         <translation>Stichproben</translation>
     </message>
@@ -1586,8 +1611,28 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Skip levels</source>
+        <translation>Sprungpaar-Ebenen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Skip pairs</source>
+        <translation>Sprungpaare</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Skip weight</source>
+        <translation>Sprungpaar-Gewicht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Spatial weight</source>
         <translation>Räumliche Gewichtung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stack</source>
+        <translation>Stapel</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2026,8 +2071,23 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <source>Regional</source>
         <translation>Regional</translation>
     </message>
+    <message>
+        <location line="+0"/>
+        <source>Stack residual (px)</source>
+        <translation>Stapelrest (px)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>How far the pair lies from the placement solved over every pair and the skip pairs (Register ▸ Parameters ▸ Stack ▸ Skip pairs); empty when that is off.</source>
+        <translation>Wie weit das Paar von der über alle Paare und die Sprungpaare gelösten Lage abweicht (Registrieren ▸ Parameter… ▸ Stapel ▸ Sprungpaare); leer, wenn das ausgeschaltet ist.</translation>
+    </message>
+    <message>
+        <location line="+131"/>
+        <source>Skip pair onto slice %1: %2 px from the solution</source>
+        <translation>Sprungpaar auf Schnitt %1: %2 px von der Lösung</translation>
+    </message>
     <message numerus="yes">
-        <location line="+151"/>
+        <location line="+32"/>
         <source>— Dice drop at pair %1</source>
         <translation>
             <numerusform>— Dice-Einbruch beim Paar %1</numerusform>
@@ -2040,22 +2100,22 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Dice: noch keine Lumenmasken — segmentieren (3D-Gefäß ▸ Lumen segmentieren) oder importieren (Datei ▸ Lumenmasken importieren…).</translation>
     </message>
     <message>
-        <location line="-156"/>
+        <location line="-171"/>
         <source>Fine</source>
         <translation>Fein</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Flags</source>
         <translation>Hinweise</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-1"/>
         <source>Agreement per level</source>
         <translation>Übereinstimmung je Ebene</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>Share of the key-point proposals that agree with the chosen transform, coarse to fine (kept: the level kept the incoming estimate). Hover a cell for the matches per level.</source>
         <translation>Anteil der Schlüsselpunkt-Vorschläge, die mit der gewählten Transformation übereinstimmen, von grob nach fein (beibehalten: die Ebene behielt die eingehende Schätzung). Für die Übereinstimmungen je Ebene mit der Maus auf eine Zelle zeigen.</translation>
     </message>
@@ -2071,13 +2131,13 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../ui/results/ResultsPanel.cpp" line="+106"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+117"/>
         <source>%1–%2</source>
         <translation>%1–%2</translation>
     </message>
     <message>
         <location line="+11"/>
-        <location filename="../ui/results/ResultsPanel.cpp" line="-150"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="-164"/>
         <source>Dice</source>
         <translation>Dice</translation>
     </message>
@@ -2092,12 +2152,12 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Dice-Einbruch</translation>
     </message>
     <message>
-        <location filename="../ui/results/ResultsPanel.cpp" line="+108"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+116"/>
         <source>%1 → %2</source>
         <translation>%1 → %2</translation>
     </message>
     <message numerus="yes">
-        <location line="+29"/>
+        <location line="+35"/>
         <source>%n slices registered onto slice %1 in %2 s</source>
         <translation>
             <numerusform>%n Schnitt in %2 s auf Schnitt %1 registriert</numerusform>

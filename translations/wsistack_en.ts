@@ -117,7 +117,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
 <context>
     <name>wsi::ui::ResultsPanel</name>
     <message numerus="yes">
-        <location filename="../ui/results/ResultsPanel.cpp" line="+198"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+213"/>
         <source>%n slices registered onto slice %1 in %2 s</source>
         <translation>
             <numerusform>%n slice registered onto slice %1 in %2 s</numerusform>

@@ -4,7 +4,7 @@
 <context>
     <name>wsi::ui</name>
     <message>
-        <location filename="../ui/main/LaunchOptions.cpp" line="+25"/>
+        <location filename="../ui/main/LaunchOptions.cpp" line="+28"/>
         <source>--roi: a side of %1 px is too small (at least %2 level-0 px)</source>
         <translation>--roi：边长 %1 px 太小（至少 %2 个第 0 层像素）</translation>
     </message>
@@ -1110,6 +1110,16 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>inconsistent with the skip pairs: %1</source>
+        <translation>与跳对不一致：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>regional: %1</source>
+        <translation>区域：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>regional level %1 kept the incoming estimate: %2</source>
         <translation>区域配准第 %1 层保留了输入的估计：%2</translation>
     </message>
@@ -1169,12 +1179,17 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>Dice 骤降</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>inconsistent</source>
+        <translation>不一致</translation>
+    </message>
+    <message>
         <location line="+10"/>
         <source>Dice %1, median %2 (%3)</source>
         <translation>Dice %1，中位数 %2（%3）</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>kept</source>
         <translation>保留</translation>
     </message>
@@ -1184,7 +1199,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>%1%</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>level %1: %2 matches of %3 / %4 key points, %5 proposals, %6 % agree</source>
         <translation>第 %1 层：%3 / %4 个关键点中 %2 个匹配，%5 个候选，%6% 一致</translation>
     </message>
@@ -1262,7 +1277,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>拟合模型</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Guard samples</source>
         <translation>校验采样点数</translation>
     </message>
@@ -1317,7 +1332,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>最大匹配数</translation>
     </message>
     <message>
-        <location line="-33"/>
+        <location line="-34"/>
         <source>Candidate max side</source>
         <translation>候选最大边长</translation>
     </message>
@@ -1357,7 +1372,12 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>特征搜索</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+5"/>
+        <source>Flag residual px</source>
+        <translation>标记残差 px</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Mask margin fraction</source>
         <translation>掩膜边距比例</translation>
     </message>
@@ -1518,6 +1538,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Robust scale px</source>
+        <translation>稳健尺度 px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Samples</source>
         <translation>采样数</translation>
     </message>
@@ -1578,8 +1603,28 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Skip levels</source>
+        <translation>跳对层数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Skip pairs</source>
+        <translation>跳对</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Skip weight</source>
+        <translation>跳对权重</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Spatial weight</source>
         <translation>空间权重</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stack</source>
+        <translation>堆栈</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2012,8 +2057,23 @@ Put the slides back or correct their paths in the project file.</source>
         <source>Regional</source>
         <translation>区域</translation>
     </message>
+    <message>
+        <location line="+0"/>
+        <source>Stack residual (px)</source>
+        <translation>堆栈残差 (px)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>How far the pair lies from the placement solved over every pair and the skip pairs (Register ▸ Parameters ▸ Stack ▸ Skip pairs); empty when that is off.</source>
+        <translation>该切片对与基于所有切片对和跳对联合求解的位置相差多远（配准 ▸ 参数… ▸ 堆栈 ▸ 跳对）；关闭时为空。</translation>
+    </message>
+    <message>
+        <location line="+131"/>
+        <source>Skip pair onto slice %1: %2 px from the solution</source>
+        <translation>跳对配准到切片 %1：距解 %2 px</translation>
+    </message>
     <message numerus="yes">
-        <location line="+151"/>
+        <location line="+32"/>
         <source>— Dice drop at pair %1</source>
         <translation>
             <numerusform>— 配对 %1 处 Dice 骤降</numerusform>
@@ -2025,22 +2085,22 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>Dice：尚无管腔掩膜——请分割（三维血管 ▸ 分割管腔）或导入（文件 ▸ 导入管腔掩膜…）。</translation>
     </message>
     <message>
-        <location line="-156"/>
+        <location line="-171"/>
         <source>Fine</source>
         <translation>精细</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Flags</source>
         <translation>标记</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-1"/>
         <source>Agreement per level</source>
         <translation>各层一致性</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>Share of the key-point proposals that agree with the chosen transform, coarse to fine (kept: the level kept the incoming estimate). Hover a cell for the matches per level.</source>
         <translation>与所选变换一致的关键点候选所占比例，由粗到细（保留：该层保留了输入的估计）。将鼠标悬停在单元格上可查看各层匹配数。</translation>
     </message>
@@ -2056,13 +2116,13 @@ Put the slides back or correct their paths in the project file.</source>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../ui/results/ResultsPanel.cpp" line="+106"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+117"/>
         <source>%1–%2</source>
         <translation>%1–%2</translation>
     </message>
     <message>
         <location line="+11"/>
-        <location filename="../ui/results/ResultsPanel.cpp" line="-150"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="-164"/>
         <source>Dice</source>
         <translation>Dice</translation>
     </message>
@@ -2077,12 +2137,12 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>Dice 骤降</translation>
     </message>
     <message>
-        <location filename="../ui/results/ResultsPanel.cpp" line="+108"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+116"/>
         <source>%1 → %2</source>
         <translation>%1 → %2</translation>
     </message>
     <message numerus="yes">
-        <location line="+29"/>
+        <location line="+35"/>
         <source>%n slices registered onto slice %1 in %2 s</source>
         <translation>
             <numerusform>%n 张切片已在 %2 秒内配准到切片 %1</numerusform>

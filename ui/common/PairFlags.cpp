@@ -22,6 +22,10 @@ void regionalFlags(const RegionalResult& r, std::vector<PairFlag>& out) {
   for (const LevelResult& l : r.levels) {
     if (l.issue == LevelIssue::FewMatches)
       out.push_back({PairFlagKind::FewMatches, Text::tr("few matches at level %1: %2").arg(l.level).arg(l.matches)});
+    else if (l.issue == LevelIssue::Inconsistent)
+      out.push_back({PairFlagKind::Inconsistent, Text::tr("inconsistent with the skip pairs: %1").arg(q(l.message))});
+    else if (l.status == StageStatus::Fallback && l.level < 0)  // a note on the whole pair, not a level
+      out.push_back({PairFlagKind::Fallback, Text::tr("regional: %1").arg(q(l.message))});
     else if (l.status == StageStatus::Fallback)
       out.push_back({PairFlagKind::Fallback, Text::tr("regional level %1 kept the incoming estimate: %2").arg(l.level).arg(q(l.message))});
   }
@@ -63,6 +67,7 @@ QString flagKindName(PairFlagKind kind) {
     case PairFlagKind::LowConfidence: return Text::tr("low confidence");
     case PairFlagKind::FewMatches: return Text::tr("few matches");
     case PairFlagKind::DiceDrop: return Text::tr("Dice drop");
+    case PairFlagKind::Inconsistent: return Text::tr("inconsistent");
   }
   return {};
 }
@@ -84,6 +89,7 @@ QString agreementText(const RegionalResult& regional) {
   QStringList parts;
   const QLocale locale;
   for (const LevelResult& l : regional.levels) {
+    if (l.level < 0) continue;  // a note on the whole pair (pair shift, inconsistency), not a level
     if (l.chosen < 0) parts << Text::tr("kept");
     else parts << Text::tr("%1 %").arg(locale.toString(qRound(100 * l.agreement)));
   }
@@ -93,7 +99,8 @@ QString agreementText(const RegionalResult& regional) {
 QString levelDetails(const RegionalResult& regional) {
   QStringList lines;
   for (const LevelResult& l : regional.levels)
-    lines << Text::tr("level %1: %2 matches of %3 / %4 key points, %5 proposals, %6 % agree")
+    if (l.level >= 0)
+      lines << Text::tr("level %1: %2 matches of %3 / %4 key points, %5 proposals, %6 % agree")
                  .arg(l.level)
                  .arg(l.matches)
                  .arg(l.keypointsFixed)

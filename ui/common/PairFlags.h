@@ -12,7 +12,7 @@
 
 namespace wsi::ui {
 
-enum class PairFlagKind { Failed, Fallback, LowConfidence, FewMatches, DiceDrop };
+enum class PairFlagKind { Failed, Fallback, LowConfidence, FewMatches, DiceDrop, Inconsistent };
 
 struct PairFlag {
   PairFlagKind kind;

@@ -58,7 +58,11 @@ ResultsPanel::ResultsPanel(QWidget* parent)
   m_stats->setTextFormat(Qt::RichText);
   m_table->setColumnCount(ColumnCount);
   m_table->setHorizontalHeaderLabels({tr("Pair"), tr("ROI"), tr("Status"), tr("Whole tissue"), tr("Angle (°)"),
-                                      tr("Regional"), tr("Agreement per level"), tr("Fine"), tr("Dice"), tr("Flags")});
+                                      tr("Regional"), tr("Agreement per level"), tr("Fine"), tr("Stack residual (px)"),
+                                      tr("Dice"), tr("Flags")});
+  m_table->horizontalHeaderItem(Residual)
+      ->setToolTip(tr("How far the pair lies from the placement solved over every pair and the skip pairs "
+                      "(Register ▸ Parameters ▸ Stack ▸ Skip pairs); empty when that is off."));
   m_table->horizontalHeaderItem(Agreement)
       ->setToolTip(tr("Share of the key-point proposals that agree with the chosen transform, coarse to fine "
                       "(kept: the level kept the incoming estimate). Hover a cell for the matches per level."));
@@ -145,6 +149,11 @@ QStringList ResultsPanel::flags(const PairReport& pair, size_t roi) const {
   return out;
 }
 
+QString ResultsPanel::residualText(const PairReport& pair, size_t roi) const {
+  if (roi >= pair.stack.size()) return {};
+  return QLocale().toString(pair.stack[roi].residualPx, 'f', 1);
+}
+
 QString ResultsPanel::diceText(const std::string& roi, int pair) const {
   QStringList values;  // the masks' series first, then the generator truth
   for (const DiceSeries& s : m_dice)
@@ -180,6 +189,12 @@ void ResultsPanel::fillTable() {
         m_table->setItem(row, Agreement, item(QString()));
       }
       m_table->setItem(row, Fine, item(r < p.fine.size() ? status(p.fine[r].status) : status(StageStatus::Skipped)));
+      m_table->setItem(row, Residual, item(residualText(p, r)));
+      if (r < p.stack.size() && p.stack[r].skipFixed >= 0)
+        m_table->item(row, Residual)
+            ->setToolTip(tr("Skip pair onto slice %1: %2 px from the solution")
+                             .arg(p.stack[r].skipFixed + 1)
+                             .arg(QLocale().toString(p.stack[r].skipResidualPx, 'f', 1)));
       m_table->setItem(row, Dice, item(diceText(roi, std::min(p.fixed, p.moving))));
       m_table->setItem(row, Flags, item(fl.join(QStringLiteral(", ")), !fl.isEmpty()));
       QStringList details;

@@ -25,7 +25,7 @@ class ResultsPanel : public QWidget {
   Q_OBJECT
  public:
   // Table columns.
-  enum Column { Pair, Roi, Status, Whole, Angle, Regional, Agreement, Fine, Dice, Flags, ColumnCount };
+  enum Column { Pair, Roi, Status, Whole, Angle, Regional, Agreement, Fine, Residual, Dice, Flags, ColumnCount };
 
   explicit ResultsPanel(QWidget* parent = nullptr);
 
@@ -55,6 +55,7 @@ class ResultsPanel : public QWidget {
   void fillSummary();
   QColor colourOf(const std::string& roi, size_t index) const;
   QString diceText(const std::string& roi, int pair) const;
+  QString residualText(const PairReport& pair, size_t roi) const;  // empty without the stack-level solution
 
   Session* m_session = nullptr;
   std::shared_ptr<const StackRegistration> m_result;

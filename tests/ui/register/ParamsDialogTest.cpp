@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QWheelEvent>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QtTest>
 
@@ -150,6 +151,11 @@ void ParamsDialogTest::defaultsButtonRestores() {
   dialog.show();
   QVERIFY(QTest::qWaitForWindowExposed(&dialog));
   QVERIFY(dialog.grab().save(QStringLiteral(WSI_SCREENSHOT_DIR "/params-dialog.png")));
+  // The end of the form: the fine stage and the stack-level solution.
+  auto* scroll = dialog.findChild<QScrollArea*>();
+  QVERIFY(scroll);
+  scroll->verticalScrollBar()->setValue(scroll->verticalScrollBar()->maximum());
+  QVERIFY(dialog.grab().save(QStringLiteral(WSI_SCREENSHOT_DIR "/params-dialog-end.png")));
 }
 
 QTEST_MAIN(ParamsDialogTest)

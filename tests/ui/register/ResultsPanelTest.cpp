@@ -57,6 +57,19 @@ std::shared_ptr<const StackRegistration> fakeRegistration(int slices, int rois) 
   level.issue = LevelIssue::FewMatches;
   first.regional[0].status = StageStatus::Fallback;
   first.status = StageStatus::Fallback;
+  // Slice 3 onto 2 (ROI 0) is left 6.2 px from the stack-level solution over its skip pair onto 1.
+  for (PairReport& p : reg->pairs) {
+    if (p.moving != 3) continue;
+    p.stack.assign(size_t(rois), StackCheck{});
+    p.stack[0] = {1, StageStatus::Ok, Transform::Identity(), 0.1, 6.2, 1.0};
+    LevelResult note;
+    note.level = -1;
+    note.status = StageStatus::Fallback;
+    note.issue = LevelIssue::Inconsistent;
+    note.message = "disagrees with the skip pairs by 6.2 px";
+    p.regional[0].levels.push_back(note);
+    p.regional[0].status = p.status = StageStatus::Fallback;  // as core's solveStack flags it
+  }
   return reg;
 }
 
@@ -90,6 +103,15 @@ void ResultsPanelTest::rowsSeriesAndStats() {
   QCOMPARE(panel.table()->item(7, ResultsPanel::Pair)->text(), QStringLiteral("5 → 4"));  // rows in stack order
   QCOMPARE(panel.table()->item(2, ResultsPanel::Flags)->text(), QString());
   QCOMPARE(panel.table()->item(2, ResultsPanel::Angle)->text(), QStringLiteral("20.0"));
+  // The stack-level residual: shown where the pair had one, with its skip pair in the tool tip.
+  QCOMPARE(panel.table()->item(2, ResultsPanel::Residual)->text(), QString());
+  QCOMPARE(panel.table()->item(4, ResultsPanel::Pair)->text(), QStringLiteral("4 → 3"));
+  QCOMPARE(panel.table()->item(4, ResultsPanel::Residual)->text(), QStringLiteral("6.2"));
+  QCOMPARE(panel.table()->item(4, ResultsPanel::Agreement)->text(), QStringLiteral("50 % | 70 % | 90 %"));  // the note is no level
+  QVERIFY(panel.table()->item(4, ResultsPanel::Residual)->toolTip().contains(QStringLiteral("slice 2")));
+  QVERIFY2(panel.table()->item(4, ResultsPanel::Flags)->text().contains(QStringLiteral("inconsistent")),
+           qPrintable(panel.table()->item(4, ResultsPanel::Flags)->text()));
+  QVERIFY(panel.table()->item(4, ResultsPanel::Flags)->toolTip().contains(QStringLiteral("6.2 px")));
   const auto series = panel.chart()->series();
   QCOMPARE(series.size(), 2);
   auto* first = qobject_cast<QLineSeries*>(series[0]);
