@@ -12,9 +12,13 @@
 # SKIP_FINE=1 (leave out the slow optional fine stage),
 # SYNTH_PRESET (default bench; any `wsistack-cli synth --preset` name, e.g. multistain or tiny — results
 # go to results-<preset>/), SYNTH_PARAMS (a JSON file of SynthParams keys laid over the preset, as
-# `synth --params` does — results go to results-<file name without .json>/; both can be combined).
+# `synth --params` does — results go to results-<file name without .json>/; both can be combined),
+# REGISTER_PARAMS (a JSON file of registration parameters for our runs, as `register --params` takes —
+# results go to results[-…]-reg-<file name without .json>/ on the same stacks; elastix's runs are
+# copied from the variant without it when they exist: they do not depend on our parameters).
 set -euo pipefail
 synth_params=${SYNTH_PARAMS:+$(realpath -m "$SYNTH_PARAMS")}
+register_params=${REGISTER_PARAMS:+$(realpath -m "$REGISTER_PARAMS")}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 build=${BUILD_DIR:-$here/build/bench}
@@ -31,8 +35,15 @@ if [[ -n "$synth_params" && ! -f "$synth_params" ]]; then
   echo "bench: SYNTH_PARAMS=$synth_params: no such file" >&2
   exit 2
 fi
+if [[ -n "$register_params" && ! -f "$register_params" ]]; then
+  echo "bench: REGISTER_PARAMS=$register_params: no such file" >&2
+  exit 2
+fi
 data=$build/data$suffix
-res=$build/results$suffix
+plain_res=$build/results$suffix  # without REGISTER_PARAMS: where elastix's runs can be copied from
+res=$build/results$suffix${register_params:+-reg-$(basename "$register_params" .json)}
+reg_args=()
+[[ -z "$register_params" ]] || reg_args=(--params "$register_params")
 
 WSI_SETUP_BENCH=1 bash scripts/setup.sh
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWSI_BUILD_GUI=OFF -DWSI_WERROR=ON >/dev/null
@@ -78,9 +89,12 @@ json.dump(p, sys.stdout)' "$rot" "$synth_params" "$rot_set" >"$data/synth-params
       log "seed $seed: $variant"
       # shellcheck disable=SC2086
       run_timed "$out/$variant" "$cli" register --stack "$stack" --rois-from "$stack" ${flags[$variant]} \
-        --out "$out/$variant" --force -q
+        "${reg_args[@]}" --out "$out/$variant" --force -q
     fi
   done
+  if [[ ! -f "$out/elastix-2/transforms.json" && "$res" != "$plain_res" && -f "$plain_res/seed$seed/elastix-2/transforms.json" ]]; then
+    cp -r "$plain_res/seed$seed/elastix-1" "$plain_res/seed$seed/elastix-2" "$out/"
+  fi
   if [[ ! -f "$out/elastix-2/transforms.json" ]]; then
     log "seed $seed: elastix (1 and 2 rounds)"
     run_timed "$out/elastix" python3 bench/elastix_baseline.py --stack "$stack" \
