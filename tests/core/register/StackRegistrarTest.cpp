@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -253,4 +254,29 @@ TEST_F(StackRegistrarTest, SkipPairsAreSolvedJointlyAndReadBack) {
     EXPECT_DOUBLE_EQ(back.pairs[i].stack[0].residualPx, reg.pairs[i].stack[0].residualPx);
     EXPECT_TRUE(back.pairs[i].stack[0].skipToRef.isApprox(reg.pairs[i].stack[0].skipToRef, 1e-12));
   }
+}
+
+// A pair left farther from the joint solution than stack.flagResidualPx is flagged: a note with the
+// issue `inconsistent`, the ROI and the pair fall back; pairs within it are not.
+TEST_F(StackRegistrarTest, PairsFarFromTheJointSolutionAreFlaggedInconsistent) {
+  RegistrationParams p;
+  p.stack.skipPairs = true;
+  const StackRegistration first = registerStack(files(), {roi(1)}, p, Progress::none());
+  double worst = 0;
+  for (const PairReport& pair : first.pairs) worst = std::max(worst, pair.stack.at(0).residualPx);
+  ASSERT_GT(worst, 0.2) << "an over-determined graph leaves some residual";
+  p.stack.flagResidualPx = worst / 2;
+  const StackRegistration reg = registerStack(files(), {roi(1)}, p, Progress::none());
+  int flagged = 0;
+  for (const PairReport& pair : reg.pairs) {
+    const bool inconsistent = std::any_of(pair.regional[0].levels.begin(), pair.regional[0].levels.end(),
+                                          [](const LevelResult& l) { return l.issue == LevelIssue::Inconsistent; });
+    EXPECT_EQ(inconsistent, pair.stack[0].residualPx > p.stack.flagResidualPx) << "pair " << pair.moving;
+    if (inconsistent) {
+      ++flagged;
+      EXPECT_EQ(pair.regional[0].status, StageStatus::Fallback);
+      EXPECT_EQ(pair.status, StageStatus::Fallback);
+    }
+  }
+  EXPECT_GE(flagged, 1);
 }
