@@ -3,12 +3,14 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
 #include "app/cli/EvaluateSupport.h"
 #include "core/common/Error.h"
 #include "core/common/Validate.h"
+#include "core/metrics/Dice.h"
 #include "core/metrics/GroundTruth.h"
 #include "core/register/RegistrationIo.h"
 
@@ -54,6 +56,25 @@ std::string flagReason(const StackRegistration& reg, const PairReport& p) {
   return why.empty() ? "a stage fell back" : why;
 }
 
+// With stack.skipPairs: how far the pairs lie from the joint solution, and the worst one.
+void printStackSummary(const StackRegistration& reg) {
+  std::vector<double> residuals;
+  int skips = 0;
+  const PairReport* worst = nullptr;
+  size_t worstRoi = 0;
+  for (const auto& p : reg.pairs)
+    for (size_t r = 0; r < p.stack.size(); ++r) {
+      residuals.push_back(p.stack[r].residualPx);
+      skips += p.stack[r].skipStatus == StageStatus::Ok;
+      if (!worst || p.stack[r].residualPx > worst->stack[worstRoi].residualPx) worst = &p, worstRoi = r;
+    }
+  if (!worst || skips == 0) return;
+  std::printf("stack-level solution over %d skip pair(s): pair residual median %.1f px, largest %.1f px (%s, slice %d "
+              "onto %d)\n",
+              skips, median(residuals), worst->stack[worstRoi].residualPx, reg.rois[worstRoi].name.c_str(),
+              worst->moving + 1, worst->fixed + 1);
+}
+
 void printSummary(const StackRegistration& reg) {
   int flagged = 0, failed = 0;
   for (const auto& p : reg.pairs) flagged += p.status == StageStatus::Fallback, failed += p.status == StageStatus::Failed;
@@ -64,6 +85,7 @@ void printSummary(const StackRegistration& reg) {
     if (p.status != StageStatus::Ok)
       std::printf("  %s: slice %d onto %d: %s\n", p.status == StageStatus::Failed ? "failed" : "check", p.moving + 1,
                   p.fixed + 1, flagReason(reg, p).c_str());
+  printStackSummary(reg);
 }
 
 void run(const RegisterOptions& o) {

@@ -50,4 +50,18 @@ echo '{"regional": {"maxPairShiftFraction": 1e-9}, "wholeTissue": {"refine": {"m
   >"$WORK/jump.txt" || fail "register with the jump parameters failed"
 grep -Eq "^  check: slice [0-9] onto [0-9]: v pair-shift-too-large" "$WORK/jump.txt" ||
   fail "flagged pairs not listed with their reason: $(cat "$WORK/jump.txt")"
+
+# The stack-level solution: one more summary line, the residuals in report.json, and the evaluation
+# line of the pairs worse than the true rigid transforms.
+echo '{"stack": {"skipPairs": true}}' >"$WORK/skip.json"
+"$CLI" register --stack "$stack" --rois-from "$stack" --masks "$stack" --params "$WORK/skip.json" --out "$WORK/skip" \
+  -q >"$WORK/skip.txt" || fail "register with skip pairs failed"
+grep -Eq "^stack-level solution over [1-9][0-9]* skip pair\(s\): pair residual median [0-9.]+ px" "$WORK/skip.txt" ||
+  fail "no stack-level line: $(cat "$WORK/skip.txt")"
+python3 -c 'import json,sys
+pairs = json.load(open(sys.argv[1]))["pairs"]
+assert any(r["stack"]["skip_fixed"] >= 0 for p in pairs for r in p["rois"]), "no skip pair in report.json"' \
+  "$WORK/skip/report.json" || fail "report.json: no stack entries"
+grep -Eq "regional: [0-9]+ of [0-9]+ pairs more than 2 px worse than the true rigid transforms" "$WORK/skip.txt" ||
+  fail "evaluation summary without the pairs worse than the truth: $(cat "$WORK/skip.txt")"
 finish
