@@ -44,8 +44,18 @@ RegistrationEvaluation evaluateRegistration(const GroundTruth& truth, const Load
   return ev;
 }
 
+namespace {
+
 // A pair counts as wrong when its TRE exceeds the true rigid transforms' by more than this.
 constexpr double kWorseMarginPx = 2.0;
+
+const VariantScore* truthOf(const VesselEvaluation& v) {
+  for (const auto& s : v.variants)
+    if (s.variant == "truth") return &s;
+  return nullptr;
+}
+
+}  // namespace
 
 Json RegistrationEvaluation::toJson() const {
   Json out = Json::array();
@@ -56,11 +66,9 @@ Json RegistrationEvaluation::toJson() const {
                                    {"tre_median_px", s.treMedian}, {"tre_max_px", s.treMax}, {"tre_px", s.tre},
                                    {"pair_tre_median_px", s.pairTreMedian}, {"pair_tre_max_px", s.pairTreMax},
                                    {"pair_tre_px", s.pairTre}};
-    for (const auto& truth : v.variants)
-      if (truth.variant == "truth")
-        for (const auto& s : v.variants)
-          if (s.variant != "truth")
-            jv["variants"][s.variant]["pairs_worse_than_truth"] = pairsWorseThanTruth(s, truth, kWorseMarginPx);
+    if (const VariantScore* truth = truthOf(v))
+      for (const auto& s : v.variants)
+        if (&s != truth) jv["variants"][s.variant]["pairs_worse_than_truth"] = pairsWorseThanTruth(s, *truth, kWorseMarginPx);
     out.push_back(jv);
   }
   return {{"vessels", out}};
@@ -86,9 +94,7 @@ std::string RegistrationEvaluation::summary() const {
            fmt(sc.dice.mean, "%.3f") + " ± " + fmt(sc.dice.std, "%.3f") + "   pair TRE median " +
            fmt(sc.pairTreMedian, "%.2f") + " px (max " + fmt(sc.pairTreMax, "%.2f") + ")   to reference median " +
            fmt(sc.treMedian, "%.2f") + " px (max " + fmt(sc.treMax, "%.2f") + ")\n";
-    const VariantScore* truth = nullptr;
-    for (const auto& sc : v.variants)
-      if (sc.variant == "truth") truth = &sc;
+    const VariantScore* truth = truthOf(v);
     for (const auto& sc : v.variants)
       if (truth && (sc.variant == "regional" || sc.variant == "fine"))
         s += "  " + sc.variant + ": " + std::to_string(pairsWorseThanTruth(sc, *truth, kWorseMarginPx)) + " of " +

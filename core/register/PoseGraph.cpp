@@ -30,15 +30,18 @@ Eigen::Vector4d paramsOf(const Transform& t, const Eigen::Vector2d& o) {
   return {(t(0, 0) + t(1, 1)) / 2, (t(1, 0) - t(0, 1)) / 2, s.x(), s.y()};
 }
 
+// The similarity θ about its anchor o: X(o + d) = s + [a −b; b a] d.
+Transform similarityOf(const Eigen::Vector4d& th, const Eigen::Vector2d& o) {
+  Transform t = Transform::Identity();
+  t(0, 0) = th(0), t(0, 1) = -th(1), t(1, 0) = th(1), t(1, 1) = th(0);
+  t.col(2).head<2>() = th.tail<2>() - t.topLeftCorner<2, 2>() * o;
+  return t;
+}
+
 // The rigid transform with the rotation of θ that puts o where θ puts it.
 Transform rigidOf(const Eigen::Vector4d& th, const Eigen::Vector2d& o) {
   const double n = std::hypot(th(0), th(1));
-  const double c = n > 0 ? th(0) / n : 1, s = n > 0 ? th(1) / n : 0;
-  Transform t = Transform::Identity();
-  t(0, 0) = c, t(0, 1) = -s, t(1, 0) = s, t(1, 1) = c;
-  t(0, 2) = th(2) - (c * o.x() - s * o.y());
-  t(1, 2) = th(3) - (s * o.x() + c * o.y());
-  return t;
+  return similarityOf({n > 0 ? th(0) / n : 1, n > 0 ? th(1) / n : 0, th(2), th(3)}, o);
 }
 
 }  // namespace
@@ -92,26 +95,24 @@ PoseGraphResult solvePoseGraph(const std::vector<Transform>& initial, int refere
     Eigen::VectorXd atb = Eigen::VectorXd::Zero(4 * unknowns);
     for (size_t k = 0; k < edges.size(); ++k) {
       const int m = edges[k].moving, f = edges[k].fixed;
+      const int cmCol = a.column[m], cfCol = a.column[f];
       for (size_t j = 0; j < pm[k].size(); ++j) {
         Eigen::Vector4d mx, my, fx, fy;
         coefficients(pm[k][j] - a.o[m], mx, my);
         coefficients(pf[k][j] - a.o[f], fx, fy);
-        // Residual X_m(p) − X_f(R p) = 0, one row for x and one for y.
+        // Residual X_m(p) − X_f(R p) = 0, one row for x and one for y. A row touches at most the two
+        // slices' 4 columns each: its normal-equation terms are added block by block.
         for (int axis = 0; axis < 2; ++axis) {
-          Eigen::VectorXd row = Eigen::VectorXd::Zero(4 * unknowns);
+          const Eigen::Vector4d cm = axis == 0 ? mx : my, cf = -(axis == 0 ? fx : fy);
           double rhs = 0;
-          const Eigen::Vector4d& cm = axis == 0 ? mx : my;
-          const Eigen::Vector4d& cf = axis == 0 ? fx : fy;
-          if (a.column[m] >= 0)
-            row.segment<4>(a.column[m]) += cm;
-          else
-            rhs -= cm.dot(theta[m]);
-          if (a.column[f] >= 0)
-            row.segment<4>(a.column[f]) -= cf;
-          else
-            rhs += cf.dot(theta[f]);
-          ata.noalias() += w[k] * row * row.transpose();
-          atb.noalias() += w[k] * rhs * row;
+          if (cmCol < 0) rhs -= cm.dot(theta[m]);
+          if (cfCol < 0) rhs -= cf.dot(theta[f]);
+          for (const auto& [col, c] : {std::pair{cmCol, cm}, std::pair{cfCol, cf}}) {
+            if (col < 0) continue;
+            atb.segment<4>(col) += w[k] * rhs * c;
+            if (cmCol >= 0) ata.block<4, 4>(col, cmCol) += w[k] * c * cm.transpose();
+            if (cfCol >= 0) ata.block<4, 4>(col, cfCol) += w[k] * c * cf.transpose();
+          }
         }
       }
     }
@@ -126,12 +127,7 @@ PoseGraphResult solvePoseGraph(const std::vector<Transform>& initial, int refere
     for (int i = 0; i < n; ++i)
       if (a.column[i] >= 0) theta[i] = x.segment<4>(a.column[i]);
     std::vector<Transform> similarity(n);
-    for (int i = 0; i < n; ++i) {
-      similarity[i] = rigidOf(theta[i], a.o[i]);
-      const double scale = std::hypot(theta[i](0), theta[i](1));
-      similarity[i].topLeftCorner<2, 2>() *= scale;
-      similarity[i].col(2).head<2>() = theta[i].tail<2>() - similarity[i].topLeftCorner<2, 2>() * a.o[i];
-    }
+    for (int i = 0; i < n; ++i) similarity[i] = similarityOf(theta[i], a.o[i]);
     for (size_t k = 0; k < edges.size(); ++k) {
       const double r = residualOf(k, similarity);
       w[k] = edges[k].weight / (1 + (r / scalePx) * (r / scalePx));

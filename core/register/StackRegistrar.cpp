@@ -60,6 +60,27 @@ Loaded load(const StackRegistration& out, int index, const RegistrationParams& p
 
 StageStatus worst(StageStatus a, StageStatus b) { return int(a) >= int(b) ? a : b; }
 
+// `body(r)` for every ROI r. ROIs are independent: registered in parallel (OpenCV runs the stages'
+// own loops serially then); one ROI runs directly, so that the stages' own parallel loops (SIFT,
+// proposals) use the cores. The first exception is rethrown once all have run.
+template <class Body>
+void forEachRoi(size_t rois, const Body& body) {
+  std::vector<std::exception_ptr> errors(rois);
+  auto run = [&](const cv::Range& range) {
+    for (int r = range.start; r < range.end; ++r) {
+      try {
+        body(size_t(r));
+      } catch (...) {
+        errors[r] = std::current_exception();
+      }
+    }
+  };
+  if (rois > 1) cv::parallel_for_(cv::Range(0, int(rois)), run);
+  else run(cv::Range(0, int(rois)));
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
 // The stack-level solution replaces the chain's regional placements; the fine stage's results are
 // per pair on top of them, so with fine on the chain stands.
 bool stackLevel(const RegistrationParams& p) { return p.stack.skipPairs && p.regionalEnabled && !p.fine.enabled; }
@@ -135,22 +156,7 @@ class Chain {
     pair.regional.resize(m_params.regionalEnabled ? rois : 0);
     pair.fine.resize(rois);
     moving.roiImages.resize(rois);
-    // ROIs are independent: registered in parallel (OpenCV runs the stages' own loops serially then).
-    std::vector<std::exception_ptr> errors(rois);
-    auto body = [&](const cv::Range& range) {
-      for (int r = range.start; r < range.end; ++r) {
-        try {
-          registerRoi(fixed, moving, w, size_t(r), pair);
-        } catch (...) {
-          errors[r] = std::current_exception();
-        }
-      }
-    };
-    // One ROI runs directly, so that the stages' own parallel loops (SIFT, proposals) use the cores.
-    if (rois > 1) cv::parallel_for_(cv::Range(0, int(rois)), body);
-    else body(cv::Range(0, int(rois)));
-    for (const auto& e : errors)
-      if (e) std::rethrow_exception(e);
+    forEachRoi(rois, [&](size_t r) { registerRoi(fixed, moving, w, r, pair); });
     for (const auto& rr : pair.regional) pair.status = worst(pair.status, rr.status);
   }
 
@@ -159,33 +165,19 @@ class Chain {
   void registerSkipPair(const Loaded& before, const Loaded& moving, PairReport& pair) {
     RegionalParams p = m_params.regional;
     p.levels = std::min(p.levels, m_params.stack.skipLevels);
-    const size_t rois = m_out.rois.size();
-    pair.stack.assign(rois, StackCheck());
-    std::vector<std::exception_ptr> errors(rois);
-    cv::parallel_for_(cv::Range(0, int(rois)), [&](const cv::Range& range) {
-      for (int r = range.start; r < range.end; ++r) {
-        try {
-          StackCheck& c = pair.stack[size_t(r)];
-          RegionalInput in;
-          in.fixed = {before.slide.get(), m_out.finalToRef[r][before.index], before.prepared.stain,
-                      size_t(r) < before.roiImages.size() ? &before.roiImages[r] : nullptr};
-          // The moving slice is rendered afresh: its own pair's images would tie the skip pair to
-          // that pair's measurement (measured: the joint solution then gained nothing).
-          in.moving = {moving.slide.get(), m_out.finalToRef[r][moving.index], moving.prepared.stain, nullptr};
-          in.roi0 = m_out.rois[r].box0;
-          in.refSize0 = m_out.sizes0[m_out.reference];
-          const RegionalResult skip = registerRegion(in, p, m_progress);
-          c.skipFixed = before.index;
-          c.skipStatus = skip.status;
-          c.skipToRef = skip.movingToRef;
-          c.skipSeconds = skip.seconds;
-        } catch (...) {
-          errors[r] = std::current_exception();
-        }
-      }
+    pair.stack.assign(m_out.rois.size(), StackCheck());
+    forEachRoi(m_out.rois.size(), [&](size_t r) {
+      RegionalInput in;
+      in.fixed = {before.slide.get(), m_out.finalToRef[r][before.index], before.prepared.stain,
+                  r < before.roiImages.size() ? &before.roiImages[r] : nullptr};
+      // The moving slice is rendered afresh: its own pair's images would tie the skip pair to that
+      // pair's measurement (measured: the joint solution then gained nothing).
+      in.moving = {moving.slide.get(), m_out.finalToRef[r][moving.index], moving.prepared.stain, nullptr};
+      in.roi0 = m_out.rois[r].box0;
+      in.refSize0 = m_out.sizes0[m_out.reference];
+      const RegionalResult skip = registerRegion(in, p, m_progress);
+      pair.stack[r] = {before.index, skip.status, skip.movingToRef, skip.seconds, 0.0, 0.0};
     });
-    for (const auto& e : errors)
-      if (e) std::rethrow_exception(e);
   }
 
   void registerRoi(const Loaded& fixed, Loaded& moving, const Transform& w, size_t r, PairReport& pair) {
