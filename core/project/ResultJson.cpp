@@ -37,6 +37,14 @@ void roiFromJson(const Json& jr, PairReport& p, const std::string& subject, cons
     rr.seconds = g.at("seconds").get<double>();
     for (size_t k = 0; k < g.at("levels").size(); ++k)
       rr.levels.push_back(levelFromJson(g["levels"][k], subject, field + ".regional.levels[" + std::to_string(k) + "]"));
+    if (g.contains("misfit")) {  // absent in older files and when no block could be measured
+      const Json& m = g["misfit"];
+      rr.misfit.centrePx = m.at("centre_px").is_null() ? LocalMisfit::kUnknown : m.at("centre_px").get<double>();
+      rr.misfit.medianPx = m.at("median_px").get<double>();
+      rr.misfit.maxPx = m.at("max_px").get<double>();
+      rr.misfit.secondPx = m.value("second_px", Json()).is_null() ? LocalMisfit::kUnknown : m["second_px"].get<double>();
+      rr.misfit.blocks = m.at("blocks").get<int>();
+    }
     p.regional.push_back(std::move(rr));
   }
   if (jr.contains("stack")) {  // absent in older files and when the stack-level solution was off

@@ -31,6 +31,9 @@ std::vector<std::string> RegionalParams::validate() const {
   check::range(out, "minMatches", minMatches, 3, 20);
   check::range(out, "inlierTolerancePx", inlierTolerancePx, 0.1, 100.0);
   check::range(out, "reuseMaxShiftFraction", reuseMaxShiftFraction, 0.0, 1.0);
+  check::range(out, "flagMisfitPx", flagMisfitPx, 0.1, 1000.0);
+  check::range(out, "flagDeformationPx", flagDeformationPx, 0.1, 1000.0);
+  check::range(out, "misfitMinResponse", misfitMinResponse, 0.0, 1.0);
   return out;
 }
 

@@ -60,12 +60,22 @@ struct RegionalParams {
   // at most reuseMaxShiftFraction × the ROI side at the ROI centre and 2° — half the SIFT and reads.
   bool reuseFixedImages = true;
   double reuseMaxShiftFraction = 0.02;
+  // After the finest level, the box is cut into 3×3 overlapping blocks, each matched between the
+  // fixed image and the registered moving one by its fine texture (core/register/LocalMisfit.h).
+  // Level-0 px: the blocks still this far apart (median) flag the pair `misaligned`; two blocks
+  // this far apart flag it `deformed` (a fold, compression or tear inside the box: no rigid
+  // transform aligns all of it). Either keeps the estimate. Blocks whose correlation peak is below
+  // misfitMinResponse are not trusted. Defaults: see docs/benchmark.md for how they were measured.
+  double flagMisfitPx = 4.0;
+  double flagDeformationPx = 8.0;
+  double misfitMinResponse = 0.3;
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegionalParams, levels, coarseLevelScale, siftOctaveLayers, siftContrastThreshold,
                                                 siftEdgeThreshold, siftSigma, maxKeypoints, siftUpsample, maxRoiSide, spatialWeight, ratioTest,
                                                 maxMatches, fit, channel, cost, costMaxSide, costSamples, tissueThreshold, tissueMinOd, distancePenalty,
                                                 maxJumpFraction, maxPairShiftFraction, minMatches, refineInliers, inlierTolerancePx,
-                                                reuseFixedImages, reuseMaxShiftFraction)
+                                                reuseFixedImages, reuseMaxShiftFraction, flagMisfitPx, flagDeformationPx,
+                                                misfitMinResponse)
 
 }  // namespace wsi

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "core/register/WarpedRegion.h"
 
@@ -16,13 +17,16 @@ const char* toString(LevelIssue issue) {
     case LevelIssue::RoiTooSmall: return "roi-too-small";
     case LevelIssue::PairShiftTooLarge: return "pair-shift-too-large";
     case LevelIssue::Inconsistent: return "inconsistent";
+    case LevelIssue::Misaligned: return "misaligned";
+    case LevelIssue::Deformed: return "deformed";
   }
   return "none";
 }
 
 LevelIssue levelIssueFromString(const std::string& s) {
   for (LevelIssue i : {LevelIssue::FewMatches, LevelIssue::JumpRejected, LevelIssue::RoiTooSmall,
-                       LevelIssue::PairShiftTooLarge, LevelIssue::Inconsistent})
+                       LevelIssue::PairShiftTooLarge, LevelIssue::Inconsistent, LevelIssue::Misaligned,
+                       LevelIssue::Deformed})
     if (s == toString(i)) return i;
   return LevelIssue::None;
 }
@@ -84,6 +88,7 @@ struct LevelSpec {
   int r = 0;
   double ds = 1;
   cv::Rect2d roi;
+  bool measureMisfit = false;
 };
 
 // Level r of one pair. The match is made in the frame of the fixed image (its final frame, or the
@@ -120,10 +125,40 @@ LevelResult runLevel(const RegionalInput& in, const LevelSpec& spec, const Regio
   level.renderSeconds = renderSeconds;
   level.describeSeconds = describeSeconds;
   level.selectSeconds = since(t0);
+  if (spec.measureMisfit && level.status == StageStatus::Ok)
+    level.misfit = measureLocalMisfit(cached ? cached->image : fresh, movingImage, level.estimate, ds,
+                                      params.misfitMinResponse);
   // F* = F0 · F1 · … · Fk: each finer level's estimate is applied after the coarser ones.
   result.movingToRef = toFinal * compose(roiLocalToLevel0(level.estimate, roi, ds), movingRender);
   result.movingImages.push_back({r, roi, movingRender, std::move(movingImage)});
   return level;
+}
+
+// A pair whose registered box still moves inside is flagged, its estimate kept (LocalMisfit.h).
+void flagMisfit(RegionalResult& result, const RegionalParams& params, double& confidence) {
+  const LocalMisfit& m = result.misfit;
+  if (!m.known() || result.status != StageStatus::Ok) return;
+  char text[200];
+  LevelResult note;
+  note.level = -1;
+  note.status = StageStatus::Fallback;
+  if (m.medianPx > params.flagMisfitPx) {
+    note.issue = LevelIssue::Misaligned;
+    std::snprintf(text, sizeof text, "the tissue in the box is still %.1f px apart after registration (median of %d "
+                  "blocks); estimate kept", m.medianPx, m.blocks);
+    confidence = 0;
+  } else if (std::isfinite(m.secondPx) && m.secondPx > params.flagDeformationPx) {
+    note.issue = LevelIssue::Deformed;
+    std::snprintf(text, sizeof text,
+                  "the tissue inside the box is deformed: two of its blocks are still %.1f px or more apart "
+                  "(fold, compression or tear?); estimate kept", m.secondPx);
+    confidence = std::min(confidence, 0.05);
+  } else {
+    return;
+  }
+  note.message = text;
+  result.status = StageStatus::Fallback;
+  result.levels.push_back(note);
 }
 
 }  // namespace
@@ -178,8 +213,9 @@ RegionalResult registerRegion(const RegionalInput& in, const RegionalParams& par
       level.message = "ROI outside the reference image or too small";
       level.issue = LevelIssue::RoiTooSmall;
     } else {
-      level = runLevel(in, {r, ds, roi}, params, progress, result);
+      level = runLevel(in, {r, ds, roi, r <= base}, params, progress, result);
     }
+    if (level.misfit.known()) result.misfit = level.misfit;  // coarse to fine: the finest one stays
     if (refinement && level.status != StageStatus::Ok) {
       level.status = StageStatus::Skipped;  // the estimate of the coarser levels stands
       result.levels.push_back(level);
@@ -205,6 +241,7 @@ RegionalResult registerRegion(const RegionalInput& in, const RegionalParams& par
   if (shift > params.maxPairShiftFraction * std::max(roi0.width, roi0.height)) {
     result.movingToRef = movingToRef;
     result.status = StageStatus::Fallback;
+    result.misfit = {};
     confidence = 0;
     LevelResult note;
     note.level = -1;
@@ -214,6 +251,7 @@ RegionalResult registerRegion(const RegionalInput& in, const RegionalParams& par
                    " px from the whole-tissue estimate; whole-tissue estimate kept";
     result.levels.push_back(note);
   }
+  flagMisfit(result, params, confidence);
   result.confidence = confidence;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -11,6 +11,7 @@
 #include "core/common/Status.h"
 #include "core/common/Transform.h"
 #include "core/io/SlideSource.h"
+#include "core/register/LocalMisfit.h"
 #include "core/register/RegionalParams.h"
 #include "core/register/RoiFeatures.h"
 #include "core/stain/StainSeparation.h"
@@ -19,7 +20,8 @@ namespace wsi {
 
 // Why a level kept the incoming estimate, machine-readable (LevelResult::message says it in words).
 // Inconsistent: the pair disagrees with the stack-level solution over the skip pairs (StackParams).
-enum class LevelIssue { None, FewMatches, JumpRejected, RoiTooSmall, PairShiftTooLarge, Inconsistent };
+// Misaligned / Deformed: the tissue inside the registered box still moves (RegionalParams::flagMisfitPx).
+enum class LevelIssue { None, FewMatches, JumpRejected, RoiTooSmall, PairShiftTooLarge, Inconsistent, Misaligned, Deformed };
 const char* toString(LevelIssue issue);
 LevelIssue levelIssueFromString(const std::string& s);  // unknown text -> None
 
@@ -38,6 +40,7 @@ struct LevelResult {
   std::string message;
   LevelIssue issue = LevelIssue::None;
   bool fixedReused = false;  // the fixed image came from the previous pair (RegionalParams::reuseFixedImages)
+  LocalMisfit misfit;        // measured on the base level and the level-0 refinement only
   double renderSeconds = 0, describeSeconds = 0, selectSeconds = 0;  // reading+warping, SIFT, matching+proposals
 };
 
@@ -66,6 +69,7 @@ struct RegionalResult {
   std::vector<LevelResult> levels;                 // coarsest first
   StageStatus status = StageStatus::Ok;            // Fallback if any level fell back
   double confidence = 0;
+  LocalMisfit misfit;                              // of the finest level that ran Ok
   double seconds = 0;
   LevelImages movingImages;                        // the moving slice's level images (reused by the next pair)
 };

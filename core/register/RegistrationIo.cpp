@@ -1,6 +1,7 @@
 #include "core/register/RegistrationIo.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -9,6 +10,8 @@
 
 namespace wsi {
 namespace {
+
+Json finiteOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 Json levelToJson(const LevelResult& l) {
   return {{"level", l.level},       {"keypoints_fixed", l.keypointsFixed}, {"keypoints_moving", l.keypointsMoving},
@@ -42,6 +45,10 @@ Json pairToJson(const StackRegistration& reg, const PairReport& p) {
       for (const auto& l : rr.levels) levels.push_back(levelToJson(l));
       jr["regional"] = {{"status", toString(rr.status)}, {"confidence", rr.confidence}, {"seconds", rr.seconds},
                         {"levels", levels}};
+      if (rr.misfit.known())
+        jr["regional"]["misfit"] = {{"centre_px", finiteOrNull(rr.misfit.centrePx)},
+                                    {"median_px", rr.misfit.medianPx}, {"max_px", rr.misfit.maxPx}, {"second_px", finiteOrNull(rr.misfit.secondPx)},
+                                    {"blocks", rr.misfit.blocks}};
     }
     if (r < p.stack.size()) {
       const StackCheck& c = p.stack[r];

@@ -280,3 +280,48 @@ TEST_F(StackRegistrarTest, PairsFarFromTheJointSolutionAreFlaggedInconsistent) {
   }
   EXPECT_GE(flagged, 1);
 }
+
+// Every pair's box is measured after registration (LocalMisfit). On the tiny stack the boxes are
+// aligned: nothing is flagged at the defaults, and the misfit reads back from report.json. With the
+// thresholds set below what was measured, exactly the pairs above them are flagged `misaligned`
+// (or `deformed` when only two blocks are), fall back, and keep their estimate.
+TEST_F(StackRegistrarTest, BoxesStillApartAfterRegistrationAreFlagged) {
+  RegistrationParams p;
+  const StackRegistration first = registerStack(files(), {roi(1)}, p, Progress::none());
+  double median = 0, second = 0;
+  for (const PairReport& pair : first.pairs) {
+    const LocalMisfit& m = pair.regional.at(0).misfit;
+    ASSERT_TRUE(m.known()) << "pair " << pair.moving;
+    EXPECT_LT(m.medianPx, p.regional.flagMisfitPx) << "pair " << pair.moving;
+    EXPECT_EQ(pair.regional[0].status, StageStatus::Ok) << "pair " << pair.moving;
+    median = std::max(median, m.medianPx);
+    if (std::isfinite(m.secondPx)) second = std::max(second, m.secondPx);
+  }
+  const StackRegistration back = registrationFromJson(transformsToJson(first, p), reportToJson(first), "test");
+  for (size_t i = 0; i < first.pairs.size(); ++i) {
+    EXPECT_NEAR(back.pairs[i].regional[0].misfit.medianPx, first.pairs[i].regional[0].misfit.medianPx, 1e-9);
+    EXPECT_EQ(back.pairs[i].regional[0].misfit.blocks, first.pairs[i].regional[0].misfit.blocks);
+  }
+  ASSERT_GT(median, 0.01);
+  p.regional.flagMisfitPx = median * 0.99;
+  p.regional.flagDeformationPx = second * 0.99;
+  const StackRegistration reg = registerStack(files(), {roi(1)}, p, Progress::none());
+  int misaligned = 0;
+  for (size_t i = 0; i < reg.pairs.size(); ++i) {
+    const PairReport& pair = reg.pairs[i];
+    const RegionalResult& rr = pair.regional[0];
+    auto has = [&](LevelIssue issue) {
+      return std::any_of(rr.levels.begin(), rr.levels.end(), [&](const LevelResult& l) { return l.issue == issue; });
+    };
+    const bool aboveCentre = rr.misfit.medianPx > p.regional.flagMisfitPx;
+    EXPECT_EQ(has(LevelIssue::Misaligned), aboveCentre) << "pair " << pair.moving;
+    EXPECT_EQ(has(LevelIssue::Deformed), !aboveCentre && rr.misfit.secondPx > p.regional.flagDeformationPx);
+    misaligned += aboveCentre;
+    if (has(LevelIssue::Misaligned) || has(LevelIssue::Deformed)) {
+      EXPECT_EQ(rr.status, StageStatus::Fallback);
+      EXPECT_EQ(pair.status, StageStatus::Fallback);
+    }
+    EXPECT_TRUE(reg.regionalToRef[0][i + 1].isApprox(first.regionalToRef[0][i + 1], 1e-9)) << "the estimate is kept";
+  }
+  EXPECT_GE(misaligned, 1);
+}
