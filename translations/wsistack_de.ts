@@ -1123,6 +1123,16 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>misaligned: %1</source>
+        <translation>verschoben: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>deformed: %1</source>
+        <translation>verformt: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>regional: %1</source>
         <translation>regional: %1</translation>
     </message>
@@ -1192,6 +1202,16 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>widersprüchlich</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>misaligned</source>
+        <translation>verschoben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>deformed</source>
+        <translation>verformt</translation>
+    </message>
+    <message>
         <location line="+10"/>
         <source>Dice %1, median %2 (%3)</source>
         <translation>Dice %1, Median %2 (%3)</translation>
@@ -1210,6 +1230,14 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <location line="+9"/>
         <source>level %1: %2 matches of %3 / %4 key points, %5 proposals, %6 % agree</source>
         <translation>Ebene %1: %2 Übereinstimmungen aus %3 / %4 Schlüsselpunkten, %5 Vorschläge, %6 % stimmen überein</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>still apart after registration: %1 px (median of %n block(s)), %2 px at most</source>
+        <translation>
+            <numerusform>nach der Registrierung noch versetzt: %1 px (Median von %n Block), höchstens %2 px</numerusform>
+            <numerusform>nach der Registrierung noch versetzt: %1 px (Median von %n Blöcken), höchstens %2 px</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1285,7 +1313,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Transformationsmodell</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Guard samples</source>
         <translation>Kontrollstichproben</translation>
     </message>
@@ -1340,7 +1368,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Max. Übereinstimmungen</translation>
     </message>
     <message>
-        <location line="-34"/>
+        <location line="-36"/>
         <source>Candidate max side</source>
         <translation>Max. Seitenlänge der Kandidaten</translation>
     </message>
@@ -1381,6 +1409,16 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+5"/>
+        <source>Flag deformation px</source>
+        <translation>Markierung Verformung px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Flag misfit px</source>
+        <translation>Markierung Versatz px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Flag residual px</source>
         <translation>Markierungsrest px</translation>
     </message>
@@ -1453,6 +1491,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <location line="+1"/>
         <source>Min whole tissue confidence</source>
         <translation>Mindestkonfidenz Gesamtgewebe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Misfit min response</source>
+        <translation>Versatz min. Korrelation</translation>
     </message>
     <message>
         <location line="+1"/>

@@ -78,6 +78,17 @@
     </message>
 </context>
 <context>
+    <name>wsi::ui::PairFlags</name>
+    <message numerus="yes">
+        <location filename="../ui/common/PairFlags.cpp" line="+119"/>
+        <source>still apart after registration: %1 px (median of %n block(s)), %2 px at most</source>
+        <translation>
+            <numerusform>still apart after registration: %1 px (median of %n block), %2 px at most</numerusform>
+            <numerusform>still apart after registration: %1 px (median of %n blocks), %2 px at most</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::ProjectController</name>
     <message numerus="yes">
         <location filename="../ui/project/ProjectController.cpp" line="+135"/>

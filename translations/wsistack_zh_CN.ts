@@ -1115,6 +1115,16 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>misaligned: %1</source>
+        <translation>未对齐：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>deformed: %1</source>
+        <translation>变形：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>regional: %1</source>
         <translation>区域：%1</translation>
     </message>
@@ -1184,6 +1194,16 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>不一致</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>misaligned</source>
+        <translation>未对齐</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>deformed</source>
+        <translation>变形</translation>
+    </message>
+    <message>
         <location line="+10"/>
         <source>Dice %1, median %2 (%3)</source>
         <translation>Dice %1，中位数 %2（%3）</translation>
@@ -1202,6 +1222,13 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <location line="+9"/>
         <source>level %1: %2 matches of %3 / %4 key points, %5 proposals, %6 % agree</source>
         <translation>第 %1 层：%3 / %4 个关键点中 %2 个匹配，%5 个候选，%6% 一致</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>still apart after registration: %1 px (median of %n block(s)), %2 px at most</source>
+        <translation>
+            <numerusform>配准后仍相差：%1 px（%n 个块的中位数），最多 %2 px</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1277,7 +1304,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>拟合模型</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Guard samples</source>
         <translation>校验采样点数</translation>
     </message>
@@ -1332,7 +1359,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>最大匹配数</translation>
     </message>
     <message>
-        <location line="-34"/>
+        <location line="-36"/>
         <source>Candidate max side</source>
         <translation>候选最大边长</translation>
     </message>
@@ -1373,6 +1400,16 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+5"/>
+        <source>Flag deformation px</source>
+        <translation>标记变形 px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Flag misfit px</source>
+        <translation>标记错位 px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Flag residual px</source>
         <translation>标记残差 px</translation>
     </message>
@@ -1445,6 +1482,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <location line="+1"/>
         <source>Min whole tissue confidence</source>
         <translation>整体组织最低置信度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Misfit min response</source>
+        <translation>错位最小相关</translation>
     </message>
     <message>
         <location line="+1"/>

@@ -44,15 +44,20 @@ RegistrationParams collectParams(const RegisterOptions& o) {
 }
 
 // Why a pair was flagged, in one line: the pair's own message, else each ROI level that kept its
-// estimate ("v2 level 3 few-matches").
+// estimate ("v2 level 3 few-matches") or whose box still moves inside ("v1 deformed 6.2 px").
 std::string flagReason(const StackRegistration& reg, const PairReport& p) {
   if (!p.message.empty()) return p.message;
   std::string why;
   for (size_t r = 0; r < p.regional.size(); ++r)
-    for (const auto& l : p.regional[r].levels)
-      if (l.issue != LevelIssue::None)
-        why += (why.empty() ? "" : ", ") + reg.rois[r].name + (l.level >= 0 ? " level " + std::to_string(l.level) : "") +
-               " " + toString(l.issue);
+    for (const auto& l : p.regional[r].levels) {
+      if (l.issue == LevelIssue::None) continue;
+      const LocalMisfit& m = p.regional[r].misfit;
+      char px[32] = "";
+      if (l.issue == LevelIssue::Misaligned || l.issue == LevelIssue::Deformed)
+        std::snprintf(px, sizeof px, " %.1f px", l.issue == LevelIssue::Misaligned ? m.medianPx : m.secondPx);
+      why += (why.empty() ? "" : ", ") + reg.rois[r].name + (l.level >= 0 ? " level " + std::to_string(l.level) : "") +
+             " " + toString(l.issue) + px;
+    }
   return why.empty() ? "a stage fell back" : why;
 }
 

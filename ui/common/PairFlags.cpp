@@ -24,6 +24,10 @@ void regionalFlags(const RegionalResult& r, std::vector<PairFlag>& out) {
       out.push_back({PairFlagKind::FewMatches, Text::tr("few matches at level %1: %2").arg(l.level).arg(l.matches)});
     else if (l.issue == LevelIssue::Inconsistent)
       out.push_back({PairFlagKind::Inconsistent, Text::tr("inconsistent with the skip pairs: %1").arg(q(l.message))});
+    else if (l.issue == LevelIssue::Misaligned)
+      out.push_back({PairFlagKind::Misaligned, Text::tr("misaligned: %1").arg(q(l.message))});
+    else if (l.issue == LevelIssue::Deformed)
+      out.push_back({PairFlagKind::Deformed, Text::tr("deformed: %1").arg(q(l.message))});
     else if (l.status == StageStatus::Fallback && l.level < 0)  // a note on the whole pair, not a level
       out.push_back({PairFlagKind::Fallback, Text::tr("regional: %1").arg(q(l.message))});
     else if (l.status == StageStatus::Fallback)
@@ -68,6 +72,8 @@ QString flagKindName(PairFlagKind kind) {
     case PairFlagKind::FewMatches: return Text::tr("few matches");
     case PairFlagKind::DiceDrop: return Text::tr("Dice drop");
     case PairFlagKind::Inconsistent: return Text::tr("inconsistent");
+    case PairFlagKind::Misaligned: return Text::tr("misaligned");
+    case PairFlagKind::Deformed: return Text::tr("deformed");
   }
   return {};
 }
@@ -107,6 +113,12 @@ QString levelDetails(const RegionalResult& regional) {
                  .arg(l.keypointsMoving)
                  .arg(l.proposals)
                  .arg(qRound(100 * l.agreement));
+  const LocalMisfit& m = regional.misfit;
+  if (m.known()) {
+    const QLocale locale;
+    lines << Text::tr("still apart after registration: %1 px (median of %n block(s)), %2 px at most", "", m.blocks)
+                 .arg(locale.toString(m.medianPx, 'f', 1), locale.toString(m.maxPx, 'f', 1));
+  }
   return lines.join(QLatin1Char('\n'));
 }
 

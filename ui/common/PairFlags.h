@@ -12,7 +12,7 @@
 
 namespace wsi::ui {
 
-enum class PairFlagKind { Failed, Fallback, LowConfidence, FewMatches, DiceDrop, Inconsistent };
+enum class PairFlagKind { Failed, Fallback, LowConfidence, FewMatches, DiceDrop, Inconsistent, Misaligned, Deformed };
 
 struct PairFlag {
   PairFlagKind kind;
@@ -29,7 +29,7 @@ std::vector<PairFlag> diceFlags(const std::vector<DiceSeries>& series, const std
 
 // Per level, coarse to fine: the share of the triple proposals that agree with the chosen one
 // ("92 % | 85 % | kept"; "kept" = the incoming estimate was kept), and a tooltip with the matches
-// (capped at RegionalParams::maxMatches) of how many key points.
+// (capped at RegionalParams::maxMatches) of how many key points, and the box's residual misfit.
 QString agreementText(const RegionalResult& regional);
 QString levelDetails(const RegionalResult& regional);
 

@@ -70,6 +70,23 @@ std::shared_ptr<const StackRegistration> fakeRegistration(int slices, int rois) 
     p.regional[0].levels.push_back(note);
     p.regional[0].status = p.status = StageStatus::Fallback;  // as core's solveStack flags it
   }
+  // Slice 5 onto 4: vessel 2's box is still 5.3 px apart after registration (misaligned), vessel
+  // 1's is aligned but two of its blocks are 9 px apart (deformed).
+  for (PairReport& p : reg->pairs) {
+    if (p.moving != 4 || rois < 2) continue;
+    LevelResult note;
+    note.level = -1;
+    note.status = StageStatus::Fallback;
+    note.issue = LevelIssue::Misaligned;
+    note.message = "the tissue in the box is still 5.3 px apart after registration (median of 6 blocks)";
+    p.regional[1].levels.push_back(note);
+    p.regional[1].misfit.medianPx = 5.3, p.regional[1].misfit.maxPx = 7.0, p.regional[1].misfit.blocks = 6;
+    note.issue = LevelIssue::Deformed;
+    note.message = "the tissue inside the box is deformed: two of its blocks are still 9.0 px or more apart";
+    p.regional[0].levels.push_back(note);
+    p.regional[0].misfit.medianPx = 0.8, p.regional[0].misfit.maxPx = 9.5, p.regional[0].misfit.blocks = 1;
+    p.regional[0].status = p.regional[1].status = p.status = StageStatus::Fallback;  // as core flags them
+  }
   return reg;
 }
 
@@ -112,6 +129,17 @@ void ResultsPanelTest::rowsSeriesAndStats() {
   QVERIFY2(panel.table()->item(4, ResultsPanel::Flags)->text().contains(QStringLiteral("inconsistent")),
            qPrintable(panel.table()->item(4, ResultsPanel::Flags)->text()));
   QVERIFY(panel.table()->item(4, ResultsPanel::Flags)->toolTip().contains(QStringLiteral("6.2 px")));
+  // The box still apart after registration: flagged, with the measured figures in the tool tips.
+  QCOMPARE(panel.table()->item(7, ResultsPanel::Pair)->text(), QStringLiteral("5 → 4"));
+  QCOMPARE(panel.table()->item(7, ResultsPanel::Flags)->text(), QStringLiteral("misaligned"));
+  QVERIFY(panel.table()->item(7, ResultsPanel::Flags)->toolTip().contains(QStringLiteral("5.3 px apart")));
+  // (no translator here: the English plural forms come from wsistack_en.ts, PluralFormsTest)
+  const QString apart = panel.table()->item(7, ResultsPanel::Agreement)->toolTip();
+  QVERIFY2(apart.contains(QStringLiteral("5.3 px (median of 6 block")) && apart.contains(QStringLiteral("7.0 px at most")),
+           qPrintable(apart));
+  QVERIFY(panel.table()->item(6, ResultsPanel::Agreement)->toolTip().contains(QStringLiteral("0.8 px (median of 1 block")));
+  QCOMPARE(panel.table()->item(6, ResultsPanel::Flags)->text(), QStringLiteral("deformed"));
+  QCOMPARE(panel.table()->item(5, ResultsPanel::Flags)->text(), QString());
   const auto series = panel.chart()->series();
   QCOMPARE(series.size(), 2);
   auto* first = qobject_cast<QLineSeries*>(series[0]);
