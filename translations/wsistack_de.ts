@@ -1122,14 +1122,9 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>widerspricht den Sprungpaaren: %1</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>misaligned: %1</source>
-        <translation>verschoben: %1</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>deformed: %1</source>
-        <translation>verformt: %1</translation>
+        <location line="+3"/>
+        <source>box check: %1</source>
+        <translation>Prüfung der Box: %1</translation>
     </message>
     <message>
         <location line="+2"/>

@@ -1114,14 +1114,9 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>与跳对不一致：%1</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>misaligned: %1</source>
-        <translation>未对齐：%1</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>deformed: %1</source>
-        <translation>变形：%1</translation>
+        <location line="+3"/>
+        <source>box check: %1</source>
+        <translation>框检查：%1</translation>
     </message>
     <message>
         <location line="+2"/>

@@ -24,10 +24,9 @@ void regionalFlags(const RegionalResult& r, std::vector<PairFlag>& out) {
       out.push_back({PairFlagKind::FewMatches, Text::tr("few matches at level %1: %2").arg(l.level).arg(l.matches)});
     else if (l.issue == LevelIssue::Inconsistent)
       out.push_back({PairFlagKind::Inconsistent, Text::tr("inconsistent with the skip pairs: %1").arg(q(l.message))});
-    else if (l.issue == LevelIssue::Misaligned)
-      out.push_back({PairFlagKind::Misaligned, Text::tr("misaligned: %1").arg(q(l.message))});
-    else if (l.issue == LevelIssue::Deformed)
-      out.push_back({PairFlagKind::Deformed, Text::tr("deformed: %1").arg(q(l.message))});
+    else if (l.issue == LevelIssue::Misaligned || l.issue == LevelIssue::Deformed)  // the kind names it
+      out.push_back({l.issue == LevelIssue::Misaligned ? PairFlagKind::Misaligned : PairFlagKind::Deformed,
+                     Text::tr("box check: %1").arg(q(l.message))});
     else if (l.status == StageStatus::Fallback && l.level < 0)  // a note on the whole pair, not a level
       out.push_back({PairFlagKind::Fallback, Text::tr("regional: %1").arg(q(l.message))});
     else if (l.status == StageStatus::Fallback)
