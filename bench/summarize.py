@@ -59,12 +59,14 @@ def collect_accuracy(results, seeds):
             row = {"seed": s, "roi": v["roi"], "vessel": v["vessel"], "m": {}}
             for col, run, var in METHODS:
                 if run not in evals:  # not run: an empty column (n/a)
-                    row["m"][col] = {"dice": [], "pair_tre": [], "tre": []}
+                    row["m"][col] = {"dice": [], "pair_tre": [], "tre": [], "lumen_error": [], "tilt": None}
                     continue
                 sc = variant(evals[run]["vessels"][k], var)
                 row["m"][col] = {k: [x for x in v if x is not None]  # null: no lumen in either mask of the pair
                                  for k, v in (("dice", sc["pair_dice"]), ("pair_tre", sc["pair_tre_px"]),
-                                              ("tre", sc["tre_px"][1:]))}
+                                              ("tre", sc["tre_px"][1:]),
+                                              ("lumen_error", sc.get("lumen_error_px", [])[1:]))}
+                row["m"][col]["tilt"] = sc.get("tilt_deg")
             rows.append(row)
     return rows
 
@@ -169,6 +171,28 @@ def accuracy_table(rows):
     return lines, out
 
 
+def percentile(v, q):
+    v = sorted(v)
+    return v[int(round(q * (len(v) - 1)))] if v else float("nan")
+
+
+def geometry_table(rows):
+    """Issue 17: the lumen centres against the true rigid transforms' (centreline error, every
+    section but the reference) and each vessel's tilt against the truth's."""
+    cols = ["whole-tissue", "+regional", "+fine", "elastix-1", "elastix-2"]
+    lines = ["| method | lumen centre error median px | p95 px | tilt error median ° | max ° | vessels |", "|---|---|---|---|---|---|"]
+    out = {}
+    for c in cols:
+        err = sum((r["m"][c]["lumen_error"] for r in rows), [])
+        tilt = [abs(r["m"][c]["tilt"] - r["m"]["truth"]["tilt"]) for r in rows
+                if r["m"][c]["tilt"] is not None and r["m"]["truth"]["tilt"] is not None]
+        out[c] = {"lumen_error_median_px": median(err), "lumen_error_p95_px": percentile(err, 0.95),
+                  "tilt_error_median_deg": median(tilt), "tilt_error_max_deg": max(tilt) if tilt else float("nan")}
+        lines.append("| %s | %.2f | %.2f | %.2f | %.2f | %d |" % (c, out[c]["lumen_error_median_px"], out[c]["lumen_error_p95_px"],
+                                                            out[c]["tilt_error_median_deg"], out[c]["tilt_error_max_deg"], len(tilt)))
+    return lines, out
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--results", required=True)
@@ -178,6 +202,7 @@ def main():
     rows = collect_accuracy(o.results, o.seeds)
     times, rss = collect_times(o.results, o.seeds)
     acc_lines, acc = accuracy_table(rows)
+    geo_lines, geo = geometry_table(rows)
     med = {k: median(v) for k, v in times.items()}
     per_vessel = acc[:-1]
     overall = acc[-1]
@@ -186,6 +211,9 @@ def main():
         "no_vessel_below_0.85_ceiling": min(v["ratio_to_ceiling"]["+regional"] for v in per_vessel) >= 0.85,
         "ahead_of_elastix_2": overall["dice"]["+regional"][0] > overall["dice"]["elastix-2"][0],
         "pair_tre_median_le_2px": overall["pair_tre_median_px"]["+regional"] <= 2.0,
+        "lumen_centre_error_median_le_2px_p95_le_6px": geo["+regional"]["lumen_error_median_px"] <= 2.0 and
+                                                       geo["+regional"]["lumen_error_p95_px"] <= 6.0,
+        "tilt_within_2deg_median": geo["+regional"]["tilt_error_median_deg"] <= 2.0,
         "pwr_le_1.5s_per_pair_wall": med["ours_wall"] <= 1.5,
         "ge_5x_faster_than_elastix_2": med["elx2_total"] / med["ours_wall"] >= 5.0,
     }
@@ -195,6 +223,8 @@ def main():
            o.preset, " (12 sections of 8192², 3 vessels)" if o.preset == "bench" else ""),
           "", "## Accuracy (Dice of consecutive lumen masks, mean ± std over pairs; TRE of the ROI centre)", ""]
     md += acc_lines
+    md += ["", "## Geometry (lumen centres against the true rigid transforms'; tilt against the truth's)", ""]
+    md += geo_lines
     md += ["", "## Time per slice pair (median over %d pairs, seconds)" % len(times["prepare"]), "",
            "| stage | median s |", "|---|---|"]
     labels = [("prepare (preprocessing, both slides)", "prepare"), ("whole-tissue", "whole"),
@@ -220,7 +250,7 @@ def main():
     with open(os.path.join(o.results, "summary.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     with open(os.path.join(o.results, "summary.json"), "w") as f:
-        json.dump({"accuracy": acc, "time_median_s": med, "peak_rss_mb": {r: max(v) for r, v in rss.items()},
+        json.dump({"accuracy": acc, "geometry": geo, "time_median_s": med, "peak_rss_mb": {r: max(v) for r, v in rss.items()},
                    "targets": targets}, f, indent=1)
     with open(os.path.join(o.results, "summary.csv"), "w", newline="") as f:
         w = csv.writer(f)

@@ -1,6 +1,9 @@
 #pragma once
 // Scores registered transforms against the generator's ground truth: Dice of consecutive
-// registered lumen masks inside the ROI and the ROI-centre target registration error (TRE).
+// registered lumen masks inside the ROI and the ROI-centre target registration error (TRE), and the
+// vessel's geometry: where its registered lumen centres lie against the true rigid transforms', and
+// its tilt through the stack.
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +21,16 @@ struct VariantScore {
   MeanStd dice;
   double treMedian = 0, treMax = 0;
   double pairTreMedian = 0, pairTreMax = 0;
+  // Geometry. lumenCentre[i]: centroid of section i's registered lumen mask, reference-frame
+  // level-0 px (NaN when the section has no lumen). lumenError[i]: its distance to the lumen centre
+  // under the true rigid transforms (the "truth" variant; empty without one) — the centreline error.
+  std::vector<cv::Point2d> lumenCentre;
+  std::vector<double> lumenError;
+  double lumenErrorMedian = std::numeric_limits<double>::quiet_NaN();
+  double lumenErrorP95 = std::numeric_limits<double>::quiet_NaN();
+  // The angle between the vessel and the section normal, from a least-squares line through the
+  // lumen centres against the sections' depth (degrees; NaN without µm/px, depths or 3 lumens).
+  double tiltDeg = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct VesselEvaluation {
@@ -34,7 +47,8 @@ int pairsWorseThanTruth(const VariantScore& s, const VariantScore& truth, double
 
 using NamedTransforms = std::pair<std::string, std::vector<Transform>>;  // per slice, into the ref frame
 
-// `roiBox` is the ROI in level-0 px of section `ref`. Masks are read from the truth folder.
+// `roiBox` is the ROI in level-0 px of section `ref`. Masks are read from the truth folder. With a
+// variant named "truth", every variant's lumenError is measured against it.
 VesselEvaluation evaluateVessel(const GroundTruth& truth, const std::string& vesselId, const cv::Rect& roiBox, int ref,
                                 const std::vector<NamedTransforms>& variants);
 

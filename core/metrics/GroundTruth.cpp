@@ -29,6 +29,7 @@ GroundTruth readGroundTruth(const std::string& dir) {
       TruthSection ts;
       ts.file = (std::filesystem::path(dir) / s.at("file").get<std::string>()).string();
       ts.blockToSection = transformFromJson(s.at("block_to_section"), path);
+      ts.zUm = s.value("z_um", 0.0);
       for (const auto& v : s.at("vessels")) {
         TruthVesselSection tv;
         tv.id = v.at("id");

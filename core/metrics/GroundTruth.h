@@ -20,6 +20,7 @@ struct TruthVesselSection {
 struct TruthSection {
   std::string file;          // absolute path of the slide
   Transform blockToSection = Transform::Identity();
+  double zUm = 0;            // depth of the section in the block (µm)
   std::vector<TruthVesselSection> vessels;
   const TruthVesselSection* vessel(const std::string& id) const;
 };

@@ -1,5 +1,6 @@
 #include "core/metrics/RegistrationEvaluation.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -49,6 +50,13 @@ namespace {
 // A pair counts as wrong when its TRE exceeds the true rigid transforms' by more than this.
 constexpr double kWorseMarginPx = 2.0;
 
+Json finiteOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+Json finiteOrNull(const std::vector<double>& v) {
+  Json a = Json::array();
+  for (double x : v) a.push_back(finiteOrNull(x));
+  return a;
+}
+
 const VariantScore* truthOf(const VesselEvaluation& v) {
   for (const auto& s : v.variants)
     if (s.variant == "truth") return &s;
@@ -65,7 +73,10 @@ Json RegistrationEvaluation::toJson() const {
       jv["variants"][s.variant] = {{"dice_mean", s.dice.mean}, {"dice_std", s.dice.std}, {"pair_dice", s.pairDice},
                                    {"tre_median_px", s.treMedian}, {"tre_max_px", s.treMax}, {"tre_px", s.tre},
                                    {"pair_tre_median_px", s.pairTreMedian}, {"pair_tre_max_px", s.pairTreMax},
-                                   {"pair_tre_px", s.pairTre}};
+                                   {"pair_tre_px", s.pairTre}, {"tilt_deg", finiteOrNull(s.tiltDeg)},
+                                   {"lumen_error_median_px", finiteOrNull(s.lumenErrorMedian)},
+                                   {"lumen_error_p95_px", finiteOrNull(s.lumenErrorP95)},
+                                   {"lumen_error_px", finiteOrNull(s.lumenError)}};
     if (const VariantScore* truth = truthOf(v))
       for (const auto& s : v.variants)
         if (&s != truth) jv["variants"][s.variant]["pairs_worse_than_truth"] = pairsWorseThanTruth(s, *truth, kWorseMarginPx);
@@ -76,12 +87,13 @@ Json RegistrationEvaluation::toJson() const {
 
 std::string RegistrationEvaluation::toCsv() const {
   std::ostringstream s;
-  s << "roi,vessel,variant,pair,dice,pair_tre_px,tre_px\n";
+  s << "roi,vessel,variant,pair,dice,pair_tre_px,tre_px,lumen_error_px\n";
   for (const auto& v : vessels)
     for (const auto& sc : v.variants)
       for (size_t i = 0; i < sc.pairDice.size(); ++i)
         s << v.roi << ',' << v.vessel << ',' << sc.variant << ',' << i << "-" << i + 1 << ',' << sc.pairDice[i] << ','
-          << sc.pairTre[i] << ',' << sc.tre[i + 1] << '\n';
+          << sc.pairTre[i] << ',' << sc.tre[i + 1] << ','
+          << (i + 1 < sc.lumenError.size() ? sc.lumenError[i + 1] : std::nan("")) << '\n';
   return s.str();
 }
 
@@ -93,7 +105,11 @@ std::string RegistrationEvaluation::summary() const {
       s += "  " + sc.variant + std::string(14 - std::min<size_t>(13, sc.variant.size()), ' ') + "Dice " +
            fmt(sc.dice.mean, "%.3f") + " ± " + fmt(sc.dice.std, "%.3f") + "   pair TRE median " +
            fmt(sc.pairTreMedian, "%.2f") + " px (max " + fmt(sc.pairTreMax, "%.2f") + ")   to reference median " +
-           fmt(sc.treMedian, "%.2f") + " px (max " + fmt(sc.treMax, "%.2f") + ")\n";
+           fmt(sc.treMedian, "%.2f") + " px (max " + fmt(sc.treMax, "%.2f") + ")" +
+           (std::isfinite(sc.lumenErrorMedian) ? "   lumen centre error median " + fmt(sc.lumenErrorMedian, "%.2f") +
+                                                     " px (p95 " + fmt(sc.lumenErrorP95, "%.2f") + ")"
+                                               : std::string()) +
+           (std::isfinite(sc.tiltDeg) ? "   tilt " + fmt(sc.tiltDeg, "%.1f") + "°" : std::string()) + "\n";
     const VariantScore* truth = truthOf(v);
     for (const auto& sc : v.variants)
       if (truth && (sc.variant == "regional" || sc.variant == "fine"))

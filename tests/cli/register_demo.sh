@@ -7,7 +7,7 @@ source "$(dirname "$0")/lib.sh"
 "$CLI" register --stack "$WORK/demo" --rois-from "$WORK/demo" --masks "$WORK/demo" --out "$WORK/out" -q \
   >"$WORK/summary.txt" || fail "register failed: $(cat "$WORK/summary.txt")"
 cat "$WORK/summary.txt"
-# evaluation.csv: roi,vessel,variant,pair,dice,pair_tre_px,tre_px
+# evaluation.csv: roi,vessel,variant,pair,dice,pair_tre_px,tre_px,lumen_error_px
 awk -F, 'NR > 1 && $5 == $5 + 0 { s[$1 "," $3] += $5; n[$1 "," $3]++ }
   END { bad = 0
         for (k in s) { split(k, a, ","); if (a[2] == "regional") { r = s[k] / n[k]; t = s[a[1] ",truth"] / n[a[1] ",truth"]

@@ -26,8 +26,20 @@ awk -F, 'NR > 1 && $5 == $5 + 0 { s[$1 "," $3] += $5; n[$1 "," $3]++ }
 
 # evaluate re-scores the same result identically.
 cp "$WORK/out/evaluation.csv" "$WORK/first.csv"
-"$CLI" evaluate --stack "$stack" --out "$WORK/out" >/dev/null || fail "evaluate failed"
+"$CLI" evaluate --stack "$stack" --out "$WORK/out" >"$WORK/evaluate.txt" || fail "evaluate failed"
 cmp -s "$WORK/first.csv" "$WORK/out/evaluation.csv" || fail "evaluate differs from register --masks"
+# The vessel's geometry: lumen centre error against the true rigid transforms (0 for the truth
+# itself) and the tilt, per variant, in the summary and in evaluation.json.
+grep -Eq "^  regional .*lumen centre error median [0-9.]+ px \(p95 [0-9.]+\) +tilt [0-9.]+°" "$WORK/evaluate.txt" ||
+  fail "no lumen centre error / tilt for regional: $(cat "$WORK/evaluate.txt")"
+python3 - "$WORK/out/evaluation.json" <<'PY' || fail "evaluation.json geometry"
+import json, sys
+for v in json.load(open(sys.argv[1]))["vessels"]:
+    t, r = v["variants"]["truth"], v["variants"]["regional"]
+    assert t["lumen_error_median_px"] == 0, t["lumen_error_median_px"]
+    assert 0 <= t["tilt_deg"] <= 90 and 0 <= r["tilt_deg"] <= 90
+    assert len(r["lumen_error_px"]) == len(r["tre_px"])
+PY
 
 # A second run into the same folder needs --force; the first result stays intact.
 sum=$(md5sum <"$WORK/out/transforms.json")
