@@ -102,7 +102,10 @@ void GroundTruthBuilder::addSection(const SectionModel& m, std::vector<SynthVess
     const int area = cv::countNonZero(mask.mask);
     if (i == 0) {  // the ROI box: centred on the lumen of the reference section
       const cv::Point2d c = area > 0 ? centroid(mask) : m.toSection(v.cx, v.cy);
-      const int side = std::max(256, int(std::lround(5.5 * 2.0 * std::sqrt(area / 3.14159265358979))));
+      // 5.5 lumen diameters, at least 96 px: small vessels get the small boxes a user draws.
+      // (A lumen hidden in the reference section: the tube's own radius.)
+      const double radius = area > 0 ? std::sqrt(area / 3.14159265358979) : double(v.r);
+      const int side = std::max(96, int(std::lround(5.5 * 2.0 * radius)));
       m_rois[v.tube] = cv::Rect(int(std::lround(c.x - side / 2.0)), int(std::lround(c.y - side / 2.0)), side, side);
       const cv::Rect& r = m_rois[v.tube];
       float bx, by;

@@ -20,8 +20,8 @@ std::vector<std::string> SynthParams::validate() const {
        "tileSize: must be a multiple of 16 in 64..4096, got " + std::to_string(tileSize));
   need(jpegQuality >= 1 && jpegQuality <= 100, "jpegQuality: must be in 1..100, got " + std::to_string(jpegQuality));
   need(tissueFraction >= 0.2 && tissueFraction <= 0.7, "tissueFraction: must be in 0.2..0.7");
-  need(lumenRadiusMin > 0.002 && lumenRadiusMin <= lumenRadiusMax && lumenRadiusMax <= 0.08,
-       "lumenRadiusMin/Max: need 0.002 < min <= max <= 0.08");
+  need(lumenRadiusMin >= 0.001 && lumenRadiusMin <= lumenRadiusMax && lumenRadiusMax <= 0.08,
+       "lumenRadiusMin/Max: need 0.001 <= min <= max <= 0.08");
   need(maxTiltDeg >= 0 && maxTiltDeg <= 60, "maxTiltDeg: must be in 0..60");
   need(artefactsMin >= 0 && artefactsMin <= artefactsMax && artefactsMax <= 8,
        "artefactsMin/Max: need 0 <= min <= max <= 8");
@@ -74,9 +74,18 @@ SynthParams synthPreset(const std::string& name) {
     p.wallRaggedness = 0.06;
     return p;
   }
-  throw UsageError("--preset", "unknown preset '" + name + "' (known: demo, bench, large, tiny, multistain)");
+  if (name == "small-vessels") {  // issue 17: radii 8–40 px, tilted up to 30°, boxes from 96 px
+    p.sections = 8;
+    p.width = p.height = 6000;
+    p.vessels = 4;
+    p.lumenRadiusMin = 8.0 / 6000;
+    p.lumenRadiusMax = 40.0 / 6000;
+    p.maxTiltDeg = 30;
+    return p;
+  }
+  throw UsageError("--preset", "unknown preset '" + name + "' (known: demo, bench, large, tiny, multistain, small-vessels)");
 }
 
-std::vector<std::string> synthPresetNames() { return {"demo", "bench", "large", "tiny", "multistain"}; }
+std::vector<std::string> synthPresetNames() { return {"demo", "bench", "large", "tiny", "multistain", "small-vessels"}; }
 
 }  // namespace wsi

@@ -51,7 +51,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SynthParams, preset, seed, secti
                                                 lumenContent, lumenContentFill, redCellDensity, wallRaggedness)
 
 // "demo" (8 x 4096², 3 vessels, seed 1), "bench" (12 x 8192²), "large" (1 x 40000²), "tiny" (4 x 1024²),
-// "multistain" (8 x 6000², stained in turn cd31-sma, he, cd31, nuclear; half the lumens with content).
+// "multistain" (8 x 6000², stained in turn cd31-sma, he, cd31, nuclear; half the lumens with content),
+// "small-vessels" (8 x 6000², 4 vessels of lumen radius 8–40 px tilted up to 30°: boxes of 96–440 px).
 // Throws UsageError for an unknown name.
 SynthParams synthPreset(const std::string& name);
 std::vector<std::string> synthPresetNames();
