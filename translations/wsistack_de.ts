@@ -1226,8 +1226,13 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <source>level %1: %2 matches of %3 / %4 key points, %5 proposals, %6 % agree</source>
         <translation>Ebene %1: %2 Übereinstimmungen aus %3 / %4 Schlüsselpunkten, %5 Vorschläge, %6 % stimmen überein</translation>
     </message>
+    <message>
+        <location line="+8"/>
+        <source>registered on %1 × %2 px around the box</source>
+        <translation>auf %1 × %2 px um die Box registriert</translation>
+    </message>
     <message numerus="yes">
-        <location line="+10"/>
+        <location line="+4"/>
         <source>still apart after registration: %1 px (median of %n block(s)), %2 px at most</source>
         <translation>
             <numerusform>nach der Registrierung noch versetzt: %1 px (Median von %n Block), höchstens %2 px</numerusform>
@@ -1461,6 +1466,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <location line="+1"/>
         <source>Min area fraction</source>
         <translation>Min. Flächenanteil</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Min context px</source>
+        <translation>Min. Kontext px</translation>
     </message>
     <message>
         <location line="+1"/>

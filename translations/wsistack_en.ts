@@ -80,7 +80,7 @@
 <context>
     <name>wsi::ui::PairFlags</name>
     <message numerus="yes">
-        <location filename="../ui/common/PairFlags.cpp" line="+118"/>
+        <location filename="../ui/common/PairFlags.cpp" line="+120"/>
         <source>still apart after registration: %1 px (median of %n block(s)), %2 px at most</source>
         <translation>
             <numerusform>still apart after registration: %1 px (median of %n block), %2 px at most</numerusform>

@@ -1218,8 +1218,13 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <source>level %1: %2 matches of %3 / %4 key points, %5 proposals, %6 % agree</source>
         <translation>第 %1 层：%3 / %4 个关键点中 %2 个匹配，%5 个候选，%6% 一致</translation>
     </message>
+    <message>
+        <location line="+8"/>
+        <source>registered on %1 × %2 px around the box</source>
+        <translation>在框周围 %1 × %2 px 上配准</translation>
+    </message>
     <message numerus="yes">
-        <location line="+10"/>
+        <location line="+4"/>
         <source>still apart after registration: %1 px (median of %n block(s)), %2 px at most</source>
         <translation>
             <numerusform>配准后仍相差：%1 px（%n 个块的中位数），最多 %2 px</numerusform>
@@ -1452,6 +1457,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <location line="+1"/>
         <source>Min area fraction</source>
         <translation>最小面积比例</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Min context px</source>
+        <translation>最小上下文 px</translation>
     </message>
     <message>
         <location line="+1"/>

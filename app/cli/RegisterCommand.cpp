@@ -80,6 +80,18 @@ void printStackSummary(const StackRegistration& reg) {
               worst->moving + 1, worst->fixed + 1);
 }
 
+// Boxes registered on an enlarged context (RegionalParams::minContextPx), once per ROI.
+void printContexts(const StackRegistration& reg) {
+  for (size_t r = 0; r < reg.rois.size(); ++r)
+    for (const auto& p : reg.pairs)
+      if (r < p.regional.size() && p.regional[r].context0.area() > 0) {
+        const cv::Rect& c = p.regional[r].context0;
+        std::printf("%s: a %d x %d px box, registered on a %d x %d px context around it\n", reg.rois[r].name.c_str(),
+                    reg.rois[r].box0.width, reg.rois[r].box0.height, c.width, c.height);
+        break;
+      }
+}
+
 void printSummary(const StackRegistration& reg) {
   int flagged = 0, failed = 0;
   for (const auto& p : reg.pairs) flagged += p.status == StageStatus::Fallback, failed += p.status == StageStatus::Failed;
@@ -91,6 +103,7 @@ void printSummary(const StackRegistration& reg) {
       std::printf("  %s: slice %d onto %d: %s\n", p.status == StageStatus::Failed ? "failed" : "check", p.moving + 1,
                   p.fixed + 1, flagReason(reg, p).c_str());
   printStackSummary(reg);
+  printContexts(reg);
 }
 
 void run(const RegisterOptions& o) {

@@ -37,6 +37,7 @@ void roiFromJson(const Json& jr, PairReport& p, const std::string& subject, cons
     rr.seconds = g.at("seconds").get<double>();
     for (size_t k = 0; k < g.at("levels").size(); ++k)
       rr.levels.push_back(levelFromJson(g["levels"][k], subject, field + ".regional.levels[" + std::to_string(k) + "]"));
+    if (g.contains("context_box")) rr.context0 = rectFromJson(g["context_box"], subject);  // else the ROI's box
     if (g.contains("misfit")) {  // absent in older files and when no block could be measured
       const Json& m = g["misfit"];
       rr.misfit.centrePx = m.at("centre_px").is_null() ? LocalMisfit::kUnknown : m.at("centre_px").get<double>();

@@ -15,6 +15,7 @@ std::vector<std::string> RegionalParams::validate() const {
   check::range(out, "siftSigma", siftSigma, 0.1, 10.0);
   check::range(out, "maxKeypoints", maxKeypoints, 0, 100000);
   check::range(out, "maxRoiSide", maxRoiSide, 64, 8192);
+  check::range(out, "minContextPx", minContextPx, 0, 8192);
   check::range(out, "spatialWeight", spatialWeight, 0.0, 1000.0);
   check::range(out, "ratioTest", ratioTest, 0.1, 1.0);
   check::range(out, "maxMatches", maxMatches, 3, 20);

@@ -27,6 +27,11 @@ struct RegionalParams {
   // side / 2^b <= maxRoiSide) and run levels b+levels-1 … b: the whole box is always matched, cost
   // and memory stay bounded whatever box the user draws, precision stays a fraction of the box.
   int maxRoiSide = 1024;
+  // A box smaller than this many level-0 px per side is registered on a box of this side around its
+  // centre (clipped to the reference slice): a small vessel's box holds too little tissue for SIFT
+  // and the cost at its finest level. The result applies to the user's box; report.json says so
+  // (`context_box`). 0 = the box as drawn.
+  int minContextPx = 256;
   // Spatial coordinates appended to the 128-d descriptor: ROI-local (x, y) in px of the current
   // level times this weight. OpenCV descriptors have L2 norm ≈ 512 and true matches are typically
   // 100-250 apart, so a weight of 4 makes a 25 px disagreement with the incoming estimate cost about
@@ -72,7 +77,7 @@ struct RegionalParams {
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegionalParams, levels, coarseLevelScale, siftOctaveLayers, siftContrastThreshold,
-                                                siftEdgeThreshold, siftSigma, maxKeypoints, siftUpsample, maxRoiSide, spatialWeight, ratioTest,
+                                                siftEdgeThreshold, siftSigma, maxKeypoints, siftUpsample, maxRoiSide, minContextPx, spatialWeight, ratioTest,
                                                 maxMatches, fit, channel, cost, costMaxSide, costSamples, tissueThreshold, tissueMinOd, distancePenalty,
                                                 maxJumpFraction, maxPairShiftFraction, minMatches, refineInliers, inlierTolerancePx,
                                                 reuseFixedImages, reuseMaxShiftFraction, flagMisfitPx, flagDeformationPx,

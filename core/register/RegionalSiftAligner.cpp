@@ -31,6 +31,14 @@ LevelIssue levelIssueFromString(const std::string& s) {
   return LevelIssue::None;
 }
 
+cv::Rect contextBox(const cv::Rect& roi0, int minSide, cv::Size bounds0) {
+  if (roi0.width >= minSide && roi0.height >= minSide) return roi0;
+  const int w = std::max(roi0.width, minSide), h = std::max(roi0.height, minSide);
+  const cv::Rect grown(roi0.x + (roi0.width - w) / 2, roi0.y + (roi0.height - h) / 2, w, h);
+  const cv::Rect clipped = grown & cv::Rect(cv::Point(0, 0), bounds0);
+  return clipped.contains(roi0.tl()) && clipped.contains(roi0.br() - cv::Point(1, 1)) ? clipped : roi0;
+}
+
 int roiBaseLevel(const cv::Rect& roi0, int maxSide) {
   int b = 0;
   while (std::max(roi0.width, roi0.height) > std::ldexp(double(maxSide), b)) ++b;
@@ -182,11 +190,12 @@ bool confirmCoarseMisses(std::vector<LevelResult>& levels, const std::vector<siz
 
 RegionalResult registerRegion(const RegionalInput& in, const RegionalParams& params, Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
-  const cv::Rect& roi0 = in.roi0;
+  const cv::Rect roi0 = contextBox(in.roi0, params.minContextPx, in.refSize0);
   const cv::Size refSize0 = in.refSize0;
   const Transform& movingToRef = in.moving.toRef;
   RegionalResult result;
   result.movingToRef = movingToRef;
+  if (roi0 != in.roi0) result.context0 = roi0;
   double confidence = 1.0;
   // A box larger than maxRoiSide runs the paper's levels from a coarser base level b, then refines
   // at level 0 on the central maxRoiSide px (which may lie inside a huge lumen: that refinement is

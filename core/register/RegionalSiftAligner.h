@@ -70,6 +70,7 @@ struct RegionalResult {
   StageStatus status = StageStatus::Ok;            // Fallback if any level fell back
   double confidence = 0;
   LocalMisfit misfit;                              // of the finest level that ran Ok
+  cv::Rect context0;                               // the larger box registered instead of the ROI's (empty: the ROI's)
   double seconds = 0;
   LevelImages movingImages;                        // the moving slice's level images (reused by the next pair)
 };
@@ -77,6 +78,9 @@ struct RegionalResult {
 // ROI^r for level r: centre of `roi0` and the same pixel size at level r (so 2^r × the level-0
 // size in level-0 px), clipped to `bounds0` (the reference slice's level-0 extent).
 cv::Rect2d roiAtLevel(const cv::Rect& roi0, int r, cv::Size bounds0);
+// The box a ROI is registered on: `roi0` enlarged about its centre to at least `minSide` px a side
+// (RegionalParams::minContextPx), clipped to `bounds0`; `roi0` itself when it is large enough.
+cv::Rect contextBox(const cv::Rect& roi0, int minSide, cv::Size bounds0);
 // The finest level used for `roi0`: the smallest b with max(side) / 2^b <= maxSide.
 int roiBaseLevel(const cv::Rect& roi0, int maxSide);
 

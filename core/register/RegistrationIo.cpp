@@ -45,6 +45,8 @@ Json pairToJson(const StackRegistration& reg, const PairReport& p) {
       for (const auto& l : rr.levels) levels.push_back(levelToJson(l));
       jr["regional"] = {{"status", toString(rr.status)}, {"confidence", rr.confidence}, {"seconds", rr.seconds},
                         {"levels", levels}};
+      if (rr.context0.area() > 0)
+        jr["regional"]["context_box"] = rectToJson(rr.context0);
       if (rr.misfit.known())
         jr["regional"]["misfit"] = {{"centre_px", finiteOrNull(rr.misfit.centrePx)},
                                     {"median_px", rr.misfit.medianPx}, {"max_px", rr.misfit.maxPx}, {"second_px", finiteOrNull(rr.misfit.secondPx)},

@@ -112,6 +112,8 @@ QString levelDetails(const RegionalResult& regional) {
                  .arg(l.keypointsMoving)
                  .arg(l.proposals)
                  .arg(qRound(100 * l.agreement));
+  if (regional.context0.area() > 0)
+    lines << Text::tr("registered on %1 × %2 px around the box").arg(regional.context0.width).arg(regional.context0.height);
   const LocalMisfit& m = regional.misfit;
   if (m.known()) {
     const QLocale locale;

@@ -53,6 +53,7 @@ const std::vector<const char*>& paramLabels() {
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Method"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Metric"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Min area fraction"),
+      QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Min context px"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Min matches"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Min optical density"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Min separation deg"),

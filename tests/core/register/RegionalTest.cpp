@@ -190,3 +190,14 @@ TEST(Regional, ACoarseLevelWithTooFewMatchesIsForgivenOnlyWhenTheFinerLevelsAgre
   std::vector<LevelResult> none{ok(1, 0.1)};
   EXPECT_TRUE(confirmCoarseMisses(none, {}));
 }
+
+// A box smaller than the minimum context grows about its centre, stays inside the slice and
+// still holds the box; a large enough box, or minSide 0, is left as drawn.
+TEST(Regional, ContextBoxGrowsSmallBoxesAboutTheirCentre) {
+  const cv::Size bounds(2000, 1500);
+  EXPECT_EQ(contextBox({500, 500, 100, 100}, 256, bounds), cv::Rect(422, 422, 256, 256));
+  EXPECT_EQ(contextBox({500, 500, 300, 100}, 256, bounds), cv::Rect(500, 422, 300, 256));
+  EXPECT_EQ(contextBox({10, 1400, 100, 100}, 256, bounds), cv::Rect(0, 1322, 188, 178));  // clipped at the edges
+  EXPECT_EQ(contextBox({500, 500, 400, 400}, 256, bounds), cv::Rect(500, 500, 400, 400));
+  EXPECT_EQ(contextBox({500, 500, 100, 100}, 0, bounds), cv::Rect(500, 500, 100, 100));
+}

@@ -325,3 +325,33 @@ TEST_F(StackRegistrarTest, BoxesStillApartAfterRegistrationAreFlagged) {
   }
   EXPECT_GE(misaligned, 1);
 }
+
+// A box smaller than regional.minContextPx is registered on a larger context: the report keeps the
+// context box (and reads it back), the result is for the drawn box and still accurate.
+TEST_F(StackRegistrarTest, SmallBoxIsRegisteredOnAnEnlargedContext) {
+  const cv::Rect truthBox = roi(1).box0;
+  const cv::Point c(truthBox.x + truthBox.width / 2, truthBox.y + truthBox.height / 2);
+  const RoiSpec small{"small", cv::Rect(c.x - 60, c.y - 60, 120, 120)};
+  RegistrationParams p;
+  const StackRegistration reg = registerStack(files(), {small}, p, Progress::none());
+  for (const PairReport& pair : reg.pairs) {
+    const cv::Rect& ctx = pair.regional.at(0).context0;
+    EXPECT_EQ(ctx.width, p.regional.minContextPx) << "pair " << pair.moving;
+    EXPECT_EQ(ctx.height, p.regional.minContextPx);
+    EXPECT_TRUE((ctx & small.box0) == small.box0) << "the context holds the box";
+  }
+  const StackRegistration back = registrationFromJson(transformsToJson(reg, p), reportToJson(reg), "test");
+  EXPECT_EQ(back.pairs.at(0).regional.at(0).context0, reg.pairs.at(0).regional.at(0).context0);
+  EXPECT_EQ(back.rois.at(0).box0, small.box0);
+  const RegistrationEvaluation ev = evaluateRegistration(s_truth, loadedTransformsOf(reg), false);
+  for (const auto& s : ev.vessels.at(0).variants) {
+    if (s.variant == "regional") {
+      EXPECT_LE(s.treMedian, 2.5);
+    }
+  }
+  // minContextPx 0: the box as drawn, and nothing in the report.
+  p.regional.minContextPx = 0;
+  const StackRegistration asDrawn = registerStack(files(), {small}, p, Progress::none());
+  EXPECT_EQ(asDrawn.pairs.at(0).regional.at(0).context0.area(), 0);
+  EXPECT_FALSE(reportToJson(asDrawn).dump().find("context_box") != std::string::npos);
+}
