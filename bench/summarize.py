@@ -173,7 +173,7 @@ def accuracy_table(rows):
 
 def percentile(v, q):
     v = sorted(v)
-    return v[int(round(q * (len(v) - 1)))] if v else float("nan")
+    return v[int(q * (len(v) - 1) + 0.5)] if v else float("nan")  # as Evaluation.cpp's lround
 
 
 def geometry_table(rows):

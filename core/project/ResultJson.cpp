@@ -45,6 +45,7 @@ void roiFromJson(const Json& jr, PairReport& p, const std::string& subject, cons
       rr.misfit.maxPx = m.at("max_px").get<double>();
       rr.misfit.secondPx = m.value("second_px", Json()).is_null() ? LocalMisfit::kUnknown : m["second_px"].get<double>();
       rr.misfit.blocks = m.at("blocks").get<int>();
+      rr.misfit.levelDs = m.value("level_ds", 1.0);
     }
     p.regional.push_back(std::move(rr));
   }

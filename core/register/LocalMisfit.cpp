@@ -13,6 +13,7 @@ namespace {
 
 constexpr int kMaxBlockSide = 192;           // blocks are matched at most this many px a side
 constexpr int kSearchPx = 16;                // ± this many px (at that size) are searched
+constexpr int kEdgeReachPx = 12;             // 3 × the band-pass's wide σ
 constexpr double kMinTissueFraction = 0.25;  // a block may be mostly lumen: its wall is what aligns
 
 // Sub-pixel offset of a peak from its two neighbours (a parabola through the three).
@@ -30,6 +31,7 @@ double parabolaOffset(float left, float centre, float right) {
 LocalMisfit measureLocalMisfit(const RoiImage& fixed, const RoiImage& moving, const Transform& estimate, double ds,
                                double minResponse) {
   LocalMisfit out;
+  out.levelDs = ds;
   if (fixed.grey.empty() || moving.grey.empty() || fixed.tissue.empty() || moving.tissue.empty()) return out;
   const cv::Size size = fixed.grey.size();
   const int side = std::min(size.width, size.height) / 2;
@@ -52,10 +54,12 @@ LocalMisfit measureLocalMisfit(const RoiImage& fixed, const RoiImage& moving, co
   // Band-pass (a difference of Gaussians), kept only well inside the tissue: the match follows the
   // fine texture — nuclei, fibres — that the two sections share, not the edges of a lumen or of the
   // tissue, which move from one section to the next with the vessel.
-  cv::Mat inside;
-  cv::erode(ft, inside, cv::getStructuringElement(cv::MORPH_ELLIPSE, {11, 11}));
-  cv::Mat insideMoving;
-  cv::erode(mt, insideMoving, cv::getStructuringElement(cv::MORPH_ELLIPSE, {11, 11}));
+  // The wide Gaussian (σ 4) reaches about 3σ: an edge outside the kept region still answers up to
+  // 12 px inside it, so the kept region is the tissue eroded by that much.
+  const cv::Mat disk = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * kEdgeReachPx + 1, 2 * kEdgeReachPx + 1});
+  cv::Mat inside, insideMoving;
+  cv::erode(ft, inside, disk);
+  cv::erode(mt, insideMoving, disk);
   for (auto [img, mask] : {std::pair{&f, &inside}, std::pair{&m, &insideMoving}}) {
     cv::Mat wide;
     cv::GaussianBlur(*img, wide, cv::Size(), 4.0);
@@ -79,7 +83,7 @@ LocalMisfit measureLocalMisfit(const RoiImage& fixed, const RoiImage& moving, co
       double peak = 0;
       cv::Point at;
       cv::minMaxLoc(score, nullptr, &peak, nullptr, &at);
-      if (!(peak >= minResponse)) continue;
+      if (!(peak > minResponse)) continue;
       double dx = at.x - kSearchPx, dy = at.y - kSearchPx;
       if (at.x > 0 && at.x + 1 < score.cols)
         dx += parabolaOffset(score.at<float>(at.y, at.x - 1), score.at<float>(at.y, at.x), score.at<float>(at.y, at.x + 1));

@@ -21,6 +21,7 @@ struct LocalMisfit {
   double maxPx = kUnknown;     // level-0 px: the largest residual shift of the blocks measured
   double secondPx = kUnknown;  // level-0 px: the second largest (one block can be fooled; two rarely are)
   int blocks = 0;              // blocks with tissue in both images and a clear correlation peak
+  double levelDs = 1;          // level-0 px per px of the level measured
   bool known() const { return blocks > 0; }
 };
 

@@ -34,7 +34,7 @@ std::vector<std::string> RegionalParams::validate() const {
   check::range(out, "reuseMaxShiftFraction", reuseMaxShiftFraction, 0.0, 1.0);
   check::range(out, "flagMisfitPx", flagMisfitPx, 0.1, 1000.0);
   check::range(out, "flagDeformationPx", flagDeformationPx, 0.1, 1000.0);
-  check::range(out, "misfitMinResponse", misfitMinResponse, 0.0, 1.0);
+  check::range(out, "misfitMinResponse", misfitMinResponse, 0.01, 0.99);
   return out;
 }
 

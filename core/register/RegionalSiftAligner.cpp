@@ -142,6 +142,8 @@ LevelResult runLevel(const RegionalInput& in, const LevelSpec& spec, const Regio
   return level;
 }
 
+constexpr int kMinBlocksForMedian = 3;
+
 // A pair whose registered box still moves inside is flagged, its estimate kept (LocalMisfit.h).
 void flagMisfit(RegionalResult& result, const RegionalParams& params, double& confidence) {
   const LocalMisfit& m = result.misfit;
@@ -150,12 +152,15 @@ void flagMisfit(RegionalResult& result, const RegionalParams& params, double& co
   LevelResult note;
   note.level = -1;
   note.status = StageStatus::Fallback;
-  if (m.medianPx > params.flagMisfitPx) {
+  // Thresholds in px of the level measured (as the stack-level check scales by 2^base); a median
+  // needs at least kMinBlocksForMedian blocks: one fooled block must not decide.
+  const double unit = std::max(1.0, m.levelDs);
+  if (m.blocks >= kMinBlocksForMedian && m.medianPx > params.flagMisfitPx * unit) {
     note.issue = LevelIssue::Misaligned;
     std::snprintf(text, sizeof text, "the tissue in the box is still %.1f px apart after registration (median of %d "
                   "blocks); estimate kept", m.medianPx, m.blocks);
     confidence = 0;
-  } else if (std::isfinite(m.secondPx) && m.secondPx > params.flagDeformationPx) {
+  } else if (std::isfinite(m.secondPx) && m.secondPx > params.flagDeformationPx * unit) {
     note.issue = LevelIssue::Deformed;
     std::snprintf(text, sizeof text,
                   "the tissue inside the box is deformed: two of its blocks are still %.1f px or more apart "
@@ -222,7 +227,7 @@ RegionalResult registerRegion(const RegionalInput& in, const RegionalParams& par
       level.message = "ROI outside the reference image or too small";
       level.issue = LevelIssue::RoiTooSmall;
     } else {
-      level = runLevel(in, {r, ds, roi, r <= base}, params, progress, result);
+      level = runLevel(in, {r, ds, roi, in.checkBox && r <= base}, params, progress, result);
     }
     if (level.misfit.known()) result.misfit = level.misfit;  // coarse to fine: the finest one stays
     if (refinement && level.status != StageStatus::Ok) {

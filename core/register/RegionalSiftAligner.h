@@ -96,6 +96,9 @@ struct RegionalInput {
   RegionalSlice fixed, moving;
   cv::Rect roi0;     // level-0 px of the reference slice
   cv::Size refSize0; // the reference slice's level-0 size
+  // Measure the registered box and flag it (LocalMisfit): consecutive pairs only — a skip pair
+  // spans two sections, and a flag there would drop its edge from the stack-level solution.
+  bool checkBox = true;
 };
 
 // All levels for one pair: the moving slice registered onto the (already registered) fixed one

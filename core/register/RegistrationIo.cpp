@@ -50,7 +50,7 @@ Json pairToJson(const StackRegistration& reg, const PairReport& p) {
       if (rr.misfit.known())
         jr["regional"]["misfit"] = {{"centre_px", finiteOrNull(rr.misfit.centrePx)},
                                     {"median_px", rr.misfit.medianPx}, {"max_px", rr.misfit.maxPx}, {"second_px", finiteOrNull(rr.misfit.secondPx)},
-                                    {"blocks", rr.misfit.blocks}};
+                                    {"blocks", rr.misfit.blocks}, {"level_ds", rr.misfit.levelDs}};
     }
     if (r < p.stack.size()) {
       const StackCheck& c = p.stack[r];

@@ -175,6 +175,7 @@ class Chain {
       in.moving = {moving.slide.get(), m_out.finalToRef[r][moving.index], moving.prepared.stain, nullptr};
       in.roi0 = m_out.rois[r].box0;
       in.refSize0 = m_out.sizes0[m_out.reference];
+      in.checkBox = false;
       const RegionalResult skip = registerRegion(in, p, m_progress);
       pair.stack[r] = {before.index, skip.status, skip.movingToRef, skip.seconds, 0.0, 0.0};
     });
