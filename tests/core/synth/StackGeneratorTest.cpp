@@ -115,7 +115,12 @@ TEST(StackGenerator, TrueTransformsMapTheRoiCentreOntoTheLumen) {
   const Transform b0 = transformFromJson(gt["sections"][0]["block_to_section"], "b0");
   for (size_t v = 0; v < gt["vessels"].size(); ++v) {
     const cv::Rect roi = rectFromJson(gt["vessels"][v]["roi"], "roi");
-    EXPECT_GE(roi.width, 256);
+    // The suggested box: 5.5 lumen diameters of the reference section, at least 96 px.
+    const double area = gt["sections"][0]["vessels"][v]["lumen_area_px"].get<double>();
+    if (area > 0) {
+      EXPECT_NEAR(roi.width, std::max(96.0, 11.0 * std::sqrt(area / CV_PI)), 1.0) << "vessel " << v;
+    }
+    EXPECT_GE(roi.width, 96);
     const cv::Point2d c0(roi.x + roi.width / 2.0, roi.y + roi.height / 2.0);
     const Json& line = gt["vessels"][v]["centerline_block"];
     for (int i = 0; i < p.sections; ++i) {
