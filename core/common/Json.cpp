@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -31,6 +32,19 @@ Transform transformFromJson(const Json& j, const std::string& subject) {
 }
 
 Json rectToJson(const cv::Rect& r) { return {r.x, r.y, r.width, r.height}; }
+
+Json finiteOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+Json finiteOrNull(const std::vector<double>& v) {
+  Json a = Json::array();
+  for (double x : v) a.push_back(finiteOrNull(x));
+  return a;
+}
+
+double numberOrNan(const Json& j, const std::string& key) {
+  const auto it = j.find(key);
+  return it == j.end() || it->is_null() ? std::numeric_limits<double>::quiet_NaN() : it->get<double>();
+}
 
 cv::Rect rectFromJson(const Json& j, const std::string& subject) {
   if (!j.is_array() || j.size() != 4) throw UsageError(subject, "a box must be [x, y, width, height]");

@@ -23,6 +23,12 @@ Transform transformFromJson(const Json& j, const std::string& subject);
 Json rectToJson(const cv::Rect& r);  // [x, y, w, h]
 cv::Rect rectFromJson(const Json& j, const std::string& subject);
 
+// A measurement that may be unknown: NaN/inf is written as null (JSON has no NaN), and null or an
+// absent key reads back as NaN.
+Json finiteOrNull(double v);
+Json finiteOrNull(const std::vector<double>& v);
+double numberOrNan(const Json& j, const std::string& key);
+
 // The text of `j` as written to files (2-space indent, final newline). Bytes that are not UTF-8
 // (a message quoting a non-UTF-8 path) become U+FFFD instead of an exception; paths that must be
 // read back go through pathToJson.

@@ -50,13 +50,6 @@ namespace {
 // A pair counts as wrong when its TRE exceeds the true rigid transforms' by more than this.
 constexpr double kWorseMarginPx = 2.0;
 
-Json finiteOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
-Json finiteOrNull(const std::vector<double>& v) {
-  Json a = Json::array();
-  for (double x : v) a.push_back(finiteOrNull(x));
-  return a;
-}
-
 const VariantScore* truthOf(const VesselEvaluation& v) {
   for (const auto& s : v.variants)
     if (s.variant == "truth") return &s;

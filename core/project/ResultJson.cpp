@@ -40,10 +40,10 @@ void roiFromJson(const Json& jr, PairReport& p, const std::string& subject, cons
     if (g.contains("context_box")) rr.context0 = rectFromJson(g["context_box"], subject);  // else the ROI's box
     if (g.contains("misfit")) {  // absent in older files and when no block could be measured
       const Json& m = g["misfit"];
-      rr.misfit.centrePx = m.at("centre_px").is_null() ? LocalMisfit::kUnknown : m.at("centre_px").get<double>();
+      rr.misfit.centrePx = numberOrNan(m, "centre_px");
       rr.misfit.medianPx = m.at("median_px").get<double>();
       rr.misfit.maxPx = m.at("max_px").get<double>();
-      rr.misfit.secondPx = m.value("second_px", Json()).is_null() ? LocalMisfit::kUnknown : m["second_px"].get<double>();
+      rr.misfit.secondPx = numberOrNan(m, "second_px");
       rr.misfit.blocks = m.at("blocks").get<int>();
       rr.misfit.levelDs = m.value("level_ds", 1.0);
     }

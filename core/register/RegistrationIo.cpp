@@ -11,8 +11,6 @@
 namespace wsi {
 namespace {
 
-Json finiteOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
-
 Json levelToJson(const LevelResult& l) {
   return {{"level", l.level},       {"keypoints_fixed", l.keypointsFixed}, {"keypoints_moving", l.keypointsMoving},
           {"matches", l.matches},   {"proposals", l.proposals},            {"chosen", l.chosen},

@@ -5,23 +5,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/register/LocalMisfit.h"
+#include "tests/core/register/TexturedTissue.h"
 
 using namespace wsi;
+using wsi::test::texturedImage;
 
 namespace {
-
-// A textured "tissue" ROI: dark blobs of several sizes on a pale background, RGB.
-cv::Mat tissue(cv::Size size, unsigned seed) {
-  std::mt19937 rng(seed);
-  cv::Mat img(size, CV_8UC3, cv::Scalar(225, 205, 215));
-  std::uniform_int_distribution<int> x(0, size.width - 1), y(0, size.height - 1), r(2, 12), c(40, 190);
-  for (int i = 0; i < size.area() / 120; ++i) {
-    const int g = c(rng);
-    cv::circle(img, {x(rng), y(rng)}, r(rng), cv::Scalar(g, g * 0.7, 140 + g / 4), cv::FILLED, cv::LINE_AA);
-  }
-  cv::GaussianBlur(img, img, {3, 3}, 0.8);
-  return img;
-}
 
 RoiImage roiImage(const cv::Mat& rgb) {
   RegionalParams p;
@@ -41,7 +30,7 @@ constexpr double kResponse = 0.3;
 
 // Registered exactly: every block agrees within a fraction of a pixel.
 TEST(LocalMisfit, AlignedBoxHasNoMisfit) {
-  const cv::Mat img = tissue({400, 400}, 1);
+  const cv::Mat img = texturedImage({400, 400}, 1);
   const LocalMisfit m = measureLocalMisfit(roiImage(img), roiImage(img), Transform::Identity(), 1.0, kResponse);
   ASSERT_EQ(m.blocks, 9);
   EXPECT_LT(m.centrePx, 0.2);
@@ -52,7 +41,7 @@ TEST(LocalMisfit, AlignedBoxHasNoMisfit) {
 // The moving image 3 px right and 2 px down: the identity estimate leaves the whole box 3.6 px
 // apart (every block), the true estimate none; at level 2 (ds 4) the same shift is 4× as many level-0 px.
 TEST(LocalMisfit, WrongEstimateLeavesTheCentreApartInLevel0Px) {
-  const cv::Mat img = tissue({400, 400}, 2);
+  const cv::Mat img = texturedImage({400, 400}, 2);
   const RoiImage fixed = roiImage(img), moving = roiImage(shifted(img, 3, 2));
   const LocalMisfit wrong = measureLocalMisfit(fixed, moving, Transform::Identity(), 1.0, kResponse);
   EXPECT_NEAR(wrong.centrePx, std::hypot(3.0, 2.0), 0.4);
@@ -67,7 +56,7 @@ TEST(LocalMisfit, WrongEstimateLeavesTheCentreApartInLevel0Px) {
 // The right part of the section slid 8 px down (a tear or a fold beside the vessel): the centre
 // still agrees, but the right-hand blocks are 8 px apart — two or more of them.
 TEST(LocalMisfit, DeformedPartOfTheBoxShowsInTheSecondLargestBlock) {
-  const cv::Mat img = tissue({480, 480}, 3);
+  const cv::Mat img = texturedImage({480, 480}, 3);
   cv::Mat moving = img.clone();
   const cv::Rect right(300, 0, 180, 480);
   shifted(img, 0, 8)(right).copyTo(moving(right));

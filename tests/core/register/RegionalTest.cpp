@@ -8,23 +8,12 @@
 #include "core/register/RegionalSiftAligner.h"
 #include "core/register/RigidFit.h"
 #include "core/register/RoiCost.h"
+#include "tests/core/register/TexturedTissue.h"
 
 using namespace wsi;
+using wsi::test::texturedImage;
 
 namespace {
-
-// A textured "tissue" image: blobs of several sizes and greys on a pale background, RGB.
-cv::Mat texturedImage(cv::Size size, unsigned seed) {
-  std::mt19937 rng(seed);
-  cv::Mat img(size, CV_8UC3, cv::Scalar(230, 200, 210));
-  std::uniform_int_distribution<int> x(0, size.width - 1), y(0, size.height - 1), r(2, 14), c(40, 200);
-  for (int i = 0; i < size.area() / 150; ++i) {
-    const int g = c(rng);
-    cv::circle(img, {x(rng), y(rng)}, r(rng), cv::Scalar(g, g * 0.7, 150 + g / 4), cv::FILLED, cv::LINE_AA);
-  }
-  cv::GaussianBlur(img, img, {3, 3}, 0.8);
-  return img;
-}
 
 cv::Mat warp(const cv::Mat& img, const Transform& t) {
   cv::Mat out;
