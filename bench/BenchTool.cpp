@@ -88,7 +88,7 @@ cv::Mat parseMatrix(const std::string& text) {
 // is the one the product reports. Prints "dice area_fixed area_moving" (mask px), the sections'
 // reports on stderr.
 int lumenDice(const std::string& fixed, const std::string& moving, const cv::Mat& m, const cv::Rect& box) {
-  wsi::LoadedTransforms t;
+  wsi::StackTransforms t;
   t.files = {fixed, moving};
   t.rois = {{"roi", box}};
   wsi::Transform toRef;
@@ -110,7 +110,7 @@ int lumenDice(const std::string& fixed, const std::string& moving, const cv::Mat
 // section, then the medians.
 int lumenTruth(const std::string& stack, const std::string& regDir, const std::string& lumenDir) {
   const wsi::GroundTruth truth = wsi::readGroundTruth(stack);
-  const wsi::LoadedTransforms t = wsi::readTransformsJson(regDir + "/transforms.json");
+  const wsi::StackTransforms t = wsi::readTransformsJson(regDir + "/transforms.json");
   std::vector<double> own, merged;
   for (size_t r = 0; r < t.rois.size(); ++r) {
     const wsi::RegisteredMasks masks = wsi::readMaskFolder(lumenDir + "/" + t.rois[r].name);

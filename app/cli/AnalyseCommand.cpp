@@ -86,7 +86,7 @@ LoadedMasks loadMasks(const AnalyseOptions& o) {
   if (!fs::exists(dir / "masks.json") && fs::exists(dir / "ground_truth.json")) {
     if (o.registration.empty())
       throw UsageError("--masks " + o.masks, "a generated stack's true masks need --registration (transforms.json)");
-    const LoadedTransforms t = readTransformsJson((fs::path(o.registration) / "transforms.json").string());
+    const StackTransforms t = readTransformsJson((fs::path(o.registration) / "transforms.json").string());
     const GroundTruth truth = readGroundTruth(o.masks);
     std::vector<int> rois;
     for (const auto& name : o.rois) rois.push_back(findRoi(t.rois, name));

@@ -7,7 +7,7 @@
 
 namespace wsi::cli {
 
-void evaluateAndWrite(const GroundTruth& truth, const LoadedTransforms& t, const std::string& outDir) {
+void evaluateAndWrite(const GroundTruth& truth, const StackTransforms& t, const std::string& outDir) {
   const RegistrationEvaluation ev = evaluateRegistration(truth, t, false);
   const std::filesystem::path d(outDir);
   writeJsonFile((d / "evaluation.json").string(), ev.toJson());

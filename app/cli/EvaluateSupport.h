@@ -8,6 +8,6 @@ namespace wsi::cli {
 
 // Scores `t` against `truth`, writes evaluation.json and evaluation.csv into `outDir`, prints the
 // summary table to stdout.
-void evaluateAndWrite(const GroundTruth& truth, const LoadedTransforms& t, const std::string& outDir);
+void evaluateAndWrite(const GroundTruth& truth, const StackTransforms& t, const std::string& outDir);
 
 }  // namespace wsi::cli

@@ -37,7 +37,7 @@ std::optional<cv::Point2d> parseSeed(const std::string& text) {
   return cv::Point2d(x, y);
 }
 
-std::vector<int> selectRois(const LoadedTransforms& t, const LumenOptions& o) {
+std::vector<int> selectRois(const StackTransforms& t, const LumenOptions& o) {
   std::vector<int> out;
   if (o.rois.empty())
     for (size_t r = 0; r < t.rois.size(); ++r) out.push_back(int(r));
@@ -74,7 +74,7 @@ RegisteredMasks segmentFor(const RoiFrame& frame, const LumenOptions& o, Progres
 
 void run(const LumenOptions& o) {
   const fs::path regDir(o.registration);
-  const LoadedTransforms t = readTransformsJson((regDir / "transforms.json").string());
+  const StackTransforms t = readTransformsJson((regDir / "transforms.json").string());
   const std::vector<int> rois = selectRois(t, o);
   if (!o.importDir.empty()) check::throwIfInvalid(o.import.validate(), "mask import options");
   parseSeed(o.seed);

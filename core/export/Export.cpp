@@ -68,7 +68,7 @@ int roiIndex(const std::vector<RoiSpec>& rois, const std::string& name) {
 ExportInput exportInputFrom(const StackRegistration& reg, const RegistrationParams& params) {
   ExportInput in;
   in.transformsJson = transformsToJson(reg, params);
-  in.transforms = transformsFromJson(in.transformsJson, "registration");
+  in.transforms = reg;
   in.inputs = reg.files;
   return in;
 }

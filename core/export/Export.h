@@ -15,7 +15,7 @@
 namespace wsi {
 
 struct ExportInput {
-  LoadedTransforms transforms;          // files, reference, ROIs, wholeToRef, finalToRef
+  StackTransforms transforms;          // files, reference, ROIs, wholeToRef, finalToRef
   Json transformsJson;                  // what "transforms" writes (the registration's transforms.json)
   std::vector<RegisteredMasks> masks;   // per ROI, for "masks" and "dice"
   std::vector<std::string> inputs;      // files an export must never write (slides, registration files)

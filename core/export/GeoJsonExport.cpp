@@ -25,7 +25,7 @@ std::vector<std::string> fileNames(const std::vector<std::string>& files) {
 }  // namespace
 
 void writeGeoJsonFiles(Context& c, const std::vector<int>& rois, const std::vector<const RegisteredMasks*>& masks) {
-  const LoadedTransforms& t = c.input.transforms;
+  const StackTransforms& t = c.input.transforms;
   const size_t n = t.files.size();
   for (const RegisteredMasks* m : masks)
     if (m->sections.size() != n)

@@ -8,7 +8,7 @@
 
 namespace wsi {
 
-RegisteredMasks registeredTruthMasks(const GroundTruth& truth, const LoadedTransforms& t, int roi, double downsample) {
+RegisteredMasks registeredTruthMasks(const GroundTruth& truth, const StackTransforms& t, int roi, double downsample) {
   if (truth.sections.size() != t.files.size())
     throw UsageError(truth.dir, "the ground truth has " + std::to_string(truth.sections.size()) +
                                     " sections, the registration " + std::to_string(t.files.size()));

@@ -12,6 +12,6 @@ namespace wsi {
 // The truth vessel nearest to ROI `roi` (or named like it), each section's mask warped by
 // finalToRef[roi] into the ROI box at `downsample`. UsageError when the truth has another number
 // of sections than the registration; IoError naming an unreadable mask.
-RegisteredMasks registeredTruthMasks(const GroundTruth& truth, const LoadedTransforms& t, int roi, double downsample);
+RegisteredMasks registeredTruthMasks(const GroundTruth& truth, const StackTransforms& t, int roi, double downsample);
 
 }  // namespace wsi

@@ -41,29 +41,24 @@ void completeFrame(RoiFrame& f, double downsample) {
   f.downsample = downsample > 0 ? downsample : autoDownsample(f.roi.box0);
 }
 
-}  // namespace
-
-RoiFrame roiFrame(const LoadedTransforms& t, int roi, double downsample) {
+RoiFrame frameOf(const StackTransforms& t, int roi, std::vector<cv::Size> sizes0, double downsample) {
   if (roi < 0 || roi >= int(t.rois.size())) throw UsageError("roi", "no ROI " + std::to_string(roi));
   RoiFrame f;
   f.roi = t.rois[size_t(roi)];
   f.reference = t.reference;
   f.files = t.files;
   f.toRef = t.finalToRef[size_t(roi)];
+  f.sizes0 = std::move(sizes0);
   completeFrame(f, downsample);
   return f;
 }
 
+}  // namespace
+
+RoiFrame roiFrame(const StackTransforms& t, int roi, double downsample) { return frameOf(t, roi, {}, downsample); }
+
 RoiFrame roiFrame(const StackRegistration& reg, int roi, double downsample) {
-  if (roi < 0 || roi >= int(reg.rois.size())) throw UsageError("roi", "no ROI " + std::to_string(roi));
-  RoiFrame f;
-  f.roi = reg.rois[size_t(roi)];
-  f.reference = reg.reference;
-  f.files = reg.files;
-  f.toRef = reg.finalToRef[size_t(roi)];
-  f.sizes0 = reg.sizes0;
-  completeFrame(f, downsample);
-  return f;
+  return frameOf(reg, roi, reg.sizes0, downsample);
 }
 
 int findRoi(const std::vector<RoiSpec>& rois, const std::string& nameOrIndex) {

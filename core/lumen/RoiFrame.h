@@ -28,7 +28,8 @@ constexpr int kAutoMaskSide = 512;
 // smallest power of two that keeps the ROI's longer side <= kAutoMaskSide mask px. Opens the slides
 // for their level-0 sizes and the reference's mpp: IoError naming an unreadable reference slide;
 // UsageError when the ROI box is not inside the reference slide.
-RoiFrame roiFrame(const LoadedTransforms& t, int roi, double downsample);
+RoiFrame roiFrame(const StackTransforms& t, int roi, double downsample);
+// A registration run in memory: its level-0 sizes are known, the slides are opened only for the mpp.
 RoiFrame roiFrame(const StackRegistration& reg, int roi, double downsample);
 
 // The ROI index of `nameOrIndex` ("v1", or "0"/"1"… as 0-based index); UsageError listing the ROIs.

@@ -24,7 +24,7 @@ std::string fmt(double v, const char* f = "%.4f") {
 
 }  // namespace
 
-RegistrationEvaluation evaluateRegistration(const GroundTruth& truth, const LoadedTransforms& t, bool withFine) {
+RegistrationEvaluation evaluateRegistration(const GroundTruth& truth, const StackTransforms& t, bool withFine) {
   if (t.files.size() != truth.sections.size())
     throw UsageError("evaluate", "the result has " + std::to_string(t.files.size()) + " slices, the ground truth " +
                                      std::to_string(truth.sections.size()));

@@ -18,6 +18,6 @@ struct RegistrationEvaluation {
 };
 
 // `withFine`: also score the final (after fine) transforms as variant "fine".
-RegistrationEvaluation evaluateRegistration(const GroundTruth& truth, const LoadedTransforms& t, bool withFine);
+RegistrationEvaluation evaluateRegistration(const GroundTruth& truth, const StackTransforms& t, bool withFine);
 
 }  // namespace wsi

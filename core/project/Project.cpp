@@ -168,22 +168,21 @@ std::optional<ProjectResult> readResult(const Reader& rd, const Json& j, const R
   out.report = r.contains("report") ? r["report"] : Json();
   if (!out.report.is_null() && !out.report.is_object()) rd.fail("result.report", "must be an object");
   try {
-    out.loaded = transformsFromJson(out.transforms, rd.subject());
     out.registration = std::make_shared<const StackRegistration>(
         registrationFromJson(out.transforms, out.report, rd.subject()));
   } catch (const IoError& e) {
     throw IoError(rd.subject(), "result." + e.reason());
   }
-  out.dicePerRoi = readDice(rd, r, out.loaded.rois.size(), out.loaded.files.size());
+  out.dicePerRoi = readDice(rd, r, out.registration->rois.size(), out.registration->files.size());
   if (r.contains("lumen")) {
     try {
-      out.lumen = lumenFromJson(r["lumen"], out.loaded.files.size(), rd.subject());
+      out.lumen = lumenFromJson(r["lumen"], out.registration->files.size(), rd.subject());
     } catch (const IoError& e) {
       throw IoError(rd.subject(), "result." + e.reason());
     }
   }
   out.params = fallbackParams;  // older files: the project's parameters
-  out.params.reference = out.loaded.reference;
+  out.params.reference = out.registration->reference;
   if (out.transforms.contains("params")) {
     try {
       out.params = out.transforms["params"].get<RegistrationParams>();
@@ -224,7 +223,6 @@ void Project::setResult(const StackRegistration& reg, const std::vector<std::vec
   r.params.reference = reg.reference;
   r.transforms = transformsToJson(reg, r.params);
   r.report = reportToJson(reg);
-  r.loaded = transformsFromJson(r.transforms, "result");
   r.registration = std::make_shared<const StackRegistration>(reg);
   r.dicePerRoi = dicePerRoi;
   result = std::move(r);

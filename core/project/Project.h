@@ -39,7 +39,6 @@ struct ProjectRoi {
 struct ProjectResult {
   Json transforms;            // exactly what transformsToJson wrote
   Json report;                // exactly what reportToJson wrote (may be null)
-  LoadedTransforms loaded;    // `transforms` parsed back
   std::shared_ptr<const StackRegistration> registration;  // both parsed back (see ResultJson.h)
   RegistrationParams params;  // what the result was computed with (transforms.params; reference = its index)
   // The generator truth's Dice: [roi][k] = Dice(slice k, slice k+1); NaN unknown; may be empty.

@@ -108,16 +108,10 @@ StageStatus stageStatusFromString(const std::string& s, const std::string& subje
 }
 
 StackRegistration registrationFromJson(const Json& transforms, const Json& report, const std::string& subject) {
-  const LoadedTransforms t = transformsFromJson(transforms, subject);
   StackRegistration reg;
-  reg.reference = t.reference;
-  reg.files = t.files;
-  reg.rois = t.rois;
-  reg.wholeToRef = t.wholeToRef;
-  reg.regionalToRef = t.regionalToRef;
-  reg.finalToRef = t.finalToRef;
-  reg.sizes0.assign(t.files.size(), cv::Size());
-  reg.sliceStatus.assign(t.files.size(), StageStatus::Ok);
+  static_cast<StackTransforms&>(reg) = transformsFromJson(transforms, subject);
+  reg.sizes0.assign(reg.files.size(), cv::Size());
+  reg.sliceStatus.assign(reg.files.size(), StageStatus::Ok);
   try {
     const Json& slices = transforms.at("slices");
     for (size_t i = 0; i < slices.size(); ++i)

@@ -157,8 +157,8 @@ std::string reportToCsv(const StackRegistration& reg) {
   return s.str();
 }
 
-LoadedTransforms transformsFromJson(const Json& j, const std::string& subject) {
-  LoadedTransforms t;
+StackTransforms transformsFromJson(const Json& j, const std::string& subject) {
+  StackTransforms t;
   try {
     if (!j.is_object()) throw IoError(subject, "transforms: must be an object");
     t.reference = j.at("reference").get<int>();
@@ -190,11 +190,7 @@ LoadedTransforms transformsFromJson(const Json& j, const std::string& subject) {
   return t;
 }
 
-LoadedTransforms loadedTransformsOf(const StackRegistration& reg) {
-  return {reg.reference, reg.files, reg.rois, reg.wholeToRef, reg.regionalToRef, reg.finalToRef};
-}
-
-LoadedTransforms readTransformsJson(const std::string& path) { return transformsFromJson(readJsonFile(path), path); }
+StackTransforms readTransformsJson(const std::string& path) { return transformsFromJson(readJsonFile(path), path); }
 
 void writeRegistration(const std::string& dir, const StackRegistration& reg, const RegistrationParams& params) {
   std::error_code ec;

@@ -13,23 +13,12 @@ Json transformsToJson(const StackRegistration& reg, const RegistrationParams& pa
 Json reportToJson(const StackRegistration& reg);
 std::string reportToCsv(const StackRegistration& reg);
 
-// What the evaluator and other tools need back from transforms.json.
-struct LoadedTransforms {
-  int reference = 0;
-  std::vector<std::string> files;
-  std::vector<RoiSpec> rois;
-  std::vector<Transform> wholeToRef;
-  std::vector<std::vector<Transform>> regionalToRef, finalToRef;  // [roi][slice]
-};
 // Throws IoError (file named) on malformed content, NaN/inf or inconsistent counts, and (field
 // named) on a matrix no registration produces: singular, scale or shift absurd
 // (core/register/TransformPlausibility.h).
-LoadedTransforms readTransformsJson(const std::string& path);
+StackTransforms readTransformsJson(const std::string& path);
 // The same from JSON in memory (a project file embeds transforms.json); `subject` names the source.
-LoadedTransforms transformsFromJson(const Json& j, const std::string& subject);
-// The transforms of a result in memory: what reading its transforms.json back gives, without the
-// detour through JSON (and without the plausibility checks, which are for files).
-LoadedTransforms loadedTransformsOf(const StackRegistration& reg);
+StackTransforms transformsFromJson(const Json& j, const std::string& subject);
 
 // Writes the four files into `dir` (created if missing), each atomically.
 void writeRegistration(const std::string& dir, const StackRegistration& reg, const RegistrationParams& params);

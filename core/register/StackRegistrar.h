@@ -10,14 +10,10 @@
 #include "core/common/Progress.h"
 #include "core/register/FineMI.h"
 #include "core/register/RegionalSiftAligner.h"
+#include "core/register/StackTransforms.h"
 #include "core/register/WholeTissue.h"
 
 namespace wsi {
-
-struct RoiSpec {
-  std::string name;
-  cv::Rect box0;  // level-0 px of the reference slice
-};
 
 // Stack-level consistency (core/register/PoseGraph.h): each slice is also registered onto the one
 // two before it in the chain, and every ROI's placements are solved jointly over all pairs.
@@ -72,14 +68,9 @@ struct PairReport {
   std::string message;
 };
 
-struct StackRegistration {
-  int reference = 0;
-  std::vector<std::string> files;
+// A registration run: the stack's transforms and how each pair went.
+struct StackRegistration : StackTransforms {
   std::vector<cv::Size> sizes0;                  // level-0 size per slice (0x0 if unreadable)
-  std::vector<RoiSpec> rois;
-  std::vector<Transform> wholeToRef;             // [slice] whole-tissue chain
-  std::vector<std::vector<Transform>> regionalToRef;  // [roi][slice] after the regional stage
-  std::vector<std::vector<Transform>> finalToRef;     // [roi][slice] after fine (= regional if off)
   std::vector<StageStatus> sliceStatus;          // Failed when the slice could not be read
   std::vector<PairReport> pairs;                 // in processing order
   double seconds = 0;

@@ -276,7 +276,7 @@ TEST(FaultDiskFull, RewritingAResultFolderNeverMixesTwoRuns) {
     if (fill > 0) writeBytes(mnt + "/fill", std::string(size_t(fill), 'x'));
     const std::string got = outcomeOf([&] { writeRegistration(out, b, params); });
     if (got == "ok") continue;
-    const LoadedTransforms t = readTransformsJson(out + "/transforms.json");
+    const StackTransforms t = readTransformsJson(out + "/transforms.json");
     const Json report = readJsonFile(out + "/report.json");
     const bool isA = t.files == a.files, reportIsB = report == Json::parse(reportToJson(b).dump(2));
     ++failedRewrites;

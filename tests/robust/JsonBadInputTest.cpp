@@ -134,7 +134,7 @@ TEST(BadInputJson, ValidProjectRoundTrips) {
   const Project p = loadProject(corpusPath("json/project-valid.wsiproj"));
   ASSERT_EQ(p.slices.size(), 2u);
   ASSERT_TRUE(p.result.has_value());
-  EXPECT_EQ(p.result->loaded.files.size(), 2u);
+  EXPECT_EQ(p.result->registration->files.size(), 2u);
   EXPECT_EQ(p.rois.at(0).colour, "#00ff00");
 }
 

@@ -35,7 +35,7 @@ class MaskImport : public ::testing::TestWithParam<MaskCase> {};
 
 TEST_P(MaskImport, ClearOutcome) {
   const MaskCase c = GetParam();
-  const LoadedTransforms t = readTransformsJson(corpusPath("json/reg-valid/transforms.json"));
+  const StackTransforms t = readTransformsJson(corpusPath("json/reg-valid/transforms.json"));
   const RoiFrame frame = roiFrame(t, 0, 0);
   const std::string dir = corpusPath(std::string("masks/") + c.folder);
   const std::string file = dir + "/section-02_mask.png";
@@ -68,7 +68,7 @@ INSTANTIATE_TEST_SUITE_P(BadInput, MaskImport, ::testing::ValuesIn(kCases),
                          [](const auto& pi) { return std::string(pi.param.folder); });
 
 TEST(BadInputMasks, MissingFolderAndBadPattern) {
-  const LoadedTransforms t = readTransformsJson(corpusPath("json/reg-valid/transforms.json"));
+  const StackTransforms t = readTransformsJson(corpusPath("json/reg-valid/transforms.json"));
   const std::string dir = corpusPath("masks/no-such-folder");
   std::string got = outcomeOf([&] { matchMaskFiles(t.files, dir, {}); });
   recordCase("core matchMaskFiles masks/no-such-folder", got);

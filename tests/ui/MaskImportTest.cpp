@@ -91,7 +91,7 @@ void MaskImportTest::importsAFolderByPattern() {
            qPrintable(report));
   const Session& s = *w.session();
   QCOMPARE(s.lumen().size(), m_reg->rois.size());
-  LoadedTransforms t;
+  StackTransforms t;
   t.files = m_reg->files;
   t.rois = m_reg->rois;
   t.finalToRef = m_reg->finalToRef;

@@ -59,7 +59,7 @@ void ProjectLumenTest::masksAndDiceSurviveSaveAndReopen() {
     std::vector<std::vector<double>> truthDice(m_reg->rois.size(), {0.9, 0.91, 0.92});
     truthDice[0] = {0.97, 0.96, 0.95};
     QVERIFY(sessiontest::attachResult(w, m_reg, truthDice));
-    LoadedTransforms t;
+    StackTransforms t;
     t.files = m_reg->files;
     t.rois = m_reg->rois;
     t.finalToRef = m_reg->finalToRef;

@@ -82,7 +82,7 @@ void WorkflowTest::registersAndAutosaves() {
   QCOMPARE(p.rois[0].box0, box);
   QVERIFY(p.result.has_value());
   const auto& reg = ready.at(0).at(0).value<std::shared_ptr<const StackRegistration>>();
-  for (size_t i = 0; i < 4; ++i) QVERIFY(p.result->loaded.finalToRef[0][i].isApprox(reg->finalToRef[0][i], 1e-9));
+  for (size_t i = 0; i < 4; ++i) QVERIFY(p.result->registration->finalToRef[0][i].isApprox(reg->finalToRef[0][i], 1e-9));
 }
 
 QTEST_MAIN(WorkflowTest)

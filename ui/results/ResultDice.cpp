@@ -6,7 +6,7 @@
 namespace wsi::ui {
 
 std::vector<std::vector<double>> diceFromGroundTruth(const StackRegistration& reg, const std::string& truthDir) {
-  const RegistrationEvaluation ev = evaluateRegistration(readGroundTruth(truthDir), loadedTransformsOf(reg), false);
+  const RegistrationEvaluation ev = evaluateRegistration(readGroundTruth(truthDir), reg, false);
   std::vector<std::vector<double>> out;
   for (const auto& v : ev.vessels) {
     const VariantScore* best = nullptr;

@@ -31,7 +31,7 @@ class ExportFixture : public ::testing::Test {
   }
   // The truth as a registration: every ROI and the whole tissue use the true rigid transforms.
   static ExportInput input() {
-    LoadedTransforms t;
+    StackTransforms t;
     t.reference = 0;
     for (size_t i = 0; i < s_truth.sections.size(); ++i) {
       t.files.push_back(s_truth.sections[i].file);

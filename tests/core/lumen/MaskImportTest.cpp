@@ -137,7 +137,7 @@ TEST_F(ImportFixture, BadMasksGiveClearErrors) {
 }
 
 TEST_F(ImportFixture, RoiOutsideTheReferenceSlideIsRefused) {
-  LoadedTransforms t;
+  StackTransforms t;
   t.reference = 0;
   t.files = frame.files;
   t.rois = {{"far", cv::Rect(5000, 5000, 100, 100)}, {"ok", cv::Rect(100, 100, 300, 200)}};

@@ -121,12 +121,12 @@ TEST(Project, RoundTripKeepsEverything) {
   ASSERT_TRUE(q.result.has_value());
   EXPECT_EQ(q.result->transforms, p.result->transforms);
   EXPECT_EQ(q.result->report, p.result->report);
-  const LoadedTransforms& t = q.result->loaded;
+  const StackTransforms& t = *q.result->registration;
   EXPECT_EQ(t.reference, 1);
   ASSERT_EQ(t.files.size(), 3u);
   EXPECT_EQ(t.files[2], "/data/d.tif");
   ASSERT_EQ(t.finalToRef.size(), 2u);
-  EXPECT_NEAR(t.finalToRef[0][2](0, 2), p.result->loaded.finalToRef[0][2](0, 2), 1e-12);
+  EXPECT_NEAR(t.finalToRef[0][2](0, 2), p.result->registration->finalToRef[0][2](0, 2), 1e-12);
   EXPECT_NEAR(t.finalToRef[0][2](0, 2) - t.regionalToRef[0][2](0, 2), 0.25, 1e-12);
   // The registration itself comes back for the results panel.
   ASSERT_TRUE(q.result->registration);

@@ -57,7 +57,7 @@ GroundTruth StackRegistrarTest::s_truth;
 TEST_F(StackRegistrarTest, RecoversTheStackAroundAVessel) {
   const StackRegistration reg = registerStack(files(), {roi(1)}, RegistrationParams{}, Progress::none());
   ASSERT_EQ(reg.pairs.size(), 3u);
-  const RegistrationEvaluation ev = evaluateRegistration(s_truth, loadedTransformsOf(reg), false);
+  const RegistrationEvaluation ev = evaluateRegistration(s_truth, reg, false);
   const auto& v = ev.vessels.at(0).variants;
   auto find = [&](const std::string& name) {
     for (const auto& s : v)
@@ -77,7 +77,7 @@ TEST_F(StackRegistrarTest, ReferenceInTheMiddleChainsBothWays) {
   p.reference = 2;
   const StackRegistration reg = registerStack(files(), {roi(0)}, p, Progress::none());
   EXPECT_TRUE(reg.finalToRef[0][2].isApprox(Transform::Identity()));
-  const RegistrationEvaluation ev = evaluateRegistration(s_truth, loadedTransformsOf(reg), false);
+  const RegistrationEvaluation ev = evaluateRegistration(s_truth, reg, false);
   for (const auto& s : ev.vessels[0].variants)
     if (s.variant == "regional") {
       EXPECT_LE(s.treMedian, 2.5);
@@ -162,12 +162,12 @@ TEST_F(StackRegistrarTest, TransformsFileRoundTrips) {
   const std::string out = std::string(WSI_TEST_TMP_DIR) + "/registrar-out";
   fs::remove_all(out);
   writeRegistration(out, reg, RegistrationParams{});
-  const LoadedTransforms t = readTransformsJson(out + "/transforms.json");
+  const StackTransforms t = readTransformsJson(out + "/transforms.json");
   ASSERT_EQ(t.files.size(), reg.files.size());
   for (size_t i = 0; i < t.files.size(); ++i) EXPECT_TRUE(t.finalToRef[0][i].isApprox(reg.finalToRef[0][i], 1e-12));
   EXPECT_EQ(t.rois[0].box0, reg.rois[0].box0);
   // The result in memory converts to what the file reads back (one type for a loaded result).
-  const LoadedTransforms m = loadedTransformsOf(reg);
+  const StackTransforms m = reg;
   EXPECT_EQ(m.reference, t.reference);
   EXPECT_EQ(m.files, t.files);
   ASSERT_EQ(m.rois.size(), t.rois.size());
@@ -241,7 +241,7 @@ TEST_F(StackRegistrarTest, SkipPairsAreSolvedJointlyAndReadBack) {
     EXPECT_LT(c.residualPx, 3.0) << "pair " << pair.moving;
   }
   EXPECT_EQ(skips, 2);  // slices 2 and 3 (onto 0 and 1)
-  const RegistrationEvaluation ev = evaluateRegistration(s_truth, loadedTransformsOf(reg), false);
+  const RegistrationEvaluation ev = evaluateRegistration(s_truth, reg, false);
   for (const auto& s : ev.vessels[0].variants)
     if (s.variant == "regional") {
       EXPECT_LE(s.treMedian, 2.0);
@@ -343,7 +343,7 @@ TEST_F(StackRegistrarTest, SmallBoxIsRegisteredOnAnEnlargedContext) {
   const StackRegistration back = registrationFromJson(transformsToJson(reg, p), reportToJson(reg), "test");
   EXPECT_EQ(back.pairs.at(0).regional.at(0).context0, reg.pairs.at(0).regional.at(0).context0);
   EXPECT_EQ(back.rois.at(0).box0, small.box0);
-  const RegistrationEvaluation ev = evaluateRegistration(s_truth, loadedTransformsOf(reg), false);
+  const RegistrationEvaluation ev = evaluateRegistration(s_truth, reg, false);
   for (const auto& s : ev.vessels.at(0).variants) {
     if (s.variant == "regional") {
       EXPECT_LE(s.treMedian, 2.5);

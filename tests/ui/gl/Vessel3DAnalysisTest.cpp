@@ -53,7 +53,7 @@ TrueStack trueStack(const QString& dir) {
   QDir(dir).removeRecursively();
   generateStack(synthPreset("tiny"), dir.toStdString(), Progress::none());
   const GroundTruth truth = readGroundTruth(dir.toStdString());
-  LoadedTransforms t;
+  StackTransforms t;
   auto reg = std::make_shared<StackRegistration>();
   for (const auto& v : truth.vessels) t.rois.push_back({v.id, v.roi});
   t.finalToRef.resize(truth.vessels.size());
