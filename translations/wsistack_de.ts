@@ -343,7 +343,7 @@
 <context>
     <name>wsi::ui::ExportDialog</name>
     <message>
-        <location filename="../ui/export/ExportDialog.cpp" line="+29"/>
+        <location filename="../ui/export/ExportDialog.cpp" line="+42"/>
         <location line="+2"/>
         <source>Export</source>
         <comment>window title</comment>
@@ -360,7 +360,12 @@
         <translation>Export fehlgeschlagen</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+5"/>
+        <source>Exporting %1</source>
+        <translation>Exportiere %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Registered ROI stack</source>
         <translation>Registrierter ROI-Stapel</translation>
     </message>
@@ -467,7 +472,7 @@
         <translation>Noch keine Lumenmasken: Segmentieren oder importieren Sie diese zuerst.</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+27"/>
         <source>Export into folder</source>
         <translation>In Ordner exportieren</translation>
     </message>
@@ -1751,7 +1756,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Standardwerte</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+34"/>
         <source>Please correct these parameters:</source>
         <translation>Bitte korrigieren Sie diese Parameter:</translation>
     </message>

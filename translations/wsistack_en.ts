@@ -4,7 +4,7 @@
 <context>
     <name>wsi::ui::ExportDialog</name>
     <message numerus="yes">
-        <location filename="../ui/export/ExportDialog.cpp" line="+179"/>
+        <location filename="../ui/export/ExportDialog.cpp" line="+191"/>
         <source>Exported %n file(s) to %1 in %2 s.</source>
         <translation>
             <numerusform>Exported %n file to %1 in %2 s.</numerusform>

@@ -343,7 +343,7 @@
 <context>
     <name>wsi::ui::ExportDialog</name>
     <message>
-        <location filename="../ui/export/ExportDialog.cpp" line="+29"/>
+        <location filename="../ui/export/ExportDialog.cpp" line="+42"/>
         <location line="+2"/>
         <source>Export</source>
         <comment>window title</comment>
@@ -360,7 +360,12 @@
         <translation>导出失败</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+5"/>
+        <source>Exporting %1</source>
+        <translation>正在导出 %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Registered ROI stack</source>
         <translation>已配准的 ROI 切片堆栈</translation>
     </message>
@@ -467,7 +472,7 @@
         <translation>尚无管腔掩膜：请先分割或导入管腔掩膜。</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+27"/>
         <source>Export into folder</source>
         <translation>导出到文件夹</translation>
     </message>
@@ -1742,7 +1747,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>默认值</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+34"/>
         <source>Please correct these parameters:</source>
         <translation>请更正以下参数：</translation>
     </message>

@@ -2,7 +2,11 @@
 // Each subcommand lives in its own file and registers itself on the CLI11 app.
 // Exit codes (documented in docs/cli.md and --help): 0 ok, 1 runtime/IO error, 2 usage error,
 // 3 cancelled (SIGINT), 4 finished but some pairs failed (register only).
+#include <string>
+
 #include <CLI/CLI.hpp>
+
+#include "core/common/EnumNames.h"
 
 namespace wsi::cli {
 
@@ -18,6 +22,17 @@ void addLumenCommand(CLI::App& app);
 void addMeshCommand(CLI::App& app);
 void addAnalyseCommand(CLI::App& app);
 void addSuggestCommand(CLI::App& app);
+
+// An option for a named enum (core/common/EnumNames.h): its names on the command line, anything else
+// refused by CLI11 with the list of names. `value` must outlive the parse.
+template <NamedEnum E>
+CLI::Option* addEnumOption(CLI::App* cmd, const std::string& name, E& value, const std::string& help) {
+  return cmd
+      ->add_option_function<std::string>(
+          name, [&value, name](const std::string& s) { value = enumFromName<E>(s, name); }, help)
+      ->check(CLI::IsMember(namesOf<E>()))
+      ->default_str(toString(value));
+}
 
 // Set by the subcommand callbacks; main returns it.
 int& exitCode();

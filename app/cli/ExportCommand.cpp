@@ -58,18 +58,16 @@ void addExportCommand(CLI::App& app) {
   ExportParams& p = o->params;
   cmd->add_option("--registration", o->registration, "Folder written by 'register --out' (transforms.json)")
       ->required();
-  cmd->add_option("--what", p.kind,
-                  "roi-stack | whole-stack | transforms | elastix | masks | dice | geojson (QuPath: per slide, the "
-                  "ROI boxes and lumen outlines on the original slide)")
-      ->check(CLI::IsMember({"roi-stack", "whole-stack", "transforms", "elastix", "masks", "dice", "geojson"}))
+  addEnumOption(cmd, "--what", p.kind,
+                "roi-stack | whole-stack | transforms | elastix | masks | dice | geojson (QuPath: per slide, the "
+                "ROI boxes and lumen outlines on the original slide)")
       ->required();
-  cmd->add_option("--format", p.format, "Stacks: tiff (ImageJ/Fiji) | ome-tiff")->check(CLI::IsMember({"tiff", "ome-tiff"}));
+  addEnumOption(cmd, "--format", p.format, "Stacks: tiff (ImageJ/Fiji) | ome-tiff");
   cmd->add_option("--downsample", p.downsample, "Level-0 px per output px (1 = level 0)");
   cmd->add_option("--roi", p.roi, "ROI name (default: the first; elastix/masks/dice: every ROI)");
   cmd->add_option("--thickness", p.sectionThicknessUm, "Section thickness in µm (z spacing of the stacks)");
   cmd->add_flag("--deflate", p.deflate, "Deflate-compressed TIFF pages");
-  cmd->add_option("--elastix-unit", p.elastixUnit, "Physical unit of the elastix files: px | um | mm")
-      ->check(CLI::IsMember({"px", "um", "mm"}));
+  addEnumOption(cmd, "--elastix-unit", p.elastixUnit, "Physical unit of the elastix files: px | um | mm");
   cmd->add_option("--masks", o->masks,
                   "For masks/dice/geojson: a folder from 'wsistack-cli lumen' or a generated stack (repeatable)");
   cmd->add_option("--out", o->out, "Output folder")->required();

@@ -108,8 +108,7 @@ void addLumenCommand(CLI::App& app) {
   cmd->add_option("--import-masks", o->importDir, "Import masks from this folder instead of segmenting");
   cmd->add_option("--pattern", o->import.pattern, "Mask file name: {stem}, {index}, {index0}, {index2}, {roi}, or 'order'")
       ->capture_default_str();
-  cmd->add_option("--mask-frame", o->import.frame, "full-slide (any level, scaled) or roi (registered ROI box)")
-      ->capture_default_str();
+  addEnumOption(cmd, "--mask-frame", o->import.frame, "full-slide (any level, scaled) or roi (registered ROI box)");
   cmd->add_option("--out", o->out, "Output folder: <roi>/masks.json + section-NN.png, dice.csv, dice.json")->required();
   cmd->add_flag("--force", o->force, "Write into a non-empty output folder");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");

@@ -52,8 +52,13 @@ void writeTextFile(const std::string& path, const std::string& text);
 // .part files are removed and IoError names the file.
 void writeTextFilesTogether(const std::vector<std::pair<std::string, std::string>>& files);
 
-// Parses `j` into T (missing keys keep defaults), then runs T::validate(); throws UsageError
-// listing every problem, naming `subject` (the file or option it came from).
+// Parses `j` into `value` (missing keys keep defaults) and lists every problem as "key: …": the
+// shape (unknown keys, wrong kinds; then nothing else is tried), every refused enum name, then
+// T::validate(). `value` is usable only when the list is empty.
+template <class T>
+std::vector<std::string> readParams(const Json& j, T& value);
+// The same as one call: throws UsageError listing every problem, naming `subject` (the file or
+// option it came from).
 template <class T>
 T paramsFromJson(const Json& j, const std::string& subject);
 

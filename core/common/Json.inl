@@ -6,18 +6,33 @@
 namespace wsi {
 
 template <class T>
-T paramsFromJson(const Json& j, const std::string& subject) {
-  T value{};
+std::vector<std::string> readParams(const Json& j, T& value) {
+  if (!j.is_object()) return {"parameters must be a JSON object, got " + std::string(j.type_name())};
   // The shape first, against the defaults: an unknown (misspelt) key or a number of the wrong kind
   // is named here — a double too large for an int field would be undefined behaviour in get<T>().
-  if (!j.is_object()) throw UsageError(subject, "parameters must be a JSON object, got " + std::string(j.type_name()));
-  check::throwIfInvalid(checkJsonShape(Json(T{}), j, ""), subject);
-  try {
-    value = j.get<T>();
-  } catch (const nlohmann::json::exception& e) {
-    throw UsageError(subject, std::string("bad parameter value: ") + e.what());
+  const Json defaults = Json(T{});
+  std::vector<std::string> problems = checkJsonShape(defaults, j, "");
+  if (!problems.empty()) return problems;
+  Json given = j;
+  for (;;) {  // once per refused enum name, so that every one is reported with its key
+    try {
+      value = given.get<T>();
+      break;
+    } catch (const UnknownName& e) {
+      if (replaceRefusedName(defaults, given, e, problems) == 0) return {e.reason()};
+    } catch (const nlohmann::json::exception& e) {
+      return {std::string("bad parameter value: ") + e.what()};
+    }
   }
-  check::throwIfInvalid(value.validate(), subject);
+  const std::vector<std::string> invalid = value.validate();
+  problems.insert(problems.end(), invalid.begin(), invalid.end());
+  return problems;
+}
+
+template <class T>
+T paramsFromJson(const Json& j, const std::string& subject) {
+  T value{};
+  check::throwIfInvalid(readParams(j, value), subject);
   return value;
 }
 

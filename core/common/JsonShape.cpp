@@ -1,5 +1,6 @@
 #include "core/common/JsonShape.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wsi {
@@ -43,7 +44,28 @@ void walk(const Json& want, const Json& got, const std::string& path, std::vecto
   }
 }
 
+void replaceRefused(const Json& defaults, Json& given, const std::string& path, const std::string& value,
+                    const std::vector<std::string>& names, std::vector<std::string>& out) {
+  if (given.is_object() && defaults.is_object()) {
+    for (auto it = given.begin(); it != given.end(); ++it)
+      if (defaults.contains(it.key()))
+        replaceRefused(defaults.at(it.key()), it.value(), path.empty() ? it.key() : path + "." + it.key(), value,
+                       names, out);
+    return;
+  }
+  if (!given.is_string() || !defaults.is_string() || given.get_ref<const std::string&>() != value) return;
+  if (std::find(names.begin(), names.end(), defaults.get_ref<const std::string&>()) == names.end()) return;
+  out.push_back(path + ": " + UnknownName({}, value, names).reason());
+  given = defaults;
+}
+
 }  // namespace
+
+int replaceRefusedName(const Json& defaults, Json& given, const UnknownName& refused, std::vector<std::string>& out) {
+  const size_t before = out.size();
+  replaceRefused(defaults, given, "", refused.value(), refused.names(), out);
+  return int(out.size() - before);
+}
 
 std::vector<std::string> checkJsonShape(const Json& defaults, const Json& given, const std::string& path) {
   std::vector<std::string> out;

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <string>
 
+#include "core/common/EnumNames.h"
 #include "core/common/Error.h"
 
 namespace wsi {
@@ -19,12 +20,57 @@ class CancelToken {
   std::atomic<bool> m_cancelled{false};
 };
 
+// What a long piece of work is doing; its name is what the CLI prints ("[register] 3/11 …") and the
+// GUI compares the enum, never the text.
+enum class ProgressStage {
+  Synth,             // wsistack-cli synth: bands of one section (detail: the section)
+  GroundTruth,       // … its ground truth
+  Register,          // pairs of a stack
+  FineRegistration,  // the fine stage of one pair
+  Lumen,             // sections segmented
+  Mesh,              // steps of one ROI's surface
+  VesselVolume,      // sections stacked into the lumen volume
+  CentreLine,        // branches traced
+  VesselAnalysis,    // steps of one ROI's morphometry
+  Suggest,           // candidate lumens scored
+  Export,            // pages or files of one export (detail: the file)
+  ExportElastix,     // elastix files (detail: the ROI or whole-tissue)
+  ExportDice,        // the Dice report
+  GeoJson,           // GeoJSON files read or written
+  Import,            // GUI: ROIs whose masks are imported
+  Sections,          // GUI: sections of one ROI's surface
+  Vessel,            // GUI: ROIs whose surface is built
+  Analysis,          // GUI: ROIs analysed
+};
+template <>
+struct EnumNames<ProgressStage> {
+  static constexpr std::pair<ProgressStage, std::string_view> names[] = {
+      {ProgressStage::Synth, "synth"},
+      {ProgressStage::GroundTruth, "ground truth"},
+      {ProgressStage::Register, "register"},
+      {ProgressStage::FineRegistration, "fine registration"},
+      {ProgressStage::Lumen, "lumen"},
+      {ProgressStage::Mesh, "mesh"},
+      {ProgressStage::VesselVolume, "vessel volume"},
+      {ProgressStage::CentreLine, "centre line"},
+      {ProgressStage::VesselAnalysis, "vessel analysis"},
+      {ProgressStage::Suggest, "suggest"},
+      {ProgressStage::Export, "export"},
+      {ProgressStage::ExportElastix, "export elastix"},
+      {ProgressStage::ExportDice, "export dice"},
+      {ProgressStage::GeoJson, "geojson"},
+      {ProgressStage::Import, "import"},
+      {ProgressStage::Sections, "sections"},
+      {ProgressStage::Vessel, "vessel"},
+      {ProgressStage::Analysis, "analysis"}};
+};
+
 // Sinks may be called from several worker threads at once and must be thread-safe.
 class ProgressSink {
  public:
   virtual ~ProgressSink() = default;
   // `done` of `total` units of `stage` are finished; `detail` names the current item (slice, level).
-  virtual void report(const std::string& stage, int done, int total, const std::string& detail) = 0;
+  virtual void report(ProgressStage stage, int done, int total, const std::string& detail) = 0;
 };
 
 class Progress {
@@ -42,7 +88,7 @@ class Progress {
   void check() const {
     if (cancelled()) throw Cancelled();
   }
-  void report(const std::string& stage, int done, int total, const std::string& detail = {}) const {
+  void report(ProgressStage stage, int done, int total, const std::string& detail = {}) const {
     check();
     if (m_sink) m_sink->report(stage, done, total, detail);
   }
@@ -56,12 +102,13 @@ class Progress {
 class ConsoleProgress : public ProgressSink {
  public:
   explicit ConsoleProgress(bool quiet = false) : m_quiet(quiet) {}
-  void report(const std::string& stage, int done, int total, const std::string& detail) override;
+  void report(ProgressStage stage, int done, int total, const std::string& detail) override;
 
  private:
   bool m_quiet;
   std::mutex m_mutex;
-  std::string m_lastStage;
+  ProgressStage m_lastStage{};
+  bool m_any = false;
   double m_lastTime = 0;
 };
 

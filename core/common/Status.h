@@ -1,6 +1,6 @@
 #pragma once
 // Algorithmic outcomes are data: every stage result carries a status and a confidence in [0, 1].
-#include <string>
+#include "core/common/EnumNames.h"
 
 namespace wsi {
 
@@ -11,14 +11,12 @@ enum class StageStatus {
   Skipped,   // not run (disabled or not applicable)
 };
 
-inline const char* toString(StageStatus s) {
-  switch (s) {
-    case StageStatus::Ok: return "ok";
-    case StageStatus::Fallback: return "fallback";
-    case StageStatus::Failed: return "failed";
-    case StageStatus::Skipped: return "skipped";
-  }
-  return "unknown";
-}
+template <>
+struct EnumNames<StageStatus> {
+  static constexpr std::pair<StageStatus, std::string_view> names[] = {{StageStatus::Ok, "ok"},
+                                                                      {StageStatus::Fallback, "fallback"},
+                                                                      {StageStatus::Failed, "failed"},
+                                                                      {StageStatus::Skipped, "skipped"}};
+};
 
 }  // namespace wsi

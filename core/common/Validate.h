@@ -32,15 +32,6 @@ void range(std::vector<std::string>& out, const std::string& name, T v, T lo, T 
   if (v < lo || v > hi) out.push_back(name + ": must be in [" + str(lo) + ", " + str(hi) + "], got " + str(v));
 }
 
-inline void oneOf(std::vector<std::string>& out, const std::string& name, const std::string& v,
-                  const std::vector<std::string>& allowed) {
-  for (const auto& a : allowed)
-    if (v == a) return;
-  std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  out.push_back(name + ": must be one of " + list + ", got \"" + v + "\"");
-}
-
 // Prefixes every problem of a nested struct with "prefix.".
 inline void nested(std::vector<std::string>& out, const std::string& prefix, const std::vector<std::string>& in) {
   for (const auto& p : in) out.push_back(prefix + "." + p);

@@ -72,7 +72,7 @@ void writeSet(Context& c, const std::string& tag, const cv::Rect2d& rect0, const
               const std::vector<cv::Point2d>& units) {
   const auto& t = c.input.transforms;
   for (size_t k = 0; k < t.files.size(); ++k) {
-    c.progress.report("export elastix " + tag, int(k), int(t.files.size()));
+    c.progress.report(ProgressStage::ExportElastix, int(k), int(t.files.size()), tag);
     ElastixGrid grid{rect0, c.params.downsample, units[size_t(t.reference)], units[k]};
     c.folder.writeText("TransformParameters." + tag + "." + std::to_string(k) + ".txt",
                        elastixParameters(toRef[k], grid));
@@ -83,7 +83,7 @@ void writeSet(Context& c, const std::string& tag, const cv::Rect2d& rect0, const
 
 void writeElastix(Context& c, const std::vector<int>& rois) {
   const auto& t = c.input.transforms;
-  const ElastixUnit unit = elastixUnitFromString(c.params.elastixUnit);
+  const ElastixUnit unit = c.params.elastixUnit;
   std::vector<cv::Point2d> units;
   cv::Size refSize;
   for (size_t k = 0; k < t.files.size(); ++k) {

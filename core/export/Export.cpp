@@ -89,7 +89,7 @@ ExportResult runExport(const ExportInput& input, const ExportParams& params, con
                        Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   check::throwIfInvalid(params.validate(), "export parameters");
-  const ExportKind kind = exportKindFromString(params.kind);
+  const ExportKind kind = params.kind;
   if (input.transforms.files.empty()) throw UsageError("export", "the registration has no slices");
   if (kind == ExportKind::Masks || kind == ExportKind::Dice) selectMasks(input, params.roi);  // before any file
   if (kind == ExportKind::RoiStack) roiIndex(input.transforms.rois, params.roi);
@@ -106,7 +106,7 @@ ExportResult runExport(const ExportInput& input, const ExportParams& params, con
 namespace exportdetail {
 
 std::string stackFileName(const std::string& base, const ExportParams& p) {
-  return base + (stackFormatFromString(p.format) == StackFormat::OmeTiff ? ".ome.tif" : ".tif");
+  return base + (p.format == StackFormat::OmeTiff ? ".ome.tif" : ".tif");
 }
 
 std::string safeName(const std::string& name) {

@@ -17,22 +17,32 @@ enum class StackFormat { ImageJTiff, OmeTiff };
 // (ITK reads a TIFF's resolution tags as mm).
 enum class ElastixUnit { Pixel, Micrometre, Millimetre };
 
-// "roi-stack" "whole-stack" "transforms" "elastix" "masks" "dice" "geojson"; UsageError on anything else.
-ExportKind exportKindFromString(const std::string& s);
-std::string toString(ExportKind k);
-StackFormat stackFormatFromString(const std::string& s);  // "tiff" | "ome-tiff"
-std::string toString(StackFormat f);
-ElastixUnit elastixUnitFromString(const std::string& s);  // "px" | "um" | "mm"
-std::string toString(ElastixUnit u);
+template <>
+struct EnumNames<ExportKind> {
+  static constexpr std::pair<ExportKind, std::string_view> names[] = {
+      {ExportKind::RoiStack, "roi-stack"}, {ExportKind::WholeStack, "whole-stack"}, {ExportKind::Transforms, "transforms"},
+      {ExportKind::Elastix, "elastix"},    {ExportKind::Masks, "masks"},            {ExportKind::Dice, "dice"},
+      {ExportKind::GeoJson, "geojson"}};
+};
+template <>
+struct EnumNames<StackFormat> {
+  static constexpr std::pair<StackFormat, std::string_view> names[] = {{StackFormat::ImageJTiff, "tiff"},
+                                                                       {StackFormat::OmeTiff, "ome-tiff"}};
+};
+template <>
+struct EnumNames<ElastixUnit> {
+  static constexpr std::pair<ElastixUnit, std::string_view> names[] = {
+      {ElastixUnit::Pixel, "px"}, {ElastixUnit::Micrometre, "um"}, {ElastixUnit::Millimetre, "mm"}};
+};
 
 struct ExportParams {
-  std::string kind = "roi-stack";     // see ExportKind
-  std::string format = "tiff";        // see StackFormat
+  ExportKind kind = ExportKind::RoiStack;
+  StackFormat format = StackFormat::ImageJTiff;
   std::string roi;                    // ROI name; empty = the first ROI (every ROI for transforms/elastix)
   double downsample = 1;              // level-0 px per output px (1 = level 0)
   double sectionThicknessUm = 4;      // z spacing of the stacks
   bool deflate = false;               // Deflate-compressed pages (Fiji and Bio-Formats read them)
-  std::string elastixUnit = "px";     // see ElastixUnit
+  ElastixUnit elastixUnit = ElastixUnit::Pixel;
   bool force = false;                 // write into a folder that already has files
   double bandMegabytes = 32;          // pixels rendered at once (a page is written in row bands)
   int blockColumns = 1024;            // a band is rendered in blocks this wide (bounds a rotated source read)

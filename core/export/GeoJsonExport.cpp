@@ -33,7 +33,7 @@ void writeGeoJsonFiles(Context& c, const std::vector<int>& rois, const std::vect
                                      " sections, the registration " + std::to_string(n));
   const std::vector<std::string> names = fileNames(t.files);
   for (size_t k = 0; k < n; ++k) {
-    c.progress.report("geojson", int(k), int(n), t.files[k]);
+    c.progress.report(ProgressStage::GeoJson, int(k), int(n), t.files[k]);
     std::vector<GeoFeature> features;
     for (int r : rois) {
       const RoiSpec& roi = t.rois[size_t(r)];
@@ -48,7 +48,7 @@ void writeGeoJsonFiles(Context& c, const std::vector<int>& rois, const std::vect
     c.folder.writeText(names[k], dumpJson(geoJsonToJson(features)));
     c.progress.check();
   }
-  c.progress.report("geojson", int(n), int(n));
+  c.progress.report(ProgressStage::GeoJson, int(n), int(n));
 }
 
 }  // namespace wsi::exportdetail

@@ -33,7 +33,7 @@ TiffStackLayout stackLayout(const Context& c, const Frame& f, int channels, cons
   l.pixelUmX = f.mppX * ds;
   l.pixelUmY = f.mppY * ds;
   l.spacingUm = c.params.sectionThicknessUm;
-  l.format = stackFormatFromString(c.params.format);
+  l.format = c.params.format;
   l.deflate = c.params.deflate;
   l.name = name;
   return l;
@@ -90,13 +90,13 @@ void writeStack(Context& c, const std::string& name, const Frame& f, const std::
   TiffStackWriter w(c.folder.begin(fileName), c.folder.target(fileName), l);
   const auto& files = c.input.transforms.files;
   for (size_t k = 0; k < files.size(); ++k) {
-    c.progress.report("export " + fileName, int(k), int(files.size()),
-                      std::filesystem::path(files[k]).filename().string());
+    c.progress.report(ProgressStage::Export, int(k), int(files.size()),
+                      fileName + ": " + std::filesystem::path(files[k]).filename().string());
     writeSection(c, w, l, f, k, toRef[k]);
   }
   w.close();
   c.folder.finish(fileName);
-  c.progress.report("export " + fileName, int(files.size()), int(files.size()));
+  c.progress.report(ProgressStage::Export, int(files.size()), int(files.size()), fileName);
 }
 
 Frame frameOf(const SlideSource& ref, const cv::Rect2d& rect0) {
@@ -126,13 +126,13 @@ void writeMaskStack(Context& c, const RegisteredMasks& m) {
   l.pixelUmX = m.mppX * m.downsample;
   l.pixelUmY = m.mppY * m.downsample;
   l.spacingUm = c.params.sectionThicknessUm;
-  l.format = stackFormatFromString(c.params.format);
+  l.format = c.params.format;
   l.deflate = c.params.deflate;
   l.name = name;
   if (l.pages == 0) throw UsageError("export", "the masks of ROI '" + m.roiName + "' have no section");
   TiffStackWriter w(c.folder.begin(fileName), c.folder.target(fileName), l);
   for (size_t k = 0; k < m.sections.size(); ++k) {
-    c.progress.report("export " + fileName, int(k), l.pages);
+    c.progress.report(ProgressStage::Export, int(k), l.pages, fileName);
     cv::Mat page = m.sections[k];
     if (page.empty()) {
       c.result.warnings.push_back(m.roiName + ": section " + std::to_string(k + 1) + " has no mask (written empty)");
@@ -148,12 +148,12 @@ void writeMaskStack(Context& c, const RegisteredMasks& m) {
 
 // dice.csv and dice.json of core/lumen's Dice report, through the export folder (atomic, undone on cancel).
 void writeDiceCsv(Context& c, const std::vector<const RegisteredMasks*>& masks) {
-  c.progress.report("export dice", 0, 1);
+  c.progress.report(ProgressStage::ExportDice, 0, 1);
   std::vector<RoiDice> dice;
   for (const RegisteredMasks* m : masks) dice.push_back(consecutiveDice(*m));
   c.folder.writeText("dice.csv", diceToCsv(dice));
   c.folder.writeText("dice.json", dumpJson(diceToJson(dice)));
-  c.progress.report("export dice", 1, 1);
+  c.progress.report(ProgressStage::ExportDice, 1, 1);
 }
 
 }  // namespace wsi::exportdetail

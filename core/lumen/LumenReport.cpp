@@ -8,21 +8,11 @@
 
 namespace wsi {
 
-std::string toString(LumenStatus s) {
-  switch (s) {
-    case LumenStatus::Ok: return "ok";
-    case LumenStatus::Flagged: return "flagged";
-    case LumenStatus::None: return "none";
-    case LumenStatus::Unreadable: return "unreadable";
-  }
-  return "?";
-}
-
 std::string LumenSectionReport::text() const {
-  if (status == LumenStatus::None || status == LumenStatus::Unreadable) return toString(status) + ": " + how;
+  if (status == LumenStatus::None || status == LumenStatus::Unreadable) return std::string(toString(status)) + ": " + how;
   char line[200];
   std::snprintf(line, sizeof line, "%s (%s), area %.0f px, solidity %.2f, contrast %.2f, threshold %.3f",
-                toString(status).c_str(), how.c_str(), shape.area, shape.solidity, contrast, threshold);
+                toString(status), how.c_str(), shape.area, shape.solidity, contrast, threshold);
   std::string out = line;
   for (const auto& f : flags) out += "; " + f;
   return out;

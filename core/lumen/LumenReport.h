@@ -11,7 +11,13 @@
 namespace wsi {
 
 enum class LumenStatus { Ok, Flagged, None, Unreadable };
-std::string toString(LumenStatus s);  // "ok", "flagged", "none", "unreadable"
+template <>
+struct EnumNames<LumenStatus> {
+  static constexpr std::pair<LumenStatus, std::string_view> names[] = {{LumenStatus::Ok, "ok"},
+                                                                      {LumenStatus::Flagged, "flagged"},
+                                                                      {LumenStatus::None, "none"},
+                                                                      {LumenStatus::Unreadable, "unreadable"}};
+};
 
 struct LumenSectionReport {
   LumenStatus status = LumenStatus::None;

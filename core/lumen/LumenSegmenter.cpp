@@ -205,7 +205,7 @@ RegisteredMasks segmentLumen(const RoiFrame& frame, const LumenParams& params, P
   // Reference first, then outwards: each section seeded deep inside its already segmented
   // neighbour's lumen, which is also the prior unless it is flagged (a leak must not spread).
   auto run = [&](int k, int neighbour) {
-    progress.report("lumen", done++, n, frame.files[size_t(k)]);
+    progress.report(ProgressStage::Lumen, done++, n, frame.files[size_t(k)]);
     const cv::Mat rgb = renderSection(frame, k);
     if (rgb.empty()) {
       rep[size_t(k)].status = LumenStatus::Unreadable;
@@ -222,7 +222,7 @@ RegisteredMasks segmentLumen(const RoiFrame& frame, const LumenParams& params, P
   run(frame.reference, -1);
   for (int k = frame.reference + 1; k < n; ++k) run(k, k - 1);
   for (int k = frame.reference - 1; k >= 0; --k) run(k, k + 1);
-  progress.report("lumen", n, n);
+  progress.report(ProgressStage::Lumen, n, n);
   flagSections(rep, params.flagLimits());
   if (reports) *reports = std::move(rep);
   return out;

@@ -21,7 +21,6 @@ std::vector<std::string> MaskImportParams::validate() const {
   std::vector<std::string> p;
   if (pattern != "order" && pattern.find("{stem}") == std::string::npos && pattern.find("{index") == std::string::npos)
     p.push_back("pattern: must be \"order\" or contain {stem} or {index}, got \"" + pattern + "\"");
-  check::oneOf(p, "frame", frame, {"full-slide", "roi"});
   check::range(p, "maxAspectMismatch", maxAspectMismatch, 0.0, 1.0);
   return p;
 }
@@ -129,7 +128,7 @@ void checkAspect(const cv::Size& mask, const cv::Size& target, double tol, const
 cv::Mat maskToFrame(const RoiFrame& frame, int k, const cv::Mat& mask, const MaskImportParams& params,
                     const std::string& file) {
   const cv::Size out = frameSize(frame);
-  if (params.frame == "roi") {
+  if (params.frame == MaskFrame::Roi) {
     checkAspect(mask.size(), frame.roi.box0.size(), params.maxAspectMismatch, file, "ROI box");
     cv::Mat r;
     const bool shrink = mask.cols > out.width;

@@ -15,12 +15,20 @@
 
 namespace wsi {
 
+// full-slide: a mask of the whole slide at any resolution (scaled to level 0) | roi: of the registered ROI box
+enum class MaskFrame { FullSlide, Roi };
+template <>
+struct EnumNames<MaskFrame> {
+  static constexpr std::pair<MaskFrame, std::string_view> names[] = {{MaskFrame::FullSlide, "full-slide"},
+                                                                     {MaskFrame::Roi, "roi"}};
+};
+
 struct MaskImportParams {
   // File name in the mask folder; {stem} = slide file name without its extension, {index} = 1-based
   // position in the stack, {index0} = 0-based, {index2}/{index3} = 1-based zero-padded, {roi} = ROI
   // name. "order" = the folder's image files in natural order, one per section.
   std::string pattern = "{stem}_mask.png";
-  std::string frame = "full-slide";    // "full-slide" or "roi"
+  MaskFrame frame = MaskFrame::FullSlide;
   double maxAspectMismatch = 0.02;     // relative difference of the width and height scale factors
   std::vector<std::string> validate() const;
 };

@@ -143,26 +143,26 @@ vtkSmartPointer<vtkPolyData> buildVesselSurface(const RegisteredMasks& masks, co
   check::throwIfInvalid(params.validate(), "mesh parameters");
   if (!(masks.downsample > 0)) throw UsageError("mesh", "mask downsample must be > 0");
   const int steps = 5;
-  progress.report("mesh", 0, steps, "stacking masks");
+  progress.report(ProgressStage::Mesh, 0, steps, "stacking masks");
   const cv::Rect crop = lumenBounds(masks);
   if (crop.area() == 0) return vtkSmartPointer<vtkPolyData>::New();
   const double voxels = double(crop.width) * crop.height * double(masks.sections.size() + 2);
   const int reduce = std::max(1, int(std::ceil(std::sqrt(voxels / kMaxVoxels))));
   vtkSmartPointer<vtkImageData> volume = stackVolume(masks, crop, reduce, params);
-  progress.report("mesh", 1, steps, "surface");
+  progress.report(ProgressStage::Mesh, 1, steps, "surface");
   vtkSmartPointer<vtkPolyData> surface = extractSurface(volume);
   volume = nullptr;
-  progress.report("mesh", 2, steps, "smoothing");
+  progress.report(ProgressStage::Mesh, 2, steps, "smoothing");
   surface = smooth(surface, params);
-  progress.report("mesh", 3, steps, "decimation");
+  progress.report(ProgressStage::Mesh, 3, steps, "decimation");
   surface = decimate(surface, params);
-  progress.report("mesh", 4, steps, "normals");
+  progress.report(ProgressStage::Mesh, 4, steps, "normals");
   surface = withNormals(surface);
   auto spacing = vtkSmartPointer<vtkDoubleArray>::New();
   spacing->SetName(kSectionSpacingArray);
   spacing->InsertNextValue(params.sectionThicknessUm * params.zScale);
   surface->GetFieldData()->AddArray(spacing);
-  progress.report("mesh", steps, steps);
+  progress.report(ProgressStage::Mesh, steps, steps);
   return surface;
 }
 

@@ -113,17 +113,11 @@ std::vector<ProjectRoi> readRois(const Reader& rd, const Json& j) {
 
 RegistrationParams readParams(const Reader& rd, const Json& j) {
   if (!j.contains("params")) return {};
-  const Json& given = j["params"];
-  if (const auto problems = checkJsonShape(Json(RegistrationParams{}), given, "params"); !problems.empty())
-    rd.failProblem(problems.front());
-  try {
-    RegistrationParams p = given.get<RegistrationParams>();
-    p.reference = 0;  // derived from the project's reference; not validated from the file
-    if (const auto problems = p.validate(); !problems.empty()) rd.failProblem("params." + problems.front());
-    return p;
-  } catch (const nlohmann::json::exception& e) {
-    rd.fail("params", std::string("bad value: ") + e.what());
-  }
+  Json given = j["params"];
+  if (given.is_object()) given.erase("reference");  // derived from the project's reference, not read
+  RegistrationParams p;
+  if (const auto problems = readParams(given, p); !problems.empty()) rd.failProblem("params." + problems.front());
+  return p;
 }
 
 std::vector<std::vector<double>> readDice(const Reader& rd, const Json& r, size_t rois, size_t slices) {
@@ -184,11 +178,8 @@ std::optional<ProjectResult> readResult(const Reader& rd, const Json& j, const R
   out.params = fallbackParams;  // older files: the project's parameters
   out.params.reference = out.registration->reference;
   if (out.transforms.contains("params")) {
-    try {
-      out.params = out.transforms["params"].get<RegistrationParams>();
-    } catch (const nlohmann::json::exception& e) {
-      rd.fail("result.transforms.params", std::string("bad value: ") + e.what());
-    }
+    if (const auto problems = readParams(out.transforms["params"], out.params); !problems.empty())
+      rd.failProblem("result.transforms.params." + problems.front());
   }
   return out;
 }

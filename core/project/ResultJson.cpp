@@ -18,9 +18,9 @@ LevelResult levelFromJson(const Json& j, const std::string& subject, const std::
   l.costAfter = j.at("cost_after").get<double>();
   l.agreement = j.at("agreement").get<double>();
   l.sharpness = j.value("sharpness", 0.0);
-  l.status = stageStatusFromString(j.at("status").get<std::string>(), subject, field + ".status");
+  l.status = nameInFile<StageStatus>(j.at("status").get<std::string>(), subject, field + ".status");
   l.message = j.at("message").get<std::string>();
-  l.issue = levelIssueFromString(j.value("issue", std::string("none")));  // absent in older files
+  l.issue = nameInFile<LevelIssue>(j.value("issue", std::string("none")), subject, field + ".issue");  // absent in older files
   l.fixedReused = j.value("fixed_reused", false);
   l.renderSeconds = j.value("render_seconds", 0.0);
   l.describeSeconds = j.value("describe_seconds", 0.0);
@@ -32,7 +32,7 @@ void roiFromJson(const Json& jr, PairReport& p, const std::string& subject, cons
   if (jr.contains("regional")) {
     const Json& g = jr["regional"];
     RegionalResult rr;
-    rr.status = stageStatusFromString(g.at("status").get<std::string>(), subject, field + ".regional.status");
+    rr.status = nameInFile<StageStatus>(g.at("status").get<std::string>(), subject, field + ".regional.status");
     rr.confidence = g.at("confidence").get<double>();
     rr.seconds = g.at("seconds").get<double>();
     for (size_t k = 0; k < g.at("levels").size(); ++k)
@@ -53,7 +53,7 @@ void roiFromJson(const Json& jr, PairReport& p, const std::string& subject, cons
     const Json& k = jr["stack"];
     StackCheck c;
     c.skipFixed = k.at("skip_fixed").get<int>();
-    c.skipStatus = stageStatusFromString(k.at("skip_status").get<std::string>(), subject, field + ".stack.skip_status");
+    c.skipStatus = nameInFile<StageStatus>(k.at("skip_status").get<std::string>(), subject, field + ".stack.skip_status");
     c.skipSeconds = k.at("skip_seconds").get<double>();
     c.skipToRef = transformFromJson(k.at("skip_matrix"), subject);
     c.residualPx = k.at("residual_px").get<double>();
@@ -63,7 +63,7 @@ void roiFromJson(const Json& jr, PairReport& p, const std::string& subject, cons
   if (jr.contains("fine")) {
     const Json& f = jr["fine"];
     FineResult fr;
-    fr.status = stageStatusFromString(f.at("status").get<std::string>(), subject, field + ".fine.status");
+    fr.status = nameInFile<StageStatus>(f.at("status").get<std::string>(), subject, field + ".fine.status");
     fr.miBefore = f.at("mi_before").get<double>();
     fr.miAfter = f.at("mi_after").get<double>();
     fr.seconds = f.at("seconds").get<double>();
@@ -76,17 +76,17 @@ PairReport pairFromJson(const Json& j, const std::string& subject, const std::st
   PairReport p;
   p.fixed = j.at("fixed").get<int>();
   p.moving = j.at("moving").get<int>();
-  p.status = stageStatusFromString(j.at("status").get<std::string>(), subject, field + ".status");
+  p.status = nameInFile<StageStatus>(j.at("status").get<std::string>(), subject, field + ".status");
   p.message = j.at("message").get<std::string>();
   p.lowWholeConfidence = j.value("low_whole_confidence", false);
   p.prepareSeconds = j.at("prepare_seconds").get<double>();
   const Json& w = j.at("whole_tissue");
-  p.whole.status = stageStatusFromString(w.at("status").get<std::string>(), subject, field + ".whole_tissue.status");
+  p.whole.status = nameInFile<StageStatus>(w.at("status").get<std::string>(), subject, field + ".whole_tissue.status");
   p.whole.angleDeg = w.at("angle_deg").get<double>();
   p.whole.ssd = w.at("ssd").get<double>();
   p.whole.confidence = w.at("confidence").get<double>();
   p.whole.path = w.value("path", std::string());
-  p.whole.model = w.value("model", std::string("rigid"));
+  p.whole.model = nameInFile<PoseModel>(w.value("model", std::string("rigid")), subject, field + ".whole_tissue.model");
   p.whole.metric = w.value("metric", std::string());
   p.whole.score = w.value("score", 0.0);
   p.whole.topScore = w.value("top_score", 0.0);
@@ -101,12 +101,6 @@ PairReport pairFromJson(const Json& j, const std::string& subject, const std::st
 
 }  // namespace
 
-StageStatus stageStatusFromString(const std::string& s, const std::string& subject, const std::string& field) {
-  for (StageStatus st : {StageStatus::Ok, StageStatus::Fallback, StageStatus::Failed, StageStatus::Skipped})
-    if (s == toString(st)) return st;
-  throw IoError(subject, field + ": unknown status \"" + s + "\"");
-}
-
 StackRegistration registrationFromJson(const Json& transforms, const Json& report, const std::string& subject) {
   StackRegistration reg;
   static_cast<StackTransforms&>(reg) = transformsFromJson(transforms, subject);
@@ -115,7 +109,7 @@ StackRegistration registrationFromJson(const Json& transforms, const Json& repor
   try {
     const Json& slices = transforms.at("slices");
     for (size_t i = 0; i < slices.size(); ++i)
-      reg.sliceStatus[i] = stageStatusFromString(slices[i].at("status").get<std::string>(), subject,
+      reg.sliceStatus[i] = nameInFile<StageStatus>(slices[i].at("status").get<std::string>(), subject,
                                                  "transforms.slices[" + std::to_string(i) + "].status");
     if (report.is_null()) return reg;
     reg.seconds = report.at("seconds").get<double>();

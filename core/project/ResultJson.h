@@ -13,7 +13,14 @@ namespace wsi {
 // `report` may be null (then no pairs). Throws IoError(subject, "<field>: …") on malformed content.
 StackRegistration registrationFromJson(const Json& transforms, const Json& report, const std::string& subject);
 
-// "ok" / "fallback" / "failed" / "skipped"; IoError(subject, field…) otherwise.
-StageStatus stageStatusFromString(const std::string& s, const std::string& subject, const std::string& field);
+// The value named `s` in a result file; IoError(subject, "<field>: must be one of …") otherwise.
+template <NamedEnum E>
+E nameInFile(const std::string& s, const std::string& subject, const std::string& field) {
+  try {
+    return enumFromName<E>(s, subject);
+  } catch (const UnknownName& e) {
+    throw IoError(subject, field + ": " + e.reason());
+  }
+}
 
 }  // namespace wsi

@@ -104,7 +104,7 @@ LevelRun optimiseLevel(const MiLevel& level, const FineParams& params, const Aff
   if (a <= 0) return {0, false, "no MI gradient at level " + std::to_string(levelIndex)};
   const int minValid = static_cast<int>(kRequiredValidRatio * params.samples);
   for (int k = 0; k < params.iterations; ++k) {
-    if (k % kCheckEvery == 0) progress.report("fine registration", k, params.iterations,
+    if (k % kCheckEvery == 0) progress.report(ProgressStage::FineRegistration, k, params.iterations,
                                               "level " + std::to_string(levelIndex));
     metric.draw(params.samples, rng, samples);
     const fine::MiValue v = metric.evaluate(samples, p, frame, true);

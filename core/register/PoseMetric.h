@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/common/EnumNames.h"
 #include "core/common/Transform.h"
 
 namespace wsi {
@@ -16,10 +17,18 @@ class PoseMetric {
   virtual double score(const Transform& movingToFixed) const = 0;
 };
 
-// "mi": mutual information (MiMetric) | "ngf": normalised gradient fields (NgfMetric). Images CV_32F
+// mi: mutual information (MiMetric) | ngf: normalised gradient fields (NgfMetric).
+enum class PoseMetricKind { Mi, Ngf };
+template <>
+struct EnumNames<PoseMetricKind> {
+  static constexpr std::pair<PoseMetricKind, std::string_view> names[] = {{PoseMetricKind::Mi, "mi"},
+                                                                         {PoseMetricKind::Ngf, "ngf"}};
+};
+
+// Images CV_32F
 // (stain amounts), masks CV_8U; `sigma` smooths before the gradients (ngf) or the histogram (mi);
 // `maxSamples` > 0 lets mi visit a regular grid of at most that many fixed tissue pixels.
-std::unique_ptr<PoseMetric> makePoseMetric(const std::string& kind, const cv::Mat& fixed, const cv::Mat& fixedMask,
+std::unique_ptr<PoseMetric> makePoseMetric(PoseMetricKind kind, const cv::Mat& fixed, const cv::Mat& fixedMask,
                                            const cv::Mat& moving, const cv::Mat& movingMask, double sigma,
                                            double eta, int maxSamples = 0);
 

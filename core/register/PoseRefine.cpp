@@ -12,7 +12,6 @@ namespace wsi {
 
 std::vector<std::string> PoseRefineParams::validate() const {
   std::vector<std::string> p;
-  check::oneOf(p, "metric", metric, {"mi", "ngf"});
   check::range(p, "maxSide", maxSide, 64, 4096);
   check::range(p, "levels", levels, 1, 6);
   check::range(p, "sigmaPx", sigmaPx, 0.0, 20.0);

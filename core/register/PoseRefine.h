@@ -18,7 +18,7 @@
 namespace wsi {
 
 struct PoseRefineParams {
-  std::string metric = "mi";  // "mi" (mutual information) | "ngf" (normalised gradient fields)
+  PoseMetricKind metric = PoseMetricKind::Mi;  // mutual information | normalised gradient fields
   int maxSide = 512;        // long side of the finest pyramid level (px)
   int levels = 3;           // pyramid levels, each half the previous (512, 256, 128)
   double sigmaPx = 1.0;     // Gaussian before the gradients (ngf) or the histogram (mi), px of every level
@@ -41,6 +41,11 @@ struct PosePyramid {
 PosePyramid makePosePyramid(const cv::Mat& amount, const cv::Mat& mask, double downsample, const PoseRefineParams& p);
 
 enum class PoseModel { Rigid, Affine };
+template <>
+struct EnumNames<PoseModel> {
+  static constexpr std::pair<PoseModel, std::string_view> names[] = {{PoseModel::Rigid, "rigid"},
+                                                                    {PoseModel::Affine, "affine"}};
+};
 
 struct ScoredPose {
   Transform movingToFixed = Transform::Identity();  // level 0

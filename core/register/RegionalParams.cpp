@@ -1,7 +1,6 @@
 #include "core/register/RegionalParams.h"
 
 #include "core/common/Validate.h"
-#include "core/stain/StainSeparation.h"
 
 namespace wsi {
 
@@ -19,9 +18,6 @@ std::vector<std::string> RegionalParams::validate() const {
   check::range(out, "spatialWeight", spatialWeight, 0.0, 1000.0);
   check::range(out, "ratioTest", ratioTest, 0.1, 1.0);
   check::range(out, "maxMatches", maxMatches, 3, 20);
-  check::oneOf(out, "fit", fit, {"rigid", "similarity"});
-  check::oneOf(out, "channel", channel, stainChannelNames());
-  check::oneOf(out, "cost", cost, {"mi", "ngf", "tissue-zssd", "ssd"});
   check::range(out, "tissueMinOd", tissueMinOd, 0.0, 2.0);
   check::range(out, "costMaxSide", costMaxSide, 32, 8192);
   if (costSamples != 0) check::range(out, "costSamples", costSamples, 1000, 100000000);

@@ -5,8 +5,30 @@
 #include <vector>
 
 #include "core/common/Json.h"
+#include "core/stain/StainSeparation.h"
 
 namespace wsi {
+
+// rigid: Kabsch, the design's choice | similarity: with scale, as the published code
+enum class FitModel { Rigid, Similarity };
+template <>
+struct EnumNames<FitModel> {
+  static constexpr std::pair<FitModel, std::string_view> names[] = {{FitModel::Rigid, "rigid"},
+                                                                    {FitModel::Similarity, "similarity"}};
+};
+
+// How the proposals are scored over the pixels that are tissue in both ROIs: mi (mutual information:
+// no relation between the two stains' intensities needed), ngf (normalised gradient fields),
+// tissue-zssd (mean squared difference of the z-scored images, i.e. 2(1 − Pearson r)), or the paper's
+// plain SSD over the whole ROI (ssd).
+enum class RegionalCost { Mi, Ngf, TissueZssd, Ssd };
+template <>
+struct EnumNames<RegionalCost> {
+  static constexpr std::pair<RegionalCost, std::string_view> names[] = {{RegionalCost::Mi, "mi"},
+                                                                        {RegionalCost::Ngf, "ngf"},
+                                                                        {RegionalCost::TissueZssd, "tissue-zssd"},
+                                                                        {RegionalCost::Ssd, "ssd"}};
+};
 
 struct RegionalParams {
   int levels = 4;                 // r = levels-1 … 0; ROI^r has ROI^0's pixel size, centred at c/2^r
@@ -39,15 +61,11 @@ struct RegionalParams {
   double spatialWeight = 4.0;
   double ratioTest = 0.8;         // Lowe's ratio on the extended descriptors
   int maxMatches = 8;             // best matches kept; C(8,3) = 56 rigid proposals
-  std::string fit = "rigid";      // "rigid" (Kabsch, the design's choice) or "similarity" (published code)
+  FitModel fit = FitModel::Rigid;
   // The image the features and the cost see: "hematoxylin" (colour deconvolution: what every H&E
   // and IHC section shares), "optical-density" or "luminance" (the paper's).
-  std::string channel = "hematoxylin";
-  // Proposal selection over the pixels that are tissue in both ROIs: "mi" (mutual information: no
-  // relation between the two stains' intensities needed), "ngf" (normalised gradient fields),
-  // "tissue-zssd" (mean squared difference of the z-scored images, i.e. 2(1 − Pearson r)), or the
-  // paper's plain SSD over the whole ROI ("ssd").
-  std::string cost = "mi";
+  StainChannel channel = StainChannel::Hematoxylin;
+  RegionalCost cost = RegionalCost::Mi;  // proposal selection
   int costMaxSide = 384;            // proposals are scored on the ROI resampled to at most this side
   int costSamples = 30000;          // mi: a regular grid of at most this many tissue px is scored (0 = all)
   double tissueThreshold = 215.0;   // tissue-zssd, ssd: grey below this is tissue (white lumen/background above)

@@ -9,28 +9,6 @@
 
 namespace wsi {
 
-const char* toString(LevelIssue issue) {
-  switch (issue) {
-    case LevelIssue::None: return "none";
-    case LevelIssue::FewMatches: return "few-matches";
-    case LevelIssue::JumpRejected: return "jump-rejected";
-    case LevelIssue::RoiTooSmall: return "roi-too-small";
-    case LevelIssue::PairShiftTooLarge: return "pair-shift-too-large";
-    case LevelIssue::Inconsistent: return "inconsistent";
-    case LevelIssue::Misaligned: return "misaligned";
-    case LevelIssue::Deformed: return "deformed";
-  }
-  return "none";
-}
-
-LevelIssue levelIssueFromString(const std::string& s) {
-  for (LevelIssue i : {LevelIssue::FewMatches, LevelIssue::JumpRejected, LevelIssue::RoiTooSmall,
-                       LevelIssue::PairShiftTooLarge, LevelIssue::Inconsistent, LevelIssue::Misaligned,
-                       LevelIssue::Deformed})
-    if (s == toString(i)) return i;
-  return LevelIssue::None;
-}
-
 cv::Rect contextBox(const cv::Rect& roi0, int minSide, cv::Size bounds0) {
   if (roi0.width >= minSide && roi0.height >= minSide) return roi0;
   const int w = std::max(roi0.width, minSide), h = std::max(roi0.height, minSide);

@@ -22,8 +22,18 @@ namespace wsi {
 // Inconsistent: the pair disagrees with the stack-level solution over the skip pairs (StackParams).
 // Misaligned / Deformed: the tissue inside the registered box still moves (RegionalParams::flagMisfitPx).
 enum class LevelIssue { None, FewMatches, JumpRejected, RoiTooSmall, PairShiftTooLarge, Inconsistent, Misaligned, Deformed };
-const char* toString(LevelIssue issue);
-LevelIssue levelIssueFromString(const std::string& s);  // unknown text -> None
+template <>
+struct EnumNames<LevelIssue> {
+  static constexpr std::pair<LevelIssue, std::string_view> names[] = {
+      {LevelIssue::None, "none"},
+      {LevelIssue::FewMatches, "few-matches"},
+      {LevelIssue::JumpRejected, "jump-rejected"},
+      {LevelIssue::RoiTooSmall, "roi-too-small"},
+      {LevelIssue::PairShiftTooLarge, "pair-shift-too-large"},
+      {LevelIssue::Inconsistent, "inconsistent"},
+      {LevelIssue::Misaligned, "misaligned"},
+      {LevelIssue::Deformed, "deformed"}};
+};
 
 struct LevelResult {
   int level = 0;

@@ -21,7 +21,7 @@ void RoiCost::init(const cv::Mat& fixedGrey8, const cv::Mat& movingGrey8, const 
                    const cv::Mat& movingTissue) {
   const RegionalParams& params = m_params;
   m_roiSize = fixedGrey8.size();
-  const bool metric = params.cost == "mi" || params.cost == "ngf";
+  const bool metric = params.cost == RegionalCost::Mi || params.cost == RegionalCost::Ngf;
   m_scale = std::min(1.0, double(params.costMaxSide) / std::max(m_roiSize.width, m_roiSize.height));
   cv::Mat f = fixedGrey8, m = movingGrey8, ft = fixedTissue, mt = movingTissue;
   if (m_scale < 1.0) {
@@ -40,7 +40,7 @@ void RoiCost::init(const cv::Mat& fixedGrey8, const cv::Mat& movingGrey8, const 
     cv::Mat a, b;
     f.convertTo(a, CV_32F, -1.0, 255.0);  // stain amount-like: glass 0
     m.convertTo(b, CV_32F, -1.0, 255.0);
-    m_metric = makePoseMetric(params.cost, a, ft, b, mt, 1.0, 0.3, params.costSamples);
+    m_metric = makePoseMetric(params.cost == RegionalCost::Mi ? PoseMetricKind::Mi : PoseMetricKind::Ngf, a, ft, b, mt, 1.0, 0.3, params.costSamples);
   }
 }
 
@@ -64,7 +64,7 @@ double RoiCost::evaluateScaled(const Transform& t) const {
   // Outside the moving ROI is white, so it never counts as tissue.
   cv::warpAffine(m_moving, warped, toCvAffine(t), m_fixed.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
                  cv::Scalar(255));
-  if (m_params.cost == "ssd") return cv::norm(warped, m_fixed, cv::NORM_L2SQR) / double(m_fixed.total());
+  if (m_params.cost == RegionalCost::Ssd) return cv::norm(warped, m_fixed, cv::NORM_L2SQR) / double(m_fixed.total());
   // Mean squared difference of the z-scored images over the common tissue, from the moments in one
   // pass (it is evaluated for every proposal): with population standard deviations s_a, s_b it is
   // var_a/s_a² + var_b/s_b² − 2·cov/(s_a·s_b), i.e. 2(1 − Pearson r) unless a deviation is clamped.

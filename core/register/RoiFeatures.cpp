@@ -13,7 +13,7 @@ cv::Mat roiTissue(const cv::Mat& rgb, double minOd) {
 
 RoiImage describeRoi(const cv::Mat& rgb, const RegionalParams& p, const StainBasis& basis) {
   RoiImage f;
-  f.grey = stainImage(rgb, stainChannelFromString(p.channel), basis);
+  f.grey = stainImage(rgb, p.channel, basis);
   f.tissue = roiTissue(rgb, p.tissueMinOd);
   auto sift = cv::SIFT::create(p.maxKeypoints, p.siftOctaveLayers, p.siftContrastThreshold, p.siftEdgeThreshold,
                                p.siftSigma);

@@ -49,7 +49,7 @@ std::vector<Match> bestMatches(const RoiImage& fixed, const RoiImage& moving, co
 
 std::vector<Transform> proposalsFrom(const std::vector<Match>& matches, const RegionalParams& p) {
   std::vector<Transform> out;
-  const bool withScale = p.fit == "similarity";
+  const bool withScale = p.fit == FitModel::Similarity;
   for (const auto& t : allTriples(int(matches.size()))) {
     std::vector<cv::Point2d> from, to;
     for (int i : t) from.push_back(matches[i].moving), to.push_back(matches[i].fixed);
@@ -108,7 +108,7 @@ LevelResult alignRoiLevel(const RoiImage& ff, const RoiImage& fm, const Regional
     r.costAfter = sel.cost;
     r.estimate = proposals[sel.index];
     if (params.refineInliers) {
-      const auto refit = refitOnInliers(r.estimate, all, params.inlierTolerancePx, params.fit == "similarity");
+      const auto refit = refitOnInliers(r.estimate, all, params.inlierTolerancePx, params.fit == FitModel::Similarity);
       if (refit && cost.evaluate(*refit) <= r.costAfter * 1.02 + 1e-9) {
         r.estimate = *refit;
         r.costAfter = std::min(r.costAfter, cost.evaluate(*refit));

@@ -96,7 +96,7 @@ class Chain {
     Loaded previous;  // the slice before `fixed` in this direction: the skip pair's fixed slice
     const int n = int(m_out.files.size());
     for (int i = reference.index + step; i >= 0 && i < n; i += step) {
-      m_progress.report("register", m_pairsDone++, n - 1, "slice " + std::to_string(i + 1) + " of " + std::to_string(n));
+      m_progress.report(ProgressStage::Register, m_pairsDone++, n - 1, "slice " + std::to_string(i + 1) + " of " + std::to_string(n));
       PairReport pair;
       pair.fixed = fixed.index;
       pair.moving = i;
@@ -310,7 +310,7 @@ StackRegistration registerStack(const std::vector<std::string>& files, const std
   chain.run(reference, +1);
   chain.run(reference, -1);
   if (stackLevel(params)) solveStack(out, params);
-  progress.report("register", int(n) - 1, int(n) - 1, "done");
+  progress.report(ProgressStage::Register, int(n) - 1, int(n) - 1, "done");
   out.seconds = since(t0);
   return out;
 }

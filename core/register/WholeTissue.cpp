@@ -41,8 +41,6 @@ std::vector<std::string> WholeTissueParams::validate() const {
   check::nested(p, "search", search.validate());
   check::nested(p, "stain", stain.validate());
   check::nested(p, "refine", refine.validate());
-  check::oneOf(p, "selection", selection, {"scored", "shape"});
-  check::oneOf(p, "model", model, {"rigid", "affine"});
   check::range(p, "featureMinInliers", featureMinInliers, 3, 1000);
   check::range(p, "candidateMaxSide", candidateMaxSide, 32, 1024);
   return p;
@@ -82,7 +80,7 @@ void prepareTexture(const cv::Mat& od, const cv::Mat& mask, double downsample, P
 // preprocessing found the tissue, debris far outside its hull is dropped — unless the hull misses
 // most of the dense tissue (the mean threshold fails on tissue that fills the frame).
 void prepareStain(const cv::Mat& rgb, const PreprocessResult& pre, const WholeTissueParams& params, PreparedSlice& s) {
-  const StainChannel channel = stainChannelFromString(params.stain.channel);
+  const StainChannel channel = params.stain.channel;
   const bool colour = rgb.channels() == 3;
   cv::Mat rgb3 = rgb;
   if (!colour) cv::cvtColor(rgb, rgb3, cv::COLOR_GRAY2RGB);
@@ -126,7 +124,7 @@ PreparedSlice prepareImage(const cv::Mat& rgb, double downsample, cv::Size level
   PreprocessResult pre = preprocessTissue(rgb, params.preprocess);
   s.status = pre.status;
   s.message = pre.message;
-  if (params.selection == "scored") {
+  if (params.selection == WholeTissueSelection::Scored) {
     prepareStain(rgb, pre, params, s);
     if (params.featureSearch) s.features = describeSlice(s.stainGrey, s.stainMask);
     // The stain path needs no outline: a slide without one is still usable.

@@ -39,14 +39,22 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(WholeTissueSearchParams, coarseA
                                                 fineAngleStepDeg, refineCandidates, fineCandidates, refineMaxSide,
                                                 separationDeg)
 
+// scored: candidates scored and refined by refine.metric | shape: the paper's segmented-shape search
+enum class WholeTissueSelection { Scored, Shape };
+template <>
+struct EnumNames<WholeTissueSelection> {
+  static constexpr std::pair<WholeTissueSelection, std::string_view> names[] = {
+      {WholeTissueSelection::Scored, "scored"}, {WholeTissueSelection::Shape, "shape"}};
+};
+
 struct WholeTissueParams {
   int analysisMaxSide = 1024;  // long side of the analysis image read from the pyramid
   PreprocessParams preprocess;
   SegmentParams segment;
   WholeTissueSearchParams search;
   StainParams stain;                // the stain image (channel) and its per-slide stain vectors
-  std::string selection = "scored";  // "scored": candidates scored and refined by refine.metric | "shape": the paper's
-  std::string model = "affine";      // "affine" | "rigid": the map refined last (scored only; see WholeTissueSelect.cpp)
+  WholeTissueSelection selection = WholeTissueSelection::Scored;
+  PoseModel model = PoseModel::Affine;  // the map refined last (scored only; see WholeTissueSelect.cpp)
   bool stainSearch = true;           // the rotation search also on the stain images (scored only)
   bool textureSearch = true;         // … and on the edge-density images: tissue that fills the frame (scored only)
   int candidateMaxSide = 128;        // long side of the stain and texture searches (the shape search: search.coarseMaxSide)
@@ -89,7 +97,7 @@ struct WholeTissueResult {
   double ssd = 0;         // normalised SSD at the optimum
   double confidence = 0;  // in [0,1]: separation of the optimum from the best other pose
   std::string path;       // the candidate chosen: "identity", "shape", "stain", "features"
-  std::string model = "rigid";  // of the result: "rigid" also when an affine one was dropped
+  PoseModel model = PoseModel::Rigid;  // of the result: rigid also when an affine one was dropped
   std::string metric;     // what scored it (refine.metric), empty for selection "shape"
   double score = 0;       // the metric at the result, finest level
   double rivalScore = 0;  // best score of a clearly different pose, coarsest level

@@ -132,19 +132,19 @@ WholeTissueResult selectByScore(const PreparedSlice& fixed, const PreparedSlice&
   ScoredPose pose = coarse[best];
   for (int l = coarsest - 1; l >= 0; --l) pose = scorer.refine(l, pose.movingToFixed, PoseModel::Rigid, progress);
   WholeTissueResult r;
-  if (params.model == "affine") {  // from the rigid result, coarse to fine again
+  if (params.model == PoseModel::Affine) {  // from the rigid result, coarse to fine again
     ScoredPose affine = pose;
     for (int l = coarsest; l >= 0; --l) affine = scorer.refine(l, affine.movingToFixed, PoseModel::Affine, progress);
     if (affine.score >= pose.score && plausibleAffine(affine.movingToFixed)) {
       pose = affine;
-      r.model = "affine";
+      r.model = PoseModel::Affine;
     }
   }
   r.movingToFixed = pose.movingToFixed;
   r.angleDeg = rotationAngle(r.movingToFixed) / kDeg;
   r.ssd = cands[best].cost;
   r.path = cands[best].path;
-  r.metric = np.metric;
+  r.metric = toString(np.metric);
   r.score = pose.score;
   r.rivalScore = rival;
   r.topScore = coarse[best].score;
@@ -176,7 +176,7 @@ bool hasTissue(const cv::Mat& m) { return !m.empty() && cv::countNonZero(m) > 0;
 WholeTissueResult alignWholeTissue(const PreparedSlice& fixed, const PreparedSlice& moving,
                                    const WholeTissueParams& params, Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
-  const bool scored = params.selection == "scored";
+  const bool scored = params.selection == WholeTissueSelection::Scored;
   auto usable = [&](const PreparedSlice& s) {
     return s.status != StageStatus::Failed && (scored ? hasTissue(s.stainMask) : hasTissue(s.segmented));
   };

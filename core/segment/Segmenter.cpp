@@ -14,8 +14,6 @@ using check::num;
 
 std::vector<std::string> SegmentParams::validate() const {
   std::vector<std::string> p;
-  if (method != "mumford-shah" && method != "kmeans")
-    p.push_back("method: must be \"mumford-shah\" or \"kmeans\", got \"" + method + "\"");
   if (phases < 2 || phases > 16) p.push_back("phases: must be in [2, 16], got " + num(phases));
   if (levels < 1 || levels > 8) p.push_back("levels: must be in [1, 8], got " + num(levels));
   if (!(mu >= 0)) p.push_back("mu: must be >= 0, got " + num(mu));
@@ -83,7 +81,7 @@ SegmentResult segmentTissue(const cv::Mat& darkness, const cv::Mat& mask, const 
     r.means.assign(params.phases, 0.0);
     return r;
   }
-  if (params.method == "kmeans") return segmentKMeans(darkness, mask, params);
+  if (params.method == SegmentMethod::KMeans) return segmentKMeans(darkness, mask, params);
   return segmentMumfordShah(darkness, mask, params, progress);
 }
 

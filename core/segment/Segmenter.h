@@ -31,8 +31,16 @@
 
 namespace wsi {
 
+// mumford-shah: the paper's multiphase Mumford-Shah by simulated annealing | kmeans: k-means on darkness
+enum class SegmentMethod { MumfordShah, KMeans };
+template <>
+struct EnumNames<SegmentMethod> {
+  static constexpr std::pair<SegmentMethod, std::string_view> names[] = {{SegmentMethod::MumfordShah, "mumford-shah"},
+                                                                         {SegmentMethod::KMeans, "kmeans"}};
+};
+
 struct SegmentParams {
-  std::string method = "mumford-shah";  // "mumford-shah" | "kmeans"
+  SegmentMethod method = SegmentMethod::MumfordShah;
   int phases = 3;
   int levels = 4;             // pyramid levels (1 = no pyramid)
   double mu = 600.0;          // boundary weight, in darkness^2 units (darkness 0..255)

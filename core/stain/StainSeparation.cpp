@@ -14,11 +14,6 @@ namespace wsi {
 
 namespace {
 
-constexpr std::array<std::pair<StainChannel, const char*>, 3> kChannelNames{
-    {{StainChannel::Luminance, "luminance"},
-     {StainChannel::Hematoxylin, "hematoxylin"},
-     {StainChannel::OpticalDensity, "optical-density"}}};
-
 cv::Vec3d unit(const cv::Vec3d& v) {
   const double n = cv::norm(v);
   return n > 0 ? v / n : v;
@@ -80,29 +75,8 @@ bool macenko(const std::vector<Eigen::Vector3d>& s, double percentile, cv::Vec3d
 
 }  // namespace
 
-StainChannel stainChannelFromString(const std::string& name) {
-  for (const auto& [c, n] : kChannelNames)
-    if (name == n) return c;
-  std::vector<std::string> problems;
-  check::oneOf(problems, "channel", name, stainChannelNames());
-  throw UsageError("stain", problems.front());
-}
-
-const char* toString(StainChannel c) {
-  for (const auto& [k, n] : kChannelNames)
-    if (k == c) return n;
-  return "luminance";
-}
-
-std::vector<std::string> stainChannelNames() {
-  std::vector<std::string> out;
-  for (const auto& kn : kChannelNames) out.emplace_back(kn.second);
-  return out;
-}
-
 std::vector<std::string> StainParams::validate() const {
   std::vector<std::string> p;
-  check::oneOf(p, "channel", channel, stainChannelNames());
   check::range(p, "minOpticalDensity", minOpticalDensity, 0.0, 2.0);
   check::range(p, "percentile", percentile, 0.0, 25.0);
   check::range(p, "maxAngleDeg", maxAngleDeg, 0.0, 90.0);

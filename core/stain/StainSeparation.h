@@ -29,12 +29,16 @@ enum class StainChannel {
   Hematoxylin,     // hematoxylin amount from colour deconvolution
   OpticalDensity,  // mean OD of the three channels: every stain, the tissue itself
 };
-StainChannel stainChannelFromString(const std::string& name);  // UsageError listing the names
-const char* toString(StainChannel c);
-std::vector<std::string> stainChannelNames();
+template <>
+struct EnumNames<StainChannel> {
+  static constexpr std::pair<StainChannel, std::string_view> names[] = {
+      {StainChannel::Luminance, "luminance"},
+      {StainChannel::Hematoxylin, "hematoxylin"},
+      {StainChannel::OpticalDensity, "optical-density"}};
+};
 
 struct StainParams {
-  std::string channel = "hematoxylin";  // luminance | hematoxylin | optical-density
+  StainChannel channel = StainChannel::Hematoxylin;
   bool estimateHematoxylin = true;      // per slide (Macenko), kept only when plausible (below)
   double minOpticalDensity = 0.15;      // pixels below this OD in any channel are not used to estimate
   double percentile = 1.0;              // robust extremes of the OD angle (per cent at each end)

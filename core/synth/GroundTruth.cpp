@@ -148,7 +148,7 @@ Json synthGroundTruth(const SynthParams& params, std::vector<std::vector<SynthVe
   const synth::TissueBlock block(params);
   synth::GroundTruthBuilder builder(block);
   for (int i = 0; i < params.sections; ++i) {
-    progress.report("ground truth", i, params.sections, synth::sectionName(i));
+    progress.report(ProgressStage::GroundTruth, i, params.sections, synth::sectionName(i));
     const synth::SectionModel m(block, i);
     std::vector<SynthVesselMask> masks;
     builder.addSection(m, masks);

@@ -26,7 +26,7 @@ void writeSection(const synth::SectionModel& m, const std::string& path, Progres
   const int bh = writer.bandHeight(), bands = (p.height + bh - 1) / bh;
   cv::Mat band;
   for (int b = 0; b < bands; ++b) {
-    progress.report("synth " + synth::sectionName(m.index()), b, bands);
+    progress.report(ProgressStage::Synth, b, bands, synth::sectionName(m.index()));
     const cv::Rect rect(0, b * bh, p.width, std::min(bh, p.height - b * bh));
     synth::renderSection(m, rect, band);
     writer.writeBand(band);
@@ -73,7 +73,7 @@ SynthGroundTruthSummary generateStack(const SynthParams& params, const std::stri
     summary.files.push_back(file);
     summary.artefacts += int(m.artefacts().size());
   }
-  progress.report("synth", params.sections, params.sections, "ground truth");
+  progress.report(ProgressStage::Synth, params.sections, params.sections, "ground truth");
   writeJsonFile((fs::path(outDir) / "ground_truth.json").string(), builder.finish());
   writeJsonFile((fs::path(outDir) / "synth_params.json").string(), Json(params));
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

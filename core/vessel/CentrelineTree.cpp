@@ -157,7 +157,7 @@ VoxelTree centrelineTree(const LumenVolume& vol, const std::vector<float>& dist,
                  openings.end());
   const TreeNode source = chooseSource(vol, dist, openings, params.costPower, progress);
   b.tree.source = b.addNode(source);
-  progress.report("centre line", 1, 4, "minimal paths");
+  progress.report(ProgressStage::CentreLine, 1, 4, "minimal paths");
   const MinimalPathField field = minimalPaths(vol, dist, source.voxel, params.costPower, progress);
   // The other openings, farthest first: the first one makes the trunk.
   std::vector<std::pair<double, std::vector<size_t>>> paths;
@@ -174,7 +174,7 @@ VoxelTree centrelineTree(const LumenVolume& vol, const std::vector<float>& dist,
     const int node = b.addNode(*o);
     if (b.addPath(node, p) < 0) b.tree.nodes.pop_back();
   }
-  progress.report("centre line", 2, 4, "unexplained lumen");
+  progress.report(ProgressStage::CentreLine, 2, 4, "unexplained lumen");
   TreeCoverage cover(vol, dist, params.coverRadii);
   cover.add(b.tree);
   for (int ends = int(b.tree.nodes.size()); ends < params.maxEndpoints; ++ends) {
@@ -194,7 +194,7 @@ VoxelTree centrelineTree(const LumenVolume& vol, const std::vector<float>& dist,
     const TreeSegment& added = b.tree.segments[size_t(seg)];
     cover.add(added, false, b.tree.nodes[size_t(added.to)].kind == TreeNodeKind::Opening);
   }
-  progress.report("centre line", 3, 4, "pruning");
+  progress.report(ProgressStage::CentreLine, 3, 4, "pruning");
   prune(b.tree, g, dist, params.pruneRadii);
   mergeChains(b.tree);
   compact(b.tree);

@@ -167,7 +167,7 @@ LumenVolume buildLumenVolume(const RegisteredMasks& masks, const AnalysisUnits& 
   vol.lumen.assign(g.size(), 0);
   const size_t plane = size_t(g.nx) * size_t(g.ny);
   for (int z = 0; z < nz; ++z) {
-    progress.report("vessel volume", z, nz);
+    progress.report(ProgressStage::VesselVolume, z, nz);
     reduceInto(s[size_t(z0 + z)], crop, f, vol.lumen.data() + size_t(z) * plane, g.nx, g.ny);
   }
   sectionMajority(vol.lumen, g);

@@ -124,7 +124,7 @@ VesselAnalysis analyseVessel(const RegisteredMasks& masks, const VesselAnalysisP
   a.units = analysisUnits(masks, params);
   a.sectionThicknessUm = params.sectionThicknessUm;
   a.mppX = a.units.micrometres ? a.units.xPerPx : 0, a.mppY = a.units.micrometres ? a.units.yPerPx : 0;
-  progress.report("vessel analysis", 0, 4, masks.roiName);
+  progress.report(ProgressStage::VesselAnalysis, 0, 4, masks.roiName);
   const LumenVolume vol = buildLumenVolume(masks, a.units, params.maxVoxels, progress);
   a.firstSection = vol.firstSection, a.lastSection = vol.lastSection;
   a.components = vol.components, a.interpolatedSections = vol.interpolatedSections, a.reduction = vol.reduction;
@@ -134,11 +134,11 @@ VesselAnalysis analyseVessel(const RegisteredMasks& masks, const VesselAnalysisP
     return a;
   }
   a.volume = double(vol.keptVoxels) * vol.grid.sx * vol.grid.sy * vol.grid.sz;
-  progress.report("vessel analysis", 1, 4, "distance to the wall");
+  progress.report(ProgressStage::VesselAnalysis, 1, 4, "distance to the wall");
   const std::vector<float> dist = lumenDistance(vol);
-  progress.report("vessel analysis", 2, 4, "centre line");
+  progress.report(ProgressStage::VesselAnalysis, 2, 4, "centre line");
   const VoxelTree tree = centrelineTree(vol, dist, params, progress);
-  progress.report("vessel analysis", 3, 4, "branches");
+  progress.report(ProgressStage::VesselAnalysis, 3, 4, "branches");
   std::vector<Polyline3> lines;
   std::vector<double> typical;
   for (const auto& s : tree.segments) {
@@ -171,7 +171,7 @@ VesselAnalysis analyseVessel(const RegisteredMasks& masks, const VesselAnalysisP
   } else {
     a.status = StageStatus::Ok;
   }
-  progress.report("vessel analysis", 4, 4, masks.roiName);
+  progress.report(ProgressStage::VesselAnalysis, 4, 4, masks.roiName);
   return a;
 }
 

@@ -57,14 +57,14 @@ SuggestResult suggestVesselsInImage(const cv::Mat& rgb, double downsample, cv::S
   SuggestResult r;
   r.downsample = downsample;
   r.minRadiusPx = minRadiusPx;
-  progress.report("suggest", 1, 3, "candidate lumens");
+  progress.report(ProgressStage::Suggest, 1, 3, "candidate lumens");
   CandidateOptions opt;
   opt.minRadius = minRadiusPx / downsample;
   opt.maxRadius = params.maxRadiusFraction * std::min(size0.width, size0.height) / downsample;
   opt.paleFraction = params.paleFraction;
   const std::vector<LumenCandidate> cands = findLumenCandidates(rgb, opt);
   r.candidates = int(cands.size());
-  progress.report("suggest", 2, 3, "ranking");
+  progress.report(ProgressStage::Suggest, 2, 3, "ranking");
   std::vector<VesselSuggestion> all;
   for (const auto& c : cands) all.push_back(scored(c, downsample, minRadiusPx));
   std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
@@ -78,7 +78,7 @@ SuggestResult suggestVesselsInImage(const cv::Mat& rgb, double downsample, cv::S
     s.name = "s" + std::to_string(r.suggestions.size() + 1);
     r.suggestions.push_back(s);
   }
-  progress.report("suggest", 3, 3);
+  progress.report(ProgressStage::Suggest, 3, 3);
   return r;
 }
 
@@ -100,7 +100,7 @@ SuggestResult suggestVessels(const SlideSource& slide, const SuggestParams& para
                     " px are not sought (analysis at 1/" + check::num(std::round(ds * 10) / 10) + ")");
     minRadiusPx = std::max(minRadiusPx, found);
   }
-  progress.report("suggest", 0, 3, "reading the slide");
+  progress.report(ProgressStage::Suggest, 0, 3, "reading the slide");
   const cv::Mat rgb = slide.readRegionAt(ds, cv::Rect(0, 0, size0.width, size0.height));
   const double actual = double(size0.width) / rgb.cols;  // readRegionAt rounds the size
   SuggestResult r = suggestVesselsInImage(rgb, actual, size0, minRadiusPx, params, progress);

@@ -45,7 +45,7 @@ TEST(FaultExport, CancelAtRandomMomentsLeavesNothing) {
   const std::string transforms = readBytes(reg + "/transforms.json");
   const ExportInput input = exportInputFromFolder(reg);
   ExportParams params;
-  params.kind = "whole-stack";
+  params.kind = ExportKind::WholeStack;
   const auto t0 = Clock::now();
   runExport(input, params, dir + "/full", Progress::none());
   const double full = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -93,7 +93,7 @@ TEST(FaultExport, FullDiskIsAClearErrorAndLeavesNothing) {
     std::string dir;
     ~Unmount() { ::umount2(dir.c_str(), MNT_DETACH); }
   } unmount{mnt};
-  for (const char* kind : {"roi-stack", "whole-stack", "transforms"}) {
+  for (const ExportKind kind : {ExportKind::RoiStack, ExportKind::WholeStack, ExportKind::Transforms}) {
     for (int freeKb : {4, 64, 200}) {
       fs::remove_all(mnt + "/fill"), fs::remove_all(mnt + "/out");
       writeBytes(mnt + "/fill", std::string(size_t(252 - freeKb) * 1024, 'x'));
@@ -102,7 +102,7 @@ TEST(FaultExport, FullDiskIsAClearErrorAndLeavesNothing) {
       const std::string out = mnt + "/out";
       std::optional<ExportResult> res;
       const std::string got = outcomeOf([&] { res = runExport(input, params, out, Progress::none()); });
-      recordCase(std::string("fault: export ") + kind + " on a full disk, ~" + std::to_string(freeKb) + " KiB free",
+      recordCase(std::string("fault: export ") + toString(kind) + " on a full disk, ~" + std::to_string(freeKb) + " KiB free",
                  res ? "ok: " + std::to_string(res->files.size()) + " file(s)" : got);
       if (res) {
         for (const auto& f : res->files) EXPECT_TRUE(fs::exists(f)) << f;
@@ -110,7 +110,7 @@ TEST(FaultExport, FullDiskIsAClearErrorAndLeavesNothing) {
       }
       EXPECT_EQ(got.rfind("IoError: io: " + out, 0), 0u) << got;
       EXPECT_TRUE(got.find("disk full") != std::string::npos || got.find("cannot") != std::string::npos) << got;
-      EXPECT_TRUE(filesUnder(out).empty()) << kind << ": files left after a failed export";
+      EXPECT_TRUE(filesUnder(out).empty()) << toString(kind) << ": files left after a failed export";
     }
   }
 }

@@ -122,8 +122,8 @@ TEST(FaultCancel, RandomMomentsLeaveEarlierResultsAndNoPartialFiles) {
 class OnSlice : public ProgressSink {
  public:
   OnSlice(int slice, std::function<void()> action) : m_tag("slice " + std::to_string(slice) + " of"), m_action(action) {}
-  void report(const std::string& stage, int, int, const std::string& detail) override {
-    if (stage == "register" && detail.rfind(m_tag, 0) == 0 && m_action) std::exchange(m_action, nullptr)();
+  void report(ProgressStage stage, int, int, const std::string& detail) override {
+    if (stage == ProgressStage::Register && detail.rfind(m_tag, 0) == 0 && m_action) std::exchange(m_action, nullptr)();
   }
 
  private:

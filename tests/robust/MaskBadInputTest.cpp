@@ -73,12 +73,7 @@ TEST(BadInputMasks, MissingFolderAndBadPattern) {
   std::string got = outcomeOf([&] { matchMaskFiles(t.files, dir, {}); });
   recordCase("core matchMaskFiles masks/no-such-folder", got);
   EXPECT_EQ(got, "IoError: io: " + dir + ": mask folder does not exist");
-  MaskImportParams p;
-  p.frame = "sideways";
-  got = outcomeOf([&] {
-    MaskImportReport r = matchMaskFiles(t.files, corpusPath("masks/good"), p);
-    importMasks(roiFrame(t, 0, 0), r, p);
-  });
+  got = outcomeOf([&] { paramsFromJson<MaskImportParams>(Json{{"frame", "sideways"}}, "import.json"); });
   recordCase("core importMasks frame \"sideways\"", got);
   EXPECT_NE(got.find("frame"), std::string::npos) << got;
 }

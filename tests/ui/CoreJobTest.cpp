@@ -27,7 +27,7 @@ int spinUntilCancelled(Progress& p, std::chrono::milliseconds limit) {
   const auto end = std::chrono::steady_clock::now() + limit;
   int rounds = 0;
   while (std::chrono::steady_clock::now() < end) {
-    p.report("spin", rounds++, 1000000);
+    p.report(ProgressStage::Register, rounds++, 1000000);
     std::this_thread::sleep_for(1ms);
   }
   return rounds;
@@ -62,7 +62,7 @@ void CoreJobTest::resultArrivesOnTheGuiThread() {
   int value = 0;
   QVERIFY(job.start(
       [](Progress& p) {
-        p.report("stage", 1, 2, "item");
+        p.report(ProgressStage::Lumen, 1, 2, "item");
         return std::make_pair(QThread::currentThread(), 42);
       },
       [&](std::pair<QThread*, int> r) {
@@ -80,7 +80,7 @@ void CoreJobTest::resultArrivesOnTheGuiThread() {
   QCOMPARE(resultThread, QCoreApplication::instance()->thread());
   QCOMPARE(finished.count(), 1);
   QCOMPARE(progress.count(), 1);
-  QCOMPARE(progress.at(0).at(0).toString(), QStringLiteral("stage"));
+  QVERIFY(progress.at(0).at(0).value<wsi::ProgressStage>() == wsi::ProgressStage::Lumen);
   QCOMPARE(progress.at(0).at(1).toInt(), 1);
   QCOMPARE(progress.at(0).at(3).toString(), QStringLiteral("item"));
 }

@@ -63,7 +63,7 @@ class CoreJob : public QObject {
   bool isRunning() const { return m_thread != nullptr; }
 
  Q_SIGNALS:
-  void progress(const QString& stage, int done, int total, const QString& detail);
+  void progress(wsi::ProgressStage stage, int done, int total, const QString& detail);
   void finished();  // after onResult
   void failed(const QString& message);
   void cancelled();

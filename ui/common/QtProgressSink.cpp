@@ -7,10 +7,9 @@ QtProgressSink::QtProgressSink(int minIntervalMs, QObject* parent) : QObject(par
 void QtProgressSink::reset() {
   const std::lock_guard lock(m_mutex);
   m_any = false;
-  m_lastStage.clear();
 }
 
-void QtProgressSink::report(const std::string& stage, int done, int total, const std::string& detail) {
+void QtProgressSink::report(ProgressStage stage, int done, int total, const std::string& detail) {
   const std::lock_guard lock(m_mutex);
   const auto now = std::chrono::steady_clock::now();
   const bool pass = !m_any || stage != m_lastStage || done >= total || now - m_last >= m_interval;
@@ -18,7 +17,7 @@ void QtProgressSink::report(const std::string& stage, int done, int total, const
   m_any = true;
   m_last = now;
   m_lastStage = stage;
-  Q_EMIT progress(QString::fromStdString(stage), done, total, QString::fromStdString(detail));
+  Q_EMIT progress(stage, done, total, QString::fromStdString(detail));
 }
 
 }  // namespace wsi::ui

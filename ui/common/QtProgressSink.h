@@ -20,16 +20,16 @@ class QtProgressSink : public QObject, public ProgressSink {
   void reset();
   // Any worker thread (serialised by a mutex). Passes the first report, every stage change, the last unit of a stage and at
   // most one report per interval otherwise.
-  void report(const std::string& stage, int done, int total, const std::string& detail) override;
+  void report(ProgressStage stage, int done, int total, const std::string& detail) override;
 
  Q_SIGNALS:
-  void progress(const QString& stage, int done, int total, const QString& detail);
+  void progress(wsi::ProgressStage stage, int done, int total, const QString& detail);
 
  private:
   std::mutex m_mutex;
   std::chrono::milliseconds m_interval;
   std::chrono::steady_clock::time_point m_last{};
-  std::string m_lastStage;
+  ProgressStage m_lastStage{};
   bool m_any = false;
 };
 

@@ -19,8 +19,21 @@
 namespace wsi::ui {
 namespace {
 
-bool usesFormat(const QString& kind) { return kind == "roi-stack" || kind == "whole-stack" || kind == "masks"; }
-bool usesDownsample(const QString& kind) { return kind == "roi-stack" || kind == "whole-stack" || kind == "elastix"; }
+bool usesFormat(ExportKind k) { return k == ExportKind::RoiStack || k == ExportKind::WholeStack || k == ExportKind::Masks; }
+bool usesDownsample(ExportKind k) {
+  return k == ExportKind::RoiStack || k == ExportKind::WholeStack || k == ExportKind::Elastix;
+}
+bool perRoi(ExportKind k) { return k != ExportKind::WholeStack && k != ExportKind::Transforms; }
+
+// A combo box item's data: the name the CLI and the files use (EnumNames).
+template <NamedEnum E>
+QString itemData(E value) {
+  return QString::fromLatin1(toString(value));
+}
+template <NamedEnum E>
+E valueOf(const QComboBox* box) {
+  return enumFromName<E>(box->currentData().toString().toStdString(), "export dialog");
+}
 
 }  // namespace
 
@@ -35,10 +48,10 @@ ExportDialog::ExportDialog(std::shared_ptr<const ExportInput> input, QWidget* pa
   };
   m_showError = [this](const QString& message) { QMessageBox::critical(this, tr("Export failed"), message); };
   buildForm();
-  connect(m_worker, &ExportWorker::progress, this, [this](const QString& stage, int done, int total, const QString&) {
+  connect(m_worker, &ExportWorker::progress, this, [this](ProgressStage, int done, int total, const QString& detail) {
     m_progress->setRange(0, std::max(1, total));
     m_progress->setValue(done);
-    m_status->setText(stage);
+    m_status->setText(tr("Exporting %1").arg(detail));
   });
   connect(m_worker, &ExportWorker::finished, this, &ExportDialog::onFinished);
   connect(m_worker, &ExportWorker::failed, this, &ExportDialog::onFailed);
@@ -48,16 +61,16 @@ ExportDialog::ExportDialog(std::shared_ptr<const ExportInput> input, QWidget* pa
 
 void ExportDialog::buildForm() {
   m_kind = new QComboBox(this);
-  m_kind->addItem(tr("Registered ROI stack"), QStringLiteral("roi-stack"));
-  m_kind->addItem(tr("Whole registered stack"), QStringLiteral("whole-stack"));
-  m_kind->addItem(tr("Transforms (transforms.json)"), QStringLiteral("transforms"));
-  m_kind->addItem(tr("elastix/transformix TransformParameters"), QStringLiteral("elastix"));
-  m_kind->addItem(tr("Registered lumen masks"), QStringLiteral("masks"));
-  m_kind->addItem(tr("Dice report (CSV)"), QStringLiteral("dice"));
-  m_kind->addItem(tr("QuPath annotations (GeoJSON per slide: ROI boxes, lumen outlines)"), QStringLiteral("geojson"));
+  m_kind->addItem(tr("Registered ROI stack"), itemData(ExportKind::RoiStack));
+  m_kind->addItem(tr("Whole registered stack"), itemData(ExportKind::WholeStack));
+  m_kind->addItem(tr("Transforms (transforms.json)"), itemData(ExportKind::Transforms));
+  m_kind->addItem(tr("elastix/transformix TransformParameters"), itemData(ExportKind::Elastix));
+  m_kind->addItem(tr("Registered lumen masks"), itemData(ExportKind::Masks));
+  m_kind->addItem(tr("Dice report (CSV)"), itemData(ExportKind::Dice));
+  m_kind->addItem(tr("QuPath annotations (GeoJSON per slide: ROI boxes, lumen outlines)"), itemData(ExportKind::GeoJson));
   m_format = new QComboBox(this);
-  m_format->addItem(tr("TIFF stack (ImageJ/Fiji)"), QStringLiteral("tiff"));
-  m_format->addItem(tr("OME-TIFF"), QStringLiteral("ome-tiff"));
+  m_format->addItem(tr("TIFF stack (ImageJ/Fiji)"), itemData(StackFormat::ImageJTiff));
+  m_format->addItem(tr("OME-TIFF"), itemData(StackFormat::OmeTiff));
   m_roi = new QComboBox(this);
   for (const auto& r : m_input->transforms.rois) m_roi->addItem(QString::fromStdString(r.name), QString::fromStdString(r.name));
   if (m_input->transforms.rois.size() > 1) m_roi->addItem(tr("All ROIs (elastix, masks, Dice, GeoJSON)"), QString());
@@ -99,13 +112,13 @@ void ExportDialog::buildForm() {
 }
 
 void ExportDialog::updateEnabled() {
-  const QString kind = m_kind->currentData().toString();
+  const ExportKind kind = valueOf<ExportKind>(m_kind);
   const bool running = m_worker->isRunning();
-  const bool masks = kind == "masks" || kind == "dice";
+  const bool masks = kind == ExportKind::Masks || kind == ExportKind::Dice;
   m_format->setEnabled(!running && usesFormat(kind));
   m_downsample->setEnabled(!running && usesDownsample(kind));
   m_thickness->setEnabled(!running && usesFormat(kind));
-  m_roi->setEnabled(!running && kind != "whole-stack" && kind != "transforms");
+  m_roi->setEnabled(!running && perRoi(kind));
   m_kind->setEnabled(!running);
   m_folder->setEnabled(!running);
   m_browse->setEnabled(!running);
@@ -116,10 +129,9 @@ void ExportDialog::updateEnabled() {
 
 ExportParams ExportDialog::params() const {
   ExportParams p;
-  p.kind = m_kind->currentData().toString().toStdString();
-  p.format = m_format->currentData().toString().toStdString();
-  const bool perRoi = p.kind != "whole-stack" && p.kind != "transforms";
-  p.roi = perRoi ? m_roi->currentData().toString().toStdString() : std::string();
+  p.kind = valueOf<ExportKind>(m_kind);
+  p.format = valueOf<StackFormat>(m_format);
+  p.roi = perRoi(p.kind) ? m_roi->currentData().toString().toStdString() : std::string();
   p.downsample = m_downsample->value();
   p.sectionThicknessUm = m_thickness->value();
   p.force = m_force;

@@ -28,7 +28,7 @@ class ExportWorker : public QObject {
   bool isRunning() const;
 
  Q_SIGNALS:
-  void progress(const QString& stage, int done, int total, const QString& detail);
+  void progress(wsi::ProgressStage stage, int done, int total, const QString& detail);
   void finished(const QStringList& files, const QStringList& warnings, double seconds);
   void failed(const QString& message);
   void cancelled();

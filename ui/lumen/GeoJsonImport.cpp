@@ -111,7 +111,7 @@ GeoImportOutcome importGeoJson(const GeoImportRequest& request, Progress& progre
   std::vector<FileShapes> shapes;
   for (qsizetype i = 0; i < request.files.size(); ++i) {
     const QString& file = request.files[i];
-    progress.report("geojson", int(i), int(request.files.size()), file.toStdString());
+    progress.report(ProgressStage::GeoJson, int(i), int(request.files.size()), file.toStdString());
     const int slide = slideForGeoJson(file, slides);
     if (slide < 0) {
       report << Text::tr("%1: no slide of that name in the stack: skipped").arg(QFileInfo(file).fileName());

@@ -50,7 +50,7 @@ MaskImportOutcome importLumenMasks(const MaskImportRequest& request, Progress& p
   for (int r = 0; r < total; ++r) {
     const RoiSpec& roi = reg.rois[size_t(r)];
     if (!request.roi.isEmpty() && request.roi.toStdString() != roi.name) continue;
-    progress.report("import", r, total, roi.name);
+    progress.report(ProgressStage::Import, r, total, roi.name);
     const RoiFrame frame = roiFrame(reg, r, 0);  // the automatic mask size, as Segment lumen uses
     MaskImportReport report = request.files.isEmpty()
                                   ? matchMaskFiles(frame.files, request.folder.toStdString(), request.params, roi.name)
@@ -72,7 +72,7 @@ MaskImportOutcome importLumenMasks(const MaskImportRequest& request, Progress& p
   }
   for (const std::string& f : unusedByAll)
     out.report += QStringLiteral("  unused: %1\n").arg(QFileInfo(QString::fromStdString(f)).fileName());
-  progress.report("import", total, total);
+  progress.report(ProgressStage::Import, total, total);
   return out;
 }
 

@@ -48,14 +48,14 @@ std::map<std::string, QStringList> ParamsDialog::stringChoices() {
   stringPaths(defaults, "", paths);
   std::map<std::string, QStringList> out;
   for (const auto& path : paths) {
+    // A named enum refuses a name it does not have and says which it has (core/common/EnumNames.h).
     Json probe = defaults;
     probe[pointer(path)] = "\x01";
-    const std::string marker = path + ": must be one of ";
-    for (const auto& problem : probe.get<RegistrationParams>().validate()) {
-      if (problem.rfind(marker, 0) != 0) continue;
-      const std::string list = problem.substr(marker.size(), problem.rfind(", got") - marker.size());
+    try {
+      (void)probe.get<RegistrationParams>();
+    } catch (const UnknownName& e) {
       QStringList choices;
-      for (const QString& c : QString::fromStdString(list).split(QStringLiteral(", "))) choices << c.trimmed();
+      for (const auto& n : e.names()) choices << QString::fromStdString(n);
       out[path] = choices;
     }
   }
@@ -101,14 +101,10 @@ QString ParamsDialog::problemsText() const { return m_problems->isVisible() ? m_
 
 void ParamsDialog::accept() {
   const Json j = m_form->value();
-  std::vector<std::string> problems;
-  try {
-    m_params = paramsFromJson<RegistrationParams>(j, "parameters");
-  } catch (const UsageError&) {
-    problems = j.get<RegistrationParams>().validate();
-    if (problems.empty()) problems.push_back("parameters: cannot be read");
-  }
+  RegistrationParams read;
+  const std::vector<std::string> problems = readParams(j, read);
   if (problems.empty()) {
+    m_params = read;
     m_form->markInvalid({});
     m_problems->hide();
     QDialog::accept();

@@ -108,21 +108,21 @@ void RegisterPanel::editParams() {
 
 namespace {
 
-// Core's stage names, translated for display; unknown stages are shown as they are.
-QString stageLabel(const QString& stage) {
-  if (stage == QLatin1String("register")) return RegisterPanel::tr("Registering");
-  if (stage == QLatin1String("fine registration")) return RegisterPanel::tr("Fine registration");
-  return stage;
+// Core's stages, translated for display; other stages are shown by their name.
+QString stageLabel(ProgressStage stage) {
+  if (stage == ProgressStage::Register) return RegisterPanel::tr("Registering");
+  if (stage == ProgressStage::FineRegistration) return RegisterPanel::tr("Fine registration");
+  return QString::fromLatin1(toString(stage));
 }
 
 }  // namespace
 
-void RegisterPanel::onProgress(const QString& stage, int done, int total, const QString& detail) {
+void RegisterPanel::onProgress(ProgressStage stage, int done, int total, const QString& detail) {
   if (!m_worker->isRunning()) return;  // a late report of a finished run
-  // The bar follows the pair loop (stage "register", detail "slice i of n"); inner stages only
+  // The bar follows the pair loop (stage Register, detail "slice i of n"); inner stages only
   // change the text, which keeps the slice.
   QString text;
-  if (stage == QLatin1String("register")) {
+  if (stage == ProgressStage::Register) {
     m_bar->setRange(0, std::max(1, total));
     m_bar->setValue(std::clamp(done, 0, std::max(1, total)));
     m_slice = detail;

@@ -67,7 +67,7 @@ class RegisterPanel : public QWidget {
   void setQuiet(bool quiet) { m_quiet = quiet; }
 
  private:
-  void onProgress(const QString& stage, int done, int total, const QString& detail);
+  void onProgress(ProgressStage stage, int done, int total, const QString& detail);
   void setRunning(bool running);
   void onFailed(const QString& message);
   void hint(const QString& message);  // missing input: not a failure

@@ -37,7 +37,7 @@ class RegistrationWorker : public QObject {
   const QString& lastDiceError() const { return m_diceError; }
 
  Q_SIGNALS:
-  void progress(const QString& stage, int done, int total, const QString& detail);
+  void progress(wsi::ProgressStage stage, int done, int total, const QString& detail);
   void finished(std::shared_ptr<const wsi::StackRegistration> result);
   void failed(const QString& message);
   void cancelled();

@@ -44,7 +44,7 @@ VesselSuggestActions::VesselSuggestActions(MainWindow& window)
     cancel();
     m_overlay->setSuggestions({});
   });
-  connect(m_job, &CoreJob::progress, this, [this](const QString&, int done, int total, const QString&) {
+  connect(m_job, &CoreJob::progress, this, [this](ProgressStage, int done, int total, const QString&) {
     if (total > 0) m_progress->setRange(0, total), m_progress->setValue(done);
   });
   connect(m_job, &CoreJob::failed, this,

@@ -35,7 +35,7 @@ class LumenSegmentRunner : public QObject {
   void cancel();
 
  Q_SIGNALS:
-  void progress(const QString& stage, int done, int total, const QString& detail);
+  void progress(wsi::ProgressStage stage, int done, int total, const QString& detail);
   // After every start() that ran, also after an error or a cancel (see the result's fields).
   void finished(const std::shared_ptr<const LumenSegmentResult>& result);
 

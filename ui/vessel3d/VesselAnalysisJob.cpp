@@ -23,14 +23,14 @@ std::shared_ptr<const VesselAnalysisResults> analyseVessels(const std::vector<Re
     const int total = static_cast<int>(masks.size());
     for (int i = 0; i < total; ++i) {
       const RegisteredMasks& m = masks[static_cast<size_t>(i)];
-      progress.report("analysis", i, total, m.roiName);
+      progress.report(ProgressStage::Analysis, i, total, m.roiName);
       VesselAnalysis a = analyseVessel(m, params, progress);
       if (a.status == StageStatus::Ok) measureSurface(a, m, progress);
       out->centrelines.push_back(a.status == StageStatus::Ok ? centrelinePolyData(a)
                                                              : vtkSmartPointer<vtkPolyData>::New());
       out->rois.push_back(std::move(a));
     }
-    progress.report("analysis", total, total, {});
+    progress.report(ProgressStage::Analysis, total, total, {});
   });
   out->cancelled = caught.cancelled;
   out->error = caught.message.toStdString();

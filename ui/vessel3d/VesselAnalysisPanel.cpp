@@ -119,8 +119,8 @@ void VesselAnalysisPanel::cancel() {
 QString VesselAnalysisPanel::figuresText() const { return m_figuresText; }
 QString VesselAnalysisPanel::statusText() const { return m_status->text(); }
 
-void VesselAnalysisPanel::onProgress(const QString& stage, int done, int total, const QString& detail) {
-  if (stage == QLatin1String("analysis")) {
+void VesselAnalysisPanel::onProgress(ProgressStage stage, int done, int total, const QString& detail) {
+  if (stage == ProgressStage::Analysis) {
     m_progress->setRange(0, std::max(1, total));
     m_progress->setValue(done);
     if (!detail.isEmpty()) m_status->setText(tr("Analysing %1…").arg(detail));

@@ -64,7 +64,7 @@ class VesselAnalysisPanel : public QWidget {
 
  private:
   QWidget* createButtons();
-  void onProgress(const QString& stage, int done, int total, const QString& detail);
+  void onProgress(ProgressStage stage, int done, int total, const QString& detail);
   void onAnalysed(const std::shared_ptr<const VesselAnalysisResults>& result);
   void finish(const QString& status);
   void showResults();

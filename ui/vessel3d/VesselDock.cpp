@@ -229,17 +229,17 @@ QString meshStep(const QString& step) {
 
 }  // namespace
 
-void VesselDock::onProgress(const QString& stage, int done, int total, const QString& detail) {
-  if (m_building && stage == QLatin1String("vessel")) {  // VesselMeshJob: one ROI after the other
+void VesselDock::onProgress(ProgressStage stage, int done, int total, const QString& detail) {
+  if (m_building && stage == ProgressStage::Vessel) {  // VesselMeshJob: one ROI after the other
     m_progress->setRange(0, std::max(1, total));
     m_progress->setValue(done);
     m_buildingRoi = detail;
     if (!detail.isEmpty()) m_status->setText(tr("Building the 3D surface of %1…").arg(detail));
-  } else if (m_building && stage == QLatin1String("mesh")) {  // core/mesh: the steps of one ROI
+  } else if (m_building && stage == ProgressStage::Mesh) {  // core/mesh: the steps of one ROI
     if (!detail.isEmpty())
       m_status->setText(m_buildingRoi.isEmpty() ? tr("Building the 3D surface: %1…").arg(meshStep(detail))
                                                 : tr("Building the 3D surface of %1: %2…").arg(m_buildingRoi, meshStep(detail)));
-  } else if (m_building && stage == QLatin1String("sections")) {
+  } else if (m_building && stage == ProgressStage::Sections) {
     m_progress->setRange(0, std::max(1, total));
     m_progress->setValue(done);
     m_status->setText(tr("Rendering the section images of %1…").arg(detail));

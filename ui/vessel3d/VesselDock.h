@@ -73,7 +73,7 @@ class VesselDock : public QWidget {
   void scheduleBuild();
   void startBuild();
   void onBuilt(const std::shared_ptr<const VesselMeshes>& result);
-  void onProgress(const QString& stage, int done, int total, const QString& detail);
+  void onProgress(ProgressStage stage, int done, int total, const QString& detail);
   void onSegmented(const std::shared_ptr<const LumenSegmentResult>& result);
   void showMeshes();
   QStringList lumenNotes() const;

@@ -79,7 +79,7 @@ std::vector<PlaneImage> sectionPlanes(const RegisteredMasks& masks, const std::v
   std::vector<PlaneImage> out;
   const size_t n = std::min(files.size(), toRef.size());
   for (size_t k = 0; k < n; ++k) {
-    progress.report("sections", static_cast<int>(k), static_cast<int>(n), masks.roiName);
+    progress.report(ProgressStage::Sections, static_cast<int>(k), static_cast<int>(n), masks.roiName);
     PlaneImage plane;
     plane.rectUm = {box.x * mppX, box.y * mppY, box.width * mppX, box.height * mppY};
     plane.zUm = static_cast<double>(k) * params.sectionThicknessUm * params.zScale;  // voxel centre of section k
@@ -100,14 +100,14 @@ std::shared_ptr<const VesselMeshes> buildVesselMeshes(const VesselMeshInput& inp
     const int total = static_cast<int>(input.masks.size());
     for (int i = 0; i < total; ++i) {
       const RegisteredMasks& m = input.masks[static_cast<size_t>(i)];
-      progress.report("vessel", i, total, m.roiName);
+      progress.report(ProgressStage::Vessel, i, total, m.roiName);
       out->registered.push_back(buildOne(m, input.params, progress));
       const auto& t = input.toRef[static_cast<size_t>(i)];
       if (input.planes && !t.empty())
         out->registered.back().planes = sectionPlanes(m, t, input.files, input.params, input.planeMaxSide, progress);
       if (!t.empty()) out->unregistered.push_back(buildOne(unregisteredMasks(m, t), input.params, progress));
     }
-    progress.report("vessel", total, total, {});
+    progress.report(ProgressStage::Vessel, total, total, {});
   });
   out->cancelled = caught.cancelled;
   out->error = caught.message.toStdString();

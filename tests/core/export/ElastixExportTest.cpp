@@ -98,9 +98,9 @@ TEST_F(ElastixExportTest, TransformixResamplesLikeOurWarp) {
   const ExportInput in = input();
   for (const std::string unit : {"px", "mm"}) {
     ExportParams p;
-    p.kind = "elastix";
+    p.kind = ExportKind::Elastix;
     p.downsample = 4;
-    p.elastixUnit = unit;
+    p.elastixUnit = enumFromName<ElastixUnit>(unit, "unit");
     const std::string out = outDir("elastix-" + unit);
     const ExportResult r = runExport(in, p, out, Progress::none());
     EXPECT_EQ(r.files.size(), in.transforms.files.size() * (in.transforms.rois.size() + 1));

@@ -16,7 +16,7 @@ namespace {
 class CancelAfter : public ProgressSink {
  public:
   CancelAfter(CancelToken& t, int after) : m_token(t), m_after(after) {}
-  void report(const std::string&, int, int, const std::string&) override {
+  void report(ProgressStage, int, int, const std::string&) override {
     if (--m_after <= 0) m_token.cancel();
   }
 
@@ -51,7 +51,7 @@ TEST_F(ExportSafetyTest, CancelledMultiFileExportRemovesTheFilesItFinished) {
   CancelAfter sink(token, 3);  // after two TransformParameters files were complete
   Progress progress(&sink, &token);
   ExportParams p;
-  p.kind = "elastix";
+  p.kind = ExportKind::Elastix;
   p.force = true;
   EXPECT_THROW(runExport(input(), p, out, progress), Cancelled);
   EXPECT_EQ(fileCount(out), 1u);
@@ -63,7 +63,7 @@ TEST_F(ExportSafetyTest, NonEmptyFolderNeedsForce) {
   fs::create_directories(out);
   std::ofstream(out + "/other.txt") << "x";
   ExportParams p;
-  p.kind = "transforms";
+  p.kind = ExportKind::Transforms;
   try {
     runExport(input(), p, out, Progress::none());
     FAIL() << "expected UsageError";
@@ -114,7 +114,7 @@ TEST_F(ExportSafetyTest, InputsAreNeverWritten) {
   ExportInput in = input();
   in.inputs.push_back(out + "/transforms.json");
   ExportParams p;
-  p.kind = "transforms";
+  p.kind = ExportKind::Transforms;
   p.force = true;
   EXPECT_THROW(runExport(in, p, out, Progress::none()), UsageError);
   std::ifstream s(out + "/transforms.json");
@@ -123,8 +123,18 @@ TEST_F(ExportSafetyTest, InputsAreNeverWritten) {
 
 TEST_F(ExportSafetyTest, BadParametersAndUnknownRoiAreUsageErrors) {
   ExportParams p;
-  p.format = "png";
+  p.downsample = 0.5;
   EXPECT_THROW(runExport(input(), p, outDir("bad"), Progress::none()), UsageError);
+  // An unknown name is refused where the parameters are read, with every problem and the names.
+  try {
+    paramsFromJson<ExportParams>(Json{{"format", "png"}, {"kind", "movie"}, {"downsample", 0.5}}, "export.json");
+    FAIL();
+  } catch (const UsageError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("format: must be one of tiff, ome-tiff, got \"png\""), std::string::npos) << what;
+    EXPECT_NE(what.find("kind: must be one of roi-stack, whole-stack,"), std::string::npos) << what;
+    EXPECT_NE(what.find("downsample: must be in [1, 4096]"), std::string::npos) << what;
+  }
   p = ExportParams{};
   p.roi = "nope";
   try {
@@ -134,7 +144,7 @@ TEST_F(ExportSafetyTest, BadParametersAndUnknownRoiAreUsageErrors) {
     EXPECT_NE(std::string(e.what()).find("no ROI named 'nope'"), std::string::npos) << e.what();
   }
   p = ExportParams{};
-  p.kind = "masks";
+  p.kind = ExportKind::Masks;
   EXPECT_THROW(runExport(input(), p, outDir("bad"), Progress::none()), UsageError);  // no masks
   EXPECT_FALSE(fs::exists(outDir("bad")));
 }

@@ -43,7 +43,7 @@ double hausdorff(const std::vector<cv::Point2d>& a, const std::vector<cv::Point2
 }
 
 // An irregular lumen outline on slice k's slide around the ROI centre (mapped from the reference).
-std::vector<cv::Point2d> lumenOnSlide(const LoadedTransforms& t, int roi, size_t k) {
+std::vector<cv::Point2d> lumenOnSlide(const StackTransforms& t, int roi, size_t k) {
   const cv::Rect& b = t.rois[size_t(roi)].box0;
   const cv::Point2d centreRef(b.x + b.width / 2.0 + 3.0 * double(k), b.y + b.height / 2.0);
   const cv::Point2d c = apply(Transform(t.finalToRef[size_t(roi)][k].inverse()), centreRef);
@@ -76,7 +76,7 @@ using GeoJsonTest = ExportFixture;
 
 TEST_F(GeoJsonTest, RoundTripImportExportImportWithinOnePixel) {
   ExportInput in = input();
-  const LoadedTransforms& t = in.transforms;
+  const StackTransforms& t = in.transforms;
   const size_t n = t.files.size();
   // Import: the polygons drawn on each slide become the ROI's registered masks.
   std::vector<std::vector<cv::Point2d>> drawn(n);
@@ -88,7 +88,7 @@ TEST_F(GeoJsonTest, RoundTripImportExportImportWithinOnePixel) {
   }
   in.masks = {masks};
   ExportParams p;
-  p.kind = "geojson";
+  p.kind = ExportKind::GeoJson;
   const std::string out = outDir("geojson");
   const ExportResult r = runExport(in, p, out, Progress::none());
   ASSERT_EQ(r.files.size(), n);
@@ -123,9 +123,9 @@ TEST_F(GeoJsonTest, RoundTripImportExportImportWithinOnePixel) {
 // tissue: a rotated box whose centre maps to the ROI's centre.
 TEST_F(GeoJsonTest, RoiBoxesMapBackOntoEachSlide) {
   const ExportInput in = input();
-  const LoadedTransforms& t = in.transforms;
+  const StackTransforms& t = in.transforms;
   ExportParams p;
-  p.kind = "geojson";
+  p.kind = ExportKind::GeoJson;
   const std::string out = outDir("geojson-rois");
   runExport(in, p, out, Progress::none());
   for (size_t k = 0; k < t.files.size(); ++k) {

@@ -95,8 +95,8 @@ TEST_F(StackExportTest, RoiStackReopensWithImageJTagsAndThePixelsOfRenderWarped)
 TEST_F(StackExportTest, WholeStackAsOmeTiffHasTheSizesInTheXmlAndBandedPixels) {
   const ExportInput in = input();
   ExportParams p;
-  p.kind = "whole-stack";
-  p.format = "ome-tiff";
+  p.kind = ExportKind::WholeStack;
+  p.format = StackFormat::OmeTiff;
   p.downsample = 4;
   p.deflate = true;
   p.bandMegabytes = 0.05;  // ~68 rows per band: several bands per page
@@ -137,7 +137,7 @@ TEST_F(StackExportTest, WholeStackAsOmeTiffHasTheSizesInTheXmlAndBandedPixels) {
 TEST_F(StackExportTest, BandsAndBlocksSampleTheSameGridAsOneRender) {
   const ExportInput in = input();
   ExportParams p;
-  p.kind = "whole-stack";
+  p.kind = ExportKind::WholeStack;
   p.bandMegabytes = 0.3;
   p.blockColumns = 300;
   const ExportResult r = runExport(in, p, outDir("blocks"), Progress::none());
@@ -173,7 +173,7 @@ TEST_F(StackExportTest, MasksAndDiceFromRegisteredMasks) {
   m.sections.emplace_back();  // a section without a mask
   in.masks = {m};
   ExportParams p;
-  p.kind = "masks";
+  p.kind = ExportKind::Masks;
   const ExportResult r = runExport(in, p, outDir("masks"), Progress::none());
   ASSERT_EQ(r.files.size(), 1u);
   EXPECT_EQ(r.warnings.size(), 1u);
@@ -183,7 +183,7 @@ TEST_F(StackExportTest, MasksAndDiceFromRegisteredMasks) {
   EXPECT_EQ(cv::countNonZero(f.page(3)), 0);
   EXPECT_NEAR(tagFloat(f.tif, TIFFTAG_XRESOLUTION), 1.0, 1e-6);  // 1 / (0.5 µm × 2)
 
-  p.kind = "dice";
+  p.kind = ExportKind::Dice;
   const ExportResult d = runExport(in, p, outDir("dice"), Progress::none());
   ASSERT_EQ(d.files.size(), 2u);  // dice.csv, dice.json
   const std::string csv = [&] {
@@ -209,10 +209,10 @@ TEST_F(StackExportTest, TransformsJsonReloadsToTheSameMatrices) {
   reg.finalToRef[0][2](0, 2) += 1.25;  // distinct from regional
   reg.sliceStatus.assign(reg.files.size(), StageStatus::Ok);
   ExportParams p;
-  p.kind = "transforms";
+  p.kind = ExportKind::Transforms;
   const ExportResult r = runExport(exportInputFrom(reg, RegistrationParams{}), p, outDir("transforms"), Progress::none());
   ASSERT_EQ(r.files.size(), 1u);
-  const LoadedTransforms back = readTransformsJson(r.files[0]);
+  const StackTransforms back = readTransformsJson(r.files[0]);
   ASSERT_EQ(back.files, reg.files);
   for (size_t i = 0; i < reg.files.size(); ++i) {
     EXPECT_LT((back.wholeToRef[i] - reg.wholeToRef[i]).cwiseAbs().maxCoeff(), 1e-12);

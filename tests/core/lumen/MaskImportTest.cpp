@@ -95,7 +95,7 @@ TEST_F(ImportFixture, RoiLocalMasksAreResizedIntoTheFrame) {
   }
   MaskImportParams p;
   p.pattern = "roi-{index}.png";
-  p.frame = "roi";
+  p.frame = MaskFrame::Roi;
   MaskImportReport r = matchMaskFiles(frame.files, d, p);
   const RegisteredMasks masks = importMasks(frame, r, p);
   for (size_t k = 0; k < frame.files.size(); ++k) EXPECT_GE(dice(masks.sections[k], truthMasks[k]), 0.99);

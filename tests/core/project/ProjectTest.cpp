@@ -64,7 +64,7 @@ Project sampleProject() {
   p.reference = 2;  // active index 1
   p.rois = {{"vessel 1", {100, 200, 300, 400}, "#12ab9F"}, {"v2", {5, 6, 7, 8}, "#000000"}};
   p.params.regional.levels = 3;
-  p.params.regional.fit = "similarity";
+  p.params.regional.fit = FitModel::Similarity;
   p.params.regional.ratioTest = 0.7;
   p.params.fine.enabled = true;
   p.params.wholeTissue.search.coarseAngleStepDeg = 4.5;
@@ -114,7 +114,7 @@ TEST(Project, RoundTripKeepsEverything) {
   EXPECT_EQ(q.rois[0].box0, cv::Rect(100, 200, 300, 400));
   EXPECT_EQ(q.rois[0].colour, "#12ab9F");
   EXPECT_EQ(q.params.regional.levels, 3);
-  EXPECT_EQ(q.params.regional.fit, "similarity");
+  EXPECT_EQ(q.params.regional.fit, FitModel::Similarity);
   EXPECT_DOUBLE_EQ(q.params.regional.ratioTest, 0.7);
   EXPECT_TRUE(q.params.fine.enabled);
   EXPECT_DOUBLE_EQ(q.params.wholeTissue.search.coarseAngleStepDeg, 4.5);
@@ -238,7 +238,7 @@ TEST(Project, WrongTypesNameTheField) {
       {[](Json& j) { j["extra"] = 1; }, "extra: unknown key"},
       {[](Json& j) { j["result"]["transforms"]["slices"][0]["rois"].erase(1); }, "different number of ROIs"},
       {[](Json& j) { j["result"].erase("transforms"); }, "result.transforms: missing"},
-      {[](Json& j) { j["result"]["report"]["pairs"][0]["status"] = "great"; }, "result.report.pairs[0].status: unknown status"},
+      {[](Json& j) { j["result"]["report"]["pairs"][0]["status"] = "great"; }, "result.report.pairs[0].status: must be one of ok, fallback, failed, skipped, got \"great\""},
       {[](Json& j) { j["result"]["report"]["pairs"][1]["moving"] = 7; }, "result.report.pairs[1]: slice index out of range"},
       {[](Json& j) { j["result"]["report"]["pairs"][0].erase("whole_tissue"); }, "result.report: malformed"},
       {[](Json& j) { j["result"]["dice"][1][0] = 1.5; }, "result.dice[1]: values must be numbers in [0, 1]"},

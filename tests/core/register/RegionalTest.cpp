@@ -106,10 +106,10 @@ TEST(Regional, RoiAtLevelKeepsPixelSizeAndClips) {
 TEST(Regional, ParamsJsonRoundTripAndValidation) {
   RegionalParams p;
   p.spatialWeight = 2.5;
-  p.fit = "similarity";
+  p.fit = FitModel::Similarity;
   const RegionalParams q = paramsFromJson<RegionalParams>(Json(p), "p.json");
   EXPECT_EQ(q.spatialWeight, 2.5);
-  EXPECT_EQ(q.fit, "similarity");
+  EXPECT_EQ(q.fit, FitModel::Similarity);
   EXPECT_EQ(paramsFromJson<RegionalParams>(Json::parse("{}"), "p.json").levels, 4);  // defaults kept
   try {
     paramsFromJson<RegionalParams>(Json::parse(R"({"levels": 0, "cost": "magic"})"), "p.json");
@@ -130,7 +130,7 @@ TEST(Regional, TissueZssdCostMatchesItsDefinition) {
   cv::cvtColor(texturedImage({300, 300}, 11), fixed, cv::COLOR_RGB2GRAY);
   cv::cvtColor(warp(texturedImage({300, 300}, 11), rigidAbout(0.03, 150, 150, 2, -1)), moving, cv::COLOR_RGB2GRAY);
   RegionalParams p;
-  p.cost = "tissue-zssd";
+  p.cost = RegionalCost::TissueZssd;
   p.distancePenalty = 0;
   const RoiCost cost(fixed, moving, p);
   cv::Mat a, b;

@@ -44,7 +44,7 @@ TEST(WholeTissueRealData, DISABLED_BirlPairs) {
         std::string(stem) + (std::string(stem).find("Rat") != std::string::npos ? "PanCytokeratin" : "proSPC");
     for (const char* method : {"mumford-shah", "kmeans"}) {
       WholeTissueParams params;
-      params.segment.method = method;
+      params.segment.method = enumFromName<SegmentMethod>(method, "method");
       const PreparedSlice f = prepareSlice(*openSlide(dir + fixedName + ".jpg"), params, Progress::none());
       const PreparedSlice m = prepareSlice(*openSlide(dir + movingName + ".jpg"), params, Progress::none());
       const WholeTissueResult r = alignWholeTissue(f, m, params, Progress::none());

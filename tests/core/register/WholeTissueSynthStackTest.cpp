@@ -18,7 +18,7 @@ void runStack(uint64_t seed, int sections, int side, WholeTissueParams params, d
   sp.sections = sections;
   sp.width = sp.height = side;
   const Json gt = synthGroundTruth(sp);
-  const std::string method = params.segment.method + " " + std::to_string(params.search.coarseMaxSide) + "/" +
+  const std::string method = std::string(toString(params.segment.method)) + " " + std::to_string(params.search.coarseMaxSide) + "/" +
                              std::to_string(params.search.refineMaxSide);
   const double ds = side / 512.0;
   std::vector<PreparedSlice> slices;
@@ -51,7 +51,7 @@ void runStack(uint64_t seed, int sections, int side, WholeTissueParams params, d
 // on the warped copies of WholeTissueTest.
 TEST(WholeTissueSynthStack, DISABLED_RecoversGeneratedSectionPairs) {
   WholeTissueParams ms, km, fast;
-  km.segment.method = "kmeans";
+  km.segment.method = SegmentMethod::KMeans;
   fast.search.coarseMaxSide = 128;  // a cheaper search, for comparison
   fast.search.refineMaxSide = 384;
   for (const WholeTissueParams& params : {ms, km, fast}) {

@@ -64,7 +64,7 @@ void expectRecovered(double deg, double tx, double ty, const WholeTissueParams& 
   std::printf(
       "  whole-tissue %s %+7.1f deg (%+5.0f,%+5.0f) x%.2f: angle err %.3f deg, point err %.2f px, "
       "cost %.3f, confidence %.2f, %.0f ms\n",
-      params.segment.method.c_str(), deg, tx, ty, scale, angleErr, pxErr, r.ssd, r.confidence, r.seconds * 1e3);
+      toString(params.segment.method), deg, tx, ty, scale, angleErr, pxErr, r.ssd, r.confidence, r.seconds * 1e3);
   EXPECT_LT(angleErr, 1.0) << "angle " << deg;
   EXPECT_LT(pxErr, 2.0) << "angle " << deg << " shift " << tx << "," << ty;
   EXPECT_GT(r.confidence, 0.0);
@@ -81,7 +81,7 @@ TEST(WholeTissue, RecoversAnyRotationAndLargeShiftMumfordShah) {
 
 TEST(WholeTissue, RecoversWithKMeansSegmentation) {
   WholeTissueParams params;
-  params.segment.method = "kmeans";
+  params.segment.method = SegmentMethod::KMeans;
   expectRecovered(-95, -120, 140, params);
   expectRecovered(150, 160, 30, params);
 }
@@ -133,7 +133,7 @@ TEST(WholeTissue, CancelFromAnotherThreadStopsWithinASecond) {
 TEST(WholeTissueParams, RoundTripAndRejectBadValues) {
   WholeTissueParams p;
   p.analysisMaxSide = 768;
-  p.segment.method = "kmeans";
+  p.segment.method = SegmentMethod::KMeans;
   p.search.coarseAngleStepDeg = 4;
   const WholeTissueParams q = paramsFromJson<WholeTissueParams>(Json(p), "test");
   EXPECT_EQ(Json(q), Json(p));

@@ -42,7 +42,7 @@ void timeAt(int side, const std::string& method, int coarseMaxSide = 192, int re
   test::addNoise(moving, 8, 2);
   WholeTissueParams params;
   params.analysisMaxSide = side;
-  params.segment.method = method;
+  params.segment.method = enumFromName<SegmentMethod>(method, "method");
   params.search.coarseMaxSide = coarseMaxSide;
   params.search.refineMaxSide = refineMaxSide;
   const double ds = 16384.0 / side;

@@ -55,7 +55,7 @@ TEST(MumfordShah, SeparatesThreeNoisyPhases) {
 TEST(MumfordShah, BeatsPixelwiseKMeansOnNoise) {
   const ThreePhases t = threePhases(20, 9);
   SegmentParams km;
-  km.method = "kmeans";
+  km.method = SegmentMethod::KMeans;
   const double accMs = accuracy(segmentTissue(t.darkness, t.mask, SegmentParams{}, Progress::none()), t);
   const double accKm = accuracy(segmentTissue(t.darkness, t.mask, km, Progress::none()), t);
   EXPECT_GT(accMs, accKm + 0.05);  // the boundary term removes the noise k-means cannot
@@ -77,7 +77,7 @@ TEST(MumfordShah, DeterministicForASeed) {
 TEST(KMeans, SeparatesThreeMildlyNoisyPhasesDeterministically) {
   const ThreePhases t = threePhases(8, 4);
   SegmentParams p;
-  p.method = "kmeans";
+  p.method = SegmentMethod::KMeans;
   const SegmentResult a = segmentTissue(t.darkness, t.mask, p, Progress::none());
   const SegmentResult b = segmentTissue(t.darkness, t.mask, p, Progress::none());
   EXPECT_GT(accuracy(a, t), 0.97);
@@ -90,9 +90,15 @@ TEST(Segmenter, EmptyMaskGivesZeroImageAndBadInputThrows) {
   const SegmentResult r = segmentTissue(t.darkness, cv::Mat::zeros(t.mask.size(), CV_8U), {}, Progress::none());
   EXPECT_EQ(cv::countNonZero(r.segmented), 0);
   EXPECT_THROW(segmentTissue(cv::Mat(), t.mask, {}, Progress::none()), UsageError);
-  SegmentParams bad;
-  bad.method = "watershed";
-  EXPECT_THROW(segmentTissue(t.darkness, t.mask, bad, Progress::none()), UsageError);
+  // An unknown method is refused where parameters are read, naming the key and the methods.
+  try {
+    paramsFromJson<SegmentParams>(Json{{"method", "watershed"}}, "segment.json");
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("method: must be one of mumford-shah, kmeans, got \"watershed\""),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Segmenter, CancelStops) {
@@ -105,11 +111,12 @@ TEST(Segmenter, CancelStops) {
 
 TEST(SegmentParams, RoundTripAndValidate) {
   SegmentParams p;
-  p.method = "kmeans";
+  p.method = SegmentMethod::KMeans;
   p.phases = 4;
   p.seed = 12345678901ull;
   const SegmentParams q = Json(p).get<SegmentParams>();
-  EXPECT_EQ(q.method, "kmeans");
+  EXPECT_EQ(q.method, SegmentMethod::KMeans);
+  EXPECT_EQ(Json(p)["method"], "kmeans");
   EXPECT_EQ(q.phases, 4);
   EXPECT_EQ(q.seed, 12345678901ull);
   EXPECT_EQ(Json::parse(R"({"mu": 5})").get<SegmentParams>().levels, 4);

@@ -96,8 +96,8 @@ TEST(StainSeparation, StainImageIsGlassWhiteAndDarkWhereTheStainIs) {
   EXPECT_NEAR(g.at<uchar>(5, 15), 255 * std::pow(10.0, -0.6), 6);
   const cv::Mat e = stainImage(mixtures({ref.eosin}, 1.0, 7), StainChannel::Hematoxylin, StainBasis{});
   EXPECT_GT(cv::mean(e)[0], 235);  // eosin alone leaves the hematoxylin image nearly white
-  EXPECT_THROW(stainChannelFromString("haematoxylin-ish"), UsageError);
-  EXPECT_EQ(stainChannelFromString("optical-density"), StainChannel::OpticalDensity);
+  EXPECT_THROW(enumFromName<StainChannel>("haematoxylin-ish", "channel"), UsageError);
+  EXPECT_EQ(enumFromName<StainChannel>("optical-density", "channel"), StainChannel::OpticalDensity);
 }
 
 TEST(DensityTissueMask, FindsPaleTissueOnGlassAndTissueThatFillsTheFrame) {

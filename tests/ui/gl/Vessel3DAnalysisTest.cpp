@@ -129,7 +129,7 @@ class Vessel3DAnalysisTest : public QObject {
     int ok = 0;
     for (size_t i = 0; i < shown.size(); ++i) {
       const VesselAnalysis core = analyseVessel(m_stack.masks[i], params, Progress::none());
-      QCOMPARE(shown[i].status, core.status);
+      QVERIFY2(shown[i].status == core.status, toString(shown[i].status));
       if (core.status != StageStatus::Ok) continue;
       ++ok;
       QVERIFY(core.units.micrometres);

@@ -101,7 +101,7 @@ void ParamsDialogTest::changedValuesComeBack() {
   QCOMPARE(dialog.params().regional.ratioTest, 0.65);
   QCOMPARE(dialog.params().regional.maxMatches, 12);
   QVERIFY(dialog.params().fine.enabled);
-  QCOMPARE(dialog.params().regional.fit, std::string("similarity"));
+  QVERIFY(dialog.params().regional.fit == wsi::FitModel::Similarity);
 }
 
 void ParamsDialogTest::badValueIsRefusedWithTheMessage() {

@@ -97,8 +97,8 @@ void RegistrationWorkerTest::finishesWithOkPairs() {
   QVERIFY(reg);
   QCOMPARE(reg->pairs.size(), size_t(3));
   for (const auto& p : reg->pairs) {
-    QCOMPARE(p.whole.status, StageStatus::Ok);
-    QCOMPARE(p.regional.at(0).status, StageStatus::Ok);
+    QVERIFY2(p.whole.status == StageStatus::Ok, toString(p.whole.status));
+    QVERIFY2(p.regional.at(0).status == StageStatus::Ok, toString(p.regional.at(0).status));
   }
   // Dice of the consecutive pairs from the ground truth masks, computed on the worker thread.
   QCOMPARE(worker.lastDice().size(), size_t(1));
