@@ -75,13 +75,20 @@ struct LevelSpec {
   double ds = 1;
   cv::Rect2d roi;
   bool measureMisfit = false;
+  Transform movingToRef = Transform::Identity();  // the estimate of the coarser levels
+};
+
+// What one level gives: its report, the refined estimate and the moving slice's image (kept for the
+// next pair, where this slice is the fixed one).
+struct LevelRun {
+  LevelResult level;
+  Transform movingToRef = Transform::Identity();
+  LevelImage movingImage;
 };
 
 // Level r of one pair. The match is made in the frame of the fixed image (its final frame, or the
-// frame a reused image was rendered in; `toFinal` maps that frame into the final one). Updates
-// `result.movingToRef` and appends the moving slice's image to `result.movingImages`.
-LevelResult runLevel(const RegionalInput& in, const LevelSpec& spec, const RegionalParams& params, Progress& progress,
-                     RegionalResult& result) {
+// frame a reused image was rendered in; `toFinal` maps that frame into the final one).
+LevelRun runLevel(const RegionalInput& in, const LevelSpec& spec, const RegionalParams& params, Progress& progress) {
   const int r = spec.r;
   const double ds = spec.ds;
   const cv::Rect2d& roi = spec.roi;
@@ -89,7 +96,7 @@ LevelResult runLevel(const RegionalInput& in, const LevelSpec& spec, const Regio
   auto t0 = std::chrono::steady_clock::now();
   const LevelImage* cached = reusable(in.fixed.images, r, roi, fixedToRef, params);
   const Transform toFinal = cached ? Transform(fixedToRef * cached->toRef.inverse()) : Transform::Identity();
-  const Transform movingRender = toFinal.inverse() * result.movingToRef;
+  const Transform movingRender = toFinal.inverse() * spec.movingToRef;
   cv::Mat fixedRgb;
   if (!cached) fixedRgb = renderWarped(*in.fixed.slide, fixedToRef, ds, roi);
   const cv::Mat movingRgb = renderWarped(*in.moving.slide, movingRender, ds, roi);
@@ -115,9 +122,8 @@ LevelResult runLevel(const RegionalInput& in, const LevelSpec& spec, const Regio
     level.misfit = measureLocalMisfit(cached ? cached->image : fresh, movingImage, level.estimate, ds,
                                       params.misfitMinResponse);
   // F* = F0 · F1 · … · Fk: each finer level's estimate is applied after the coarser ones.
-  result.movingToRef = toFinal * compose(roiLocalToLevel0(level.estimate, roi, ds), movingRender);
-  result.movingImages.push_back({r, roi, movingRender, std::move(movingImage)});
-  return level;
+  const Transform refined = toFinal * compose(roiLocalToLevel0(level.estimate, roi, ds), movingRender);
+  return {std::move(level), refined, {r, roi, movingRender, std::move(movingImage)}};
 }
 
 constexpr int kMinBlocksForMedian = 3;
@@ -205,7 +211,10 @@ RegionalResult registerRegion(const RegionalInput& in, const RegionalParams& par
       level.message = "ROI outside the reference image or too small";
       level.issue = LevelIssue::RoiTooSmall;
     } else {
-      level = runLevel(in, {r, ds, roi, in.checkBox && r <= base}, params, progress, result);
+      LevelRun run = runLevel(in, {r, ds, roi, in.checkBox && r <= base, result.movingToRef}, params, progress);
+      level = std::move(run.level);
+      result.movingToRef = run.movingToRef;
+      result.movingImages.push_back(std::move(run.movingImage));
     }
     if (level.misfit.known()) result.misfit = level.misfit;  // coarse to fine: the finest one stays
     if (refinement && level.status != StageStatus::Ok) {
