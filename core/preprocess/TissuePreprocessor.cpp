@@ -15,14 +15,12 @@ using check::num;
 
 std::vector<std::string> PreprocessParams::validate() const {
   std::vector<std::string> p;
-  if (referenceSide < 16) p.push_back("referenceSide: must be >= 16, got " + num(referenceSide));
-  if (!(sigmaPx > 0)) p.push_back("sigmaPx: must be > 0, got " + num(sigmaPx));
-  if (!(diskRadiusPx >= 0)) p.push_back("diskRadiusPx: must be >= 0, got " + num(diskRadiusPx));
-  if (!(keepAreaFraction >= 0 && keepAreaFraction <= 1))
-    p.push_back("keepAreaFraction: must be in [0, 1], got " + num(keepAreaFraction));
-  if (!(minAreaFraction >= 0 && minAreaFraction < 1))
-    p.push_back("minAreaFraction: must be in [0, 1), got " + num(minAreaFraction));
-  if (workMaxSide != 0 && workMaxSide < 64) p.push_back("workMaxSide: must be 0 or >= 64, got " + num(workMaxSide));
+  check::atLeast(p, "referenceSide", referenceSide, 16);
+  check::above(p, "sigmaPx", sigmaPx, 0.0);
+  check::atLeast(p, "diskRadiusPx", diskRadiusPx, 0.0);
+  check::range(p, "keepAreaFraction", keepAreaFraction, 0.0, 1.0);
+  check::range(p, "minAreaFraction", minAreaFraction, 0.0, 1.0, check::Ends::OpenHigh);
+  check::zeroOrAtLeast(p, "workMaxSide", workMaxSide, 64);
   return p;
 }
 

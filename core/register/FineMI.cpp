@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/Error.h"
+#include "core/common/Validate.h"
 #include "core/register/FineMIMetric.h"
 
 namespace wsi {
@@ -20,17 +21,14 @@ using fine::Vec6;
 
 std::vector<std::string> FineParams::validate() const {
   std::vector<std::string> p;
-  if (samples < 100) p.push_back("samples: must be >= 100, got " + std::to_string(samples));
-  if (iterations < 1) p.push_back("iterations: must be >= 1, got " + std::to_string(iterations));
-  if (!(maxStepLength > 0) || !std::isfinite(maxStepLength))
-    p.push_back("maxStepLength: must be a positive number of px, got " + std::to_string(maxStepLength));
-  if (histogramBins < 8 || histogramBins > 256)
-    p.push_back("histogramBins: must be in 8..256, got " + std::to_string(histogramBins));
-  if (pyramidLevels < 1 || pyramidLevels > 5)
-    p.push_back("pyramidLevels: must be in 1..5, got " + std::to_string(pyramidLevels));
-  if (!(stepA >= 0) || !std::isfinite(stepA)) p.push_back("stepA: must be >= 0, got " + std::to_string(stepA));
-  if (!(stepAlpha > 0 && stepAlpha <= 2)) p.push_back("stepAlpha: must be in (0, 2], got " + std::to_string(stepAlpha));
-  if (guardSamples < 1000) p.push_back("guardSamples: must be >= 1000, got " + std::to_string(guardSamples));
+  check::atLeast(p, "samples", samples, 100);
+  check::atLeast(p, "iterations", iterations, 1);
+  check::above(p, "maxStepLength", maxStepLength, 0.0);
+  check::range(p, "histogramBins", histogramBins, 8, 256);
+  check::range(p, "pyramidLevels", pyramidLevels, 1, 5);
+  check::atLeast(p, "stepA", stepA, 0.0);
+  check::range(p, "stepAlpha", stepAlpha, 0.0, 2.0, check::Ends::OpenLow);
+  check::atLeast(p, "guardSamples", guardSamples, 1000);
   return p;
 }
 

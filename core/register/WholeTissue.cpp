@@ -14,28 +14,22 @@
 
 namespace wsi {
 
-using check::num;
-
 std::vector<std::string> WholeTissueSearchParams::validate() const {
   std::vector<std::string> p;
-  if (!(coarseAngleStepDeg > 0 && coarseAngleStepDeg <= 45))
-    p.push_back("coarseAngleStepDeg: must be in (0, 45], got " + num(coarseAngleStepDeg));
-  if (coarseMaxSide < 32) p.push_back("coarseMaxSide: must be >= 32, got " + num(coarseMaxSide));
-  if (!(fineAngleStepDeg > 0 && fineAngleStepDeg <= coarseAngleStepDeg))
-    p.push_back("fineAngleStepDeg: must be in (0, coarseAngleStepDeg], got " + num(fineAngleStepDeg));
-  if (refineCandidates < 1) p.push_back("refineCandidates: must be >= 1, got " + num(refineCandidates));
-  if (fineCandidates < 1 || fineCandidates > refineCandidates)
-    p.push_back("fineCandidates: must be in [1, refineCandidates], got " + num(fineCandidates));
-  if (refineMaxSide != 0 && refineMaxSide < coarseMaxSide)
-    p.push_back("refineMaxSide: must be 0 or >= coarseMaxSide, got " + num(refineMaxSide));
-  if (!(separationDeg > 0 && separationDeg < 180))
-    p.push_back("separationDeg: must be in (0, 180), got " + num(separationDeg));
+  check::range(p, "coarseAngleStepDeg", coarseAngleStepDeg, 0.0, 45.0, check::Ends::OpenLow);
+  check::atLeast(p, "coarseMaxSide", coarseMaxSide, 32);
+  // The fine step refines the coarse one, the fine candidates are some of the refined ones.
+  check::range(p, "fineAngleStepDeg", fineAngleStepDeg, 0.0, std::max(coarseAngleStepDeg, 0.0), check::Ends::OpenLow);
+  check::atLeast(p, "refineCandidates", refineCandidates, 1);
+  check::range(p, "fineCandidates", fineCandidates, 1, std::max(refineCandidates, 1));
+  check::zeroOrAtLeast(p, "refineMaxSide", refineMaxSide, coarseMaxSide);
+  check::range(p, "separationDeg", separationDeg, 0.0, 180.0, check::Ends::Open);
   return p;
 }
 
 std::vector<std::string> WholeTissueParams::validate() const {
   std::vector<std::string> p;
-  if (analysisMaxSide < 64) p.push_back("analysisMaxSide: must be >= 64, got " + num(analysisMaxSide));
+  check::atLeast(p, "analysisMaxSide", analysisMaxSide, 64);
   check::nested(p, "preprocess", preprocess.validate());
   check::nested(p, "segment", segment.validate());
   check::nested(p, "search", search.validate());

@@ -10,19 +10,17 @@
 
 namespace wsi {
 
-using check::num;
-
 std::vector<std::string> SegmentParams::validate() const {
   std::vector<std::string> p;
-  if (phases < 2 || phases > 16) p.push_back("phases: must be in [2, 16], got " + num(phases));
-  if (levels < 1 || levels > 8) p.push_back("levels: must be in [1, 8], got " + num(levels));
-  if (!(mu >= 0)) p.push_back("mu: must be >= 0, got " + num(mu));
-  if (!(temperature >= 0)) p.push_back("temperature: must be >= 0, got " + num(temperature));
-  if (!(cooling > 0 && cooling <= 1)) p.push_back("cooling: must be in (0, 1], got " + num(cooling));
-  if (sweeps < 1) p.push_back("sweeps: must be >= 1, got " + num(sweeps));
-  if (minSweeps < 0) p.push_back("minSweeps: must be >= 0, got " + num(minSweeps));
-  if (neighbours != 4 && neighbours != 8) p.push_back("neighbours: must be 4 or 8, got " + num(neighbours));
-  if (kmeansSamples < 100) p.push_back("kmeansSamples: must be >= 100, got " + num(kmeansSamples));
+  check::range(p, "phases", phases, 2, 16);
+  check::range(p, "levels", levels, 1, 8);
+  check::atLeast(p, "mu", mu, 0.0);
+  check::atLeast(p, "temperature", temperature, 0.0);
+  check::range(p, "cooling", cooling, 0.0, 1.0, check::Ends::OpenLow);
+  check::atLeast(p, "sweeps", sweeps, 1);
+  check::atLeast(p, "minSweeps", minSweeps, 0);
+  check::among(p, "neighbours", neighbours, {4, 8});
+  check::atLeast(p, "kmeansSamples", kmeansSamples, 100);
   return p;
 }
 
