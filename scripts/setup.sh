@@ -17,6 +17,8 @@ PACKAGES=(
   elastix
   # the libFuzzer targets and the sanitizer build (scripts/ci-sanitize.sh)
   clang libclang-rt-14-dev
+  # the sources follow .clang-format (tests/style)
+  clang-format-14
   # cohorts (workflow/, docs/cohorts.md): Snakemake 7.21, the report's pictures (Pillow), a real
   # one-node SLURM for tests/workflow (slurmctld + slurmd + clients, munge; ss finds free ports),
   # headless Chromium and a font for the report check, GNU time for the memory measurements

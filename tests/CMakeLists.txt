@@ -23,6 +23,10 @@ foreach(script ${WSI_CLI_TESTS})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 900 LABELS cli)
 endforeach()
 
+# The sources follow .clang-format (issue 16).
+add_test(NAME style.clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/style/clang_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(style.clang_format PROPERTIES TIMEOUT 300 LABELS style SKIP_RETURN_CODE 77)
+
 # Robustness: bad-input corpus, fault injection (issue 7).
 add_subdirectory(robust)
 
