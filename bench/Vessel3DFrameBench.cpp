@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
   VtkOpenGLBridge* gl = view.registeredView();
   while (gl->framesRendered() == 0) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
   gl->makeCurrent();
-  const auto* renderer = reinterpret_cast<const char*>(QOpenGLContext::currentContext()->functions()->glGetString(GL_RENDERER));
+  const auto* renderer =
+      reinterpret_cast<const char*>(QOpenGLContext::currentContext()->functions()->glGetString(GL_RENDERER));
   std::printf("GL renderer: %s\nview %dx%d px, %ld triangles\n", renderer ? renderer : "?", gl->width(), gl->height(),
               view.triangleCount());
   gl->doneCurrent();

@@ -11,8 +11,8 @@
 #include "core/export/TruthMasks.h"
 #include "core/lumen/MaskFolder.h"
 #include "core/lumen/RoiFrame.h"
-#include "core/metrics/GroundTruth.h"
 #include "core/mesh/VesselCentreline.h"
+#include "core/metrics/GroundTruth.h"
 #include "core/vessel/CentrelineScore.h"
 #include "core/vessel/VesselAnalysisIo.h"
 #include "core/vessel/VesselTruth.h"
@@ -53,20 +53,22 @@ void printSummary(const VesselAnalysis& a) {
     std::printf("ROI %s: %s\n", a.roiName.c_str(), a.message.c_str());
     return;
   }
-  std::printf("ROI %s: length %s %s (trunk %s, tortuosity %s), mean radius %s %s (%s .. %s), %zu branch point(s), "
-              "%zu branch(es), volume %s %s^3, surface %s %s^2\n",
-              a.roiName.c_str(), readableNumber(a.length).c_str(), u, readableNumber(a.trunkLength).c_str(),
-              readableNumber(a.tortuosity).c_str(), readableNumber(a.meanRadius).c_str(), u,
-              readableNumber(a.minRadius).c_str(), readableNumber(a.maxRadius).c_str(), a.branchPoints.size(),
-              a.branches.size(), readableNumber(a.volume).c_str(), u,
-              std::isfinite(a.surface) ? readableNumber(a.surface).c_str() : "-", u);
+  std::printf(
+      "ROI %s: length %s %s (trunk %s, tortuosity %s), mean radius %s %s (%s .. %s), %zu branch point(s), "
+      "%zu branch(es), volume %s %s^3, surface %s %s^2\n",
+      a.roiName.c_str(), readableNumber(a.length).c_str(), u, readableNumber(a.trunkLength).c_str(),
+      readableNumber(a.tortuosity).c_str(), readableNumber(a.meanRadius).c_str(), u,
+      readableNumber(a.minRadius).c_str(), readableNumber(a.maxRadius).c_str(), a.branchPoints.size(),
+      a.branches.size(), readableNumber(a.volume).c_str(), u,
+      std::isfinite(a.surface) ? readableNumber(a.surface).c_str() : "-", u);
   for (const auto& n : a.notes) std::printf("  note: %s\n", n.c_str());
 }
 
 void printScore(const std::string& roi, const CentrelineScore& s, const TruthVesselModel& t) {
-  std::printf("ROI %s vs truth: centre line median %.2f (p90 %.2f), radius error %.1f %%, trunk %.1f vs %.1f (%+.1f %%, %s)",
-              roi.c_str(), s.medianDistance, s.p90Distance, 100 * s.medianRadiusError, s.trunkLength, s.trueLength,
-              100 * s.lengthError, s.trunkTube.c_str());
+  std::printf(
+      "ROI %s vs truth: centre line median %.2f (p90 %.2f), radius error %.1f %%, trunk %.1f vs %.1f (%+.1f %%, %s)",
+      roi.c_str(), s.medianDistance, s.p90Distance, 100 * s.medianRadiusError, s.trunkLength, s.trueLength,
+      100 * s.lengthError, s.trunkTube.c_str());
   for (double d : s.branchPointDistances) std::printf(", branch point within %.1f", d);
   std::printf(", %d spurious branch point(s)\n", s.spuriousBranchPoints);
   for (const auto& n : t.notes) std::printf("  truth: %s\n", n.c_str());
@@ -149,8 +151,9 @@ void run(const AnalyseOptions& o) {
 }  // namespace
 
 void addAnalyseCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("analyse", "Vessel morphometry of registered lumen masks: centre line, radius, "
-                                            "length, tortuosity, branches, volume, surface");
+  auto* cmd = app.add_subcommand("analyse",
+                                 "Vessel morphometry of registered lumen masks: centre line, radius, "
+                                 "length, tortuosity, branches, volume, surface");
   cmd->alias("analyze");
   auto o = std::make_shared<AnalyseOptions>();
   cmd->add_option("--masks", o->masks,
@@ -158,8 +161,10 @@ void addAnalyseCommand(CLI::App& app) {
                   "--registration)")
       ->required();
   cmd->add_option("--registration", o->registration, "With a generated stack as --masks: the registration folder");
-  cmd->add_option("--downsample", o->downsample, "With --registration: level-0 px per mask px (default: ROI side <= 512)");
-  cmd->add_option("--save-masks", o->saveMasks, "Also write the masks analysed as mask folders DIR/<roi> (e.g. for 'mesh')");
+  cmd->add_option("--downsample", o->downsample,
+                  "With --registration: level-0 px per mask px (default: ROI side <= 512)");
+  cmd->add_option("--save-masks", o->saveMasks,
+                  "Also write the masks analysed as mask folders DIR/<roi> (e.g. for 'mesh')");
   cmd->add_option("--roi", o->rois, "ROI subfolder to analyse (repeatable; default: all)");
   cmd->add_option("--out", o->out, "Result FILE.json (FILE.csv and FILE-centreline.csv are written beside it)")
       ->required();

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <utility>
 #include <sstream>
+#include <utility>
 
 #include "core/common/Error.h"
 #include "core/common/RoiBoxText.h"
@@ -25,8 +25,8 @@ std::vector<RoiSpec> parseRois(const std::vector<std::string>& texts) {
 }
 
 std::vector<std::string> stackFiles(const std::vector<std::string>& args) {
-  Stack stack = args.size() == 1 && std::filesystem::is_directory(args[0]) ? Stack::openFolder(args[0])
-                                                                           : Stack::openFiles(args);
+  Stack stack =
+      args.size() == 1 && std::filesystem::is_directory(args[0]) ? Stack::openFolder(args[0]) : Stack::openFiles(args);
   std::vector<std::string> files;
   for (size_t i : stack.activeIndices()) files.push_back(stack.slice(i).path());
   return files;
@@ -35,7 +35,8 @@ std::vector<std::string> stackFiles(const std::vector<std::string>& args) {
 void prepareOutputDir(const std::string& dir, bool force) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UsageError(dir, "output path exists and is not a folder");
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw UsageError(dir, "output path exists and is not a folder");
   if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !force)
     throw UsageError(dir, "output folder is not empty (use --force to write into it)");
   fs::create_directories(dir, ec);
@@ -48,7 +49,8 @@ std::vector<std::string> maskFolders(const std::string& dir, const std::vector<s
   if (fs::is_regular_file(d / "masks.json")) return {d.string()};
   std::vector<std::string> out;
   for (const auto& r : rois) {
-    if (!fs::is_regular_file(d / r / "masks.json")) throw IoError((d / r / "masks.json").string(), "no masks of ROI " + r);
+    if (!fs::is_regular_file(d / r / "masks.json"))
+      throw IoError((d / r / "masks.json").string(), "no masks of ROI " + r);
     out.push_back((d / r).string());
   }
   if (!rois.empty()) return out;

@@ -106,7 +106,8 @@ void addLumenCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed x,y in reference level-0 px (default: the ROI centre)");
   cmd->add_option("--params", o->paramsFile, "Segmentation parameters (JSON, LumenParams keys)");
   cmd->add_option("--import-masks", o->importDir, "Import masks from this folder instead of segmenting");
-  cmd->add_option("--pattern", o->import.pattern, "Mask file name: {stem}, {index}, {index0}, {index2}, {roi}, or 'order'")
+  cmd->add_option("--pattern", o->import.pattern,
+                  "Mask file name: {stem}, {index}, {index0}, {index2}, {roi}, or 'order'")
       ->capture_default_str();
   addEnumOption(cmd, "--mask-frame", o->import.frame, "full-slide (any level, scaled) or roi (registered ROI box)");
   cmd->add_option("--out", o->out, "Output folder: <roi>/masks.json + section-NN.png, dice.csv, dice.json")->required();

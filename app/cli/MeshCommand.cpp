@@ -26,7 +26,8 @@ struct MeshOptions {
 
 // A mask folder itself, or the ROI's subfolder of a `lumen --out` folder (the only one, or --roi).
 std::string maskFolder(const MeshOptions& o) {
-  const std::vector<std::string> found = maskFolders(o.masks, o.roi.empty() ? std::vector<std::string>{} : std::vector{o.roi});
+  const std::vector<std::string> found =
+      maskFolders(o.masks, o.roi.empty() ? std::vector<std::string>{} : std::vector{o.roi});
   if (found.size() == 1) return found.front();
   std::string names;
   for (const auto& f : found) names += (names.empty() ? "" : ", ") + fs::path(f).filename().string();

@@ -74,10 +74,11 @@ void printStackSummary(const StackRegistration& reg) {
       if (!worst || p.stack[r].residualPx > worst->stack[worstRoi].residualPx) worst = &p, worstRoi = r;
     }
   if (!worst || skips == 0) return;
-  std::printf("stack-level solution over %d skip pair(s): pair residual median %.1f px, largest %.1f px (%s, slice %d "
-              "onto %d)\n",
-              skips, median(residuals), worst->stack[worstRoi].residualPx, reg.rois[worstRoi].name.c_str(),
-              worst->moving + 1, worst->fixed + 1);
+  std::printf(
+      "stack-level solution over %d skip pair(s): pair residual median %.1f px, largest %.1f px (%s, slice %d "
+      "onto %d)\n",
+      skips, median(residuals), worst->stack[worstRoi].residualPx, reg.rois[worstRoi].name.c_str(), worst->moving + 1,
+      worst->fixed + 1);
 }
 
 // Boxes registered on an enlarged context (RegionalParams::minContextPx), once per ROI.
@@ -94,7 +95,8 @@ void printContexts(const StackRegistration& reg) {
 
 void printSummary(const StackRegistration& reg) {
   int flagged = 0, failed = 0;
-  for (const auto& p : reg.pairs) flagged += p.status == StageStatus::Fallback, failed += p.status == StageStatus::Failed;
+  for (const auto& p : reg.pairs)
+    flagged += p.status == StageStatus::Fallback, failed += p.status == StageStatus::Failed;
   std::printf("registered %zu slices around %zu ROI(s) in %.1f s (%.2f s per pair); %d pair(s) flagged, %d failed\n",
               reg.files.size(), reg.rois.size(), reg.seconds, reg.seconds / std::max<size_t>(1, reg.pairs.size()),
               flagged, failed);

@@ -8,9 +8,11 @@
 namespace wsi::cli {
 
 void addRoisCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("rois", "Print the ROIs of a generated stack or a transforms.json, one x,y,w,h,name a line");
+  auto* cmd =
+      app.add_subcommand("rois", "Print the ROIs of a generated stack or a transforms.json, one x,y,w,h,name a line");
   auto path = std::make_shared<std::string>();
-  cmd->add_option("source", *path, "A generated stack folder (ground_truth.json) or a transforms.json file")->required();
+  cmd->add_option("source", *path, "A generated stack folder (ground_truth.json) or a transforms.json file")
+      ->required();
   cmd->callback([path] {
     auto print = [](const cv::Rect& b, const std::string& name) {
       std::cout << b.x << ',' << b.y << ',' << b.width << ',' << b.height << ',' << name << "\n";

@@ -53,8 +53,9 @@ void run(const SuggestOptions& o) {
 }  // namespace
 
 void addSuggestCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("suggest", "Suggest vessel ROIs on a slide: x,y,w,h,name,score per line (level-0 px), "
-                                            "best first");
+  auto* cmd = app.add_subcommand("suggest",
+                                 "Suggest vessel ROIs on a slide: x,y,w,h,name,score per line (level-0 px), "
+                                 "best first");
   auto o = std::make_shared<SuggestOptions>();
   cmd->add_option("slide", o->slide, "The slide (usually the stack's reference slice)")->required();
   cmd->add_option("--min-radius-um", o->minRadiusUm, "Smallest lumen radius sought, um (needs the slide's um/px)");

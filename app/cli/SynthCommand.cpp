@@ -5,8 +5,8 @@
 
 #include "app/cli/CliSupport.h"
 #include "app/cli/Commands.h"
-#include "core/common/Validate.h"
 #include "core/common/Error.h"
+#include "core/common/Validate.h"
 #include "core/synth/StackGenerator.h"
 
 namespace wsi::cli {

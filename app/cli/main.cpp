@@ -27,9 +27,10 @@ int main(int argc, char** argv) {
   using namespace wsi::cli;
   std::signal(SIGINT, onSignal);  // first: Ctrl+C at any point after start-up cancels cleanly
   std::signal(SIGTERM, onSignal);
-  CLI::App app{"WSIStack: regional registration of serial whole-slide image stacks.\n"
-               "Exit codes: 0 ok, 1 error (message on stderr), 2 bad usage, 3 cancelled,\n"
-               "4 finished with failed pairs (register)."};
+  CLI::App app{
+      "WSIStack: regional registration of serial whole-slide image stacks.\n"
+      "Exit codes: 0 ok, 1 error (message on stderr), 2 bad usage, 3 cancelled,\n"
+      "4 finished with failed pairs (register)."};
   app.name("wsistack-cli");
   app.set_version_flag("--version", std::string("wsistack-cli ") + WSI_VERSION);
   app.require_subcommand(1);

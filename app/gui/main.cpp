@@ -33,19 +33,20 @@ int main(int argc, char** argv) {
 
   wsi::ui::MainWindow window;
   new wsi::ui::RegistrationDocks(window);  // owned by the window
-  new wsi::ui::ExportActions(window);  // File > Export…; owned by the window
-  new wsi::ui::ImportActions(window);  // File > Import Lumen Masks… / QuPath Annotations…; owned by the window
-  new wsi::ui::Vessel3DDocks(window);  // owned by the window
-  new wsi::ui::VesselSuggestActions(window);  // Edit > Suggest Vessels; owned by the window
+  new wsi::ui::ExportActions(window);      // File > Export…; owned by the window
+  new wsi::ui::ImportActions(window);      // File > Import Lumen Masks… / QuPath Annotations…; owned by the window
+  new wsi::ui::Vessel3DDocks(window);      // owned by the window
+  new wsi::ui::VesselSuggestActions(window);                // Edit > Suggest Vessels; owned by the window
   auto* projects = new wsi::ui::ProjectController(window);  // owned by the window
-  new wsi::ui::AlignmentCheckDock(window);  // owned by the window
+  new wsi::ui::AlignmentCheckDock(window);                  // owned by the window
   wsi::ui::addLanguageMenu(window);
   wsi::ui::addHelpMenu(window);
   QApplication::setWindowIcon(window.windowIcon());
   window.show();
   if (const QString font = wsi::ui::missingFontMessage(language); !font.isEmpty()) {
     window.statusBar()->showMessage(font);
-    QTimer::singleShot(0, &window, [&window, font] { QMessageBox::warning(&window, QStringLiteral("WSIStack"), font); });
+    QTimer::singleShot(0, &window,
+                       [&window, font] { QMessageBox::warning(&window, QStringLiteral("WSIStack"), font); });
   }
   const QStringList args = QApplication::arguments().mid(1);
   if (args.size() == 1 && args.front().endsWith(QStringLiteral(".wsiproj"), Qt::CaseInsensitive)) {

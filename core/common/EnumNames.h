@@ -25,7 +25,9 @@ template <class E>
 struct EnumNames;  // specialised for each named enum
 
 template <class E>
-concept NamedEnum = std::is_enum_v<E> && requires { EnumNames<E>::names; };
+concept NamedEnum = std::is_enum_v<E> && requires {
+  EnumNames<E>::names;
+};
 
 // A name that is not one of the enum's: UsageError("must be one of a, b, got \"x\"").
 class UnknownName : public UsageError {

@@ -9,8 +9,8 @@ namespace wsi {
 class Error : public std::runtime_error {
  public:
   Error(std::string stage, std::string subject, const std::string& reason)
-      : std::runtime_error(compose(stage, subject, reason)), m_stage(std::move(stage)),
-        m_subject(std::move(subject)), m_reason(reason) {}
+      : std::runtime_error(compose(stage, subject, reason)), m_stage(std::move(stage)), m_subject(std::move(subject)),
+        m_reason(reason) {}
   const std::string& stage() const { return m_stage; }
   const std::string& subject() const { return m_subject; }
   const std::string& reason() const { return m_reason; }

@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "core/common/Error.h"
@@ -131,7 +131,8 @@ Json pathToJson(const std::string& path) {
   static const char* digits = "0123456789abcdef";
   std::string hex;
   for (unsigned char c : path) hex += {digits[c >> 4], digits[c & 15]};
-  return {{"bytes", hex}, {"display", Json::parse(Json(path).dump(-1, ' ', false, Json::error_handler_t::replace)).get<std::string>()}};
+  return {{"bytes", hex},
+          {"display", Json::parse(Json(path).dump(-1, ' ', false, Json::error_handler_t::replace)).get<std::string>()}};
 }
 
 std::string pathFromJson(const Json& j, const std::string& subject) {

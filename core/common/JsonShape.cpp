@@ -49,8 +49,8 @@ void replaceRefused(const Json& defaults, Json& given, const std::string& path, 
   if (given.is_object() && defaults.is_object()) {
     for (auto it = given.begin(); it != given.end(); ++it)
       if (defaults.contains(it.key()))
-        replaceRefused(defaults.at(it.key()), it.value(), path.empty() ? it.key() : path + "." + it.key(), value,
-                       names, out);
+        replaceRefused(defaults.at(it.key()), it.value(), path.empty() ? it.key() : path + "." + it.key(), value, names,
+                       out);
     return;
   }
   if (!given.is_string() || !defaults.is_string() || given.get_ref<const std::string&>() != value) return;

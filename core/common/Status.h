@@ -14,9 +14,9 @@ enum class StageStatus {
 template <>
 struct EnumNames<StageStatus> {
   static constexpr std::pair<StageStatus, std::string_view> names[] = {{StageStatus::Ok, "ok"},
-                                                                      {StageStatus::Fallback, "fallback"},
-                                                                      {StageStatus::Failed, "failed"},
-                                                                      {StageStatus::Skipped, "skipped"}};
+                                                                       {StageStatus::Fallback, "fallback"},
+                                                                       {StageStatus::Failed, "failed"},
+                                                                       {StageStatus::Skipped, "skipped"}};
 };
 
 }  // namespace wsi

@@ -39,7 +39,8 @@ bool finite(std::vector<std::string>& out, const std::string& name, T v) {
 template <class T>
 void range(std::vector<std::string>& out, const std::string& name, T v, T lo, T hi, Ends ends = Ends::Closed) {
   if (!finite(out, name, v)) return;
-  const bool openLow = ends == Ends::OpenLow || ends == Ends::Open, openHigh = ends == Ends::OpenHigh || ends == Ends::Open;
+  const bool openLow = ends == Ends::OpenLow || ends == Ends::Open,
+             openHigh = ends == Ends::OpenHigh || ends == Ends::Open;
   if (v < lo || v > hi || (openLow && v == lo) || (openHigh && v == hi))
     out.push_back(name + ": must be in " + (openLow ? "(" : "[") + str(lo) + ", " + str(hi) + (openHigh ? ")" : "]") +
                   ", got " + str(v));

@@ -14,7 +14,9 @@ uint64_t pageBytes(const TiffStackLayout& l) { return uint64_t(l.size.width) * l
 // One IFD placed at file offset `at`, its out-of-line values right after the entries.
 class Ifd {
  public:
-  void entry(uint16_t tag, uint16_t type, uint32_t count, uint32_t value) { m_entries.push_back({tag, type, count, value, {}}); }
+  void entry(uint16_t tag, uint16_t type, uint32_t count, uint32_t value) {
+    m_entries.push_back({tag, type, count, value, {}});
+  }
   void extra(uint16_t tag, uint16_t type, uint32_t count, std::vector<uint8_t> bytes) {
     m_entries.push_back({tag, type, count, 0, std::move(bytes)});
   }
@@ -85,7 +87,7 @@ Ifd pageIfd(const TiffStackLayout& l, uint32_t dataOffset, const std::string* de
     d.extra(282, kRational, 1, rational(1.0 / l.pixelUmX));
     d.extra(283, kRational, 1, rational(1.0 / l.pixelUmY));
   }
-  d.entry(284, kShort, 1, 1);  // chunky
+  d.entry(284, kShort, 1, 1);                                        // chunky
   if (l.pixelUmX > 0 && l.pixelUmY > 0) d.entry(296, kShort, 1, 1);  // ResolutionUnit NONE (ImageJ)
   return d;
 }

@@ -28,7 +28,8 @@ Transform scaling(cv::Point2d s) {
 
 std::string elastixParameters(const Transform& sliceToRef, const ElastixGrid& grid) {
   const double ds = grid.downsample;
-  const int w = std::max(1, int(std::lround(grid.rect0.width / ds))), h = std::max(1, int(std::lround(grid.rect0.height / ds)));
+  const int w = std::max(1, int(std::lround(grid.rect0.width / ds))),
+            h = std::max(1, int(std::lround(grid.rect0.height / ds)));
   const cv::Point2d spacing(ds * grid.unitRef.x, ds * grid.unitRef.y);
   // Physical position of output pixel (0, 0)'s centre (Transform.h pixelScale: pixel j of a grid of
   // step ds is centred on level-0 ds·j + (ds − 1)/2).
@@ -36,7 +37,8 @@ std::string elastixParameters(const Transform& sliceToRef, const ElastixGrid& gr
   const cv::Point2d origin((grid.rect0.x + half) * grid.unitRef.x, (grid.rect0.y + half) * grid.unitRef.y);
   const cv::Point2d centre(origin.x + spacing.x * (w - 1) / 2, origin.y + spacing.y * (h - 1) / 2);
   // Fixed physical -> moving physical; elastix: T(x) = A (x - c) + t + c, so t = b + A c - c.
-  const Transform m = scaling(grid.unitMoving) * sliceToRef.inverse() * scaling({1 / grid.unitRef.x, 1 / grid.unitRef.y});
+  const Transform m =
+      scaling(grid.unitMoving) * sliceToRef.inverse() * scaling({1 / grid.unitRef.x, 1 / grid.unitRef.y});
   const double tx = m(0, 2) + m(0, 0) * centre.x + m(0, 1) * centre.y - centre.x;
   const double ty = m(1, 2) + m(1, 0) * centre.x + m(1, 1) * centre.y - centre.y;
   std::ostringstream s;

@@ -13,11 +13,11 @@
 namespace wsi {
 
 struct ElastixGrid {
-  cv::Rect2d rect0;          // output region, reference level-0 px
-  double downsample = 1;     // level-0 px per output px
+  cv::Rect2d rect0;              // output region, reference level-0 px
+  double downsample = 1;         // level-0 px per output px
   cv::Point2d unitRef{1, 1};     // physical units per level-0 px of the reference (x, y)
   cv::Point2d unitMoving{1, 1};  // the same for the slice
-  int defaultPixel = 255;    // outside the moving image (white, like our renders)
+  int defaultPixel = 255;        // outside the moving image (white, like our renders)
 };
 
 // The text of an AffineTransform TransformParameters file (6 parameters, centre of rotation at the

@@ -16,9 +16,9 @@ namespace wsi {
 
 struct ExportInput {
   StackTransforms transforms;          // files, reference, ROIs, wholeToRef, finalToRef
-  Json transformsJson;                  // what "transforms" writes (the registration's transforms.json)
-  std::vector<RegisteredMasks> masks;   // per ROI, for "masks" and "dice"
-  std::vector<std::string> inputs;      // files an export must never write (slides, registration files)
+  Json transformsJson;                 // what "transforms" writes (the registration's transforms.json)
+  std::vector<RegisteredMasks> masks;  // per ROI, for "masks" and "dice"
+  std::vector<std::string> inputs;     // files an export must never write (slides, registration files)
 };
 
 // From a registration in memory (the GUI) and the parameters it ran with.

@@ -20,8 +20,9 @@ enum class ElastixUnit { Pixel, Micrometre, Millimetre };
 template <>
 struct EnumNames<ExportKind> {
   static constexpr std::pair<ExportKind, std::string_view> names[] = {
-      {ExportKind::RoiStack, "roi-stack"}, {ExportKind::WholeStack, "whole-stack"}, {ExportKind::Transforms, "transforms"},
-      {ExportKind::Elastix, "elastix"},    {ExportKind::Masks, "masks"},            {ExportKind::Dice, "dice"},
+      {ExportKind::RoiStack, "roi-stack"},    {ExportKind::WholeStack, "whole-stack"},
+      {ExportKind::Transforms, "transforms"}, {ExportKind::Elastix, "elastix"},
+      {ExportKind::Masks, "masks"},           {ExportKind::Dice, "dice"},
       {ExportKind::GeoJson, "geojson"}};
 };
 template <>
@@ -38,18 +39,17 @@ struct EnumNames<ElastixUnit> {
 struct ExportParams {
   ExportKind kind = ExportKind::RoiStack;
   StackFormat format = StackFormat::ImageJTiff;
-  std::string roi;                    // ROI name; empty = the first ROI (every ROI for transforms/elastix)
-  double downsample = 1;              // level-0 px per output px (1 = level 0)
-  double sectionThicknessUm = 4;      // z spacing of the stacks
-  bool deflate = false;               // Deflate-compressed pages (Fiji and Bio-Formats read them)
+  std::string roi;                // ROI name; empty = the first ROI (every ROI for transforms/elastix)
+  double downsample = 1;          // level-0 px per output px (1 = level 0)
+  double sectionThicknessUm = 4;  // z spacing of the stacks
+  bool deflate = false;           // Deflate-compressed pages (Fiji and Bio-Formats read them)
   ElastixUnit elastixUnit = ElastixUnit::Pixel;
-  bool force = false;                 // write into a folder that already has files
-  double bandMegabytes = 32;          // pixels rendered at once (a page is written in row bands)
-  int blockColumns = 1024;            // a band is rendered in blocks this wide (bounds a rotated source read)
+  bool force = false;         // write into a folder that already has files
+  double bandMegabytes = 32;  // pixels rendered at once (a page is written in row bands)
+  int blockColumns = 1024;    // a band is rendered in blocks this wide (bounds a rotated source read)
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ExportParams, kind, format, roi, downsample, sectionThicknessUm,
-                                                deflate, elastixUnit, force, bandMegabytes,
-                                                blockColumns)
+                                                deflate, elastixUnit, force, bandMegabytes, blockColumns)
 
 }  // namespace wsi

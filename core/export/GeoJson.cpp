@@ -47,7 +47,8 @@ class FeatureReader {
       if (p.contains("classification")) {
         const Json& c = p["classification"];
         if (c.is_string()) out.classification = c.get<std::string>();
-        else if (c.is_object() && c.contains("name") && c["name"].is_string()) out.classification = c["name"].get<std::string>();
+        else if (c.is_object() && c.contains("name") && c["name"].is_string())
+          out.classification = c["name"].get<std::string>();
       }
     }
     const Json& g = j.contains("geometry") ? j["geometry"] : Json();

@@ -27,7 +27,7 @@ inline constexpr const char* kLumenClass = "Lumen";
 
 struct GeoFeature {
   std::string name;
-  std::string classification;  // empty when unclassified
+  std::string classification;                      // empty when unclassified
   std::vector<std::vector<cv::Point2d>> polygons;  // outer rings in level-0 px, not closed (holes dropped)
   int colour = 0xff0000;                           // 0xRRGGBB, written with the classification
 };

@@ -16,7 +16,7 @@ namespace wsi::exportdetail {
 namespace {
 
 struct Frame {
-  cv::Rect2d rect0;   // reference level-0 px
+  cv::Rect2d rect0;  // reference level-0 px
   double mppX = 0, mppY = 0;
 };
 

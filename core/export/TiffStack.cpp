@@ -68,7 +68,7 @@ struct TiffStackWriter::Impl {
   TiffStackLayout layout;
   TIFF* tif = nullptr;
   std::unique_ptr<ContiguousTiff> contiguous;  // ImageJ, uncompressed, < 4 GB
-  int page = 0, row = 0;  // current page, rows written in it
+  int page = 0, row = 0;                       // current page, rows written in it
 
   [[noreturn]] void fail(const std::string& what) { throw IoError(display, what); }
 
@@ -107,7 +107,8 @@ TiffStackWriter::TiffStackWriter(const std::string& path, std::string displayPat
     : m(std::make_unique<Impl>()) {
   m->display = std::move(displayPath);
   m->layout = layout;
-  if (layout.size.width < 1 || layout.size.height < 1 || layout.pages < 1 || (layout.channels != 1 && layout.channels != 3))
+  if (layout.size.width < 1 || layout.size.height < 1 || layout.pages < 1 ||
+      (layout.channels != 1 && layout.channels != 3))
     throw UsageError(m->display, "bad stack layout");
   if (layout.format == StackFormat::ImageJTiff && !layout.deflate && ContiguousTiff::fits(layout)) {
     m->contiguous = std::make_unique<ContiguousTiff>(path, m->display, m->layout, imagejDescription(layout));

@@ -12,11 +12,11 @@
 namespace wsi {
 
 struct TiffStackLayout {
-  cv::Size size;          // every page
-  int channels = 3;       // 3 = RGB, 1 = grey
-  int pages = 1;          // sections
+  cv::Size size;                      // every page
+  int channels = 3;                   // 3 = RGB, 1 = grey
+  int pages = 1;                      // sections
   double pixelUmX = 0, pixelUmY = 0;  // µm per output px (0 = unknown: no physical sizes written)
-  double spacingUm = 4;   // z distance of the sections
+  double spacingUm = 4;               // z distance of the sections
   StackFormat format = StackFormat::ImageJTiff;
   bool deflate = false;
   std::string name = "stack";  // the OME Image name

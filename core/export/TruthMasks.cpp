@@ -27,7 +27,8 @@ RegisteredMasks registeredTruthMasks(const GroundTruth& truth, const StackTransf
     }
     const cv::Mat mask = cv::imread(v->maskPath, cv::IMREAD_GRAYSCALE);
     if (mask.empty()) throw IoError(v->maskPath, "cannot read the lumen mask");
-    cv::Mat warped = renderWarpedMask(mask, v->maskOffset, t.finalToRef[size_t(roi)][k], downsample, cv::Rect2d(spec.box0));
+    cv::Mat warped =
+        renderWarpedMask(mask, v->maskOffset, t.finalToRef[size_t(roi)][k], downsample, cv::Rect2d(spec.box0));
     m.sections.push_back(warped > 0);
   }
   return m;

@@ -66,8 +66,8 @@ void ImageSource::init(cv::Mat rgb) {
 
 SlideLevel ImageSource::level(int index) const {
   if (index < 0 || index >= levelCount()) {
-    throw UsageError(m_path, "level " + std::to_string(index) + " out of range (image has " +
-                                 std::to_string(levelCount()) + ")");
+    throw UsageError(
+        m_path, "level " + std::to_string(index) + " out of range (image has " + std::to_string(levelCount()) + ")");
   }
   const cv::Size s = m_sizes[size_t(index)];
   const double ds = 0.5 * (double(m_sizes[0].width) / s.width + double(m_sizes[0].height) / s.height);
@@ -93,7 +93,8 @@ const cv::Mat& ImageSource::levelImage(int index) const {
 cv::Mat ImageSource::readRegion(int lv, const cv::Rect& rect) const {
   const SlideLevel l = level(lv);
   if (rect.width <= 0 || rect.height <= 0) throw UsageError(m_path, "empty region");
-  if (int64_t(rect.width) * rect.height > (int64_t(1) << 28)) throw UsageError(m_path, "region is too large for one read");
+  if (int64_t(rect.width) * rect.height > (int64_t(1) << 28))
+    throw UsageError(m_path, "region is too large for one read");
   const cv::Rect inside = rect & cv::Rect(0, 0, int(l.width), int(l.height));
   if (inside == rect) return levelImage(lv)(rect).clone();
   cv::Mat out(rect.size(), CV_8UC3, cv::Scalar(255, 255, 255));

@@ -51,8 +51,8 @@ bool decodeJpeg(const uint8_t* tables, size_t tablesSize, const uint8_t* data, s
     jpeg_read_header(&d, FALSE);
   }
   jpeg_mem_src(&d, data, static_cast<unsigned long>(size));
-  if (jpeg_read_header(&d, TRUE) != JPEG_HEADER_OK || d.num_components != 3 ||
-      int(d.image_width) != w || int(d.image_height) != h) {
+  if (jpeg_read_header(&d, TRUE) != JPEG_HEADER_OK || d.num_components != 3 || int(d.image_width) != w ||
+      int(d.image_height) != h) {
     jpeg_destroy_decompress(&d);
     return false;
   }

@@ -34,7 +34,7 @@ class JpegTiffTiles {
   struct Level {
     bool usable = false;
     int width = 0, height = 0, tileW = 0, tileH = 0, tilesX = 0, tilesY = 0;
-    bool rgbColorSpace = false;  // JPEG data stored as RGB, not YCbCr
+    bool rgbColorSpace = false;   // JPEG data stored as RGB, not YCbCr
     std::vector<uint8_t> tables;  // JPEGTables (abbreviated streams), may be empty
     std::vector<uint64_t> offsets, counts;
   };

@@ -47,7 +47,8 @@ std::optional<double> mppFromProperties(const std::map<std::string, std::string>
   return mpp;
 }
 
-OpenSlideSource::OpenSlideSource(std::string path, bool directTiles) : m_path(std::move(path)), m_handle(std::make_unique<Handle>()) {
+OpenSlideSource::OpenSlideSource(std::string path, bool directTiles)
+    : m_path(std::move(path)), m_handle(std::make_unique<Handle>()) {
   const char* vendor = openslide_detect_vendor(m_path.c_str());
   m_vendor = vendor ? vendor : "unknown";
   checkTiffClaims(m_path);  // before OpenSlide allocates what a damaged directory claims
@@ -58,7 +59,8 @@ OpenSlideSource::OpenSlideSource(std::string path, bool directTiles) : m_path(st
   readProperties();
   // Formats whose levels are plain tiled TIFF directories without overlapping tiles: read their
   // JPEG tiles directly (OpenSlide's cairo compositing costs ~4x the decode). Others: OpenSlide.
-  if (directTiles && (m_vendor == "generic-tiff" || m_vendor == "aperio")) m_tiles = JpegTiffTiles::open(m_path, m_levels);
+  if (directTiles && (m_vendor == "generic-tiff" || m_vendor == "aperio"))
+    m_tiles = JpegTiffTiles::open(m_path, m_levels);
 }
 
 OpenSlideSource::~OpenSlideSource() = default;
@@ -97,8 +99,8 @@ void OpenSlideSource::readProperties() {
 
 SlideLevel OpenSlideSource::level(int index) const {
   if (index < 0 || index >= levelCount()) {
-    throw UsageError(m_path, "level " + std::to_string(index) + " out of range (slide has " +
-                                 std::to_string(levelCount()) + ")");
+    throw UsageError(
+        m_path, "level " + std::to_string(index) + " out of range (slide has " + std::to_string(levelCount()) + ")");
   }
   return m_levels[size_t(index)];
 }

@@ -215,8 +215,8 @@ void PyramidTiffWriter::finish() {
   if (m.finished) return;
   if (!m.tif) throw UsageError(m.path, "finish() after a failed write");
   if (m.rowsDone != height()) {
-    throw UsageError(m.path, "finish() after " + std::to_string(m.rowsDone) + " of " + std::to_string(height()) +
-                                 " rows");
+    throw UsageError(m.path,
+                     "finish() after " + std::to_string(m.rowsDone) + " of " + std::to_string(height()) + " rows");
   }
   m.closeNextRaw();
   m.endDirectory();

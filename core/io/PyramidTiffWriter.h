@@ -18,7 +18,7 @@ class PyramidTiffWriter {
   struct Options {
     int tileSize = 256;
     int jpegQuality = 90;
-    double mpp = 0.0;  // microns per level-0 pixel; 0 = unknown (no resolution tags)
+    double mpp = 0.0;         // microns per level-0 pixel; 0 = unknown (no resolution tags)
     std::string description;  // ImageDescription of level 0
   };
 

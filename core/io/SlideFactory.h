@@ -11,7 +11,7 @@ namespace wsi {
 // before any pixel buffer is allocated), or OpenSlide's own error string.
 SlidePtr openSlide(const std::string& path);
 
-constexpr int64_t kMaxSlideSide = 1'000'000 - 1;        // largest level-0 side we accept
+constexpr int64_t kMaxSlideSide = 1'000'000 - 1;       // largest level-0 side we accept
 constexpr int64_t kMaxPlainPixels = int64_t(1) << 30;  // plain images are decoded whole
 
 }  // namespace wsi

@@ -103,7 +103,7 @@ namespace {
 // How one readRegionAt call maps onto its pyramid level.
 struct ResamplePlan {
   int level;
-  double scale;      // level pixels per output pixel
+  double scale;        // level pixels per output pixel
   cv::Point2d origin;  // region origin in level pixels
   cv::Size outSize;
   double widthL() const { return outSize.width * scale; }

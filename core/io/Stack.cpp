@@ -49,8 +49,8 @@ std::string Slice::tryOpen() const {
 }
 
 bool Stack::hasSlideExtension(const std::string& path) {
-  static const std::array<const char*, 14> kExt = {".svs", ".tif",  ".tiff", ".ndpi", ".vms", ".vmu", ".mrxs",
-                                                   ".scn", ".bif",  ".svslide", ".png", ".jpg", ".jpeg", ".bmp"};
+  static const std::array<const char*, 14> kExt = {".svs", ".tif", ".tiff",    ".ndpi", ".vms", ".vmu",  ".mrxs",
+                                                   ".scn", ".bif", ".svslide", ".png",  ".jpg", ".jpeg", ".bmp"};
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return std::find(kExt.begin(), kExt.end(), ext) != kExt.end();

@@ -12,8 +12,8 @@
 namespace wsi {
 
 struct SliceMetadata {
-  cv::Size size;                // level 0
-  std::optional<double> mpp;    // microns per level-0 pixel (x), when known
+  cv::Size size;              // level 0
+  std::optional<double> mpp;  // microns per level-0 pixel (x), when known
   std::string vendor;
   int levelCount = 0;
 };

@@ -52,9 +52,10 @@ Json diceToJson(const std::vector<RoiDice>& rois) {
   for (const auto& r : rois) {
     Json pairs = Json::array();
     for (size_t i = 0; i < r.pairDice.size(); ++i)
-      pairs.push_back({{"a", i + 1}, {"b", i + 2}, {"dice", std::isfinite(r.pairDice[i]) ? Json(r.pairDice[i]) : Json()}});
-    arr.push_back({{"roi", r.roiName}, {"pairs", pairs}, {"mean", r.stats.mean}, {"std", r.stats.std},
-                   {"count", r.stats.count}});
+      pairs.push_back(
+          {{"a", i + 1}, {"b", i + 2}, {"dice", std::isfinite(r.pairDice[i]) ? Json(r.pairDice[i]) : Json()}});
+    arr.push_back(
+        {{"roi", r.roiName}, {"pairs", pairs}, {"mean", r.stats.mean}, {"std", r.stats.std}, {"count", r.stats.count}});
   }
   return {{"format", "wsistack-dice"}, {"format_version", 1}, {"rois", arr}};
 }

@@ -12,8 +12,8 @@ namespace wsi {
 
 struct RegionRules {
   cv::Point2d seed;
-  cv::Mat prior;             // the neighbour's lumen (CV_8UC1, same size) or empty
-  double priorArea = 0;      // its pixel count (0 = no prior)
+  cv::Mat prior;                    // the neighbour's lumen (CV_8UC1, same size) or empty
+  double priorArea = 0;             // its pixel count (0 = no prior)
   double minArea = 0, maxArea = 0;  // px, of the filled region
   double maxSeedDistance = 0;       // px, for a region that does not enclose the seed
   double minOverlap = 0.1;          // IoU with the prior to follow it

@@ -9,7 +9,8 @@
 namespace wsi {
 
 std::string LumenSectionReport::text() const {
-  if (status == LumenStatus::None || status == LumenStatus::Unreadable) return std::string(toString(status)) + ": " + how;
+  if (status == LumenStatus::None || status == LumenStatus::Unreadable)
+    return std::string(toString(status)) + ": " + how;
   char line[200];
   std::snprintf(line, sizeof line, "%s (%s), area %.0f px, solidity %.2f, contrast %.2f, threshold %.3f",
                 toString(status), how.c_str(), shape.area, shape.solidity, contrast, threshold);

@@ -14,16 +14,16 @@ enum class LumenStatus { Ok, Flagged, None, Unreadable };
 template <>
 struct EnumNames<LumenStatus> {
   static constexpr std::pair<LumenStatus, std::string_view> names[] = {{LumenStatus::Ok, "ok"},
-                                                                      {LumenStatus::Flagged, "flagged"},
-                                                                      {LumenStatus::None, "none"},
-                                                                      {LumenStatus::Unreadable, "unreadable"}};
+                                                                       {LumenStatus::Flagged, "flagged"},
+                                                                       {LumenStatus::None, "none"},
+                                                                       {LumenStatus::Unreadable, "unreadable"}};
 };
 
 struct LumenSectionReport {
   LumenStatus status = LumenStatus::None;
-  std::string how;         // "seed", "overlap" (the neighbour's lumen), "nearest"; for None the reason
-  double threshold = 0;    // tissue score threshold of the chosen region (optical density units)
-  double contrast = 0;     // mean tissue score just outside the region minus inside
+  std::string how;       // "seed", "overlap" (the neighbour's lumen), "nearest"; for None the reason
+  double threshold = 0;  // tissue score threshold of the chosen region (optical density units)
+  double contrast = 0;   // mean tissue score just outside the region minus inside
   MaskShape shape;
   std::vector<std::string> flags;  // why a section is Flagged, e.g. "area 3.10 x its neighbours'"
   std::string text() const;        // one line: "ok (seed), area 4566 px, solidity 0.93, …"
@@ -31,13 +31,13 @@ struct LumenSectionReport {
 };
 
 struct FlagLimits {
-  double maxAreaRatio = 2;         // area outside [1/r, r] × the median area of the section and its
-                                   // neighbours (up to two with a mask on each side; with a single
-                                   // neighbour, that neighbour's area)
-  double maxBorderFraction = 0.15; // outline on the ROI border
+  double maxAreaRatio = 2;          // area outside [1/r, r] × the median area of the section and its
+                                    // neighbours (up to two with a mask on each side; with a single
+                                    // neighbour, that neighbour's area)
+  double maxBorderFraction = 0.15;  // outline on the ROI border
   double minSolidity = 0.7;
-  double maxContrastDrop = 3;      // a weak wall: contrast below 1/this × the neighbours'…
-  double weakWallAreaRatio = 1.15; // …flagged with an area outside [1/r, r] × the neighbours'
+  double maxContrastDrop = 3;       // a weak wall: contrast below 1/this × the neighbours'…
+  double weakWallAreaRatio = 1.15;  // …flagged with an area outside [1/r, r] × the neighbours'
 };
 
 // Shape flags of one section (border, solidity); does not touch sections without a mask.

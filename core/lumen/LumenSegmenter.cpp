@@ -155,8 +155,12 @@ std::optional<Candidate> bestCandidate(const Context& c) {
 SectionLumen segmentSection(const cv::Mat& rgb, cv::Point2d seed, const cv::Mat& previous, const LumenParams& p) {
   const cv::Mat score = tissueScore(rgb, p.scoreSigmaPx, p.textureWeight);
   const bool havePrior = !previous.empty() && previous.size() == rgb.size() && cv::countNonZero(previous) > 0;
-  const Context c{score, gradientMagnitude(score), seed, havePrior ? previous : cv::Mat(),
-                  havePrior ? double(cv::countNonZero(previous)) : 0.0, p};
+  const Context c{score,
+                  gradientMagnitude(score),
+                  seed,
+                  havePrior ? previous : cv::Mat(),
+                  havePrior ? double(cv::countNonZero(previous)) : 0.0,
+                  p};
   SectionLumen out;
   const std::optional<Candidate> best = bestCandidate(c);
   if (!best) {

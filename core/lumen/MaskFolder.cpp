@@ -72,10 +72,13 @@ void writeMaskFolder(const std::string& dir, const RegisteredMasks& masks, const
     }
     sections.push_back(s);
   }
-  writeJsonFile((fs::path(dir) / "masks.json").string(),
-                {{"format", "wsistack-masks"}, {"format_version", 1}, {"roi", masks.roiName},
-                 {"box", rectToJson(masks.box0)}, {"downsample", masks.downsample},
-                 {"mpp", {masks.mppX, masks.mppY}}, {"sections", sections}});
+  writeJsonFile((fs::path(dir) / "masks.json").string(), {{"format", "wsistack-masks"},
+                                                          {"format_version", 1},
+                                                          {"roi", masks.roiName},
+                                                          {"box", rectToJson(masks.box0)},
+                                                          {"downsample", masks.downsample},
+                                                          {"mpp", {masks.mppX, masks.mppY}},
+                                                          {"sections", sections}});
 }
 
 RegisteredMasks readMaskFolder(const std::string& dir) {
@@ -89,7 +92,8 @@ RegisteredMasks readMaskFolder(const std::string& dir) {
     m.downsample = j.at("downsample").get<double>();
     m.mppX = j.at("mpp").at(0).get<double>();
     m.mppY = j.at("mpp").at(1).get<double>();
-    for (const auto& s : j.at("sections")) files.push_back(s.at("file").is_null() ? "" : s.at("file").get<std::string>());
+    for (const auto& s : j.at("sections"))
+      files.push_back(s.at("file").is_null() ? "" : s.at("file").get<std::string>());
   } catch (const nlohmann::json::exception& e) {
     throw IoError(index, std::string("malformed: ") + e.what());
   } catch (const UsageError& e) {

@@ -33,8 +33,8 @@ std::string MaskImportReport::text() const {
   std::ostringstream s;
   s << matched() << " of " << sections.size() << " section(s) have a mask\n";
   for (const auto& m : sections)
-    s << "  section " << m.section + 1 << " (" << fs::path(m.slide).filename().string() << "): "
-      << (m.maskFile.empty() ? m.note : fs::path(m.maskFile).filename().string() + " — " + m.note) << "\n";
+    s << "  section " << m.section + 1 << " (" << fs::path(m.slide).filename().string()
+      << "): " << (m.maskFile.empty() ? m.note : fs::path(m.maskFile).filename().string() + " — " + m.note) << "\n";
   for (const auto& f : unusedFiles) s << "  unused: " << fs::path(f).filename().string() << "\n";
   return s.str();
 }
@@ -42,7 +42,8 @@ std::string MaskImportReport::text() const {
 namespace {
 
 void replaceAll(std::string& s, const std::string& key, const std::string& value) {
-  for (size_t at = s.find(key); at != std::string::npos; at = s.find(key, at + value.size())) s.replace(at, key.size(), value);
+  for (size_t at = s.find(key); at != std::string::npos; at = s.find(key, at + value.size()))
+    s.replace(at, key.size(), value);
 }
 
 std::string padded(int v, int width) {
@@ -150,8 +151,8 @@ cv::Mat maskToFrame(const RoiFrame& frame, int k, const cv::Mat& mask, const Mas
 RegisteredMasks importMasks(const RoiFrame& frame, MaskImportReport& report, const MaskImportParams& params) {
   check::throwIfInvalid(params.validate(), "mask import parameters");
   if (report.sections.size() != frame.files.size())
-    throw UsageError("mask import", "the report lists " + std::to_string(report.sections.size()) + " sections, the stack has " +
-                                        std::to_string(frame.files.size()));
+    throw UsageError("mask import", "the report lists " + std::to_string(report.sections.size()) +
+                                        " sections, the stack has " + std::to_string(frame.files.size()));
   RegisteredMasks out = emptyMasks(frame);
   for (auto& m : report.sections) {
     if (m.maskFile.empty()) continue;

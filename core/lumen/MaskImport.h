@@ -29,7 +29,7 @@ struct MaskImportParams {
   // name. "order" = the folder's image files in natural order, one per section.
   std::string pattern = "{stem}_mask.png";
   MaskFrame frame = MaskFrame::FullSlide;
-  double maxAspectMismatch = 0.02;     // relative difference of the width and height scale factors
+  double maxAspectMismatch = 0.02;  // relative difference of the width and height scale factors
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MaskImportParams, pattern, frame, maxAspectMismatch)
@@ -47,7 +47,7 @@ struct MaskImportReport {
   std::vector<MaskMatch> sections;
   std::vector<std::string> unusedFiles;  // image files in the folder that no section took
   int matched() const;
-  std::string text() const;              // one line per section, then the unused files
+  std::string text() const;  // one line per section, then the unused files
 };
 
 // Which file belongs to which section (reads no pixels). UsageError for a bad pattern; IoError

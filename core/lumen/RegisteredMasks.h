@@ -14,8 +14,8 @@ namespace wsi {
 
 struct RegisteredMasks {
   std::string roiName;
-  cv::Rect box0;           // the ROI in reference level-0 px
-  double downsample = 1;   // level-0 px per mask px
+  cv::Rect box0;              // the ROI in reference level-0 px
+  double downsample = 1;      // level-0 px per mask px
   double mppX = 0, mppY = 0;  // µm per level-0 px of the reference slice (0 = unknown)
   // One per registered slice, in stack order (active slices); CV_8UC1, 255 inside, 0 outside; an
   // empty Mat means "no mask for this section" (not the same as an empty lumen).

@@ -15,8 +15,7 @@ double autoDownsample(const cv::Rect& box) {
 }
 
 void completeFrame(RoiFrame& f, double downsample) {
-  if (f.roi.box0.width <= 0 || f.roi.box0.height <= 0)
-    throw UsageError("ROI " + f.roi.name, "empty box");
+  if (f.roi.box0.width <= 0 || f.roi.box0.height <= 0) throw UsageError("ROI " + f.roi.name, "empty box");
   if (f.sizes0.size() != f.files.size()) {
     f.sizes0.assign(f.files.size(), cv::Size());
     for (size_t i = 0; i < f.files.size(); ++i) {
@@ -35,8 +34,9 @@ void completeFrame(RoiFrame& f, double downsample) {
   if ((f.roi.box0 & slide) != f.roi.box0)
     throw UsageError("ROI " + f.roi.name, "box " + std::to_string(f.roi.box0.x) + "," + std::to_string(f.roi.box0.y) +
                                               "," + std::to_string(f.roi.box0.width) + "," +
-                                              std::to_string(f.roi.box0.height) + " is not inside the reference slide (" +
-                                              std::to_string(slide.width) + "x" + std::to_string(slide.height) + ")");
+                                              std::to_string(f.roi.box0.height) +
+                                              " is not inside the reference slide (" + std::to_string(slide.width) +
+                                              "x" + std::to_string(slide.height) + ")");
   if (!std::isfinite(downsample)) throw UsageError("downsample", "must be a finite number");
   f.downsample = downsample > 0 ? downsample : autoDownsample(f.roi.box0);
 }

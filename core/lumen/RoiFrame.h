@@ -12,13 +12,13 @@
 namespace wsi {
 
 struct RoiFrame {
-  RoiSpec roi;                       // box in reference level-0 px
+  RoiSpec roi;  // box in reference level-0 px
   int reference = 0;
-  std::vector<std::string> files;    // slices in stack order
-  std::vector<Transform> toRef;      // [slice] slice level-0 -> reference level-0 (final transforms)
-  std::vector<cv::Size> sizes0;      // [slice] level-0 size (0x0 = unknown, e.g. unreadable)
-  double downsample = 1;             // level-0 px per mask px
-  double mppX = 0, mppY = 0;         // of the reference slice (0 = unknown)
+  std::vector<std::string> files;  // slices in stack order
+  std::vector<Transform> toRef;    // [slice] slice level-0 -> reference level-0 (final transforms)
+  std::vector<cv::Size> sizes0;    // [slice] level-0 size (0x0 = unknown, e.g. unreadable)
+  double downsample = 1;           // level-0 px per mask px
+  double mppX = 0, mppY = 0;       // of the reference slice (0 = unknown)
 };
 
 // Largest side of the masks when the downsample is chosen automatically (`downsample` <= 0).

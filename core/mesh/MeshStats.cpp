@@ -42,8 +42,8 @@ std::vector<Facet> facets(vtkPolyData* mesh) {
 }
 
 // The vessel's centre line through z: the surface is cut into slabs along z (one section thick when
-// the mesh carries kSectionSpacingArray, else max(extent/32, three triangle sizes)), the area-weighted centroid of each slab's facets is a centre-line point, the line
-// runs from the bottom plane through those points to the top plane.
+// the mesh carries kSectionSpacingArray, else max(extent/32, three triangle sizes)), the area-weighted centroid of each
+// slab's facets is a centre-line point, the line runs from the bottom plane through those points to the top plane.
 double centreLineLength(const std::vector<Facet>& fs, double zmin, double zmax, double spacing) {
   const double extent = zmax - zmin;
   if (fs.empty() || !(extent > 0)) return 0;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 
-#include <opencv2/imgproc.hpp>
 #include <vtkCleanPolyData.h>
 #include <vtkDiscreteFlyingEdges3D.h>
 #include <vtkDoubleArray.h>
@@ -14,6 +13,7 @@
 #include <vtkQuadricDecimation.h>
 #include <vtkTriangleFilter.h>
 #include <vtkWindowedSincPolyDataFilter.h>
+#include <opencv2/imgproc.hpp>
 
 #include "core/common/Error.h"
 #include "core/common/Validate.h"

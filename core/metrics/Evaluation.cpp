@@ -98,9 +98,8 @@ VariantScore score(const std::vector<SectionMask>& masks, const cv::Rect& box, i
   }
   for (size_t i = 0; i + 1 < n; ++i) {
     const bool ok = masks[i].present && masks[i + 1].present;
-    s.pairTre.push_back(ok ? cv::norm(apply(nt.second[i + 1], masks[i + 1].roiCenter) -
-                                      apply(nt.second[i], masks[i].roiCenter))
-                           : nan);
+    s.pairTre.push_back(
+        ok ? cv::norm(apply(nt.second[i + 1], masks[i + 1].roiCenter) - apply(nt.second[i], masks[i].roiCenter)) : nan);
   }
   for (size_t i = 0; i < n; ++i) s.lumenCentre.push_back(centroidOf(warped[i], box, ds));
   s.tiltDeg = tiltOf(s.lumenCentre, zUm, mpp);
@@ -130,8 +129,8 @@ VesselEvaluation evaluateVessel(const GroundTruth& truth, const std::string& ves
                                        " transforms for " + std::to_string(masks.size()) + " sections");
     ev.variants.push_back(score(masks, roiBox, ref, v, zUm, truth.mpp));
   }
-  const auto truthScore = std::find_if(ev.variants.begin(), ev.variants.end(),
-                                       [](const VariantScore& s) { return s.variant == "truth"; });
+  const auto truthScore =
+      std::find_if(ev.variants.begin(), ev.variants.end(), [](const VariantScore& s) { return s.variant == "truth"; });
   if (truthScore == ev.variants.end()) return ev;
   const std::vector<cv::Point2d> trueCentres = truthScore->lumenCentre;
   for (VariantScore& s : ev.variants) {

@@ -14,10 +14,10 @@
 namespace wsi {
 
 struct VariantScore {
-  std::string variant;          // "none", "whole-tissue", "regional", "fine", "truth", …
-  std::vector<double> pairDice; // [i] = Dice(section i, section i+1); NaN if both masks empty
-  std::vector<double> tre;      // [i] = ROI-centre TRE of section i against the reference, level-0 px
-  std::vector<double> pairTre;  // [i] = ROI-centre TRE of section i+1 against section i (no chain drift)
+  std::string variant;           // "none", "whole-tissue", "regional", "fine", "truth", …
+  std::vector<double> pairDice;  // [i] = Dice(section i, section i+1); NaN if both masks empty
+  std::vector<double> tre;       // [i] = ROI-centre TRE of section i against the reference, level-0 px
+  std::vector<double> pairTre;   // [i] = ROI-centre TRE of section i+1 against section i (no chain drift)
   MeanStd dice;
   double treMedian = 0, treMax = 0;
   double pairTreMedian = 0, pairTreMax = 0;

@@ -12,15 +12,15 @@ namespace wsi {
 
 struct TruthVesselSection {
   std::string id;
-  std::string maskPath;      // absolute
-  cv::Point maskOffset;      // level-0 px of the mask's top-left in the section
-  cv::Point2d roiCenter;     // where the reference ROI centre's tissue lies in this section
+  std::string maskPath;   // absolute
+  cv::Point maskOffset;   // level-0 px of the mask's top-left in the section
+  cv::Point2d roiCenter;  // where the reference ROI centre's tissue lies in this section
 };
 
 struct TruthSection {
-  std::string file;          // absolute path of the slide
+  std::string file;  // absolute path of the slide
   Transform blockToSection = Transform::Identity();
-  double zUm = 0;            // depth of the section in the block (µm)
+  double zUm = 0;  // depth of the section in the block (µm)
   std::vector<TruthVesselSection> vessels;
   const TruthVesselSection* vessel(const std::string& id) const;
 };

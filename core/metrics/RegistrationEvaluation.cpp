@@ -63,16 +63,23 @@ Json RegistrationEvaluation::toJson() const {
   for (const auto& v : vessels) {
     Json jv = {{"roi", v.roi}, {"vessel", v.vessel}};
     for (const auto& s : v.variants)
-      jv["variants"][s.variant] = {{"dice_mean", s.dice.mean}, {"dice_std", s.dice.std}, {"pair_dice", s.pairDice},
-                                   {"tre_median_px", s.treMedian}, {"tre_max_px", s.treMax}, {"tre_px", s.tre},
-                                   {"pair_tre_median_px", s.pairTreMedian}, {"pair_tre_max_px", s.pairTreMax},
-                                   {"pair_tre_px", s.pairTre}, {"tilt_deg", finiteOrNull(s.tiltDeg)},
+      jv["variants"][s.variant] = {{"dice_mean", s.dice.mean},
+                                   {"dice_std", s.dice.std},
+                                   {"pair_dice", s.pairDice},
+                                   {"tre_median_px", s.treMedian},
+                                   {"tre_max_px", s.treMax},
+                                   {"tre_px", s.tre},
+                                   {"pair_tre_median_px", s.pairTreMedian},
+                                   {"pair_tre_max_px", s.pairTreMax},
+                                   {"pair_tre_px", s.pairTre},
+                                   {"tilt_deg", finiteOrNull(s.tiltDeg)},
                                    {"lumen_error_median_px", finiteOrNull(s.lumenErrorMedian)},
                                    {"lumen_error_p95_px", finiteOrNull(s.lumenErrorP95)},
                                    {"lumen_error_px", finiteOrNull(s.lumenError)}};
     if (const VariantScore* truth = truthOf(v))
       for (const auto& s : v.variants)
-        if (&s != truth) jv["variants"][s.variant]["pairs_worse_than_truth"] = pairsWorseThanTruth(s, *truth, kWorseMarginPx);
+        if (&s != truth)
+          jv["variants"][s.variant]["pairs_worse_than_truth"] = pairsWorseThanTruth(s, *truth, kWorseMarginPx);
     out.push_back(jv);
   }
   return {{"vessels", out}};

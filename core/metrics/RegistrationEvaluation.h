@@ -13,7 +13,7 @@ namespace wsi {
 struct RegistrationEvaluation {
   std::vector<VesselEvaluation> vessels;
   Json toJson() const;
-  std::string toCsv() const;  // one row per vessel, pair and variant
+  std::string toCsv() const;    // one row per vessel, pair and variant
   std::string summary() const;  // short human-readable table
 };
 

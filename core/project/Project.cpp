@@ -162,8 +162,8 @@ std::optional<ProjectResult> readResult(const Reader& rd, const Json& j, const R
   out.report = r.contains("report") ? r["report"] : Json();
   if (!out.report.is_null() && !out.report.is_object()) rd.fail("result.report", "must be an object");
   try {
-    out.registration = std::make_shared<const StackRegistration>(
-        registrationFromJson(out.transforms, out.report, rd.subject()));
+    out.registration =
+        std::make_shared<const StackRegistration>(registrationFromJson(out.transforms, out.report, rd.subject()));
   } catch (const IoError& e) {
     throw IoError(rd.subject(), "result." + e.reason());
   }
@@ -231,8 +231,7 @@ std::vector<std::string> Project::validate() const {
   if (reference < 0 || reference >= int(slices.size()))
     out.push_back("reference: must index a slice (0.." + std::to_string(int(slices.size()) - 1) + "), got " +
                   std::to_string(reference));
-  else if (slices[reference].excluded)
-    out.push_back("reference: slice " + std::to_string(reference) + " is excluded");
+  else if (slices[reference].excluded) out.push_back("reference: slice " + std::to_string(reference) + " is excluded");
   for (size_t i = 0; i < slices.size(); ++i)
     if (slices[i].file.empty()) out.push_back("slices[" + std::to_string(i) + "].file: empty");
   for (size_t i = 0; i < rois.size(); ++i) {
@@ -249,9 +248,12 @@ Json projectToJson(const Project& p) {
   for (const auto& s : p.slices) slices.push_back({{"file", pathToJson(s.file)}, {"excluded", s.excluded}});
   Json rois = Json::array();
   for (const auto& r : p.rois) rois.push_back({{"name", r.name}, {"box", rectToJson(r.box0)}, {"colour", r.colour}});
-  Json j = {{"format", "wsistack-project"}, {"format_version", Project::kFormatVersion},
-            {"slices", slices},             {"reference", p.reference},
-            {"rois", rois},                 {"params", p.registrationParams()}};
+  Json j = {{"format", "wsistack-project"},
+            {"format_version", Project::kFormatVersion},
+            {"slices", slices},
+            {"reference", p.reference},
+            {"rois", rois},
+            {"params", p.registrationParams()}};
   if (p.result) {
     j["result"] = {{"transforms", p.result->transforms}, {"report", p.result->report}};
     if (!p.result->dicePerRoi.empty()) j["result"]["dice"] = diceToJson(p.result->dicePerRoi);
@@ -269,13 +271,13 @@ Project projectFromJson(const Json& j, const std::string& subject, const std::st
   p.rois = readRois(rd, j);
   p.params = readParams(rd, j);
   p.result = readResult(rd, j, p.registrationParams());
-  if (const auto problems = p.validate(); !problems.empty())
-    rd.failProblem(problems.front());
+  if (const auto problems = p.validate(); !problems.empty()) rd.failProblem(problems.front());
   return p;
 }
 
 void saveProject(const std::string& path, const Project& p) {
-  if (const auto problems = p.validate(); !problems.empty()) throw UsageError(path, "invalid project: " + problems.front());
+  if (const auto problems = p.validate(); !problems.empty())
+    throw UsageError(path, "invalid project: " + problems.front());
   writeJsonFile(path, projectToJson(p));
 }
 

@@ -9,8 +9,9 @@
 //     "rois": [ {"name": "v1", "box": [x, y, w, h], "colour": "#rrggbb"}, ... ],
 //     "params": { RegistrationParams },   // params.reference is derived from "reference" on load
 //     "result": { "transforms": {...}, "report": {...},     // optional
-//                 "dice": [[d01, d12, ...], ...],          // generator truth: [roi][k] = Dice(slice k, k+1); null = unknown
-//                 "lumen": [ ProjectLumen, ... ] }         // the result's lumen masks (ProjectLumen.h), optional
+//                 "dice": [[d01, d12, ...], ...],          // generator truth: [roi][k] = Dice(slice k, k+1); null =
+//                 unknown "lumen": [ ProjectLumen, ... ] }         // the result's lumen masks (ProjectLumen.h),
+//                 optional
 //   }
 // Relative slice paths are resolved against the project file's folder on load.
 #include <memory>
@@ -37,8 +38,8 @@ struct ProjectRoi {
 };
 
 struct ProjectResult {
-  Json transforms;            // exactly what transformsToJson wrote
-  Json report;                // exactly what reportToJson wrote (may be null)
+  Json transforms;                                        // exactly what transformsToJson wrote
+  Json report;                                            // exactly what reportToJson wrote (may be null)
   std::shared_ptr<const StackRegistration> registration;  // both parsed back (see ResultJson.h)
   RegistrationParams params;  // what the result was computed with (transforms.params; reference = its index)
   // The generator truth's Dice: [roi][k] = Dice(slice k, slice k+1); NaN unknown; may be empty.

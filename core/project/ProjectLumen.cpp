@@ -144,9 +144,9 @@ Json lumenToJson(const std::vector<ProjectLumen>& lumen) {
     Json sections = Json::array(), dice = Json::array();
     for (const cv::Mat& s : m.sections) sections.push_back(sectionToJson(s));
     for (double d : consecutiveDice(m).pairDice) dice.push_back(std::isfinite(d) ? Json(d) : Json());
-    Json e = {{"roi", m.roiName},  {"box", rectToJson(m.box0)}, {"downsample", m.downsample},
-              {"mpp", {m.mppX, m.mppY}}, {"origin", l.origin},     {"edited", l.edited},
-              {"sections", sections},    {"dice", dice}};
+    Json e = {
+        {"roi", m.roiName},   {"box", rectToJson(m.box0)}, {"downsample", m.downsample}, {"mpp", {m.mppX, m.mppY}},
+        {"origin", l.origin}, {"edited", l.edited},        {"sections", sections},       {"dice", dice}};
     if (!l.notes.empty()) e["notes"] = l.notes;
     out.push_back(std::move(e));
   }

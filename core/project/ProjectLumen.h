@@ -22,7 +22,7 @@ struct ProjectLumen {
   RegisteredMasks masks;
   std::string origin = "segmented";  // "segmented" | "imported" | "drawn"
   bool edited = false;
-  std::vector<std::string> notes;    // per section (may be empty)
+  std::vector<std::string> notes;  // per section (may be empty)
 };
 
 Json lumenToJson(const std::vector<ProjectLumen>& lumen);

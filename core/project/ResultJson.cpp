@@ -20,7 +20,8 @@ LevelResult levelFromJson(const Json& j, const std::string& subject, const std::
   l.sharpness = j.value("sharpness", 0.0);
   l.status = nameInFile<StageStatus>(j.at("status").get<std::string>(), subject, field + ".status");
   l.message = j.at("message").get<std::string>();
-  l.issue = nameInFile<LevelIssue>(j.value("issue", std::string("none")), subject, field + ".issue");  // absent in older files
+  l.issue = nameInFile<LevelIssue>(j.value("issue", std::string("none")), subject,
+                                   field + ".issue");  // absent in older files
   l.fixedReused = j.value("fixed_reused", false);
   l.renderSeconds = j.value("render_seconds", 0.0);
   l.describeSeconds = j.value("describe_seconds", 0.0);
@@ -36,7 +37,8 @@ void roiFromJson(const Json& jr, PairReport& p, const std::string& subject, cons
     rr.confidence = g.at("confidence").get<double>();
     rr.seconds = g.at("seconds").get<double>();
     for (size_t k = 0; k < g.at("levels").size(); ++k)
-      rr.levels.push_back(levelFromJson(g["levels"][k], subject, field + ".regional.levels[" + std::to_string(k) + "]"));
+      rr.levels.push_back(
+          levelFromJson(g["levels"][k], subject, field + ".regional.levels[" + std::to_string(k) + "]"));
     if (g.contains("context_box")) rr.context0 = rectFromJson(g["context_box"], subject);  // else the ROI's box
     if (g.contains("misfit")) {  // absent in older files and when no block could be measured
       const Json& m = g["misfit"];
@@ -53,7 +55,8 @@ void roiFromJson(const Json& jr, PairReport& p, const std::string& subject, cons
     const Json& k = jr["stack"];
     StackCheck c;
     c.skipFixed = k.at("skip_fixed").get<int>();
-    c.skipStatus = nameInFile<StageStatus>(k.at("skip_status").get<std::string>(), subject, field + ".stack.skip_status");
+    c.skipStatus =
+        nameInFile<StageStatus>(k.at("skip_status").get<std::string>(), subject, field + ".stack.skip_status");
     c.skipSeconds = k.at("skip_seconds").get<double>();
     c.skipToRef = transformFromJson(k.at("skip_matrix"), subject);
     c.residualPx = k.at("residual_px").get<double>();
@@ -110,7 +113,7 @@ StackRegistration registrationFromJson(const Json& transforms, const Json& repor
     const Json& slices = transforms.at("slices");
     for (size_t i = 0; i < slices.size(); ++i)
       reg.sliceStatus[i] = nameInFile<StageStatus>(slices[i].at("status").get<std::string>(), subject,
-                                                 "transforms.slices[" + std::to_string(i) + "].status");
+                                                   "transforms.slices[" + std::to_string(i) + "].status");
     if (report.is_null()) return reg;
     reg.seconds = report.at("seconds").get<double>();
     const Json& pairs = report.at("pairs");

@@ -79,8 +79,8 @@ struct LevelRun {
 
 // Gain a such that the mean first step moves the ROI by maxStepLength (elastix ASGD's automatic
 // parameter estimation, simplified: gradient magnitudes measured on a few independent sample sets).
-double calibrateGain(MattesMI& metric, const Vec6& p, const AffineFrame& frame, const FineParams& params,
-                     Rng& rng, std::vector<Sample>& samples) {
+double calibrateGain(MattesMI& metric, const Vec6& p, const AffineFrame& frame, const FineParams& params, Rng& rng,
+                     std::vector<Sample>& samples) {
   double sum = 0;
   for (int i = 0; i < kCalibrationMeasurements; ++i) {
     metric.draw(params.samples, rng, samples);
@@ -102,8 +102,8 @@ LevelRun optimiseLevel(const MiLevel& level, const FineParams& params, const Aff
   if (a <= 0) return {0, false, "no MI gradient at level " + std::to_string(levelIndex)};
   const int minValid = static_cast<int>(kRequiredValidRatio * params.samples);
   for (int k = 0; k < params.iterations; ++k) {
-    if (k % kCheckEvery == 0) progress.report(ProgressStage::FineRegistration, k, params.iterations,
-                                              "level " + std::to_string(levelIndex));
+    if (k % kCheckEvery == 0)
+      progress.report(ProgressStage::FineRegistration, k, params.iterations, "level " + std::to_string(levelIndex));
     metric.draw(params.samples, rng, samples);
     const fine::MiValue v = metric.evaluate(samples, p, frame, true);
     if (v.valid < minValid) return {k, false, "too many samples map outside the moving ROI"};
@@ -130,9 +130,7 @@ AffineFrame frameOf(const cv::Size& size) {
   return f;
 }
 
-bool flat(const MiLevel& level) {
-  return !(level.fixedMax > level.fixedMin) || !(level.movingMax > level.movingMin);
-}
+bool flat(const MiLevel& level) { return !(level.fixedMax > level.fixedMin) || !(level.movingMax > level.movingMin); }
 
 FineResult fallback(FineResult r, std::string message) {
   r.movingToFixed = Transform::Identity();

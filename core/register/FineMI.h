@@ -58,8 +58,8 @@ struct FineResult {
   // unless the optimum beats identity by MI on the guard sample.
   Transform movingToFixed = Transform::Identity();
   Transform optimum = Transform::Identity();  // the optimiser's own estimate, even when the guard rejected it
-  double miBefore = 0, miAfter = 0;  // MI (nats) at identity and at the result, on the guard sample
-  int iterations = 0;                // iterations run, summed over levels
+  double miBefore = 0, miAfter = 0;           // MI (nats) at identity and at the result, on the guard sample
+  int iterations = 0;                         // iterations run, summed over levels
   StageStatus status = StageStatus::Skipped;
   std::string message;
   double seconds = 0;

@@ -171,8 +171,7 @@ void MattesMI::accumulate(const std::vector<Sample>& samples, const Eigen::Matri
     const int x0 = static_cast<int>(mx), y0 = static_cast<int>(my);
     const Bilinear b(img, x0, y0, mx - static_cast<float>(x0), my - static_cast<float>(y0));
     const float xi = std::clamp(2.f + (b(&Texel::moving) - mLo) * mInv, 2.f, xiMax);
-    const int fixedBin =
-        static_cast<int>(std::clamp((fixedAt(img, smp.x, smp.y) - fLo) * fInv, 0.f, fMaxBin) + 0.5f);
+    const int fixedBin = static_cast<int>(std::clamp((fixedAt(img, smp.x, smp.y) - fLo) * fInv, 0.f, fMaxBin) + 0.5f);
     const int whole = static_cast<int>(xi), first = whole - 1;  // cubic support: first .. first + 3
     const float frac = xi - static_cast<float>(whole);
     float w[4];

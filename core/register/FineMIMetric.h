@@ -67,15 +67,14 @@ class MattesMI {
   // Random coordinates (elastix RandomCoordinate sampler) around random candidate pixels.
   void draw(int count, Rng& rng, std::vector<Sample>& out) const;
   // MI of the samples under p (and dMI/dp if withGradient).
-  MiValue evaluate(const std::vector<Sample>& samples, const Vec6& p, const AffineFrame& frame,
-                   bool withGradient);
+  MiValue evaluate(const std::vector<Sample>& samples, const Vec6& p, const AffineFrame& frame, bool withGradient);
 
  private:
   struct Hit {
-    int bin;          // moving histogram bin of the first of four cubic weights
-    float frac;       // fractional part of the continuous moving bin coordinate
-    float gx, gy;     // moving gradient per full-resolution px
-    float u, v;       // (x - c) / r
+    int bin;       // moving histogram bin of the first of four cubic weights
+    float frac;    // fractional part of the continuous moving bin coordinate
+    float gx, gy;  // moving gradient per full-resolution px
+    float u, v;    // (x - c) / r
     int fixedBin;
   };
   void sortedPixels(int count, Rng& rng, std::vector<std::uint32_t>& out) const;

@@ -37,7 +37,8 @@ LocalMisfit measureLocalMisfit(const RoiImage& fixed, const RoiImage& moving, co
   const int side = std::min(size.width, size.height) / 2;
   if (side < 4 * kSearchPx) return out;
   cv::Mat warped, warpedTissue;
-  cv::warpAffine(moving.grey, warped, toCvAffine(estimate), size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(255));
+  cv::warpAffine(moving.grey, warped, toCvAffine(estimate), size, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+                 cv::Scalar(255));
   cv::warpAffine(moving.tissue, warpedTissue, toCvAffine(estimate), size, cv::INTER_NEAREST, cv::BORDER_CONSTANT,
                  cv::Scalar(0));
   // Work on images whose blocks are at most kMaxBlockSide px: the shift is scaled back below.
@@ -86,9 +87,11 @@ LocalMisfit measureLocalMisfit(const RoiImage& fixed, const RoiImage& moving, co
       if (!(peak > minResponse)) continue;
       double dx = at.x - kSearchPx, dy = at.y - kSearchPx;
       if (at.x > 0 && at.x + 1 < score.cols)
-        dx += parabolaOffset(score.at<float>(at.y, at.x - 1), score.at<float>(at.y, at.x), score.at<float>(at.y, at.x + 1));
+        dx += parabolaOffset(score.at<float>(at.y, at.x - 1), score.at<float>(at.y, at.x),
+                             score.at<float>(at.y, at.x + 1));
       if (at.y > 0 && at.y + 1 < score.rows)
-        dy += parabolaOffset(score.at<float>(at.y - 1, at.x), score.at<float>(at.y, at.x), score.at<float>(at.y + 1, at.x));
+        dy += parabolaOffset(score.at<float>(at.y - 1, at.x), score.at<float>(at.y, at.x),
+                             score.at<float>(at.y + 1, at.x));
       const double px = std::hypot(dx, dy) * toLevel0;
       shifts.push_back(px);
       if (gx == 1 && gy == 1) out.centrePx = px;

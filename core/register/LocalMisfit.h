@@ -2,11 +2,11 @@
 // How far the tissue inside a registered box still moves once the pair's rigid transform is
 // applied: the box is cut into a 3×3 grid of overlapping blocks (half the box side, a quarter
 // apart) and each block of the fixed image is matched (normalised cross-correlation over a bounded
-// search window) against the same block of the warped moving one. A folded, compressed or torn section leaves the blocks moving apart (no rigid
-// transform follows its tissue); a wrong transform leaves them all moving. Either way the pair's
-// rigid result is not what it looks like, so a large misfit flags the pair (RegionalParams::flagMisfitPx
-// on the median block, flagDeformationPx on the second largest). Measured on the benchmarks in
-// docs/benchmark.md ("Flagging the pairs still apart after registration").
+// search window) against the same block of the warped moving one. A folded, compressed or torn section leaves the
+// blocks moving apart (no rigid transform follows its tissue); a wrong transform leaves them all moving. Either way the
+// pair's rigid result is not what it looks like, so a large misfit flags the pair (RegionalParams::flagMisfitPx on the
+// median block, flagDeformationPx on the second largest). Measured on the benchmarks in docs/benchmark.md ("Flagging
+// the pairs still apart after registration").
 #include <limits>
 
 #include "core/common/Transform.h"

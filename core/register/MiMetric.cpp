@@ -66,7 +66,7 @@ MiMetric::MiMetric(const cv::Mat& fixed, const cv::Mat& fixedMask, const cv::Mat
 // visited, and the moving position of each is one affine map (warpAffine resamples the whole frame
 // twice, at 1/32 px).
 double MiMetric::score(const Transform& movingToFixed) const {
-  const Transform inv = movingToFixed.inverse();  // fixed px -> moving px
+  const Transform inv = movingToFixed.inverse();                         // fixed px -> moving px
   const double a00 = inv(0, 0), a01 = inv(0, 1), a02 = inv(0, 2) + 1.0;  // + 1: the padding
   const double a10 = inv(1, 0), a11 = inv(1, 1), a12 = inv(1, 2) + 1.0;
   const int nb = m_bins;

@@ -24,13 +24,13 @@ class MiMetric : public PoseMetric {
 
  private:
   struct Sample {
-    float x, y;              // a fixed pixel inside the fixed mask
-    uchar bin;               // its bin
+    float x, y;  // a fixed pixel inside the fixed mask
+    uchar bin;   // its bin
   };
   int m_bins;
   std::vector<Sample> m_samples;
-  cv::Mat m_moving;          // CV_32F in bin units [0, bins − 1], with a border of one px of zeros
-  cv::Mat m_movingMask;      // CV_8U, the same border
+  cv::Mat m_moving;      // CV_32F in bin units [0, bins − 1], with a border of one px of zeros
+  cv::Mat m_movingMask;  // CV_8U, the same border
   double m_fixedArea = 0, m_movingArea = 0;
 };
 

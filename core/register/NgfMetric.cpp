@@ -33,8 +33,8 @@ void smoothedGradient(const cv::Mat& image, double sigma, cv::Mat& gx, cv::Mat& 
   sobel(smoothed(image, sigma), gx, gy);
 }
 
-NgfMetric::NgfMetric(const cv::Mat& fixed, const cv::Mat& fixedMask, const cv::Mat& moving,
-                     const cv::Mat& movingMask, double sigma, double eta)
+NgfMetric::NgfMetric(const cv::Mat& fixed, const cv::Mat& fixedMask, const cv::Mat& moving, const cv::Mat& movingMask,
+                     double sigma, double eta)
     : m_fixedMask(fixedMask > 0), m_moving(smoothed(moving, sigma)), m_movingMask(movingMask > 0) {
   smoothedGradient(fixed, sigma, m_fgx, m_fgy);
   const double fixedEps2 = epsilon2(m_fgx, m_fgy, m_fixedMask, eta);

@@ -6,8 +6,8 @@
 namespace wsi {
 
 std::unique_ptr<PoseMetric> makePoseMetric(PoseMetricKind kind, const cv::Mat& fixed, const cv::Mat& fixedMask,
-                                           const cv::Mat& moving, const cv::Mat& movingMask, double sigma,
-                                           double eta, int maxSamples) {
+                                           const cv::Mat& moving, const cv::Mat& movingMask, double sigma, double eta,
+                                           int maxSamples) {
   if (kind == PoseMetricKind::Mi)
     return std::make_unique<MiMetric>(fixed, fixedMask, moving, movingMask, sigma, maxSamples);
   return std::make_unique<NgfMetric>(fixed, fixedMask, moving, movingMask, sigma, eta);

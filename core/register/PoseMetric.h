@@ -22,14 +22,14 @@ enum class PoseMetricKind { Mi, Ngf };
 template <>
 struct EnumNames<PoseMetricKind> {
   static constexpr std::pair<PoseMetricKind, std::string_view> names[] = {{PoseMetricKind::Mi, "mi"},
-                                                                         {PoseMetricKind::Ngf, "ngf"}};
+                                                                          {PoseMetricKind::Ngf, "ngf"}};
 };
 
 // Images CV_32F
 // (stain amounts), masks CV_8U; `sigma` smooths before the gradients (ngf) or the histogram (mi);
 // `maxSamples` > 0 lets mi visit a regular grid of at most that many fixed tissue pixels.
 std::unique_ptr<PoseMetric> makePoseMetric(PoseMetricKind kind, const cv::Mat& fixed, const cv::Mat& fixedMask,
-                                           const cv::Mat& moving, const cv::Mat& movingMask, double sigma,
-                                           double eta, int maxSamples = 0);
+                                           const cv::Mat& moving, const cv::Mat& movingMask, double sigma, double eta,
+                                           int maxSamples = 0);
 
 }  // namespace wsi

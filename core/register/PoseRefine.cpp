@@ -50,8 +50,8 @@ PosePairScorer::PosePairScorer(const PosePyramid& fixed, const PosePyramid& movi
     : m_fixed(fixed), m_moving(moving), m_params(p) {
   const size_t n = std::min(fixed.image.size(), moving.image.size());
   for (size_t l = 0; l < n; ++l)
-    m_metrics.push_back(
-        makePoseMetric(p.metric, fixed.image[l], fixed.mask[l], moving.image[l], moving.mask[l], p.sigmaPx, p.eta, p.samples));
+    m_metrics.push_back(makePoseMetric(p.metric, fixed.image[l], fixed.mask[l], moving.image[l], moving.mask[l],
+                                       p.sigmaPx, p.eta, p.samples));
 }
 
 Transform PosePairScorer::toLevel(int l, const Transform& t0) const {

@@ -19,18 +19,18 @@ namespace wsi {
 
 struct PoseRefineParams {
   PoseMetricKind metric = PoseMetricKind::Mi;  // mutual information | normalised gradient fields
-  int maxSide = 512;        // long side of the finest pyramid level (px)
-  int levels = 3;           // pyramid levels, each half the previous (512, 256, 128)
-  double sigmaPx = 1.0;     // Gaussian before the gradients (ngf) or the histogram (mi), px of every level
-  double eta = 0.3;         // ngf: ε = eta × the RMS gradient
-  int maxIterations = 120;  // simplex iterations per level
-  int samples = 30000;      // mi: a regular grid of at most this many tissue px per level is scored (0 = all)
-  int candidates = 3;       // best candidates (by the coarsest level's score) refined to the finest
+  int maxSide = 512;                           // long side of the finest pyramid level (px)
+  int levels = 3;                              // pyramid levels, each half the previous (512, 256, 128)
+  double sigmaPx = 1.0;              // Gaussian before the gradients (ngf) or the histogram (mi), px of every level
+  double eta = 0.3;                  // ngf: ε = eta × the RMS gradient
+  int maxIterations = 120;           // simplex iterations per level
+  int samples = 30000;               // mi: a regular grid of at most this many tissue px per level is scored (0 = all)
+  int candidates = 3;                // best candidates (by the coarsest level's score) refined to the finest
   double maskMarginFraction = 0.03;  // the tissue mask grown by this × the long side (the outline counts)
   std::vector<std::string> validate() const;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PoseRefineParams, metric, maxSide, levels, sigmaPx, eta,
-                                                maxIterations, samples, candidates, maskMarginFraction)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PoseRefineParams, metric, maxSide, levels, sigmaPx, eta, maxIterations,
+                                                samples, candidates, maskMarginFraction)
 
 // One slice's stain image (amount, CV_32F) and tissue mask (CV_8U) at a few scales, finest first.
 struct PosePyramid {
@@ -44,12 +44,12 @@ enum class PoseModel { Rigid, Affine };
 template <>
 struct EnumNames<PoseModel> {
   static constexpr std::pair<PoseModel, std::string_view> names[] = {{PoseModel::Rigid, "rigid"},
-                                                                    {PoseModel::Affine, "affine"}};
+                                                                     {PoseModel::Affine, "affine"}};
 };
 
 struct ScoredPose {
   Transform movingToFixed = Transform::Identity();  // level 0
-  double score = 0;                                  // NGF at the level it was last scored on
+  double score = 0;                                 // NGF at the level it was last scored on
 };
 
 // NGF of a pair of pyramids at each level, built once per pair.

@@ -31,17 +31,17 @@ struct EnumNames<RegionalCost> {
 };
 
 struct RegionalParams {
-  int levels = 4;                 // r = levels-1 … 0; ROI^r has ROI^0's pixel size, centred at c/2^r
+  int levels = 4;  // r = levels-1 … 0; ROI^r has ROI^0's pixel size, centred at c/2^r
   // The levels above the finest one (the base level b, see maxRoiSide) only bring the estimate
   // within reach of the next: they analyse ROI^r at this fraction of ROI^0's pixel size (1 = the
   // paper's scheme; 0.5 = a quarter of the pixels, SIFT and reads for those levels). Never below
   // 384 px per side: smaller boxes keep their full size at every level.
   double coarseLevelScale = 0.5;
-  int siftOctaveLayers = 10;      // paper: 10 layers per octave
+  int siftOctaveLayers = 10;  // paper: 10 layers per octave
   double siftContrastThreshold = 0.02;
   double siftEdgeThreshold = 10.0;
   double siftSigma = 1.6;
-  int maxKeypoints = 1000;        // strongest keypoints kept per ROI (0 = all)
+  int maxKeypoints = 1000;  // strongest keypoints kept per ROI (0 = all)
   // OpenCV's SIFT always doubles its input first (octave -1). false: SIFT sees the ROI at half
   // size, so its first octave works at the ROI's own resolution — a quarter of the cost and memory.
   bool siftUpsample = false;
@@ -59,19 +59,19 @@ struct RegionalParams {
   // 100-250 apart, so a weight of 4 makes a 25 px disagreement with the incoming estimate cost about
   // as much as a poor descriptor; the published code used weight 2^k on raw coordinates.
   double spatialWeight = 4.0;
-  double ratioTest = 0.8;         // Lowe's ratio on the extended descriptors
-  int maxMatches = 8;             // best matches kept; C(8,3) = 56 rigid proposals
+  double ratioTest = 0.8;  // Lowe's ratio on the extended descriptors
+  int maxMatches = 8;      // best matches kept; C(8,3) = 56 rigid proposals
   FitModel fit = FitModel::Rigid;
   // The image the features and the cost see: "hematoxylin" (colour deconvolution: what every H&E
   // and IHC section shares), "optical-density" or "luminance" (the paper's).
   StainChannel channel = StainChannel::Hematoxylin;
   RegionalCost cost = RegionalCost::Mi;  // proposal selection
-  int costMaxSide = 384;            // proposals are scored on the ROI resampled to at most this side
-  int costSamples = 30000;          // mi: a regular grid of at most this many tissue px is scored (0 = all)
-  double tissueThreshold = 215.0;   // tissue-zssd, ssd: grey below this is tissue (white lumen/background above)
-  double tissueMinOd = 0.05;        // mi, ngf: mean optical density above this is tissue
-  double distancePenalty = 0.002;   // cost added per px (at the level) that a proposal moves the ROI centre
-  double maxJumpFraction = 0.25;    // a level estimate moving the ROI centre more than this × ROI size is rejected
+  int costMaxSide = 384;                 // proposals are scored on the ROI resampled to at most this side
+  int costSamples = 30000;               // mi: a regular grid of at most this many tissue px is scored (0 = all)
+  double tissueThreshold = 215.0;        // tissue-zssd, ssd: grey below this is tissue (white lumen/background above)
+  double tissueMinOd = 0.05;             // mi, ngf: mean optical density above this is tissue
+  double distancePenalty = 0.002;        // cost added per px (at the level) that a proposal moves the ROI centre
+  double maxJumpFraction = 0.25;      // a level estimate moving the ROI centre more than this × ROI size is rejected
   double maxPairShiftFraction = 0.5;  // the whole pair's result may move the ROI centre at most this × ROI side
   int minMatches = 3;
   // After selection, refit the chosen proposal by least squares on all matches it explains within
@@ -94,11 +94,13 @@ struct RegionalParams {
   double misfitMinResponse = 0.3;
   std::vector<std::string> validate() const;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegionalParams, levels, coarseLevelScale, siftOctaveLayers, siftContrastThreshold,
-                                                siftEdgeThreshold, siftSigma, maxKeypoints, siftUpsample, maxRoiSide, minContextPx, spatialWeight, ratioTest,
-                                                maxMatches, fit, channel, cost, costMaxSide, costSamples, tissueThreshold, tissueMinOd, distancePenalty,
-                                                maxJumpFraction, maxPairShiftFraction, minMatches, refineInliers, inlierTolerancePx,
-                                                reuseFixedImages, reuseMaxShiftFraction, flagMisfitPx, flagDeformationPx,
-                                                misfitMinResponse)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegionalParams, levels, coarseLevelScale, siftOctaveLayers,
+                                                siftContrastThreshold, siftEdgeThreshold, siftSigma, maxKeypoints,
+                                                siftUpsample, maxRoiSide, minContextPx, spatialWeight, ratioTest,
+                                                maxMatches, fit, channel, cost, costMaxSide, costSamples,
+                                                tissueThreshold, tissueMinOd, distancePenalty, maxJumpFraction,
+                                                maxPairShiftFraction, minMatches, refineInliers, inlierTolerancePx,
+                                                reuseFixedImages, reuseMaxShiftFraction, flagMisfitPx,
+                                                flagDeformationPx, misfitMinResponse)
 
 }  // namespace wsi

@@ -119,8 +119,8 @@ LevelRun runLevel(const RegionalInput& in, const LevelSpec& spec, const Regional
   level.describeSeconds = describeSeconds;
   level.selectSeconds = since(t0);
   if (spec.measureMisfit && level.status == StageStatus::Ok)
-    level.misfit = measureLocalMisfit(cached ? cached->image : fresh, movingImage, level.estimate, ds,
-                                      params.misfitMinResponse);
+    level.misfit =
+        measureLocalMisfit(cached ? cached->image : fresh, movingImage, level.estimate, ds, params.misfitMinResponse);
   // F* = F0 · F1 · … · Fk: each finer level's estimate is applied after the coarser ones.
   const Transform refined = toFinal * compose(roiLocalToLevel0(level.estimate, roi, ds), movingRender);
   return {std::move(level), refined, {r, roi, movingRender, std::move(movingImage)}};
@@ -141,14 +141,17 @@ void flagMisfit(RegionalResult& result, const RegionalParams& params, double& co
   const double unit = std::max(1.0, m.levelDs);
   if (m.blocks >= kMinBlocksForMedian && m.medianPx > params.flagMisfitPx * unit) {
     note.issue = LevelIssue::Misaligned;
-    std::snprintf(text, sizeof text, "the tissue in the box is still %.1f px apart after registration (median of %d "
-                  "blocks); estimate kept", m.medianPx, m.blocks);
+    std::snprintf(text, sizeof text,
+                  "the tissue in the box is still %.1f px apart after registration (median of %d "
+                  "blocks); estimate kept",
+                  m.medianPx, m.blocks);
     confidence = 0;
   } else if (std::isfinite(m.secondPx) && m.secondPx > params.flagDeformationPx * unit) {
     note.issue = LevelIssue::Deformed;
     std::snprintf(text, sizeof text,
                   "the tissue inside the box is deformed: two of its blocks are still %.1f px or more apart "
-                  "(fold, compression or tear?); estimate kept", m.secondPx);
+                  "(fold, compression or tear?); estimate kept",
+                  m.secondPx);
     confidence = std::min(confidence, 0.05);
   } else {
     return;

@@ -21,7 +21,16 @@ namespace wsi {
 // Why a level kept the incoming estimate, machine-readable (LevelResult::message says it in words).
 // Inconsistent: the pair disagrees with the stack-level solution over the skip pairs (StackParams).
 // Misaligned / Deformed: the tissue inside the registered box still moves (RegionalParams::flagMisfitPx).
-enum class LevelIssue { None, FewMatches, JumpRejected, RoiTooSmall, PairShiftTooLarge, Inconsistent, Misaligned, Deformed };
+enum class LevelIssue {
+  None,
+  FewMatches,
+  JumpRejected,
+  RoiTooSmall,
+  PairShiftTooLarge,
+  Inconsistent,
+  Misaligned,
+  Deformed
+};
 template <>
 struct EnumNames<LevelIssue> {
   static constexpr std::pair<LevelIssue, std::string_view> names[] = {
@@ -40,11 +49,11 @@ struct LevelResult {
   int keypointsFixed = 0, keypointsMoving = 0;
   int matches = 0;
   int proposals = 0;
-  int chosen = -1;           // index of the chosen proposal; -1 = the incoming estimate was kept
-  double costBefore = 0;     // cost of the incoming estimate (identity at this level)
-  double costAfter = 0;      // cost of the chosen one (<= costBefore)
-  double agreement = 0;      // fraction of proposals that agree with the chosen one within 2 px
-  double sharpness = 0;      // RoiCost::sharpness at the level's estimate
+  int chosen = -1;                             // index of the chosen proposal; -1 = the incoming estimate was kept
+  double costBefore = 0;                       // cost of the incoming estimate (identity at this level)
+  double costAfter = 0;                        // cost of the chosen one (<= costBefore)
+  double agreement = 0;                        // fraction of proposals that agree with the chosen one within 2 px
+  double sharpness = 0;                        // RoiCost::sharpness at the level's estimate
   Transform estimate = Transform::Identity();  // F_r in level-r ROI-local px (moving -> fixed)
   StageStatus status = StageStatus::Ok;
   std::string message;
@@ -76,13 +85,13 @@ using LevelImages = std::vector<LevelImage>;
 
 struct RegionalResult {
   Transform movingToRef = Transform::Identity();  // level 0, moving slice -> reference frame
-  std::vector<LevelResult> levels;                 // coarsest first
-  StageStatus status = StageStatus::Ok;            // Fallback if any level fell back
+  std::vector<LevelResult> levels;                // coarsest first
+  StageStatus status = StageStatus::Ok;           // Fallback if any level fell back
   double confidence = 0;
-  LocalMisfit misfit;                              // of the finest level that ran Ok
-  cv::Rect context0;                               // the larger box registered instead of the ROI's (empty: the ROI's)
+  LocalMisfit misfit;  // of the finest level that ran Ok
+  cv::Rect context0;   // the larger box registered instead of the ROI's (empty: the ROI's)
   double seconds = 0;
-  LevelImages movingImages;                        // the moving slice's level images (reused by the next pair)
+  LevelImages movingImages;  // the moving slice's level images (reused by the next pair)
 };
 
 // ROI^r for level r: centre of `roi0` and the same pixel size at level r (so 2^r × the level-0
@@ -104,8 +113,8 @@ struct RegionalSlice {
 
 struct RegionalInput {
   RegionalSlice fixed, moving;
-  cv::Rect roi0;     // level-0 px of the reference slice
-  cv::Size refSize0; // the reference slice's level-0 size
+  cv::Rect roi0;      // level-0 px of the reference slice
+  cv::Size refSize0;  // the reference slice's level-0 size
   // Measure the registered box and flag it (LocalMisfit): consecutive pairs only — a skip pair
   // spans two sections, and a flag there would drop its edge from the stack-level solution.
   bool checkBox = true;

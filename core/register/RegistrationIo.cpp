@@ -12,13 +12,23 @@ namespace wsi {
 namespace {
 
 Json levelToJson(const LevelResult& l) {
-  return {{"level", l.level},       {"keypoints_fixed", l.keypointsFixed}, {"keypoints_moving", l.keypointsMoving},
-          {"matches", l.matches},   {"proposals", l.proposals},            {"chosen", l.chosen},
-          {"cost_before", l.costBefore}, {"cost_after", l.costAfter},      {"agreement", l.agreement},
+  return {{"level", l.level},
+          {"keypoints_fixed", l.keypointsFixed},
+          {"keypoints_moving", l.keypointsMoving},
+          {"matches", l.matches},
+          {"proposals", l.proposals},
+          {"chosen", l.chosen},
+          {"cost_before", l.costBefore},
+          {"cost_after", l.costAfter},
+          {"agreement", l.agreement},
           {"sharpness", l.sharpness},
-          {"status", toString(l.status)}, {"message", l.message}, {"issue", toString(l.issue)},
-          {"fixed_reused", l.fixedReused},  {"render_seconds", l.renderSeconds},
-          {"describe_seconds", l.describeSeconds}, {"select_seconds", l.selectSeconds}};
+          {"status", toString(l.status)},
+          {"message", l.message},
+          {"issue", toString(l.issue)},
+          {"fixed_reused", l.fixedReused},
+          {"render_seconds", l.renderSeconds},
+          {"describe_seconds", l.describeSeconds},
+          {"select_seconds", l.selectSeconds}};
 }
 
 Json pairToJson(const StackRegistration& reg, const PairReport& p) {
@@ -29,11 +39,19 @@ Json pairToJson(const StackRegistration& reg, const PairReport& p) {
             {"low_whole_confidence", p.lowWholeConfidence},
             {"prepare_seconds", p.prepareSeconds},
             {"whole_tissue",
-             {{"status", toString(p.whole.status)}, {"angle_deg", p.whole.angleDeg}, {"ssd", p.whole.ssd},
-              {"confidence", p.whole.confidence}, {"path", p.whole.path}, {"model", p.whole.model},
-              {"metric", p.whole.metric}, {"score", p.whole.score},
-              {"top_score", p.whole.topScore}, {"rival_score", p.whole.rivalScore}, {"candidates", p.whole.candidates},
-              {"seconds", p.whole.seconds}, {"message", p.whole.message}}}};
+             {{"status", toString(p.whole.status)},
+              {"angle_deg", p.whole.angleDeg},
+              {"ssd", p.whole.ssd},
+              {"confidence", p.whole.confidence},
+              {"path", p.whole.path},
+              {"model", p.whole.model},
+              {"metric", p.whole.metric},
+              {"score", p.whole.score},
+              {"top_score", p.whole.topScore},
+              {"rival_score", p.whole.rivalScore},
+              {"candidates", p.whole.candidates},
+              {"seconds", p.whole.seconds},
+              {"message", p.whole.message}}}};
   Json rois = Json::array();
   for (size_t r = 0; r < p.regional.size() || r < p.fine.size(); ++r) {
     Json jr = {{"roi", reg.rois[r].name}};
@@ -41,24 +59,29 @@ Json pairToJson(const StackRegistration& reg, const PairReport& p) {
       const RegionalResult& rr = p.regional[r];
       Json levels = Json::array();
       for (const auto& l : rr.levels) levels.push_back(levelToJson(l));
-      jr["regional"] = {{"status", toString(rr.status)}, {"confidence", rr.confidence}, {"seconds", rr.seconds},
-                        {"levels", levels}};
-      if (rr.context0.area() > 0)
-        jr["regional"]["context_box"] = rectToJson(rr.context0);
+      jr["regional"] = {
+          {"status", toString(rr.status)}, {"confidence", rr.confidence}, {"seconds", rr.seconds}, {"levels", levels}};
+      if (rr.context0.area() > 0) jr["regional"]["context_box"] = rectToJson(rr.context0);
       if (rr.misfit.known())
         jr["regional"]["misfit"] = {{"centre_px", finiteOrNull(rr.misfit.centrePx)},
-                                    {"median_px", rr.misfit.medianPx}, {"max_px", rr.misfit.maxPx}, {"second_px", finiteOrNull(rr.misfit.secondPx)},
-                                    {"blocks", rr.misfit.blocks}, {"level_ds", rr.misfit.levelDs}};
+                                    {"median_px", rr.misfit.medianPx},
+                                    {"max_px", rr.misfit.maxPx},
+                                    {"second_px", finiteOrNull(rr.misfit.secondPx)},
+                                    {"blocks", rr.misfit.blocks},
+                                    {"level_ds", rr.misfit.levelDs}};
     }
     if (r < p.stack.size()) {
       const StackCheck& c = p.stack[r];
-      jr["stack"] = {{"skip_fixed", c.skipFixed},           {"skip_status", toString(c.skipStatus)},
-                     {"skip_seconds", c.skipSeconds},       {"skip_matrix", transformToJson(c.skipToRef)},
-                     {"residual_px", c.residualPx},         {"skip_residual_px", c.skipResidualPx}};
+      jr["stack"] = {{"skip_fixed", c.skipFixed},     {"skip_status", toString(c.skipStatus)},
+                     {"skip_seconds", c.skipSeconds}, {"skip_matrix", transformToJson(c.skipToRef)},
+                     {"residual_px", c.residualPx},   {"skip_residual_px", c.skipResidualPx}};
     }
     if (r < p.fine.size())
-      jr["fine"] = {{"status", toString(p.fine[r].status)}, {"mi_before", p.fine[r].miBefore},
-                    {"mi_after", p.fine[r].miAfter}, {"seconds", p.fine[r].seconds}, {"message", p.fine[r].message}};
+      jr["fine"] = {{"status", toString(p.fine[r].status)},
+                    {"mi_before", p.fine[r].miBefore},
+                    {"mi_after", p.fine[r].miAfter},
+                    {"seconds", p.fine[r].seconds},
+                    {"message", p.fine[r].message}};
     rois.push_back(jr);
   }
   j["rois"] = rois;
@@ -99,11 +122,13 @@ Json transformsToJson(const StackRegistration& reg, const RegistrationParams& pa
   Json slices = Json::array();
   for (size_t i = 0; i < reg.files.size(); ++i) {
     const PairReport* p = pairOf(reg, int(i));
-    Json s = {{"index", i}, {"file", pathToJson(reg.files[i])}, {"status", toString(reg.sliceStatus[i])},
+    Json s = {{"index", i},
+              {"file", pathToJson(reg.files[i])},
+              {"status", toString(reg.sliceStatus[i])},
               {"whole_tissue", transformToJson(reg.wholeToRef[i])}};
     Json rois = Json::array();
     for (size_t r = 0; r < reg.rois.size(); ++r) {
-      const double conf = i == size_t(reg.reference) ? 1.0
+      const double conf = i == size_t(reg.reference)      ? 1.0
                           : (p && r < p->regional.size()) ? p->regional[r].confidence
                                                           : (p ? p->whole.confidence : 0.0);
       rois.push_back({{"roi", reg.rois[r].name},

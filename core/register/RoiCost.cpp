@@ -40,7 +40,8 @@ void RoiCost::init(const cv::Mat& fixedGrey8, const cv::Mat& movingGrey8, const 
     cv::Mat a, b;
     f.convertTo(a, CV_32F, -1.0, 255.0);  // stain amount-like: glass 0
     m.convertTo(b, CV_32F, -1.0, 255.0);
-    m_metric = makePoseMetric(params.cost == RegionalCost::Mi ? PoseMetricKind::Mi : PoseMetricKind::Ngf, a, ft, b, mt, 1.0, 0.3, params.costSamples);
+    m_metric = makePoseMetric(params.cost == RegionalCost::Mi ? PoseMetricKind::Mi : PoseMetricKind::Ngf, a, ft, b, mt,
+                              1.0, 0.3, params.costSamples);
   }
 }
 
@@ -94,8 +95,12 @@ double RoiCost::sharpness(const Transform& t) const {
   const double side = std::max(m_roiSize.width, m_roiSize.height), d = std::max(1.0, 0.015 * side);
   const cv::Point2d c(m_roiSize.width / 2.0, m_roiSize.height / 2.0);
   const double turn = d / (0.5 * side);
-  const Transform nudges[] = {rigid(0, d, 0), rigid(0, -d, 0), rigid(0, 0, d), rigid(0, 0, -d),
-                              rigidAbout(turn, c.x, c.y, 0, 0), rigidAbout(-turn, c.x, c.y, 0, 0)};
+  const Transform nudges[] = {rigid(0, d, 0),
+                              rigid(0, -d, 0),
+                              rigid(0, 0, d),
+                              rigid(0, 0, -d),
+                              rigidAbout(turn, c.x, c.y, 0, 0),
+                              rigidAbout(-turn, c.x, c.y, 0, 0)};
   const double at = evaluateScaled(toCostPx(t));
   double around = 0;
   for (const Transform& n : nudges) around += evaluateScaled(toCostPx(n * t));

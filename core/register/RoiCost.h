@@ -17,9 +17,9 @@
 namespace wsi {
 
 struct Selection {
-  int index = -1;          // best proposal, -1 = identity (the incoming estimate) is best
+  int index = -1;  // best proposal, -1 = identity (the incoming estimate) is best
   double cost = 0;
-  double agreement = 0;    // fraction of proposals within 2 px of the chosen one at the ROI centre
+  double agreement = 0;  // fraction of proposals within 2 px of the chosen one at the ROI centre
   bool rejectedJump = false;
 };
 
@@ -42,16 +42,16 @@ class RoiCost {
   double sharpness(const Transform& t) const;
 
  private:
-  double centreShift(const Transform& t) const;  // in px of the full-size ROI
+  double centreShift(const Transform& t) const;                         // in px of the full-size ROI
   double cornerDistance(const Transform& a, const Transform& b) const;  // largest ROI-corner distance, px
   void init(const cv::Mat& fixedGrey8, const cv::Mat& movingGrey8, const cv::Mat& fixedTissue,
             const cv::Mat& movingTissue);
   Transform toCostPx(const Transform& roiPx) const;  // the same map in px of the resampled cost images
   double evaluateScaled(const Transform& t) const;
-  double m_scale = 1.0;         // cost image px per ROI px (<= 1)
+  double m_scale = 1.0;  // cost image px per ROI px (<= 1)
   cv::Size m_roiSize;
-  cv::Mat m_fixed, m_moving;    // CV_8U, resampled to at most costMaxSide
-  cv::Mat m_fixedTissue;        // CV_8U
+  cv::Mat m_fixed, m_moving;             // CV_8U, resampled to at most costMaxSide
+  cv::Mat m_fixedTissue;                 // CV_8U
   std::unique_ptr<PoseMetric> m_metric;  // cost "mi" / "ngf"
   const RegionalParams& m_params;
 };

@@ -15,8 +15,8 @@ RoiImage describeRoi(const cv::Mat& rgb, const RegionalParams& p, const StainBas
   RoiImage f;
   f.grey = stainImage(rgb, p.channel, basis);
   f.tissue = roiTissue(rgb, p.tissueMinOd);
-  auto sift = cv::SIFT::create(p.maxKeypoints, p.siftOctaveLayers, p.siftContrastThreshold, p.siftEdgeThreshold,
-                               p.siftSigma);
+  auto sift =
+      cv::SIFT::create(p.maxKeypoints, p.siftOctaveLayers, p.siftContrastThreshold, p.siftEdgeThreshold, p.siftSigma);
   cv::Mat desc;
   if (p.siftUpsample) {
     sift->detectAndCompute(f.grey, cv::noArray(), f.keypoints, desc);

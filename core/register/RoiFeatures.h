@@ -12,10 +12,10 @@
 namespace wsi {
 
 struct RoiImage {
-  cv::Mat grey;                        // CV_8UC1: the stain image (RegionalParams::channel), glass white
-  cv::Mat tissue;                      // CV_8UC1 0/255: tissue by optical density
+  cv::Mat grey;    // CV_8UC1: the stain image (RegionalParams::channel), glass white
+  cv::Mat tissue;  // CV_8UC1 0/255: tissue by optical density
   std::vector<cv::KeyPoint> keypoints;
-  cv::Mat descriptors;                 // CV_32F, 128 + 2 columns (spatial coordinates appended)
+  cv::Mat descriptors;  // CV_32F, 128 + 2 columns (spatial coordinates appended)
 };
 
 // The stain image of an RGB ROI (`basis`: the slide's stain vectors) and its SIFT features

@@ -96,7 +96,8 @@ class Chain {
     Loaded previous;  // the slice before `fixed` in this direction: the skip pair's fixed slice
     const int n = int(m_out.files.size());
     for (int i = reference.index + step; i >= 0 && i < n; i += step) {
-      m_progress.report(ProgressStage::Register, m_pairsDone++, n - 1, "slice " + std::to_string(i + 1) + " of " + std::to_string(n));
+      m_progress.report(ProgressStage::Register, m_pairsDone++, n - 1,
+                        "slice " + std::to_string(i + 1) + " of " + std::to_string(n));
       PairReport pair;
       pair.fixed = fixed.index;
       pair.moving = i;
@@ -198,8 +199,8 @@ class Chain {
       regional = pair.regional[r].movingToRef;
     }
     m_out.regionalToRef[r][m] = regional;
-    pair.fine[r] = runFineStage(*fixed.slide, m_out.finalToRef[r][f], *moving.slide, regional, box, m_params.fine,
-                                m_progress);
+    pair.fine[r] =
+        runFineStage(*fixed.slide, m_out.finalToRef[r][f], *moving.slide, regional, box, m_params.fine, m_progress);
     m_out.finalToRef[r][m] =
         pair.fine[r].status == StageStatus::Ok ? compose(fineToLevel0(pair.fine[r], box), regional) : regional;
   }
@@ -273,8 +274,7 @@ void checkInputs(const std::vector<std::string>& files, const std::vector<RoiSpe
                  const RegistrationParams& params, cv::Size refSize) {
   for (const auto& roi : rois) {
     const cv::Rect clipped = roi.box0 & cv::Rect(cv::Point(0, 0), refSize);
-    if (roi.box0.width <= 0 || roi.box0.height <= 0)
-      throw UsageError("ROI " + roi.name, "the box has zero area");
+    if (roi.box0.width <= 0 || roi.box0.height <= 0) throw UsageError("ROI " + roi.name, "the box has zero area");
     if (clipped.area() < roi.box0.area())
       throw UsageError("ROI " + roi.name, "the box lies (partly) outside the reference slice " +
                                               files[params.reference] + " (" + std::to_string(refSize.width) + " x " +

@@ -22,13 +22,14 @@ struct StackParams {
   // median 2.72 -> 1.90 px, 3 seeds) but raises the pair TRE (0.88 -> 1.02 px) and the time (1.3-1.4x);
   // docs/benchmark.md, "Stack-level consistency".
   bool skipPairs = false;
-  int skipLevels = 1;             // the skip pair starts from the chain's placement: its finest level suffices
-  double skipWeight = 1.0;        // a skip pair's weight against a consecutive pair's 1
-  double robustScalePx = 2.0;     // a pair disagreeing by this much (level-0 px × 2^base level) counts half
-  double flagResidualPx = 4.0;    // a pair left this far from the joint solution is flagged
+  int skipLevels = 1;           // the skip pair starts from the chain's placement: its finest level suffices
+  double skipWeight = 1.0;      // a skip pair's weight against a consecutive pair's 1
+  double robustScalePx = 2.0;   // a pair disagreeing by this much (level-0 px × 2^base level) counts half
+  double flagResidualPx = 4.0;  // a pair left this far from the joint solution is flagged
   std::vector<std::string> validate() const;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(StackParams, skipPairs, skipLevels, skipWeight, robustScalePx, flagResidualPx)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(StackParams, skipPairs, skipLevels, skipWeight, robustScalePx,
+                                                flagResidualPx)
 
 struct RegistrationParams {
   int reference = 0;            // index into the stack (active slices)
@@ -39,7 +40,7 @@ struct RegistrationParams {
   WholeTissueParams wholeTissue;
   RegionalParams regional;
   FineParams fine;
-  StackParams stack;              // used when regional is on and fine is off
+  StackParams stack;  // used when regional is on and fine is off
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegistrationParams, reference, regionalEnabled,
@@ -47,9 +48,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegistrationParams, reference, r
 
 // One ROI of one pair as the stack-level solution saw it.
 struct StackCheck {
-  int skipFixed = -1;                              // the slice `moving` was also registered onto; -1: none
-  StageStatus skipStatus = StageStatus::Skipped;   // only an Ok skip pair is an edge
-  Transform skipToRef = Transform::Identity();     // the skip pair's placement of `moving`
+  int skipFixed = -1;                             // the slice `moving` was also registered onto; -1: none
+  StageStatus skipStatus = StageStatus::Skipped;  // only an Ok skip pair is an edge
+  Transform skipToRef = Transform::Identity();    // the skip pair's placement of `moving`
   double skipSeconds = 0;
   double residualPx = 0;      // RMS disagreement of this pair with the joint solution (level-0 px)
   double skipResidualPx = 0;  // the same for the skip pair
@@ -70,9 +71,9 @@ struct PairReport {
 
 // A registration run: the stack's transforms and how each pair went.
 struct StackRegistration : StackTransforms {
-  std::vector<cv::Size> sizes0;                  // level-0 size per slice (0x0 if unreadable)
-  std::vector<StageStatus> sliceStatus;          // Failed when the slice could not be read
-  std::vector<PairReport> pairs;                 // in processing order
+  std::vector<cv::Size> sizes0;          // level-0 size per slice (0x0 if unreadable)
+  std::vector<StageStatus> sliceStatus;  // Failed when the slice could not be read
+  std::vector<PairReport> pairs;         // in processing order
   double seconds = 0;
 };
 

@@ -21,9 +21,9 @@ struct StackTransforms {
   int reference = 0;
   std::vector<std::string> files;
   std::vector<RoiSpec> rois;
-  std::vector<Transform> wholeToRef;                   // [slice] whole-tissue chain
-  std::vector<std::vector<Transform>> regionalToRef;   // [roi][slice] after the regional stage
-  std::vector<std::vector<Transform>> finalToRef;      // [roi][slice] after fine (= regional if off)
+  std::vector<Transform> wholeToRef;                  // [slice] whole-tissue chain
+  std::vector<std::vector<Transform>> regionalToRef;  // [roi][slice] after the regional stage
+  std::vector<std::vector<Transform>> finalToRef;     // [roi][slice] after fine (= regional if off)
 };
 
 }  // namespace wsi

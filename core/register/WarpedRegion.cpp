@@ -51,8 +51,8 @@ cv::Mat renderWarped(const SlideSource& slide, const Transform& toRef, double do
   // readRegionAt samples exactly every `downsample` level-0 px from (sx0, sy0) (its size is only
   // rounded), so source pixel (a, b) is centred on (sx0, sy0) + pixelScale(downsample)·(a, b).
   const Transform outToSrcPix = pixelScale(1.0 / downsample) * rigid(0, -sx0, -sy0) * outToSrc;
-  cv::warpAffine(src, out, toCvAffine(outToSrcPix), size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                 cv::BORDER_CONSTANT, cv::Scalar::all(255));
+  cv::warpAffine(src, out, toCvAffine(outToSrcPix), size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT,
+                 cv::Scalar::all(255));
   return out;
 }
 
@@ -65,8 +65,8 @@ cv::Mat renderWarpedMask(const cv::Mat& mask, cv::Point offset0, const Transform
   const Transform outToMask = shift * outputToSource(toRef, downsample, refRect0);
   cv::Mat out(size, CV_8U, cv::Scalar(0));
   if (mask.empty()) return out;
-  cv::warpAffine(mask, out, toCvAffine(outToMask), size, cv::INTER_NEAREST | cv::WARP_INVERSE_MAP,
-                 cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::warpAffine(mask, out, toCvAffine(outToMask), size, cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT,
+                 cv::Scalar(0));
   return out;
 }
 

@@ -128,10 +128,8 @@ PreparedSlice prepareImage(const cv::Mat& rgb, double downsample, cv::Size level
     s.cleanedRgb = pre.cleanedRgb;
     s.tissueMask = pre.tissueMask;
     cv::Mat grey, darkness;
-    if (s.cleanedRgb.channels() == 3)
-      cv::cvtColor(s.cleanedRgb, grey, cv::COLOR_RGB2GRAY);
-    else
-      grey = s.cleanedRgb;
+    if (s.cleanedRgb.channels() == 3) cv::cvtColor(s.cleanedRgb, grey, cv::COLOR_RGB2GRAY);
+    else grey = s.cleanedRgb;
     grey.convertTo(darkness, CV_32F, -1.0, 255.0);
     progress.check();
     s.segmented = segmentTissue(darkness, s.tissueMask, params.segment, progress).segmented;

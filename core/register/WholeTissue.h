@@ -52,19 +52,20 @@ struct WholeTissueParams {
   PreprocessParams preprocess;
   SegmentParams segment;
   WholeTissueSearchParams search;
-  StainParams stain;                // the stain image (channel) and its per-slide stain vectors
+  StainParams stain;  // the stain image (channel) and its per-slide stain vectors
   WholeTissueSelection selection = WholeTissueSelection::Scored;
   PoseModel model = PoseModel::Affine;  // the map refined last (scored only; see WholeTissueSelect.cpp)
-  bool stainSearch = true;           // the rotation search also on the stain images (scored only)
-  bool textureSearch = true;         // … and on the edge-density images: tissue that fills the frame (scored only)
-  int candidateMaxSide = 128;        // long side of the stain and texture searches (the shape search: search.coarseMaxSide)
-  bool featureSearch = false;        // SIFT + RANSAC candidates on the stain images (scored only; ~0.3 s per slice)
-  int featureMinInliers = 8;         // fewer agreeing matches give no feature candidate
+  bool stainSearch = true;              // the rotation search also on the stain images (scored only)
+  bool textureSearch = true;            // … and on the edge-density images: tissue that fills the frame (scored only)
+  int candidateMaxSide = 128;  // long side of the stain and texture searches (the shape search: search.coarseMaxSide)
+  bool featureSearch = false;  // SIFT + RANSAC candidates on the stain images (scored only; ~0.3 s per slice)
+  int featureMinInliers = 8;   // fewer agreeing matches give no feature candidate
   PoseRefineParams refine;
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(WholeTissueParams, analysisMaxSide, preprocess, segment, search, stain,
-                                                selection, model, stainSearch, textureSearch, candidateMaxSide, featureSearch, featureMinInliers, refine)
+                                                selection, model, stainSearch, textureSearch, candidateMaxSide,
+                                                featureSearch, featureMinInliers, refine)
 
 // SIFT keypoints (analysis px) and descriptors of a slice's stain image, for the feature candidates.
 struct SliceFeatures {
@@ -94,15 +95,15 @@ struct PreparedSlice {
 struct WholeTissueResult {
   Transform movingToFixed = Transform::Identity();  // level-0 px of moving -> level-0 px of fixed
   double angleDeg = 0;
-  double ssd = 0;         // normalised SSD at the optimum
-  double confidence = 0;  // in [0,1]: separation of the optimum from the best other pose
-  std::string path;       // the candidate chosen: "identity", "shape", "stain", "features"
+  double ssd = 0;                      // normalised SSD at the optimum
+  double confidence = 0;               // in [0,1]: separation of the optimum from the best other pose
+  std::string path;                    // the candidate chosen: "identity", "shape", "stain", "features"
   PoseModel model = PoseModel::Rigid;  // of the result: rigid also when an affine one was dropped
-  std::string metric;     // what scored it (refine.metric), empty for selection "shape"
-  double score = 0;       // the metric at the result, finest level
-  double rivalScore = 0;  // best score of a clearly different pose, coarsest level
-  double topScore = 0;    // the result's score on the coarsest level (compare with rivalScore)
-  int candidates = 0;     // how many poses were scored
+  std::string metric;                  // what scored it (refine.metric), empty for selection "shape"
+  double score = 0;                    // the metric at the result, finest level
+  double rivalScore = 0;               // best score of a clearly different pose, coarsest level
+  double topScore = 0;                 // the result's score on the coarsest level (compare with rivalScore)
+  int candidates = 0;                  // how many poses were scored
   StageStatus status = StageStatus::Ok;
   std::string message;
   double seconds = 0;

@@ -20,8 +20,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/register/WholeTissue.h"
-#include "core/register/WholeTissueSearch.h"
 #include "core/register/WholeTissueCandidates.h"
+#include "core/register/WholeTissueSearch.h"
 
 namespace wsi {
 namespace {

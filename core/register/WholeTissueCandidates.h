@@ -15,8 +15,8 @@ namespace wsi {
 
 struct PoseCandidate {
   Transform movingToFixed = Transform::Identity();  // level 0
-  double cost = 1;                                   // the generator's own cost (lower is better)
-  const char* path = "";                              // which generator: "shape", "stain", "features"
+  double cost = 1;                                  // the generator's own cost (lower is better)
+  const char* path = "";                            // which generator: "shape", "stain", "features"
 };
 
 struct RotationSearch {

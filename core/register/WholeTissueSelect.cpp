@@ -102,8 +102,8 @@ std::vector<PoseCandidate> allCandidates(const PreparedSlice& fixed, const Prepa
   return out;
 }
 
-WholeTissueResult selectByScore(const PreparedSlice& fixed, const PreparedSlice& moving, const WholeTissueParams& params,
-                              Progress& progress) {
+WholeTissueResult selectByScore(const PreparedSlice& fixed, const PreparedSlice& moving,
+                                const WholeTissueParams& params, Progress& progress) {
   const std::vector<PoseCandidate> cands = allCandidates(fixed, moving, params, progress);
   const PoseRefineParams& np = params.refine;
   const PosePyramid pf = makePosePyramid(fixed.stainAmount, fixed.stainMask, fixed.downsample, np);
@@ -184,7 +184,8 @@ WholeTissueResult alignWholeTissue(const PreparedSlice& fixed, const PreparedSli
     return failed("fixed slice: " + (fixed.message.empty() ? std::string("no tissue") : fixed.message));
   if (!usable(moving))
     return failed("moving slice: " + (moving.message.empty() ? std::string("no tissue") : moving.message));
-  WholeTissueResult r = scored ? selectByScore(fixed, moving, params, progress) : selectByShape(fixed, moving, params, progress);
+  WholeTissueResult r =
+      scored ? selectByScore(fixed, moving, params, progress) : selectByShape(fixed, moving, params, progress);
   r.seconds = since(start);
   return r;
 }

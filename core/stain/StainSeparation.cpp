@@ -88,8 +88,7 @@ cv::Vec3d StainVectors::reference(double r, double g, double b) { return unit(cv
 
 Json stainBasisToJson(const StainBasis& b) {
   const cv::Vec3d& h = b.vectors.hematoxylin;
-  return {{"hematoxylin", {h[0], h[1], h[2]}}, {"estimated", b.estimated}, {"angle_deg", b.angleDeg},
-          {"note", b.note}};
+  return {{"hematoxylin", {h[0], h[1], h[2]}}, {"estimated", b.estimated}, {"angle_deg", b.angleDeg}, {"note", b.note}};
 }
 
 cv::Mat opticalDensity(const cv::Mat& rgb) {

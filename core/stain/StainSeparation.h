@@ -39,11 +39,11 @@ struct EnumNames<StainChannel> {
 
 struct StainParams {
   StainChannel channel = StainChannel::Hematoxylin;
-  bool estimateHematoxylin = true;      // per slide (Macenko), kept only when plausible (below)
-  double minOpticalDensity = 0.15;      // pixels below this OD in any channel are not used to estimate
-  double percentile = 1.0;              // robust extremes of the OD angle (per cent at each end)
-  double maxAngleDeg = 20.0;            // an estimated H further than this from the reference is dropped
-  double minSeparationDeg = 20.0;       // … and so is one closer than this to the other stain
+  bool estimateHematoxylin = true;  // per slide (Macenko), kept only when plausible (below)
+  double minOpticalDensity = 0.15;  // pixels below this OD in any channel are not used to estimate
+  double percentile = 1.0;          // robust extremes of the OD angle (per cent at each end)
+  double maxAngleDeg = 20.0;        // an estimated H further than this from the reference is dropped
+  double minSeparationDeg = 20.0;   // … and so is one closer than this to the other stain
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(StainParams, channel, estimateHematoxylin, minOpticalDensity,
@@ -60,9 +60,9 @@ struct StainVectors {
 // What was used for one slide: the hematoxylin direction and where it came from.
 struct StainBasis {
   StainVectors vectors;
-  bool estimated = false;   // true: vectors.hematoxylin is the slide's own (Macenko)
-  double angleDeg = 0;      // angle between the estimated H and the reference H (when estimated)
-  std::string note;         // why an estimate was not used, empty otherwise
+  bool estimated = false;  // true: vectors.hematoxylin is the slide's own (Macenko)
+  double angleDeg = 0;     // angle between the estimated H and the reference H (when estimated)
+  std::string note;        // why an estimate was not used, empty otherwise
 };
 Json stainBasisToJson(const StainBasis& b);
 

@@ -82,7 +82,8 @@ cv::Rect boxOf(const Artefact& a, float sLo, float sHi, float alongMax) {
       x0 = std::min(x0, px), y0 = std::min(y0, py), x1 = std::max(x1, px), y1 = std::max(y1, py);
     }
   }
-  return cv::Rect(cv::Point(int(std::floor(x0)), int(std::floor(y0))), cv::Point(int(std::ceil(x1)) + 1, int(std::ceil(y1)) + 1));
+  return cv::Rect(cv::Point(int(std::floor(x0)), int(std::floor(y0))),
+                  cv::Point(int(std::ceil(x1)) + 1, int(std::ceil(y1)) + 1));
 }
 }  // namespace
 
@@ -100,15 +101,14 @@ void computeBoxes(Artefact& a) {
       a.bbox = boxOf(a, -a.width, a.width, a.halfLen);
       a.influence = boxOf(a, -3.5f * a.width, 3.5f * a.width, a.halfLen);
       break;
-    case ArtefactType::Missing:
-    {  // the bounding box of the (rotated) ellipse, ragged edge included
+    case ArtefactType::Missing: {  // the bounding box of the (rotated) ellipse, ragged edge included
       const float nx = -a.uy, ny = a.ux, k = 1.12f;
-      const float ex = k * std::hypot(a.halfLen * a.ux, a.width * nx), ey = k * std::hypot(a.halfLen * a.uy, a.width * ny);
+      const float ex = k * std::hypot(a.halfLen * a.ux, a.width * nx),
+                  ey = k * std::hypot(a.halfLen * a.uy, a.width * ny);
       a.bbox = cv::Rect(cv::Point(int(std::floor(a.ox - ex)), int(std::floor(a.oy - ey))),
                         cv::Point(int(std::ceil(a.ox + ex)) + 1, int(std::ceil(a.oy + ey)) + 1));
       a.influence = a.bbox;
-    }
-      break;
+    } break;
   }
 }
 

@@ -23,10 +23,10 @@ struct Artefact {
 
 // Per-pixel state of the inverse mapping.
 struct MapState {
-  bool white = false;   // a gap or missing tissue: glass
-  bool doubled = false; // a fold: a second tissue layer at (x2, y2)
+  bool white = false;    // a gap or missing tissue: glass
+  bool doubled = false;  // a fold: a second tissue layer at (x2, y2)
   float x2 = 0, y2 = 0;
-  float density = 1.0f; // > 1 where compressed
+  float density = 1.0f;  // > 1 where compressed
 };
 
 // Applies the inverse map of `a` to (x, y) (and to the second layer if any).

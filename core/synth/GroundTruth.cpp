@@ -6,8 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "core/synth/SectionRenderer.h"
 #include "core/synth/GroundTruth.h"
+#include "core/synth/SectionRenderer.h"
 #include "core/synth/StackGenerator.h"
 
 namespace wsi {
@@ -27,7 +27,9 @@ SynthVesselMask lumenMask(const SectionModel& m, const synth::VesselSlice& v) {
   const double reach = v.r / v.cosTilt * 1.3 + 16 + m.maxDisplacement();
   const cv::Point2d c = m.toSection(v.cx, v.cy);
   const cv::Rect image(0, 0, p.width, p.height);
-  const cv::Rect box = cv::Rect(cv::Point(int(c.x - reach), int(c.y - reach)), cv::Point(int(c.x + reach) + 2, int(c.y + reach) + 2)) & image;
+  const cv::Rect box =
+      cv::Rect(cv::Point(int(c.x - reach), int(c.y - reach)), cv::Point(int(c.x + reach) + 2, int(c.y + reach) + 2)) &
+      image;
   SynthVesselMask out;
   out.id = m.block().tubes()[v.tube].id;
   if (box.empty()) {  // the vessel has left the section: an empty 1-px mask at the nearest edge
@@ -40,9 +42,10 @@ SynthVesselMask lumenMask(const SectionModel& m, const synth::VesselSlice& v) {
   out.contentPx = content.empty() ? 0 : cv::countNonZero(content);
   const cv::Rect nz = cv::boundingRect(full);
   const int margin = 16;
-  const cv::Rect crop = nz.area() > 0 ? (cv::Rect(nz.x - margin, nz.y - margin, nz.width + 2 * margin, nz.height + 2 * margin) &
-                                         cv::Rect(0, 0, box.width, box.height))
-                                      : cv::Rect(0, 0, std::min(box.width, 1), std::min(box.height, 1));
+  const cv::Rect crop = nz.area() > 0
+                            ? (cv::Rect(nz.x - margin, nz.y - margin, nz.width + 2 * margin, nz.height + 2 * margin) &
+                               cv::Rect(0, 0, box.width, box.height))
+                            : cv::Rect(0, 0, std::min(box.width, 1), std::min(box.height, 1));
   out.mask = full(crop).clone();
   out.offset = box.tl() + crop.tl();
   return out;
@@ -57,9 +60,11 @@ cv::Point2d centroid(const SynthVesselMask& m) {
 Json artefactsJson(const SectionModel& m) {
   Json arr = Json::array();
   for (const auto& a : m.artefacts())
-    arr.push_back({{"type", synth::artefactName(a.type)}, {"bbox", rectToJson(a.bbox)},
+    arr.push_back({{"type", synth::artefactName(a.type)},
+                   {"bbox", rectToJson(a.bbox)},
                    {"near_vessel", a.nearVessel.empty() ? Json(nullptr) : Json(a.nearVessel)}});
-  for (const auto& d : m.debris()) arr.push_back({{"type", "debris"}, {"bbox", rectToJson(d.bbox)}, {"near_vessel", nullptr}});
+  for (const auto& d : m.debris())
+    arr.push_back({{"type", "debris"}, {"bbox", rectToJson(d.bbox)}, {"near_vessel", nullptr}});
   return arr;
 }
 
@@ -67,10 +72,15 @@ Json artefactsJson(const SectionModel& m) {
 Json stainJson(const SectionModel& m) {
   const auto& s = m.stain();
   const auto vec = [&s](int k) { return Json::array({s.vectors.v[k][0], s.vectors.v[k][1], s.vectors.v[k][2]}); };
-  return {{"protocol", m.protocol().name}, {"hematoxylin", s.hematoxylin}, {"eosin", s.eosin}, {"dab", s.dab},
-          {"fast_red", s.red}, {"background_od", s.background},
-          {"od_vectors", {{"hematoxylin", vec(0)}, {"eosin", vec(1)}, {"dab", vec(2)}, {"fast_red", vec(3)},
-                          {"haemoglobin", vec(4)}}}};
+  return {
+      {"protocol", m.protocol().name},
+      {"hematoxylin", s.hematoxylin},
+      {"eosin", s.eosin},
+      {"dab", s.dab},
+      {"fast_red", s.red},
+      {"background_od", s.background},
+      {"od_vectors",
+       {{"hematoxylin", vec(0)}, {"eosin", vec(1)}, {"dab", vec(2)}, {"fast_red", vec(3)}, {"haemoglobin", vec(4)}}}};
 }
 
 Json centerline(const TissueBlock& block, const synth::VesselTube& t) {
@@ -115,27 +125,40 @@ void GroundTruthBuilder::addSection(const SectionModel& m, std::vector<SynthVess
     }
     const cv::Point2d rc = m.toSection(m_roiBlock[v.tube].x, m_roiBlock[v.tube].y);
     const std::string file = "masks/" + sectionName(i) + "_" + mask.id + ".png";
-    vessels.push_back({{"id", mask.id}, {"mask", file}, {"mask_offset", {mask.offset.x, mask.offset.y}},
-                       {"lumen_area_px", area}, {"roi_center", {rc.x, rc.y}}, {"content_px", mask.contentPx},
+    vessels.push_back({{"id", mask.id},
+                       {"mask", file},
+                       {"mask_offset", {mask.offset.x, mask.offset.y}},
+                       {"lumen_area_px", area},
+                       {"roi_center", {rc.x, rc.y}},
+                       {"content_px", mask.contentPx},
                        {"content_fraction", area > 0 ? double(mask.contentPx) / area : 0.0}});
     masks.push_back(std::move(mask));
   }
-  m_sections.push_back({{"index", i}, {"file", sectionName(i) + ".tif"}, {"z_um", m.z()},
-                        {"block_to_section", transformToJson(m.blockToSection())}, {"stain", stainJson(m)},
-                        {"artefacts", artefactsJson(m)}, {"vessels", vessels}});
+  m_sections.push_back({{"index", i},
+                        {"file", sectionName(i) + ".tif"},
+                        {"z_um", m.z()},
+                        {"block_to_section", transformToJson(m.blockToSection())},
+                        {"stain", stainJson(m)},
+                        {"artefacts", artefactsJson(m)},
+                        {"vessels", vessels}});
 }
 
 Json GroundTruthBuilder::finish() const {
   const SynthParams& params = m_block.params();
-  Json gt = {{"generator", "wsistack-synth"}, {"format_version", 1}, {"seed", params.seed}, {"preset", params.preset},
-             {"mpp", params.mpp}, {"section_thickness_um", params.sectionThicknessUm}, {"width", params.width},
-             {"height", params.height}, {"stains", params.stains}};
+  Json gt = {
+      {"generator", "wsistack-synth"}, {"format_version", 1},     {"seed", params.seed},
+      {"preset", params.preset},       {"mpp", params.mpp},       {"section_thickness_um", params.sectionThicknessUm},
+      {"width", params.width},         {"height", params.height}, {"stains", params.stains}};
   Json vessels = Json::array();
   for (size_t t = 0; t < m_block.tubes().size(); ++t) {
     const auto& tube = m_block.tubes()[t];
-    vessels.push_back({{"id", tube.id}, {"roi", rectToJson(m_rois[t])}, {"centerline_block", centerline(m_block, tube)},
+    vessels.push_back({{"id", tube.id},
+                       {"roi", rectToJson(m_rois[t])},
+                       {"centerline_block", centerline(m_block, tube)},
                        {"branch_of", tube.parent >= 0 ? Json(m_block.tubes()[tube.parent].id) : Json(nullptr)},
-                       {"lumen_radius_px", tube.r0}, {"sma", tube.smaFrac > 0}, {"content", tube.contentFill > 0}});
+                       {"lumen_radius_px", tube.r0},
+                       {"sma", tube.smaFrac > 0},
+                       {"content", tube.contentFill > 0}});
   }
   gt["vessels"] = vessels;
   gt["sections"] = m_sections;
@@ -144,7 +167,8 @@ Json GroundTruthBuilder::finish() const {
 
 }  // namespace synth
 
-Json synthGroundTruth(const SynthParams& params, std::vector<std::vector<SynthVesselMask>>* masksOut, Progress& progress) {
+Json synthGroundTruth(const SynthParams& params, std::vector<std::vector<SynthVesselMask>>* masksOut,
+                      Progress& progress) {
   const synth::TissueBlock block(params);
   synth::GroundTruthBuilder builder(block);
   for (int i = 0; i < params.sections; ++i) {

@@ -14,10 +14,10 @@ namespace wsi::synth {
 // One section's content of one lumen, in lumen units (the lumen is the unit disc; a tilted vessel's
 // ellipse is already undone by the caller). fill = 0: an empty lumen.
 struct ContentSlice {
-  float fill = 0;          // radius of the content mass
-  float ox = 0, oy = 0;    // its centre
-  float rim = 0.08f;       // the retraction gap along the wall
-  float cellDensity = 0;   // probability of a red cell per lattice cell
+  float fill = 0;         // radius of the content mass
+  float ox = 0, oy = 0;   // its centre
+  float rim = 0.08f;      // the retraction gap along the wall
+  float cellDensity = 0;  // probability of a red cell per lattice cell
 };
 
 // The red-cell lattice of a section: block px, one candidate cell per lattice cell (cells may
@@ -54,7 +54,7 @@ inline float cellAt(const CellLattice& L, float density, float bx, float by, boo
       const float dx = bx - cx, dy = by - cy, ca = std::cos(ang), sa = std::sin(ang);
       const float u = (dx * ca + dy * sa) / r, v = (dy * ca - dx * sa) / (r * aspect), q = u * u + v * v;
       if (q >= 1.f) continue;
-      const float edge = std::min(1.f, (1.f - q) * r * 0.5f);          // ~1 px soft edge
+      const float edge = std::min(1.f, (1.f - q) * r * 0.5f);                        // ~1 px soft edge
       const float s = leuko ? edge : edge * (0.7f + 0.35f * step01(0.1f, 0.6f, q));  // paler centre
       if (s > best) best = s, leukocyte = leuko;
     }

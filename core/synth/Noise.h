@@ -51,7 +51,9 @@ class NoiseTable {
  public:
   NoiseTable() = default;
   NoiseTable(int log2Side, int cell, uint64_t seed);
-  float at(int x, int y) const { return m_data[(static_cast<unsigned>(y) & m_mask) * m_side + (x & m_mask)] * (1.0f / 255.0f); }
+  float at(int x, int y) const {
+    return m_data[(static_cast<unsigned>(y) & m_mask) * m_side + (x & m_mask)] * (1.0f / 255.0f);
+  }
 
  private:
   std::vector<uint8_t> m_data;

@@ -123,7 +123,11 @@ void SectionModel::makeDebris(std::mt19937_64& rng) {
     d.angle = float(uni(rng, 0, kPi));
     d.cosA = std::cos(d.angle), d.sinA = std::sin(d.angle);
     const double c = kind == 3 ? uni(rng, 0.03, 0.1) : uni(rng, 0.4, 1.1);
-    d.od[kind == 4 ? 0 : std::min(kind, 3) == 3 ? int(uni(rng, 0, 3.99)) : (kind == 0 ? 0 : kind == 1 ? 2 : 3)] = float(c);
+    d.od[kind == 4                ? 0
+         : std::min(kind, 3) == 3 ? int(uni(rng, 0, 3.99))
+                                  : (kind == 0   ? 0
+                                     : kind == 1 ? 2
+                                                 : 3)] = float(c);
     d.od[1] = float(0.1 * c);
     d.edge = float(kind == 3 ? size * 0.3 : 1.5);
     const float r = std::max(d.rx, d.ry) + 2;

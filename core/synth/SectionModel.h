@@ -22,9 +22,9 @@ struct StainScale {
 // A vessel tube's cross-section at the section's depth, in block coordinates.
 struct VesselSlice {
   int tube = -1;
-  float cx = 0, cy = 0;   // lumen centre
-  float dx = 1, dy = 0;   // direction of the tilt (unit)
-  float cosTilt = 1;      // along-tilt axis is stretched by 1/cosTilt
+  float cx = 0, cy = 0;            // lumen centre
+  float dx = 1, dy = 0;            // direction of the tilt (unit)
+  float cosTilt = 1;               // along-tilt axis is stretched by 1/cosTilt
   float r = 0, wall = 0, sma = 0;  // lumen radius and ring thicknesses (px)
   float rag = 0;                   // roughness of the lumen's edge (fraction of r)
   ContentSlice content;            // what the lumen holds here

@@ -83,7 +83,8 @@ inline bool shade(const TileCtx& c, float bx, float by, Conc& k, unsigned& lumen
   const FieldSample f = field.sample(bx, by);
   if (f.sdf < -8.f) return false;
   const int ix = int(std::floor(bx)), iy = int(std::floor(by));
-  const float med = field.medium().at(ix, iy), fine = field.fine().at(ix + field.fineOffsetX(), iy + field.fineOffsetY());
+  const float med = field.medium().at(ix, iy),
+              fine = field.fine().at(ix + field.fineOffsetX(), iy + field.fineOffsetY());
   const float sdf = f.sdf + (med - 0.5f) * 8.f;
   if (sdf <= 0.f) return false;
   const float alpha = std::min(1.f, sdf * 0.7f);
@@ -97,7 +98,7 @@ inline bool shade(const TileCtx& c, float bx, float by, Conc& k, unsigned& lumen
   float kind = 0.f;
   const float nuc = field.nucleus(bx, by, kind);
   if (nuc > 0.f) shadeNucleus(P, nuc, kind, fine, f.epi, k);
-  unsigned here = 0;  // the lumens holding the point
+  unsigned here = 0;                    // the lumens holding the point
   const VesselSlice* filled = nullptr;  // the first lumen holding the point that has content
   float fu = 0, fv = 0, fr = 1;
   for (int i = 0; i < c.nVes; ++i) {
@@ -122,8 +123,8 @@ inline bool shade(const TileCtx& c, float bx, float by, Conc& k, unsigned& lumen
   }
   if (here) {
     lumen |= here;
-    k = Conc{P.lumenHem * (0.006f + 0.01f * fine), P.lumenEosin * (0.01f + 0.015f * med), 0.f, 0.f, P.lumenNeutral,
-             0.f};
+    k = Conc{
+        P.lumenHem * (0.006f + 0.01f * fine), P.lumenEosin * (0.01f + 0.015f * med), 0.f, 0.f, P.lumenNeutral, 0.f};
     if (filled && content::addContent(filled->content, c.m->cellLattice(), P, fu, fv, fr, bx, by, med, fine, k))
       content |= here;  // covers every lumen holding the point (a branch inside its parent)
   }

@@ -69,7 +69,8 @@ SynthGroundTruthSummary generateStack(const SynthParams& params, const std::stri
     writeSection(m, file, progress);
     std::vector<SynthVesselMask> masks;
     builder.addSection(m, masks);
-    for (const auto& mk : masks) writeMask((fs::path(outDir) / "masks" / (name + "_" + mk.id + ".png")).string(), mk.mask);
+    for (const auto& mk : masks)
+      writeMask((fs::path(outDir) / "masks" / (name + "_" + mk.id + ".png")).string(), mk.mask);
     summary.files.push_back(file);
     summary.artefacts += int(m.artefacts().size());
   }

@@ -32,9 +32,9 @@ cv::Mat renderSynthRegion(const SynthParams& params, int section, const cv::Rect
 
 struct SynthVesselMask {
   std::string id;
-  cv::Mat mask;     // CV_8U 0/255, level 0
-  cv::Point offset; // top-left in the section
-  int contentPx = 0; // lumen pixels covered by the lumen's content (plasma, cells)
+  cv::Mat mask;       // CV_8U 0/255, level 0
+  cv::Point offset;   // top-left in the section
+  int contentPx = 0;  // lumen pixels covered by the lumen's content (plasma, cells)
 };
 // The ground truth JSON; `masks` (if given) receives the masks per section in the JSON's order.
 Json synthGroundTruth(const SynthParams& params, std::vector<std::vector<SynthVesselMask>>* masks = nullptr,

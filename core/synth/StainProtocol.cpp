@@ -17,12 +17,12 @@ StainProtocol he() {
   std::copy(h, h + 3, p.hematoxylinOd), std::copy(e, e + 3, p.eosinOd);
   p.tissueHem = 1.6f, p.nucleusHem = 1.45f, p.cytoEosin = 2.4f, p.fibreEosin = 0.3f;
   p.neutral = 0.3f, p.fibreNeutral = 0.01f;
-  p.cellDab = 0, p.cellHem = 0;  // the CD31+ cells are ordinary nuclei in H&E
+  p.cellDab = 0, p.cellHem = 0;                           // the CD31+ cells are ordinary nuclei in H&E
   p.wallDab = 0, p.wallHem = 0.06f, p.wallEosin = 0.22f;  // vessel walls are eosinophilic
   p.smaRed = 0, p.smaEosin = 0.32f;                       // smooth muscle most of all
   p.lumenHem = 0.5f, p.lumenEosin = 0.6f, p.lumenNeutral = 0.006f;
-  p.plasma = {0.012f, 0.11f, 0, 0, 0.015f, 0};   // pale eosinophilic
-  p.redCell = {0, 0.5f, 0, 0, 0.01f, 0.2f};       // bright orange-red
+  p.plasma = {0.012f, 0.11f, 0, 0, 0.015f, 0};  // pale eosinophilic
+  p.redCell = {0, 0.5f, 0, 0, 0.01f, 0.2f};     // bright orange-red
   p.leukocyte = {0.75f, 0.06f, 0, 0, 0.02f, 0};
   return p;
 }

@@ -20,24 +20,24 @@ struct Conc {
 // (SectionRenderer.cpp: shade); the rest are concentrations per unit of a structure.
 struct StainProtocol {
   const char* name = "combined";
-  bool ihc = false;           // hematoxylin counterstain + chromogen, no eosin
-  float tissueHem = 1;        // × the tissue's diffuse hematoxylin (more in epithelium)
-  float nucleusHem = 1;       // × the nuclei's hematoxylin (the counterstain's strength)
-  float cytoEosin = 1;        // × eosin of cytoplasm and stroma
-  float fibreEosin = 0.12f;   // eosin per unit of collagen fibre
-  float neutral = 1;          // × the tissue's neutral grey
-  float fibreNeutral = 0.02f; // neutral grey per unit of fibre
-  float cellDab = 0.55f;      // DAB of the positive cells (6 % of the cells: CD31+ capillary endothelium)
-  float cellHem = 0.15f;      // their hematoxylin
-  float ki67Fraction = 0;     // fraction of the other nuclei that are DAB-positive (Ki67)
+  bool ihc = false;            // hematoxylin counterstain + chromogen, no eosin
+  float tissueHem = 1;         // × the tissue's diffuse hematoxylin (more in epithelium)
+  float nucleusHem = 1;        // × the nuclei's hematoxylin (the counterstain's strength)
+  float cytoEosin = 1;         // × eosin of cytoplasm and stroma
+  float fibreEosin = 0.12f;    // eosin per unit of collagen fibre
+  float neutral = 1;           // × the tissue's neutral grey
+  float fibreNeutral = 0.02f;  // neutral grey per unit of fibre
+  float cellDab = 0.55f;       // DAB of the positive cells (6 % of the cells: CD31+ capillary endothelium)
+  float cellHem = 0.15f;       // their hematoxylin
+  float ki67Fraction = 0;      // fraction of the other nuclei that are DAB-positive (Ki67)
   float ki67Dab = 0;
-  float wallDab = 0.5f;       // vessel wall (endothelium + intima): DAB × (0.6 + 0.7 fine)
-  float wallDabFade = 0;      // DAB falls by this fraction from the lumen's edge to the wall's outside
+  float wallDab = 0.5f;   // vessel wall (endothelium + intima): DAB × (0.6 + 0.7 fine)
+  float wallDabFade = 0;  // DAB falls by this fraction from the lumen's edge to the wall's outside
   float wallHem = 0.05f;
-  float wallEosin = 0;        // × (0.6 + 0.6 medium)
-  float smaRed = 0.45f;       // smooth-muscle ring: fast red × (0.6 + 0.6 medium)
+  float wallEosin = 0;   // × (0.6 + 0.6 medium)
+  float smaRed = 0.45f;  // smooth-muscle ring: fast red × (0.6 + 0.6 medium)
   float smaEosin = 0;
-  float backgroundDab = 0;    // non-specific DAB over the tissue
+  float backgroundDab = 0;                                   // non-specific DAB over the tissue
   float lumenHem = 1, lumenEosin = 1, lumenNeutral = 0.01f;  // the empty lumen's faint haze
   Conc plasma{0.01f, 0.10f, 0, 0, 0.02f, 0};                 // lumen content (LumenContent.h)
   Conc redCell{0, 0.45f, 0, 0, 0.01f, 0.12f};

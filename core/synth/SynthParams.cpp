@@ -83,9 +83,12 @@ SynthParams synthPreset(const std::string& name) {
     p.maxTiltDeg = 30;
     return p;
   }
-  throw UsageError("--preset", "unknown preset '" + name + "' (known: demo, bench, large, tiny, multistain, small-vessels)");
+  throw UsageError("--preset",
+                   "unknown preset '" + name + "' (known: demo, bench, large, tiny, multistain, small-vessels)");
 }
 
-std::vector<std::string> synthPresetNames() { return {"demo", "bench", "large", "tiny", "multistain", "small-vessels"}; }
+std::vector<std::string> synthPresetNames() {
+  return {"demo", "bench", "large", "tiny", "multistain", "small-vessels"};
+}
 
 }  // namespace wsi

@@ -75,7 +75,7 @@ void TissueBlock::fillLumens() {
     t.contentPhase = uniform(rng, 0, 2 * kPi);
     t.contentAngle = uniform(rng, 0, 2 * kPi);
     t.contentTurn = uniform(rng, -0.01, 0.01);  // rad per µm
-    t.contentShift = uniform(rng, 0.3, 0.95);    // how far off-centre a partial mass sits
+    t.contentShift = uniform(rng, 0.3, 0.95);   // how far off-centre a partial mass sits
     t.contentRim = uniform(rng, 0.04, 0.14);
   }
 }
@@ -90,7 +90,7 @@ void TissueBlock::makeTubes() {
     t.mpp = m_params.mpp;
     t.r0 = s * uniform(rng, m_params.lumenRadiusMin, m_params.lumenRadiusMax);
     for (int attempt = 0; attempt < 400; ++attempt) {  // keep vessels apart and well inside the tissue
-      const double rr = placeR * std::sqrt(uniform(rng, 0, 1)) , aa = uniform(rng, 0, 2 * kPi);
+      const double rr = placeR * std::sqrt(uniform(rng, 0, 1)), aa = uniform(rng, 0, 2 * kPi);
       t.p0 = {m_outline.cx + rr * std::cos(aa), m_outline.cy + rr * std::sin(aa)};
       bool ok = rr + 3 * t.r0 < placeR * 1.3;
       for (const auto& o : m_tubes) ok = ok && (o.p0 - t.p0).norm() > 4.0 * (o.r0 + t.r0);

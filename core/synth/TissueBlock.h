@@ -17,21 +17,21 @@ struct TissueOutline {
   std::array<double, 6> amp{}, phase{};  // harmonics k = 2..7
   double zDrift = 0;                     // slow change of the harmonics with z (per µm)
   double radius(double theta, double zUm) const;
-  double maxRadius() const;              // over theta, z = 0
+  double maxRadius() const;  // over theta, z = 0
   double minRadius() const;
 };
 
 // One vessel tube. Centre line c(z) = p0 + g·(z - z0)/mpp + a·sin(w (z - z0) + phi); radius r(z).
 struct VesselTube {
   std::string id;
-  int parent = -1;        // index of the parent tube for a branch
-  double z0 = 0;          // µm; a branch exists only for z >= z0
+  int parent = -1;  // index of the parent tube for a branch
+  double z0 = 0;    // µm; a branch exists only for z >= z0
   Eigen::Vector2d p0{0, 0}, g{0, 0}, a{0, 0}, phi{0, 0};
-  double w = 0;           // rad per µm
-  double r0 = 0;          // lumen radius (px)
+  double w = 0;   // rad per µm
+  double r0 = 0;  // lumen radius (px)
   double rAmp = 0, rW = 0, rPhi = 0;
-  double wallFrac = 0.25; // CD31 wall thickness / lumen radius
-  double smaFrac = 0;     // SMA ring thickness / lumen radius (0 = none)
+  double wallFrac = 0.25;  // CD31 wall thickness / lumen radius
+  double smaFrac = 0;      // SMA ring thickness / lumen radius (0 = none)
   double mpp = 0.5;
   // Lumen content (plasma, red cells): none when contentFill = 0. Its size and the side it settles
   // on drift slowly along the tube (sections 4 µm apart see nearly the same mass).

@@ -40,18 +40,22 @@ void TissueField::buildGrid(const TissueBlock& block, double z) {
         f.sdf += float(24.0 / mpp * (valueNoise3(x, y, zPx, 60.0 / mpp, seed + 7) - 0.5));
         f.tone = 0.45f * valueNoise3(x, y, zPx, s / 5, seed + 1) + 0.35f * valueNoise3(x, y, zPx, 120 / mpp, seed + 2) +
                  0.2f * valueNoise3(x, y, zPx, 35 / mpp, seed + 3);
-        const float e = 0.7f * valueNoise3(x, y, zPx, 260 / mpp, seed + 4) + 0.3f * valueNoise3(x, y, zPx, 70 / mpp, seed + 5);
+        const float e =
+            0.7f * valueNoise3(x, y, zPx, 260 / mpp, seed + 4) + 0.3f * valueNoise3(x, y, zPx, 70 / mpp, seed + 5);
         f.epi = smoothstep(0.55f, 0.62f, e);
         const double ang = 2 * kPi * valueNoise3(x, y, zPx, s / 3, seed + 6);
-        f.phase = float((x * std::cos(ang) + y * std::sin(ang)) / fibrePeriod +
-                        7.0 * valueNoise3(x, y, zPx, 80 / mpp, seed + 8) + 2.0 * valueNoise3(x, y, zPx, 25 / mpp, seed + 9));
+        f.phase =
+            float((x * std::cos(ang) + y * std::sin(ang)) / fibrePeriod +
+                  7.0 * valueNoise3(x, y, zPx, 80 / mpp, seed + 8) + 2.0 * valueNoise3(x, y, zPx, 25 / mpp, seed + 9));
       }
   });
 }
 
 float TissueField::maxSdfIn(float x0, float y0, float x1, float y1) const {
-  const int i0 = std::max(0, int(std::floor((x0 - m_x0) * m_inv))), i1 = std::min(m_nx - 1, int(std::ceil((x1 - m_x0) * m_inv)));
-  const int j0 = std::max(0, int(std::floor((y0 - m_y0) * m_inv))), j1 = std::min(m_ny - 1, int(std::ceil((y1 - m_y0) * m_inv)));
+  const int i0 = std::max(0, int(std::floor((x0 - m_x0) * m_inv))),
+            i1 = std::min(m_nx - 1, int(std::ceil((x1 - m_x0) * m_inv)));
+  const int j0 = std::max(0, int(std::floor((y0 - m_y0) * m_inv))),
+            j1 = std::min(m_ny - 1, int(std::ceil((y1 - m_y0) * m_inv)));
   float best = -1e6f;
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) best = std::max(best, m_grid[size_t(j) * m_nx + i].sdf);

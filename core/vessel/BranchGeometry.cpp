@@ -13,7 +13,8 @@ namespace {
 // is read in each section's plane where the centre line crosses it, then interpolated: across the
 // sections the lumen is sampled coarsely and a trilinear read would mix in points off the axis of a
 // tilted vessel. A vessel running within the sections is read trilinearly.
-double radiusAt(const VoxelGrid& g, const std::vector<float>& dist, const Eigen::Vector3d& p, const Eigen::Vector3d& t) {
+double radiusAt(const VoxelGrid& g, const std::vector<float>& dist, const Eigen::Vector3d& p,
+                const Eigen::Vector3d& t) {
   if (std::abs(t.z()) < 0.2 || g.nz < 2) return sampleField(g, dist, p);
   const double k = std::clamp((p.z() - g.oz) / g.sz, 0.0, double(g.nz - 1));
   const int k0 = std::min(int(k), g.nz - 2);
@@ -28,7 +29,8 @@ double radiusAt(const VoxelGrid& g, const std::vector<float>& dist, const Eigen:
 
 }  // namespace
 
-Polyline3 smoothLine(const Polyline3& raw, double typicalRadius, const VoxelGrid& g, const VesselAnalysisParams& params) {
+Polyline3 smoothLine(const Polyline3& raw, double typicalRadius, const VoxelGrid& g,
+                     const VesselAnalysisParams& params) {
   const double step = 0.5 * std::min({g.sx, g.sy, g.sz});
   const double sigma = std::min(std::max(params.smoothingRadii * typicalRadius, params.minSmoothingSections * g.sz),
                                 polylineLength(raw) / 3);
@@ -64,12 +66,13 @@ Eigen::Vector3d tangentNear(const Polyline3& line, const Eigen::Vector3d& p) {
 // by where its neighbours put it (an end section moved by an artefact would bend the end).
 std::vector<SectionCrossing> consistentCrossings(const std::vector<SectionCrossing>& cross, const VoxelGrid& g,
                                                  Polyline3& control) {
-  const std::vector<std::optional<Eigen::Vector3d>> moved =
-      crossingOutliers(cross, 2 * std::max({g.sx, g.sy, g.sz}));
+  const std::vector<std::optional<Eigen::Vector3d>> moved = crossingOutliers(cross, 2 * std::max({g.sx, g.sy, g.sz}));
   std::vector<SectionCrossing> kept;
   for (size_t i = 0; i < cross.size(); ++i)
     if (!moved[i]) kept.push_back(cross[i]);
-  const auto onPlane = [](const Eigen::Vector3d& p, const SectionCrossing& c) { return std::abs(p.z() - c.centroid.z()) < 1e-6; };
+  const auto onPlane = [](const Eigen::Vector3d& p, const SectionCrossing& c) {
+    return std::abs(p.z() - c.centroid.z()) < 1e-6;
+  };
   if (!cross.empty() && moved.front() && onPlane(control.front(), cross.front())) control.front() = *moved.front();
   if (!cross.empty() && moved.back() && onPlane(control.back(), cross.back())) control.back() = *moved.back();
   return kept;
@@ -113,7 +116,9 @@ VesselBranch branchFrom(const Polyline3& line, const std::vector<SectionCrossing
       const auto hi = std::lower_bound(radii.begin(), radii.end(), std::make_pair(f, -1e300));
       if (hi == radii.begin()) r = radii.front().second;
       else if (hi == radii.end()) r = radii.back().second;
-      else r = std::prev(hi)->second + (hi->second - std::prev(hi)->second) * (f - std::prev(hi)->first) / std::max(hi->first - std::prev(hi)->first, 1e-12);
+      else
+        r = std::prev(hi)->second + (hi->second - std::prev(hi)->second) * (f - std::prev(hi)->first) /
+                                        std::max(hi->first - std::prev(hi)->first, 1e-12);
     } else {
       const Eigen::Vector3d tangent = (pts[std::min(i + 1, pts.size() - 1)] - pts[i > 0 ? i - 1 : 0]).normalized();
       r = radiusAt(g, dist, pts[i], tangent);

@@ -12,7 +12,8 @@
 
 namespace wsi {
 
-Polyline3 smoothLine(const Polyline3& raw, double typicalRadius, const VoxelGrid& g, const VesselAnalysisParams& params);
+Polyline3 smoothLine(const Polyline3& raw, double typicalRadius, const VoxelGrid& g,
+                     const VesselAnalysisParams& params);
 // The voxel path of a tree segment, its ends at the nodes' positions (an opening's centroid).
 Polyline3 rawLine(const VoxelTree& t, const TreeSegment& s, const VoxelGrid& g);
 // The median distance to the wall along a segment's voxels.

@@ -21,7 +21,8 @@ Polyline3 resampleByLength(const Polyline3& p, double step) {
   double segStart = 0;
   for (int k = 0; k <= n; ++k) {
     const double s = total * k / n;
-    while (seg + 2 < p.size() && segStart + (p[seg + 1] - p[seg]).norm() < s) segStart += (p[seg + 1] - p[seg]).norm(), ++seg;
+    while (seg + 2 < p.size() && segStart + (p[seg + 1] - p[seg]).norm() < s)
+      segStart += (p[seg + 1] - p[seg]).norm(), ++seg;
     const double len = (p[seg + 1] - p[seg]).norm();
     const double t = len > 0 ? std::clamp((s - segStart) / len, 0.0, 1.0) : 0.0;
     out.push_back(p[seg] + t * (p[seg + 1] - p[seg]));

@@ -115,11 +115,17 @@ Json centrelineScoreToJson(const CentrelineScore& s, const TruthVesselModel& tru
     const auto& p = truth.branchPoints[k];
     bp.push_back({{"true", {p.x(), p.y(), p.z()}}, {"distance", num(s.branchPointDistances[k])}});
   }
-  return {{"points", s.points}, {"median_distance", num(s.medianDistance)}, {"p90_distance", num(s.p90Distance)},
-          {"median_radius_error", num(s.medianRadiusError)}, {"trunk_tube", s.trunkTube},
-          {"trunk_length", num(s.trunkLength)}, {"true_length", num(s.trueLength)},
-          {"length_error", num(s.lengthError)}, {"branch_points", bp},
-          {"spurious_branch_points", s.spuriousBranchPoints}, {"notes", truth.notes}};
+  return {{"points", s.points},
+          {"median_distance", num(s.medianDistance)},
+          {"p90_distance", num(s.p90Distance)},
+          {"median_radius_error", num(s.medianRadiusError)},
+          {"trunk_tube", s.trunkTube},
+          {"trunk_length", num(s.trunkLength)},
+          {"true_length", num(s.trueLength)},
+          {"length_error", num(s.lengthError)},
+          {"branch_points", bp},
+          {"spurious_branch_points", s.spuriousBranchPoints},
+          {"notes", truth.notes}};
 }
 
 }  // namespace wsi

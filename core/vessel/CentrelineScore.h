@@ -20,18 +20,18 @@ struct TruthTube {
 
 struct TruthVesselModel {
   std::vector<TruthTube> tubes;
-  std::vector<Eigen::Vector3d> branchPoints;         // inside the analysed volume
-  std::vector<std::string> notes;                    // e.g. branch points outside the sectioned depth
+  std::vector<Eigen::Vector3d> branchPoints;  // inside the analysed volume
+  std::vector<std::string> notes;             // e.g. branch points outside the sectioned depth
 };
 
 struct CentrelineScore {
   int points = 0;
-  double medianDistance = NAN, p90Distance = NAN;  // measured point -> true centre line
-  double medianRadiusError = NAN;                  // |r − r_true| / r_true, median over the points
+  double medianDistance = NAN, p90Distance = NAN;                 // measured point -> true centre line
+  double medianRadiusError = NAN;                                 // |r − r_true| / r_true, median over the points
   double trunkLength = NAN, trueLength = NAN, lengthError = NAN;  // lengthError relative, signed
-  std::string trunkTube;                           // the true tube the trunk follows
-  std::vector<double> branchPointDistances;        // per true branch point: to the nearest measured one (inf: none)
-  int spuriousBranchPoints = 0;                    // measured ones farther than `branchTolerance` from every true one
+  std::string trunkTube;                                          // the true tube the trunk follows
+  std::vector<double> branchPointDistances;  // per true branch point: to the nearest measured one (inf: none)
+  int spuriousBranchPoints = 0;              // measured ones farther than `branchTolerance` from every true one
 };
 
 CentrelineScore scoreCentreline(const VesselAnalysis& a, const TruthVesselModel& truth, double branchTolerance);

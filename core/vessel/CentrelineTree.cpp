@@ -107,7 +107,8 @@ void mergeChains(VoxelTree& t) {
   for (int n = 0; n < int(t.nodes.size()); ++n) {
     if (t.nodes[size_t(n)].kind != TreeNodeKind::Junction || t.degree(n) != 2) continue;
     const auto in = std::find_if(t.segments.begin(), t.segments.end(), [n](const TreeSegment& s) { return s.to == n; });
-    const auto out = std::find_if(t.segments.begin(), t.segments.end(), [n](const TreeSegment& s) { return s.from == n; });
+    const auto out =
+        std::find_if(t.segments.begin(), t.segments.end(), [n](const TreeSegment& s) { return s.from == n; });
     if (in == t.segments.end() || out == t.segments.end()) continue;
     in->voxels.insert(in->voxels.end(), out->voxels.begin() + 1, out->voxels.end());
     in->to = out->to;
@@ -152,9 +153,10 @@ VoxelTree centrelineTree(const LumenVolume& vol, const std::vector<float>& dist,
   // A speck of lumen on a face is not a vessel leaving the volume.
   double widest = 0;
   for (const auto& o : openings) widest = std::max(widest, double(dist[o.voxel]));
-  openings.erase(std::remove_if(openings.begin(), openings.end(),
-                                [&](const TreeNode& o) { return dist[o.voxel] < params.minBranchRadiusRatio * widest; }),
-                 openings.end());
+  openings.erase(
+      std::remove_if(openings.begin(), openings.end(),
+                     [&](const TreeNode& o) { return dist[o.voxel] < params.minBranchRadiusRatio * widest; }),
+      openings.end());
   const TreeNode source = chooseSource(vol, dist, openings, params.costPower, progress);
   b.tree.source = b.addNode(source);
   progress.report(ProgressStage::CentreLine, 1, 4, "minimal paths");
@@ -170,7 +172,8 @@ VoxelTree centrelineTree(const LumenVolume& vol, const std::vector<float>& dist,
   std::sort(paths.begin(), paths.end(), [](const auto& a, const auto& c) { return a.first > c.first; });
   for (const auto& lengthAndPath : paths) {
     const std::vector<size_t>& p = lengthAndPath.second;  // clang 14 cannot capture a structured binding
-    const auto o = std::find_if(openings.begin(), openings.end(), [&](const TreeNode& n) { return n.voxel == p.front(); });
+    const auto o =
+        std::find_if(openings.begin(), openings.end(), [&](const TreeNode& n) { return n.voxel == p.front(); });
     const int node = b.addNode(*o);
     if (b.addPath(node, p) < 0) b.tree.nodes.pop_back();
   }

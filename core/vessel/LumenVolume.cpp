@@ -150,7 +150,8 @@ LumenVolume buildLumenVolume(const RegisteredMasks& masks, const AnalysisUnits& 
   };
   const int z0 = std::max(0, k0 - 1), z1 = std::min(int(s.size()) - 1, k1 + 1), nz = z1 - z0 + 1;
   int f = 1;
-  while (double((cropWith(f).width + f - 1) / f) * double((cropWith(f).height + f - 1) / f) * nz > double(maxVoxels)) ++f;
+  while (double((cropWith(f).width + f - 1) / f) * double((cropWith(f).height + f - 1) / f) * nz > double(maxVoxels))
+    ++f;
   const cv::Rect crop = cropWith(f);
   VoxelGrid& g = vol.grid;
   g.nx = (crop.width + f - 1) / f, g.ny = (crop.height + f - 1) / f, g.nz = nz;
@@ -162,8 +163,8 @@ LumenVolume buildLumenVolume(const RegisteredMasks& masks, const AnalysisUnits& 
   g.oy = (masks.box0.y + d * (crop.y + 0.5 * (f - 1)) + 0.5 * (d - 1)) * units.yPerPx;
   g.oz = (first + z0) * units.zPerSection;
   vol.reduction = f;
-  vol.open = {crop.x == 0, crop.br().x == size.width, crop.y == 0, crop.br().y == size.height, k0 == 0,
-              k1 == int(s.size()) - 1};
+  vol.open = {crop.x == 0, crop.br().x == size.width, crop.y == 0, crop.br().y == size.height,
+              k0 == 0,     k1 == int(s.size()) - 1};
   vol.lumen.assign(g.size(), 0);
   const size_t plane = size_t(g.nx) * size_t(g.ny);
   for (int z = 0; z < nz; ++z) {

@@ -2,8 +2,9 @@
 // The registered lumen masks of one ROI as a voxel volume in physical units, ready for the
 // centre-line analysis: cropped to the lumen, reduced in x/y to a voxel budget, each inner section
 // voted with its two neighbours (lumen where two of the three have it: one section's fold, tear or
-// segmentation slip is not the vessel's shape), the largest 26-connected lumen component kept, and which faces of the box are where the data ends (the ROI's
-// edge, the first and last section) — the vessel is open there, not closed by a wall.
+// segmentation slip is not the vessel's shape), the largest 26-connected lumen component kept, and which faces of the
+// box are where the data ends (the ROI's edge, the first and last section) — the vessel is open there, not closed by a
+// wall.
 //
 // Voxel (x, y, z) is centred on the mask pixel centre it came from, with the pixel-centre
 // convention of core/common/Transform.h (level-0 pixel i centred on i): x = (box0.x + col·downsample
@@ -53,12 +54,12 @@ enum Face { kFaceMinX, kFaceMaxX, kFaceMinY, kFaceMaxY, kFaceMinZ, kFaceMaxZ };
 
 struct LumenVolume {
   VoxelGrid grid;
-  std::vector<uint8_t> lumen;       // 1 = lumen (the kept component), 0 = not
-  std::array<bool, 6> open{};       // per Face: the data ends there (lumen touching it is an opening)
-  int components = 0;               // 26-connected lumen components in the masks; the largest is kept
+  std::vector<uint8_t> lumen;  // 1 = lumen (the kept component), 0 = not
+  std::array<bool, 6> open{};  // per Face: the data ends there (lumen touching it is an opening)
+  int components = 0;          // 26-connected lumen components in the masks; the largest is kept
   long keptVoxels = 0, droppedVoxels = 0;
-  int reduction = 1;                // mask px per voxel in x and y
-  int interpolatedSections = 0;     // sections without a mask between two with one (filled: AND of both)
+  int reduction = 1;                        // mask px per voxel in x and y
+  int interpolatedSections = 0;             // sections without a mask between two with one (filled: AND of both)
   int firstSection = -1, lastSection = -1;  // mask indices holding lumen (-1: none)
 };
 

@@ -41,7 +41,9 @@ MinimalPathField minimalPaths(const LumenVolume& vol, const std::vector<float>& 
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
-        if (dx || dy || dz) steps.push_back({dx, dy, dz, std::sqrt(dx * dx * g.sx * g.sx + dy * dy * g.sy * g.sy + dz * dz * g.sz * g.sz)});
+        if (dx || dy || dz)
+          steps.push_back(
+              {dx, dy, dz, std::sqrt(dx * dx * g.sx * g.sx + dy * dy * g.sy * g.sy + dz * dz * g.sz * g.sz)});
   using Item = std::pair<float, size_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   f.cost[source] = 0;

@@ -11,8 +11,8 @@
 namespace wsi {
 
 struct MinimalPathField {
-  std::vector<float> cost;           // from the source; +inf where unreachable (and outside the lumen)
-  std::vector<uint32_t> previous;    // the neighbour towards the source; kNone at the source
+  std::vector<float> cost;         // from the source; +inf where unreachable (and outside the lumen)
+  std::vector<uint32_t> previous;  // the neighbour towards the source; kNone at the source
   static constexpr uint32_t kNone = 0xffffffffu;
   // Voxels from `end` back to the source (both included); empty when `end` is unreachable.
   std::vector<size_t> pathTo(size_t end) const;

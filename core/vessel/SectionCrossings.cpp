@@ -43,7 +43,8 @@ std::vector<Crossing> crossingsOf(size_t index, const Polyline3& p, const VoxelG
 // The lumen piece under each crossing (nearest lumen pixel within two pixels), else label 0.
 void locate(std::vector<Crossing>& cs, const cv::Mat& labels, const VoxelGrid& g) {
   for (auto& c : cs) {
-    const int x0 = int(std::lround((c.position.x() - g.ox) / g.sx)), y0 = int(std::lround((c.position.y() - g.oy) / g.sy));
+    const int x0 = int(std::lround((c.position.x() - g.ox) / g.sx)),
+              y0 = int(std::lround((c.position.y() - g.oy) / g.sy));
     double best = 1e30;
     for (int y = y0 - 2; y <= y0 + 2; ++y)
       for (int x = x0 - 2; x <= x0 + 2; ++x) {
@@ -90,7 +91,8 @@ std::vector<std::optional<Eigen::Vector3d>> crossingOutliers(const std::vector<S
       sw += 1, sz += z, szz += z * z, sp += c[j].centroid.head<2>(), szp += z * c[j].centroid.head<2>();
     }
     const double det = sw * szz - sz * sz, z = c[i].centroid.z();
-    const Eigen::Vector2d slope = std::abs(det) > 1e-12 ? Eigen::Vector2d((sw * szp - sz * sp) / det) : Eigen::Vector2d(0, 0);
+    const Eigen::Vector2d slope =
+        std::abs(det) > 1e-12 ? Eigen::Vector2d((sw * szp - sz * sp) / det) : Eigen::Vector2d(0, 0);
     const Eigen::Vector2d at = (sp - slope * sz) / sw + slope * z;
     predicted[i] = {at.x(), at.y(), z};
     residual[i] = (c[i].centroid.head<2>() - at).norm();
@@ -121,7 +123,8 @@ std::vector<std::vector<SectionCrossing>> sectionCrossings(const std::vector<Pol
       cs.insert(cs.end(), c.begin(), c.end());
     }
     if (cs.empty()) continue;
-    const cv::Mat plane(g.ny, g.nx, CV_8U, const_cast<uint8_t*>(vol.lumen.data() + size_t(z) * size_t(g.nx) * size_t(g.ny)));
+    const cv::Mat plane(g.ny, g.nx, CV_8U,
+                        const_cast<uint8_t*>(vol.lumen.data() + size_t(z) * size_t(g.nx) * size_t(g.ny)));
     cv::Mat labels;
     cv::connectedComponents(plane, labels, 8, CV_32S);
     locate(cs, labels, g);

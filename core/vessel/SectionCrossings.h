@@ -4,8 +4,8 @@
 // ellipse whose centroid lies on the axis and whose area is the cross-section's divided by the
 // cosine of the tilt. So each crossing gets the centroid and the area of its part of the section's
 // lumen (the lumen pixels nearer to it than to any other branch's crossing in the same piece of
-// lumen), and the radius is sqrt(area · |t_z| / π) with the tangent of the line through the centroids. Robust where the inscribed sphere is
-// not: a few µm of section-to-section jitter, a lumen wider than the stack is deep. Internal.
+// lumen), and the radius is sqrt(area · |t_z| / π) with the tangent of the line through the centroids. Robust where the
+// inscribed sphere is not: a few µm of section-to-section jitter, a lumen wider than the stack is deep. Internal.
 #include <optional>
 #include <vector>
 
@@ -15,10 +15,10 @@
 namespace wsi {
 
 struct SectionCrossing {
-  int plane = 0;                        // grid z index
-  double along = 0;                     // arc length from the branch's start
-  Eigen::Vector3d centroid{0, 0, 0};    // analysis units, z on the plane
-  double area = 0;                      // of its part of the section's lumen (analysis units²)
+  int plane = 0;                      // grid z index
+  double along = 0;                   // arc length from the branch's start
+  Eigen::Vector3d centroid{0, 0, 0};  // analysis units, z on the plane
+  double area = 0;                    // of its part of the section's lumen (analysis units²)
 };
 
 // The area-equivalent radius of the cross-section perpendicular to a line with unit tangent `t`.

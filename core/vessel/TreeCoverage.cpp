@@ -15,7 +15,8 @@ void TreeCoverage::add(const VoxelTree& tree) {
     addSphere(m_vol.grid.centre(v), m_radii * m_dist[v]);
   }
   for (const auto& s : tree.segments)
-    add(s, tree.nodes[size_t(s.from)].kind == TreeNodeKind::Opening, tree.nodes[size_t(s.to)].kind == TreeNodeKind::Opening);
+    add(s, tree.nodes[size_t(s.from)].kind == TreeNodeKind::Opening,
+        tree.nodes[size_t(s.to)].kind == TreeNodeKind::Opening);
 }
 
 void TreeCoverage::add(const TreeSegment& segment, bool openStart, bool openEnd) {

@@ -1,9 +1,9 @@
 #pragma once
 // Which lumen the centre-line tree explains: the voxels inside the inscribed spheres of its path
-// voxels (radius × coverRadii), continued beyond the faces where the vessel leaves. An unexplained region of at least a tube's worth of lumen (volume ≥
-// π r³, r its largest distance to the wall) may hold a branch; its end point: where it meets an
-// open face, its deepest voxel there (an opening merged with another in the face); else its voxel
-// farthest along the minimal paths (a blind end). Internal to core/vessel.
+// voxels (radius × coverRadii), continued beyond the faces where the vessel leaves. An unexplained region of at least a
+// tube's worth of lumen (volume ≥ π r³, r its largest distance to the wall) may hold a branch; its end point: where it
+// meets an open face, its deepest voxel there (an opening merged with another in the face); else its voxel farthest
+// along the minimal paths (a blind end). Internal to core/vessel.
 #include <vector>
 
 #include "core/vessel/CentrelineTree.h"

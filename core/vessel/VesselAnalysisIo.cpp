@@ -28,10 +28,16 @@ Json branchesJson(const VesselAnalysis& a, const UnitKeys& k) {
   Json out = Json::array();
   size_t first = 0;
   for (const auto& b : a.branches) {
-    out.push_back({{"id", b.id}, {"parent", b.parent}, {"start", toString(b.startKind)}, {"end", toString(b.endKind)},
-                   {"length" + k.len, number(b.length)}, {"mean_radius" + k.len, number(b.meanRadius)},
-                   {"min_radius" + k.len, number(b.minRadius)}, {"max_radius" + k.len, number(b.maxRadius)},
-                   {"first", first}, {"count", b.points.size()}});
+    out.push_back({{"id", b.id},
+                   {"parent", b.parent},
+                   {"start", toString(b.startKind)},
+                   {"end", toString(b.endKind)},
+                   {"length" + k.len, number(b.length)},
+                   {"mean_radius" + k.len, number(b.meanRadius)},
+                   {"min_radius" + k.len, number(b.minRadius)},
+                   {"max_radius" + k.len, number(b.maxRadius)},
+                   {"first", first},
+                   {"count", b.points.size()}});
     first += b.points.size();
   }
   return out;
@@ -72,18 +78,33 @@ Json vesselAnalysisToJson(const VesselAnalysis& a) {
     q.push_back(rounded(p.radius));
     line.push_back(q);
   }
-  return {{"roi", a.roiName}, {"status", toString(a.status)}, {"message", a.message},
-          {"units", a.units.micrometres ? "um" : "px"}, {"z_unit", a.units.micrometres ? "um" : "section"},
+  return {{"roi", a.roiName},
+          {"status", toString(a.status)},
+          {"message", a.message},
+          {"units", a.units.micrometres ? "um" : "px"},
+          {"z_unit", a.units.micrometres ? "um" : "section"},
           {"mpp", a.units.micrometres ? Json::array({a.mppX, a.mppY}) : Json(nullptr)},
-          {"section_thickness_um", a.sectionThicknessUm}, {"length" + k.len, number(a.length)},
-          {"trunk_length" + k.len, number(a.trunkLength)}, {"chord" + k.len, number(a.chord)},
-          {"tortuosity", number(a.tortuosity)}, {"volume" + k.vol, number(a.volume)},
-          {"surface" + k.area, number(a.surface)}, {"mean_radius" + k.len, number(a.meanRadius)},
-          {"min_radius" + k.len, number(a.minRadius)}, {"max_radius" + k.len, number(a.maxRadius)},
-          {"branch_points", bp}, {"branches", branchesJson(a, k)}, {"trunk", a.trunk}, {"centreline", line},
-          {"sections", {{"first", a.firstSection + 1}, {"last", a.lastSection + 1}}}, {"openings", a.openings},
-          {"blind_ends", a.blindEnds}, {"pruned_branches", a.prunedBranches}, {"lumen_pieces", a.components},
-          {"voxels", a.voxels}, {"notes", a.notes}};
+          {"section_thickness_um", a.sectionThicknessUm},
+          {"length" + k.len, number(a.length)},
+          {"trunk_length" + k.len, number(a.trunkLength)},
+          {"chord" + k.len, number(a.chord)},
+          {"tortuosity", number(a.tortuosity)},
+          {"volume" + k.vol, number(a.volume)},
+          {"surface" + k.area, number(a.surface)},
+          {"mean_radius" + k.len, number(a.meanRadius)},
+          {"min_radius" + k.len, number(a.minRadius)},
+          {"max_radius" + k.len, number(a.maxRadius)},
+          {"branch_points", bp},
+          {"branches", branchesJson(a, k)},
+          {"trunk", a.trunk},
+          {"centreline", line},
+          {"sections", {{"first", a.firstSection + 1}, {"last", a.lastSection + 1}}},
+          {"openings", a.openings},
+          {"blind_ends", a.blindEnds},
+          {"pruned_branches", a.prunedBranches},
+          {"lumen_pieces", a.components},
+          {"voxels", a.voxels},
+          {"notes", a.notes}};
 }
 
 Json vesselAnalysesToJson(const std::vector<VesselAnalysis>& rois, const VesselAnalysisParams& params) {
@@ -132,7 +153,8 @@ std::vector<std::string> writeVesselAnalyses(const std::string& jsonPath, const 
   Json j = vesselAnalysesToJson(rois, params);
   for (auto it = extra.begin(); it != extra.end(); ++it) j[it.key()] = it.value();
   const std::vector<std::string> paths = {stem + ".csv", stem + "-centreline.csv", jsonPath};
-  writeTextFilesTogether({{paths[0], vesselFiguresCsv(rois)}, {paths[1], centrelineCsv(rois)}, {paths[2], dumpJson(j)}});
+  writeTextFilesTogether(
+      {{paths[0], vesselFiguresCsv(rois)}, {paths[1], centrelineCsv(rois)}, {paths[2], dumpJson(j)}});
   return paths;
 }
 

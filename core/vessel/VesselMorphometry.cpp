@@ -4,9 +4,9 @@
 #include <cstdio>
 
 #include "core/common/Validate.h"
+#include "core/vessel/BranchGeometry.h"
 #include "core/vessel/CentrelineTree.h"
 #include "core/vessel/DistanceField.h"
-#include "core/vessel/BranchGeometry.h"
 #include "core/vessel/SectionCrossings.h"
 
 namespace wsi {
@@ -111,8 +111,10 @@ void addNotes(VesselAnalysis& a, const LumenVolume& vol) {
     a.notes.push_back(buf);
   }
   if (vol.interpolatedSections > 0)
-    a.notes.push_back(std::to_string(vol.interpolatedSections) + " section(s) without a mask filled from their neighbours");
-  if (vol.reduction > 1) a.notes.push_back("masks reduced " + std::to_string(vol.reduction) + "x in x/y to fit the voxel budget");
+    a.notes.push_back(std::to_string(vol.interpolatedSections) +
+                      " section(s) without a mask filled from their neighbours");
+  if (vol.reduction > 1)
+    a.notes.push_back("masks reduced " + std::to_string(vol.reduction) + "x in x/y to fit the voxel budget");
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ struct VesselAnalysis {
   double meanRadius = 0, minRadius = 0, maxRadius = 0;  // over the trunk
   std::vector<Eigen::Vector3d> branchPoints;
   std::vector<VesselBranch> branches;
-  std::vector<int> trunk;  // branch ids from one end of the trunk to the other
+  std::vector<int> trunk;                 // branch ids from one end of the trunk to the other
   int firstSection = 0, lastSection = 0;  // 0-based mask indices holding lumen
   int openings = 0, blindEnds = 0, prunedBranches = 0, components = 0, interpolatedSections = 0, reduction = 1;
   long voxels = 0, droppedVoxels = 0;

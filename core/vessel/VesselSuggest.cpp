@@ -45,7 +45,8 @@ VesselSuggestion scored(const LumenCandidate& c, double ds, double minRadiusPx) 
 
 cv::Rect roiBox(const VesselSuggestion& s, cv::Size size0, const SuggestParams& p) {
   const int side = std::max(p.minRoiSidePx, int(std::lround(p.roiScale * 2 * s.radiusPx)));
-  const cv::Rect box(int(std::lround(s.centre0.x - side / 2.0)), int(std::lround(s.centre0.y - side / 2.0)), side, side);
+  const cv::Rect box(int(std::lround(s.centre0.x - side / 2.0)), int(std::lround(s.centre0.y - side / 2.0)), side,
+                     side);
   return box & cv::Rect(0, 0, size0.width, size0.height);
 }
 
@@ -111,12 +112,20 @@ SuggestResult suggestVessels(const SlideSource& slide, const SuggestParams& para
 Json suggestionsToJson(const SuggestResult& r) {
   Json arr = Json::array();
   for (const auto& s : r.suggestions)
-    arr.push_back({{"name", s.name}, {"box", rectToJson(s.box0)}, {"score", s.score},
-                   {"centre", {s.centre0.x, s.centre0.y}}, {"radius_px", s.radiusPx},
-                   {"parts", {{"shape", s.shape}, {"depth", s.depth}, {"wall", s.wall}, {"content", s.content},
-                              {"smoothness", s.smoothness}, {"size", s.size}}}});
+    arr.push_back({{"name", s.name},
+                   {"box", rectToJson(s.box0)},
+                   {"score", s.score},
+                   {"centre", {s.centre0.x, s.centre0.y}},
+                   {"radius_px", s.radiusPx},
+                   {"parts",
+                    {{"shape", s.shape},
+                     {"depth", s.depth},
+                     {"wall", s.wall},
+                     {"content", s.content},
+                     {"smoothness", s.smoothness},
+                     {"size", s.size}}}});
   return {{"format", "wsistack-suggestions"}, {"downsample", r.downsample}, {"min_radius_px", r.minRadiusPx},
-          {"candidates", r.candidates}, {"suggestions", arr}, {"notes", r.notes}};
+          {"candidates", r.candidates},       {"suggestions", arr},         {"notes", r.notes}};
 }
 
 }  // namespace wsi

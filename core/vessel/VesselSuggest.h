@@ -40,19 +40,19 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SuggestParams, minRadiusUm, minR
                                                 minRoiSidePx)
 
 struct VesselSuggestion {
-  std::string name;        // "s1", "s2", … in rank order
-  cv::Rect box0;           // level-0 px, clipped to the slide
-  cv::Point2d centre0;     // the lumen's centre, level-0 px
-  double radiusPx = 0;     // its equivalent radius, level-0 px
-  double score = 0;        // [0, 1]
+  std::string name;                                                              // "s1", "s2", … in rank order
+  cv::Rect box0;                                                                 // level-0 px, clipped to the slide
+  cv::Point2d centre0;                                                           // the lumen's centre, level-0 px
+  double radiusPx = 0;                                                           // its equivalent radius, level-0 px
+  double score = 0;                                                              // [0, 1]
   double shape = 0, depth = 0, wall = 0, content = 0, smoothness = 0, size = 0;  // the score's parts
 };
 
 struct SuggestResult {
   std::vector<VesselSuggestion> suggestions;
-  double downsample = 1;      // of the analysis image
-  double minRadiusPx = 0;     // the smallest radius actually sought, level-0 px
-  int candidates = 0;         // pale regions measured
+  double downsample = 1;   // of the analysis image
+  double minRadiusPx = 0;  // the smallest radius actually sought, level-0 px
+  int candidates = 0;      // pale regions measured
   std::vector<std::string> notes;
 };
 

@@ -107,16 +107,13 @@ uint32_t crc32(const std::string& data) {
   return ~c;
 }
 
-std::string be32(uint32_t v) {
-  return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
-}
+std::string be32(uint32_t v) { return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; }
 
 // A PNG header (IHDR) claiming w x h RGB pixels, with no image data.
 std::string pngClaiming(uint32_t w, uint32_t h) {
   const std::string ihdr = "IHDR" + be32(w) + be32(h) + std::string("\x08\x02\x00\x00\x00", 5);
   const std::string iend = "IEND";
-  return std::string("\x89PNG\r\n\x1a\n", 8) + be32(13) + ihdr + be32(crc32(ihdr)) + be32(0) + iend +
-         be32(crc32(iend));
+  return std::string("\x89PNG\r\n\x1a\n", 8) + be32(13) + ihdr + be32(crc32(ihdr)) + be32(0) + iend + be32(crc32(iend));
 }
 
 // A TIFF directory claiming w x h RGB pixels with a few bytes of raw data in the first tile or
@@ -275,17 +272,20 @@ void makeRegistrationJson(const fs::path& tiny, const fs::path& d) {
   writeBytes((d / "project-truncated.wsiproj").string(), pj.substr(0, pj.size() / 2));
   writeBytes((d / "project-empty.wsiproj").string(), "");
   writeBytes((d / "project-binary.wsiproj").string(), readBytes((tiny / "section-01.tif").string()).substr(0, 3000));
-  writeBytes((d / "project-version.wsiproj").string(),
-             replaceFirst(pj, "\"format_version\": " + std::to_string(Project::kFormatVersion), "\"format_version\": 99"));
+  writeBytes(
+      (d / "project-version.wsiproj").string(),
+      replaceFirst(pj, "\"format_version\": " + std::to_string(Project::kFormatVersion), "\"format_version\": 99"));
   writeBytes((d / "project-inf.wsiproj").string(), replaceFirst(pj, "\"reference\": 0", "\"reference\": 1e999"));
   writeBytes((d / "project-colour.wsiproj").string(), replaceFirst(pj, "#00ff00", "green"));
   const size_t topRois = pj.find("\n  \"rois\": [");  // the project's own ROIs, not the result's
-  writeBytes((d / "project-box.wsiproj").string(), pj.substr(0, topRois) + replaceFirst(pj.substr(topRois), "400,", "400.5,"));
+  writeBytes((d / "project-box.wsiproj").string(),
+             pj.substr(0, topRois) + replaceFirst(pj.substr(topRois), "400,", "400.5,"));
   writeBytes((d / "project-utf8.wsiproj").string(), replaceFirst(pj, "\"v1\"", "\"v\xff\xfe\""));
   Json deep = readJsonFile((d / "project-valid.wsiproj").string());
   std::string nested(20000, '[');
   nested += std::string(20000, ']');
-  writeBytes((d / "project-deep.wsiproj").string(), replaceFirst(pj, "\n  \"rois\": [", "\n  \"rois\": [" + nested + ","));
+  writeBytes((d / "project-deep.wsiproj").string(),
+             replaceFirst(pj, "\n  \"rois\": [", "\n  \"rois\": [" + nested + ","));
   Json excl = deep;
   excl["slices"][0]["excluded"] = true;
   writeBytes((d / "project-refexcluded.wsiproj").string(), excl.dump(2));

@@ -102,8 +102,9 @@ TEST(FaultExport, FullDiskIsAClearErrorAndLeavesNothing) {
       const std::string out = mnt + "/out";
       std::optional<ExportResult> res;
       const std::string got = outcomeOf([&] { res = runExport(input, params, out, Progress::none()); });
-      recordCase(std::string("fault: export ") + toString(kind) + " on a full disk, ~" + std::to_string(freeKb) + " KiB free",
-                 res ? "ok: " + std::to_string(res->files.size()) + " file(s)" : got);
+      recordCase(
+          std::string("fault: export ") + toString(kind) + " on a full disk, ~" + std::to_string(freeKb) + " KiB free",
+          res ? "ok: " + std::to_string(res->files.size()) + " file(s)" : got);
       if (res) {
         for (const auto& f : res->files) EXPECT_TRUE(fs::exists(f)) << f;
         continue;

@@ -121,7 +121,8 @@ TEST(FaultCancel, RandomMomentsLeaveEarlierResultsAndNoPartialFiles) {
 // A sink that runs `action` once when the registration reports the pair of slice `slice` (1-based).
 class OnSlice : public ProgressSink {
  public:
-  OnSlice(int slice, std::function<void()> action) : m_tag("slice " + std::to_string(slice) + " of"), m_action(action) {}
+  OnSlice(int slice, std::function<void()> action)
+      : m_tag("slice " + std::to_string(slice) + " of"), m_action(action) {}
   void report(ProgressStage stage, int, int, const std::string& detail) override {
     if (stage == ProgressStage::Register && detail.rfind(m_tag, 0) == 0 && m_action) std::exchange(m_action, nullptr)();
   }
@@ -218,9 +219,9 @@ TEST(FaultDiskFull, WritingTheResultsIsAClearErrorWithNothingHalfWritten) {
   const std::string dir = scratchDir("diskfull");
   RegistrationParams params;
   params.regionalEnabled = false;
-  const StackRegistration reg =
-      registerStack({corpusPath("tiny/section-01.tif"), corpusPath("tiny/section-02.tif"), corpusPath("tiny/section-03.tif")},
-                    {kRoi}, params, Progress::none());
+  const StackRegistration reg = registerStack(
+      {corpusPath("tiny/section-01.tif"), corpusPath("tiny/section-02.tif"), corpusPath("tiny/section-03.tif")}, {kRoi},
+      params, Progress::none());
   const std::string mnt = dir + "/small";
   fs::create_directories(mnt);
   SmallTmpfs tmpfs(mnt);
@@ -243,8 +244,7 @@ TEST(FaultDiskFull, WritingTheResultsIsAClearErrorWithNothingHalfWritten) {
     } else {
       ++errors;
       EXPECT_EQ(got.rfind("IoError: io: " + out, 0), 0u) << got;
-      EXPECT_TRUE(got.find("disk full") != std::string::npos || got.find("cannot create") != std::string::npos)
-          << got;
+      EXPECT_TRUE(got.find("disk full") != std::string::npos || got.find("cannot create") != std::string::npos) << got;
     }
     expectNothingHalfWritten(out, got);
   }

@@ -21,7 +21,8 @@ struct JsonCase {
 
 std::string caseName(const char* file) {
   std::string n = file;
-  std::replace_if(n.begin(), n.end(), [](char ch) { return !std::isalnum(uint8_t(ch)); }, '_');
+  std::replace_if(
+      n.begin(), n.end(), [](char ch) { return !std::isalnum(uint8_t(ch)); }, '_');
   return n;
 }
 

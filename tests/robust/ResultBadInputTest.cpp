@@ -25,8 +25,8 @@ void expectRefusal(const std::string& what, const std::string& file, const Resul
     return;
   }
   EXPECT_EQ(got.rfind("IoError: ", 0), 0u) << got;
-  EXPECT_NE(got.find(file + ": " + c.expected), std::string::npos) << "expected '" << file << ": " << c.expected
-                                                                     << "' in: " << got;
+  EXPECT_NE(got.find(file + ": " + c.expected), std::string::npos)
+      << "expected '" << file << ": " << c.expected << "' in: " << got;
 }
 
 const ResultCase kTransforms[] = {
@@ -42,8 +42,8 @@ class ImplausibleTransforms : public ::testing::TestWithParam<ResultCase> {};
 
 TEST_P(ImplausibleTransforms, RefusedByTheReader) {
   const std::string file = corpusPath(std::string("json/transforms-") + GetParam().name + ".json");
-  expectRefusal(std::string("core readTransformsJson json/transforms-") + GetParam().name + ".json", file,
-                GetParam(), outcomeOf([&] { readTransformsJson(file); }));
+  expectRefusal(std::string("core readTransformsJson json/transforms-") + GetParam().name + ".json", file, GetParam(),
+                outcomeOf([&] { readTransformsJson(file); }));
 }
 
 // The export reads the registration folder's transforms.json (wsistack-cli export, the GUI's

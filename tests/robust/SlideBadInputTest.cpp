@@ -67,12 +67,12 @@ TEST_P(SlideErrors, ClearErrorNamingTheFile) {
   EXPECT_NE(got.find(c.expected), std::string::npos) << "expected '" << c.expected << "' in: " << got;
 }
 
-INSTANTIATE_TEST_SUITE_P(BadInput, SlideErrors, ::testing::ValuesIn(kErrorCases),
-                         [](const auto& pi) {
-                           std::string n = pi.param.file;
-                           std::replace_if(n.begin(), n.end(), [](char ch) { return !std::isalnum(uint8_t(ch)); }, '_');
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(BadInput, SlideErrors, ::testing::ValuesIn(kErrorCases), [](const auto& pi) {
+  std::string n = pi.param.file;
+  std::replace_if(
+      n.begin(), n.end(), [](char ch) { return !std::isalnum(uint8_t(ch)); }, '_');
+  return n;
+});
 
 // Damaged data past the header: either it still reads (the decoders tolerate it) or a clear error
 // naming the file. Recorded as found.

@@ -69,9 +69,9 @@ TEST(BadInputStack, VeryDifferentSizes) {
 
 // An all-white section between two tissue sections: the pair must be flagged, never "ok".
 TEST(BadInputStack, SectionWithoutTissueIsFlagged) {
-  const auto reg = run("stacks/notissue (white middle)",
-                       files("stacks/notissue", {"section-01.tif", "section-02.tif", "section-03.tif"}), {kRoi},
-                       wholeOnly());
+  const auto reg =
+      run("stacks/notissue (white middle)",
+          files("stacks/notissue", {"section-01.tif", "section-02.tif", "section-03.tif"}), {kRoi}, wholeOnly());
   ASSERT_TRUE(reg);
   ASSERT_EQ(reg->pairs.size(), 2u);
   EXPECT_NE(reg->pairs[0].status, StageStatus::Ok) << "white section registered as ok";
@@ -149,7 +149,8 @@ TEST(BadInputStack, SpacesAndNonUtf8Paths) {
     EXPECT_EQ(reg->pairs.at(0).status, StageStatus::Ok) << reg->pairs[0].message;
   }
   const std::string dir = "paths/with space/stack dir";
-  const auto reg = registerStack(files(dir, {"section-01.tif", "section-02.tif"}), {kRoi}, wholeOnly(), Progress::none());
+  const auto reg =
+      registerStack(files(dir, {"section-01.tif", "section-02.tif"}), {kRoi}, wholeOnly(), Progress::none());
   const std::string out = scratchDir("out with space");
   writeRegistration(out, reg, wholeOnly());
   EXPECT_EQ(readTransformsJson(out + "/transforms.json").files, reg.files);
@@ -160,7 +161,8 @@ TEST(BadInputStack, SpacesAndNonUtf8Paths) {
 // U+FFFD. (nlohmann's dump threw type_error 316, naming no file, after the whole registration.)
 TEST(BadInputStack, NonUtf8SlicePathsAreWrittenAndReadBack) {
   const std::string dir = "paths/caf\xe9-\xff\xfe/stack";
-  const auto reg = registerStack(files(dir, {"section-01.tif", "section-02.tif"}), {kRoi}, wholeOnly(), Progress::none());
+  const auto reg =
+      registerStack(files(dir, {"section-01.tif", "section-02.tif"}), {kRoi}, wholeOnly(), Progress::none());
   const std::string out = scratchDir("out-non-utf8");
   const std::string got = outcomeOf([&] { writeRegistration(out, reg, wholeOnly()); });
   recordCase("core writeRegistration, non-UTF-8 slice paths", got);

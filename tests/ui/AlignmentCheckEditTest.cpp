@@ -6,11 +6,11 @@
 #include <QtTest>
 
 #include "tests/ui/AlignmentCheckTestData.h"
+#include "tests/ui/SessionTestSupport.h"
 #include "ui/check/AlignmentCheckDock.h"
 #include "ui/check/AlignmentCheckView.h"
 #include "ui/check/CheckCanvas.h"
 #include "ui/check/MaskEditor.h"
-#include "tests/ui/SessionTestSupport.h"
 #include "ui/main/MainWindow.h"
 
 using namespace wsi;

@@ -3,8 +3,8 @@
 // view, also inside the main window whose own shortcuts bind F and PgUp/PgDn; the ROI chooser shows
 // the ROI names as they are ("ROI 1", not "ROI ROI 1"). A screenshot of the dock goes to
 // WSI_SCREENSHOT_DIR.
-#include <QComboBox>
 #include <QAbstractItemView>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QListWidget>
 #include <QSpinBox>
@@ -12,10 +12,10 @@
 #include <QtTest>
 
 #include "tests/ui/AlignmentCheckTestData.h"
+#include "tests/ui/SessionTestSupport.h"
 #include "ui/check/AlignmentCheckDock.h"
 #include "ui/check/AlignmentCheckView.h"
 #include "ui/check/CheckCanvas.h"
-#include "tests/ui/SessionTestSupport.h"
 #include "ui/main/MainWindow.h"
 
 using namespace wsi;
@@ -76,8 +76,10 @@ void AlignmentCheckKeysTest::keysWorkOnEveryChild() {
     QWidget* target;
     Qt::Key key;
     CheckMode mode;
-  } modeKeys[] = {{modeBox, Qt::Key_C, CheckMode::Checkerboard},  {spin, Qt::Key_D, CheckMode::Difference},
-                  {button, Qt::Key_B, CheckMode::Blend},           {view.flagList(), Qt::Key_S, CheckMode::SideBySide},
+  } modeKeys[] = {{modeBox, Qt::Key_C, CheckMode::Checkerboard},
+                  {spin, Qt::Key_D, CheckMode::Difference},
+                  {button, Qt::Key_B, CheckMode::Blend},
+                  {view.flagList(), Qt::Key_S, CheckMode::SideBySide},
                   {modeBox, Qt::Key_F, CheckMode::Flicker}};
   for (const auto& k : modeKeys) {
     k.target->setFocus();

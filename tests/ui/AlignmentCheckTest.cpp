@@ -10,11 +10,11 @@
 #include <QTimer>
 #include <QtTest>
 
+#include "core/register/StackRegistrar.h"
 #include "tests/ui/AlignmentCheckTestData.h"
 #include "ui/check/AlignmentCheckView.h"
 #include "ui/check/CheckCanvas.h"
 #include "ui/check/SectionRenderer.h"
-#include "core/register/StackRegistrar.h"
 
 using namespace wsi;
 using namespace wsi::ui;
@@ -182,8 +182,7 @@ void AlignmentCheckTest::wholeStackAtLowMagnification() {
     QVERIFY(std::max(reg[s].width(), reg[s].height()) <= 1500);
     QVERIFY(nonWhiteFraction(reg[s]) > 0.2);
   }
-  for (size_t s = 1; s < reg.size(); ++s)
-    QVERIFY(meanAbsDiff(reg[s], reg[s - 1]) < meanAbsDiff(raw[s], raw[s - 1]));
+  for (size_t s = 1; s < reg.size(); ++s) QVERIFY(meanAbsDiff(reg[s], reg[s - 1]) < meanAbsDiff(raw[s], raw[s - 1]));
   view.setRegistration(m_data->registered);
   view.setRoi(-1);
   view.setSection(1);

@@ -14,8 +14,8 @@
 
 #include "core/common/Progress.h"
 #include "core/lumen/RegisteredMasks.h"
-#include "core/register/StackRegistrar.h"
 #include "core/metrics/GroundTruth.h"
+#include "core/register/StackRegistrar.h"
 #include "core/register/WarpedRegion.h"
 #include "core/synth/StackGenerator.h"
 #include "core/synth/SynthParams.h"
@@ -96,7 +96,8 @@ inline RegisteredMasks truthMasks(const CheckData& d, double downsample) {
       continue;
     }
     const cv::Mat mask = cv::imread(v->maskPath, cv::IMREAD_GRAYSCALE);
-    m.sections.push_back(renderWarpedMask(mask, v->maskOffset, d.registered->finalToRef[0][i], downsample, cv::Rect2d(roi.box0)));
+    m.sections.push_back(
+        renderWarpedMask(mask, v->maskOffset, d.registered->finalToRef[0][i], downsample, cv::Rect2d(roi.box0)));
   }
   return m;
 }

@@ -185,7 +185,7 @@ void CoreJobTest::destroyingTheOwnerWhileRunningJoinsTheThread() {
   QTRY_VERIFY_WITH_TIMEOUT(started->load(), 5000);
   QElapsedTimer timer;
   timer.start();
-  delete owner;  // cancels and waits
+  delete owner;             // cancels and waits
   QVERIFY(exited->load());  // the work has left before the destructor returned
   QVERIFY(timer.elapsed() < 2000);
   QTest::qWait(50);  // a queued delivery would arrive now

@@ -12,10 +12,10 @@
 
 #include "core/metrics/GroundTruth.h"
 #include "core/synth/StackGenerator.h"
+#include "tests/ui/SessionTestSupport.h"
 #include "ui/export/ExportActions.h"
 #include "ui/export/ExportDialog.h"
 #include "ui/export/ExportWorker.h"
-#include "tests/ui/SessionTestSupport.h"
 #include "ui/main/MainWindow.h"
 
 using namespace wsi;
@@ -67,14 +67,16 @@ void ExportDialogTest::exportsRoiStack() {
   auto in = std::make_shared<ExportInput>(exportInputFrom(*registration(), RegistrationParams{}));
   ExportDialog dialog(in);
   dialog.setFolder(out(QStringLiteral("roi")));
-  dialog.choose(QStringLiteral("roi-stack"), QStringLiteral("ome-tiff"), 2, QString::fromStdString(in->transforms.rois[1].name));
+  dialog.choose(QStringLiteral("roi-stack"), QStringLiteral("ome-tiff"), 2,
+                QString::fromStdString(in->transforms.rois[1].name));
   dialog.show();
   QSignalSpy done(&dialog, &ExportDialog::exportFinished);
   QVERIFY(dialog.startExport());
   QVERIFY(done.wait(20000));
   const QStringList files = done.at(0).at(0).toStringList();
   QCOMPARE(files.size(), 1);
-  QCOMPARE(files[0], out(QStringLiteral("roi/roi-%1.ome.tif")).arg(QString::fromStdString(in->transforms.rois[1].name)));
+  QCOMPARE(files[0],
+           out(QStringLiteral("roi/roi-%1.ome.tif")).arg(QString::fromStdString(in->transforms.rois[1].name)));
   QVERIFY(QFile::exists(files[0]));
   QVERIFY2(dialog.statusText().contains(QStringLiteral("Exported 1 file")), qPrintable(dialog.statusText()));
   QDir().mkpath(QStringLiteral(WSI_SCREENSHOT_DIR));

@@ -66,8 +66,10 @@ void GeoJsonImportTest::importsRoisThenLumenAndRoundTrips() {
   std::vector<GeoFeature> rects;
   for (const auto& v : m_truth.vessels) {
     const cv::Rect& b = v.roi;
-    rects.push_back({v.id, "", {{cv::Point2d(b.x, b.y), cv::Point2d(b.x + b.width, b.y),
-                                 cv::Point2d(b.x + b.width, b.y + b.height), cv::Point2d(b.x, b.y + b.height)}}});
+    rects.push_back({v.id,
+                     "",
+                     {{cv::Point2d(b.x, b.y), cv::Point2d(b.x + b.width, b.y),
+                       cv::Point2d(b.x + b.width, b.y + b.height), cv::Point2d(b.x, b.y + b.height)}}});
   }
   writeGeoJson((in + QStringLiteral("/section-01.geojson")).toStdString(), rects);
   QSignalSpy done(imports->geoJsonJob(), &GeoJsonImportJob::finished);
@@ -78,7 +80,8 @@ void GeoJsonImportTest::importsRoisThenLumenAndRoundTrips() {
     const cv::Rect& b = m_truth.vessels[size_t(i)].roi;
     QCOMPARE(w.roiModel()->item(i).box0, QRect(b.x, b.y, b.width, b.height));
   }
-  QVERIFY2(imports->lastReport().contains(QStringLiteral("section-01.geojson → section 1")), qPrintable(imports->lastReport()));
+  QVERIFY2(imports->lastReport().contains(QStringLiteral("section-01.geojson → section 1")),
+           qPrintable(imports->lastReport()));
   // 2. A result (the true transforms), then lumen outlines on every slide, each in its own frame.
   auto reg = sessiontest::registrationFromTruth(m_truth);
   reg->rois = w.session()->rois();  // the ROIs just imported (the same boxes)
@@ -86,7 +89,8 @@ void GeoJsonImportTest::importsRoisThenLumenAndRoundTrips() {
   QStringList lumenFiles;
   for (size_t k = 0; k < reg->files.size(); ++k) {
     const cv::Rect& b = reg->rois[0].box0;
-    const cv::Point2d c = apply(Transform(reg->finalToRef[0][k].inverse()), cv::Point2d(b.x + b.width / 2.0, b.y + b.height / 2.0));
+    const cv::Point2d c =
+        apply(Transform(reg->finalToRef[0][k].inverse()), cv::Point2d(b.x + b.width / 2.0, b.y + b.height / 2.0));
     std::vector<cv::Point2d> ring;
     for (int i = 0; i < 24; ++i)
       ring.emplace_back(c.x + 50 * std::cos(2 * M_PI * i / 24), c.y + 35 * std::sin(2 * M_PI * i / 24));
@@ -103,7 +107,8 @@ void GeoJsonImportTest::importsRoisThenLumenAndRoundTrips() {
   QCOMPARE(s.lumen()[0].masks.roiName, reg->rois[0].name);
   std::vector<cv::Mat> first;
   for (const cv::Mat& m : s.lumen()[0].masks.sections) {
-    QVERIFY(std::abs(cv::countNonZero(m) - M_PI * 50 * 35 / (s.lumen()[0].masks.downsample * s.lumen()[0].masks.downsample)) <
+    QVERIFY(std::abs(cv::countNonZero(m) -
+                     M_PI * 50 * 35 / (s.lumen()[0].masks.downsample * s.lumen()[0].masks.downsample)) <
             0.05 * cv::countNonZero(m));
     first.push_back(m.clone());
   }

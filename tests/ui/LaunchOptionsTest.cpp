@@ -24,8 +24,8 @@ void LaunchOptionsTest::parsesCommandLine() {
   QCOMPARE(ok.rois[1].box0, QRect(1, 2, 30, 40));
   QCOMPARE(ok.rois[1].name, QStringLiteral("ROI 2"));  // unnamed: as the CLI names it (defaultRoiName)
   // A default never repeats a name given to another box.
-  const LaunchOptions clash = parseLaunchArguments(
-      {QStringLiteral("--roi=1,2,30,40"), QStringLiteral("--roi=5,6,30,40,ROI 1")});
+  const LaunchOptions clash =
+      parseLaunchArguments({QStringLiteral("--roi=1,2,30,40"), QStringLiteral("--roi=5,6,30,40,ROI 1")});
   QCOMPARE(clash.rois.at(0).name, QStringLiteral("ROI 2"));
   QCOMPARE(clash.rois.at(1).name, QStringLiteral("ROI 1"));
   // A box that could not be registered is refused with the limit (no 0 × 0 or 3 × 4 px ROI).
@@ -34,9 +34,10 @@ void LaunchOptionsTest::parsesCommandLine() {
   // The box syntax is the CLI's (core/common/RoiBoxText.h): the same messages, a name may hold commas.
   QCOMPARE(parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral("1,2,x,4")}).error,
            QStringLiteral("--roi 1,2,x,4: 'x' is not a whole number"));
-  QVERIFY(parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral("-5,2,30,40")}).error.contains(
-      QStringLiteral("must not be negative")));
-  const LaunchOptions comma = parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral(" 1, 2, 30, 40, artery, left")});
+  QVERIFY(parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral("-5,2,30,40")})
+              .error.contains(QStringLiteral("must not be negative")));
+  const LaunchOptions comma =
+      parseLaunchArguments({QStringLiteral("--roi"), QStringLiteral(" 1, 2, 30, 40, artery, left")});
   QVERIFY2(comma.error.isEmpty(), qPrintable(comma.error));
   QCOMPARE(comma.rois.at(0).name, QStringLiteral("artery, left"));
   QCOMPARE(comma.rois.at(0).box0, QRect(1, 2, 30, 40));

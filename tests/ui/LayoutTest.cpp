@@ -4,8 +4,8 @@
 // chart's colours are the ROI boxes'; an ROI with no area cannot be drawn; a missing input is a
 // hint, not a failure; readable units; the Help menu (About, the user guide with its pictures);
 // a missing CJK font is reported with the package to install.
+#include <QChart>
 #include <QComboBox>
-#include <algorithm>
 #include <QDockWidget>
 #include <QLineSeries>
 #include <QMenuBar>
@@ -16,7 +16,7 @@
 #include <QTemporaryDir>
 #include <QTextBrowser>
 #include <QtTest>
-#include <QChart>
+#include <algorithm>
 
 #include "core/common/Progress.h"
 #include "core/synth/StackGenerator.h"
@@ -32,8 +32,8 @@
 #include "ui/register/RegisterPanel.h"
 #include "ui/results/ResultsPanel.h"
 #include "ui/roi/RoiModel.h"
-#include "ui/view/SlideView.h"
 #include "ui/vessel3d/MeshSummary.h"
+#include "ui/view/SlideView.h"
 
 using namespace wsi;
 using namespace wsi::ui;
@@ -56,7 +56,8 @@ struct App {
   int rightWidth() const {
     int w = 0;
     for (QDockWidget* d : window.findChildren<QDockWidget*>())
-      if (window.dockWidgetArea(d) == Qt::RightDockWidgetArea && !d->visibleRegion().isEmpty()) w = std::max(w, d->width());
+      if (window.dockWidgetArea(d) == Qt::RightDockWidgetArea && !d->visibleRegion().isEmpty())
+        w = std::max(w, d->width());
     return w;
   }
 };
@@ -108,25 +109,26 @@ void LayoutTest::docksKeepTheirWidth() {
   const int before = app.rightWidth();
   QVERIFY2(before < 0.45 * app.window.width(), qPrintable(QString::number(before)));
   QVERIFY(sessiontest::attachResult(app.window, std::make_shared<StackRegistration>([&] {
-    StackRegistration reg;
-    const RunInputs in = app.window.session()->currentInputs();
-    reg.files = in.files;
-    reg.rois = in.rois;
-    reg.sizes0.assign(in.files.size(), cv::Size(1024, 1024));
-    reg.sliceStatus.assign(in.files.size(), StageStatus::Ok);
-    reg.wholeToRef.assign(in.files.size(), Transform::Identity());
-    reg.regionalToRef.assign(1, reg.wholeToRef);
-    reg.finalToRef = reg.regionalToRef;
-    for (int k = 0; k + 1 < int(in.files.size()); ++k) {
-      PairReport p;
-      p.fixed = k;
-      p.moving = k + 1;
-      p.message = "a long message of the engine about what it did with this pair and why";
-      p.regional.resize(1);
-      reg.pairs.push_back(p);
-    }
-    return reg;
-  }())));
+                                      StackRegistration reg;
+                                      const RunInputs in = app.window.session()->currentInputs();
+                                      reg.files = in.files;
+                                      reg.rois = in.rois;
+                                      reg.sizes0.assign(in.files.size(), cv::Size(1024, 1024));
+                                      reg.sliceStatus.assign(in.files.size(), StageStatus::Ok);
+                                      reg.wholeToRef.assign(in.files.size(), Transform::Identity());
+                                      reg.regionalToRef.assign(1, reg.wholeToRef);
+                                      reg.finalToRef = reg.regionalToRef;
+                                      for (int k = 0; k + 1 < int(in.files.size()); ++k) {
+                                        PairReport p;
+                                        p.fixed = k;
+                                        p.moving = k + 1;
+                                        p.message =
+                                            "a long message of the engine about what it did with this pair and why";
+                                        p.regional.resize(1);
+                                        reg.pairs.push_back(p);
+                                      }
+                                      return reg;
+                                    }())));
   app.check->dock()->raise();
   AlignmentCheckView& view = *app.check->view();
   for (CheckMode m : {CheckMode::Blend, CheckMode::Checkerboard, CheckMode::Difference, CheckMode::SideBySide}) {
@@ -243,7 +245,8 @@ void LayoutTest::helpMenu() {
   QVERIFY(QTest::qWaitForWindowExposed(&dialog));
   QVERIFY(dialog.browser()->toPlainText().contains(QStringLiteral("WSIStack user guide")));
   // Its screenshots load (relative to the guide).
-  const QVariant image = dialog.browser()->loadResource(QTextDocument::ImageResource, QUrl(QStringLiteral("images/roi-drawn.png")));
+  const QVariant image =
+      dialog.browser()->loadResource(QTextDocument::ImageResource, QUrl(QStringLiteral("images/roi-drawn.png")));
   QVERIFY(image.isValid());
   QTest::qWait(100);
   QVERIFY(dialog.grab().save(QStringLiteral(WSI_SCREENSHOT_DIR "/help-user-guide.png")));

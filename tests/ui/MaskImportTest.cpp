@@ -58,7 +58,8 @@ void MaskImportTest::initTestCase() {
       part(where - v.maskOffset).copyTo(full(where));
       cv::Mat quarter;
       cv::resize(full, quarter, {512, 512}, 0, 0, cv::INTER_AREA);
-      cv::imwrite((m_maskDir + QLatin1Char('/') + stem + QLatin1Char('_') + QString::fromStdString(v.id) + ".png").toStdString(),
+      cv::imwrite((m_maskDir + QLatin1Char('/') + stem + QLatin1Char('_') + QString::fromStdString(v.id) + ".png")
+                      .toStdString(),
                   quarter > 127);
     }
   }
@@ -87,8 +88,9 @@ void MaskImportTest::importsAFolderByPattern() {
   QVERIFY(!w.session()->isRunning(Work::MaskImport));
   const QString report = dialog->reportText();
   qInfo().noquote() << report;
-  QVERIFY2(report.contains(QStringLiteral("section-01_") + QString::fromStdString(m_reg->rois[0].name) + ".png — matched"),
-           qPrintable(report));
+  QVERIFY2(
+      report.contains(QStringLiteral("section-01_") + QString::fromStdString(m_reg->rois[0].name) + ".png — matched"),
+      qPrintable(report));
   const Session& s = *w.session();
   QCOMPARE(s.lumen().size(), m_reg->rois.size());
   StackTransforms t;
@@ -126,7 +128,8 @@ void MaskImportTest::importsChosenFilesInOrder() {
   QVERIFY(dialog.startImport());
   QVERIFY(done.wait(60000));
   QVERIFY2(done.at(0).at(0).toBool(), qPrintable(dialog.reportText()));
-  QVERIFY2(dialog.reportText().contains(QStringLiteral("no file (only 3 file(s) chosen)")), qPrintable(dialog.reportText()));
+  QVERIFY2(dialog.reportText().contains(QStringLiteral("no file (only 3 file(s) chosen)")),
+           qPrintable(dialog.reportText()));
   const Session& s = *w.session();
   QCOMPARE(s.lumen().size(), size_t(1));
   QCOMPARE(s.lumen()[0].masks.roiName, m_reg->rois[0].name);

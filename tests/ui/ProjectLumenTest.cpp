@@ -70,7 +70,8 @@ void ProjectLumenTest::masksAndDiceSurviveSaveAndReopen() {
     RegisteredMasks edited = masks[0];
     edited.sections[3] = masks[0].sections[3].clone();
     const cv::Rect lumen = cv::boundingRect(edited.sections[3]);
-    cv::rectangle(edited.sections[3], cv::Rect(lumen.x, lumen.y, lumen.width * 2 / 3, lumen.height), cv::Scalar(0), cv::FILLED);
+    cv::rectangle(edited.sections[3], cv::Rect(lumen.x, lumen.y, lumen.width * 2 / 3, lumen.height), cv::Scalar(0),
+                  cv::FILLED);
     std::vector<RegisteredMasks> now = masks;
     now[0] = edited;
     w.session()->setEditedMasks(now);

@@ -96,7 +96,7 @@ void ProjectTest::savesAndReopensEverything() {
   App& s = *m_saved;
   QVERIFY(QTest::qWaitForWindowExposed(&s.window));
   QVERIFY(s.window.openPaths({m_stackDir}));
-  QVERIFY(!s.window.isWindowModified());  // a freshly opened stack holds nothing of the user's yet
+  QVERIFY(!s.window.isWindowModified());             // a freshly opened stack holds nothing of the user's yet
   s.window.thumbnailStrip()->moveSlice(0, 2);        // 02 03 01 04
   s.window.thumbnailStrip()->setIncluded(3, false);  // 04 excluded
   QVERIFY(s.window.isWindowModified());
@@ -256,7 +256,8 @@ void ProjectTest::malformedProjectLeavesSessionAlone() {
     QVERIFY(!s.project->openProject(path));
     QCOMPARE(s.messages.size(), 1);
     QVERIFY2(s.messages.front().contains(path), qPrintable(s.messages.front()));
-    if (path == bad) QVERIFY2(s.messages.front().contains(QStringLiteral("rois[1].box")), qPrintable(s.messages.front()));
+    if (path == bad)
+      QVERIFY2(s.messages.front().contains(QStringLiteral("rois[1].box")), qPrintable(s.messages.front()));
     QCOMPARE(s.order(), order);
     QCOMPARE(s.window.roiModel()->count(), roisBefore);
     QCOMPARE(s.window.registration(), regBefore);
@@ -290,10 +291,12 @@ void ProjectTest::missingSlidesAreListed() {
   const QString gone = m_tmp.filePath(QStringLiteral("gone"));
   QVERIFY(QDir().mkpath(gone));
   for (const char* name : {"section-02.tif", "section-03.tif"})
-    QVERIFY(QFile::copy(m_stackDir + QLatin1Char('/') + QLatin1String(name), gone + QLatin1Char('/') + QLatin1String(name)));
+    QVERIFY(QFile::copy(m_stackDir + QLatin1Char('/') + QLatin1String(name),
+                        gone + QLatin1Char('/') + QLatin1String(name)));
   Json j = Json::parse(readAll(m_projectPath).toStdString());
   for (auto& slice : j["slices"]) {
-    const std::string name = QFileInfo(QString::fromStdString(slice["file"].get<std::string>())).fileName().toStdString();
+    const std::string name =
+        QFileInfo(QString::fromStdString(slice["file"].get<std::string>())).fileName().toStdString();
     slice["file"] = (gone + QLatin1Char('/')).toStdString() + name;
   }
   const QString path = m_tmp.filePath(QStringLiteral("moved-slides.wsiproj"));
@@ -303,9 +306,11 @@ void ProjectTest::missingSlidesAreListed() {
   QCOMPARE(s.messages.size(), 1);
   const QString& text = s.messages.front();
   qInfo().noquote() << "missing:" << text;
-  QVERIFY2(text.contains(gone + QStringLiteral("/section-01.tif")) && text.contains(gone + QStringLiteral("/section-04.tif")),
+  QVERIFY2(text.contains(gone + QStringLiteral("/section-01.tif")) &&
+               text.contains(gone + QStringLiteral("/section-04.tif")),
            qPrintable(text));
-  QVERIFY2(!text.contains(QStringLiteral("section-02")) && !text.contains(QStringLiteral("section-03")), qPrintable(text));
+  QVERIFY2(!text.contains(QStringLiteral("section-02")) && !text.contains(QStringLiteral("section-03")),
+           qPrintable(text));
   QCOMPARE(s.order(), order);
 }
 

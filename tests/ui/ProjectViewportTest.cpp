@@ -85,18 +85,19 @@ void ProjectViewportTest::choosesACoarserLevelUpTo1_4xEnlarged() {
   view.resize(640, 480);
   view.setSlide(slide);
   const std::pair<double, int> cases[] = {
-      {1.0, 0},        // 1:1
-      {1 / 2.5, 0},    // level 1 would be 1.6x enlarged
-      {1 / 3.0, 1},    // level 1 at 1.33x (the finest not coarser than the screen would be level 0)
-      {1 / 4.0, 1},    // exactly level 1
-      {1 / 11.0, 1},   // level 2 would be 1.45x enlarged
-      {1 / 11.6, 2},   // level 2 at 1.38x
+      {1.0, 0},       // 1:1
+      {1 / 2.5, 0},   // level 1 would be 1.6x enlarged
+      {1 / 3.0, 1},   // level 1 at 1.33x (the finest not coarser than the screen would be level 0)
+      {1 / 4.0, 1},   // exactly level 1
+      {1 / 11.0, 1},  // level 2 would be 1.45x enlarged
+      {1 / 11.6, 2},  // level 2 at 1.38x
   };
   for (const auto& [scale, level] : cases) {
     view.setView(QPointF(2048, 2048), scale);
     if (std::abs(view.scale() - scale) > 1e-12) continue;  // outside the zoom range of this window
-    QVERIFY2(view.currentLevel() == level,
-             qPrintable(QStringLiteral("scale 1/%1: level %2, want %3").arg(1 / scale).arg(view.currentLevel()).arg(level)));
+    QVERIFY2(
+        view.currentLevel() == level,
+        qPrintable(QStringLiteral("scale 1/%1: level %2, want %3").arg(1 / scale).arg(view.currentLevel()).arg(level)));
   }
 }
 
@@ -121,7 +122,9 @@ void ProjectViewportTest::partialRepaintsComposeTheCompleteView() {
     QPointF centre;
     double scale;
     QPointF pan;
-  } steps[] = {{{5500, 9500}, 0.5, {0, 0}}, {{5500, 9500}, 0.5, {300, -170}}, {{12600, 4900}, 1 / 3.0, {0, 0}},
+  } steps[] = {{{5500, 9500}, 0.5, {0, 0}},
+               {{5500, 9500}, 0.5, {300, -170}},
+               {{12600, 4900}, 1 / 3.0, {0, 0}},
                {{12600, 4900}, 1 / 3.0, {-450, -250}}};
   int n = 0;
   for (const auto& step : steps) {
@@ -129,13 +132,13 @@ void ProjectViewportTest::partialRepaintsComposeTheCompleteView() {
     if (step.pan.isNull()) view.setView(step.centre, step.scale);
     else view.panBy(step.pan);
     // The new tiles arrive after this, each repainting its own area.
-    QVERIFY2(view.pendingTiles() > 0, qPrintable(QStringLiteral("step %1, level %2").arg(n + 1).arg(view.currentLevel())));
+    QVERIFY2(view.pendingTiles() > 0,
+             qPrintable(QStringLiteral("step %1, level %2").arg(n + 1).arg(view.currentLevel())));
     QVERIFY(waitReady(view, before));
     const QImage shown = screen->grabWindow(view.winId()).toImage();
     const QImage full = view.grab().toImage();  // a complete paint
     shown.save(QStringLiteral(WSI_SCREENSHOT_DIR "/viewport-partial-%1.png").arg(++n));
-    if (shown.isNull() || shown.size() != full.size())
-      QSKIP("this platform cannot grab the window's backing store");
+    if (shown.isNull() || shown.size() != full.size()) QSKIP("this platform cannot grab the window's backing store");
     const int diff = maxDiff(shown, full);
     QVERIFY2(diff <= 1, qPrintable(QStringLiteral("step %1: shown and complete paint differ by %2").arg(n).arg(diff)));
   }

@@ -93,7 +93,8 @@ void SessionTest::initTestCase() {
 }
 
 void SessionTest::init() {
-  QFile::remove(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave.wsiproj"));
+  QFile::remove(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+                QStringLiteral("/autosave.wsiproj"));
   m_window = std::make_unique<MainWindow>();
   m_docks = new RegistrationDocks(*m_window);
   m_check = new AlignmentCheckDock(*m_window);

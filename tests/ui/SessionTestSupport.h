@@ -2,8 +2,8 @@
 // Test shorthands for putting a hand-made result and masks into a window's session the way the
 // application does: the result's slides are opened as the stack when the window has none, the
 // result counts as computed from the session's current inputs.
-#include <memory>
 #include <algorithm>
+#include <memory>
 #include <vector>
 
 #include "core/io/Stack.h"

@@ -111,8 +111,7 @@ void SlideViewTest::loaderDropsStaleRequests() {
   QList<TileKey> got;
   connect(&loader, &TileLoader::tileLoaded, this, [&](const TileKey& k, const TilePtr&) { got << k; });
   std::vector<TileRequest> old, fresh;
-  for (int i = 0; i < 20; ++i)
-    old.push_back(TileRequest{TileKey{1, 0, i, 0}, slide, cv::Rect(i * 256, 0, 256, 256)});
+  for (int i = 0; i < 20; ++i) old.push_back(TileRequest{TileKey{1, 0, i, 0}, slide, cv::Rect(i * 256, 0, 256, 256)});
   for (int i = 0; i < 3; ++i)
     fresh.push_back(TileRequest{TileKey{1, 0, i, 5}, slide, cv::Rect(i * 256, 1280, 256, 256)});
   loader.setWanted(old);
@@ -131,7 +130,9 @@ namespace {
 class FlatSlide : public GradientSlide {
  public:
   FlatSlide() : GradientSlide(4096, 0) {}
-  cv::Mat readRegion(int, const cv::Rect& rect) const override { return cv::Mat(rect.size(), CV_8UC3, cv::Scalar(0, 0, 255)); }
+  cv::Mat readRegion(int, const cv::Rect& rect) const override {
+    return cv::Mat(rect.size(), CV_8UC3, cv::Scalar(0, 0, 255));
+  }
 };
 }  // namespace
 
@@ -156,9 +157,9 @@ void SlideViewTest::aNewSlideAtAFreedAddressGetsItsOwnTiles() {
   QCOMPARE(view.slideId(), firstId);
   QCOMPARE(view.pendingTiles(), 0);
   view.setSlide(nullptr);
-  view.clearTiles();  // drops the queued requests, which hold the slide too
+  view.clearTiles();                                       // drops the queued requests, which hold the slide too
   QTRY_VERIFY_WITH_TIMEOUT(first.use_count() == 1, 5000);  // and the running reads are done
-  first.reset();  // destroyed now: the memory is free for the next slide
+  first.reset();                                           // destroyed now: the memory is free for the next slide
   std::shared_ptr<const SlideSource> second(new (storage) FlatSlide(), inPlace);
   QCOMPARE(static_cast<const void*>(second.get()), static_cast<const void*>(storage));
   view.setSlide(second);

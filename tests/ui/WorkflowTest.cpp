@@ -54,9 +54,7 @@ void WorkflowTest::registersAndAutosaves() {
   QElapsedTimer clock, gap;
   qint64 longestGap = 0;
   QTimer tick;
-  QObject::connect(&tick, &QTimer::timeout, [&] {
-    longestGap = std::max(longestGap, gap.restart());
-  });
+  QObject::connect(&tick, &QTimer::timeout, [&] { longestGap = std::max(longestGap, gap.restart()); });
   tick.start(10);
   gap.start();
   clock.start();
@@ -82,7 +80,8 @@ void WorkflowTest::registersAndAutosaves() {
   QCOMPARE(p.rois[0].box0, box);
   QVERIFY(p.result.has_value());
   const auto& reg = ready.at(0).at(0).value<std::shared_ptr<const StackRegistration>>();
-  for (size_t i = 0; i < 4; ++i) QVERIFY(p.result->registration->finalToRef[0][i].isApprox(reg->finalToRef[0][i], 1e-9));
+  for (size_t i = 0; i < 4; ++i)
+    QVERIFY(p.result->registration->finalToRef[0][i].isApprox(reg->finalToRef[0][i], 1e-9));
 }
 
 QTEST_MAIN(WorkflowTest)

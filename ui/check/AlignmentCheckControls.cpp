@@ -86,7 +86,8 @@ QWidget* AlignmentCheckView::buildEditRow() {
   auto* h = new QHBoxLayout(row);
   h->setContentsMargins(0, 0, 0, 0);
   m_sectionLabel = new QLabel(row);
-  m_edit = button(tr("Edit lumen"), tr("Paint the lumen mask of this section with the brush (Shift: erase)"), row, true);
+  m_edit =
+      button(tr("Edit lumen"), tr("Paint the lumen mask of this section with the brush (Shift: erase)"), row, true);
   m_erase = button(tr("Eraser"), tr("The brush erases (the same as holding Shift)"), row, true);
   m_radiusSpin = new QSpinBox(row);
   m_radiusSpin->setRange(1, 500);
@@ -109,7 +110,8 @@ void AlignmentCheckView::buildControls() {
   v->setContentsMargins(4, 4, 4, 4);
   m_stale = new QLabel(this);
   m_stale->setWordWrap(true);
-  m_stale->setStyleSheet(QStringLiteral("background: #fff3c4; color: #6b4e00; padding: 4px; border: 1px solid #e0c060"));
+  m_stale->setStyleSheet(
+      QStringLiteral("background: #fff3c4; color: #6b4e00; padding: 4px; border: 1px solid #e0c060"));
   m_stale->hide();
   v->addWidget(m_stale);
   // Rows and labels never widen the dock (long file names, mode-dependent controls): they are
@@ -137,7 +139,8 @@ void AlignmentCheckView::buildControls() {
   v->addWidget(m_pairFlags);
   m_status = new QLabel(this);
   v->addWidget(m_status);
-  for (QLabel* l : {m_stale, m_sectionLabel, m_pairFlags, m_status}) l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  for (QLabel* l : {m_stale, m_sectionLabel, m_pairFlags, m_status})
+    l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   m_flicker = new QTimer(this);
   m_flicker->setInterval(500);  // two changes a second
   m_undo->setEnabled(false);
@@ -148,7 +151,8 @@ void AlignmentCheckView::connectControls() {
   connect(m_roiBox, &QComboBox::activated, this, [this](int i) { setRoi(m_roiBox->itemData(i).toInt()); });
   connect(m_prev, &QToolButton::clicked, this, [this] { setSection(m_section - 1); });
   connect(m_next, &QToolButton::clicked, this, [this] { setSection(m_section + 1); });
-  connect(m_modeBox, &QComboBox::activated, this, [this](int i) { setMode(CheckMode(m_modeBox->itemData(i).toInt())); });
+  connect(m_modeBox, &QComboBox::activated, this,
+          [this](int i) { setMode(CheckMode(m_modeBox->itemData(i).toInt())); });
   connect(m_blendSlider, &QSlider::valueChanged, this, [this](int v) { setBlend(v / 100.0); });
   connect(m_tileSpin, &QSpinBox::valueChanged, this, &AlignmentCheckView::setTileSize);
   connect(m_resolutionBox, &QComboBox::activated, this,
@@ -187,7 +191,8 @@ void AlignmentCheckView::detach() {
     if (!dock) continue;
     dock->setFloating(true);
     const QRect screen = dock->screen() ? dock->screen()->availableGeometry() : QRect(0, 0, 1280, 900);
-    dock->setGeometry(screen.adjusted(screen.width() / 10, screen.height() / 10, -screen.width() / 10, -screen.height() / 10));
+    dock->setGeometry(
+        screen.adjusted(screen.width() / 10, screen.height() / 10, -screen.width() / 10, -screen.height() / 10));
     return;
   }
 }

@@ -18,8 +18,8 @@
 #include "ui/check/CheckCanvas.h"
 #include "ui/check/MaskContours.h"
 #include "ui/check/MaskEditor.h"
-#include "ui/common/PairFlags.h"
 #include "ui/check/SectionRenderer.h"
+#include "ui/common/PairFlags.h"
 
 namespace wsi::ui {
 namespace {
@@ -30,8 +30,9 @@ QString fileName(const std::string& path) { return QFileInfo(QString::fromStdStr
 QImage maskOverlay(const cv::Mat& mask) {
   if (mask.empty()) return {};
   auto* keep = new cv::Mat(mask);
-  QImage img(keep->data, keep->cols, keep->rows, static_cast<qsizetype>(keep->step), QImage::Format_Indexed8,
-             [](void* m) { delete static_cast<cv::Mat*>(m); }, keep);
+  QImage img(
+      keep->data, keep->cols, keep->rows, static_cast<qsizetype>(keep->step), QImage::Format_Indexed8,
+      [](void* m) { delete static_cast<cv::Mat*>(m); }, keep);
   QList<QRgb> colours(256, 0x00000000);
   colours[255] = qRgba(255, 230, 0, 90);
   img.setColorTable(colours);
@@ -296,23 +297,32 @@ void AlignmentCheckView::updateLabels() {
     return;
   }
   const QString cur = fileName(m_frame->files[static_cast<size_t>(m_section)]);
-  m_sectionLabel->setText(m_section > 0 ? tr("Section %1 / %2: %3 (green) over %4 (blue)")
-                                              .arg(m_section + 1).arg(n).arg(cur, fileName(m_frame->files[static_cast<size_t>(m_section - 1)]))
-                                        : tr("Section %1 / %2: %3 (the first: nothing to compare with)").arg(m_section + 1).arg(n).arg(cur));
+  m_sectionLabel->setText(
+      m_section > 0
+          ? tr("Section %1 / %2: %3 (green) over %4 (blue)")
+                .arg(m_section + 1)
+                .arg(n)
+                .arg(cur, fileName(m_frame->files[static_cast<size_t>(m_section - 1)]))
+          : tr("Section %1 / %2: %3 (the first: nothing to compare with)").arg(m_section + 1).arg(n).arg(cur));
   QStringList flags;
   if (const PairReport* pair = m_section > 0 ? findPair(*m_registration, m_section - 1, m_section) : nullptr)
     for (const PairFlag& f : pairFlags(*pair, m_frame->roi)) flags << f.text;
   if (const RoiSpec* roi = m_section > 0 ? currentRoi() : nullptr)
-    for (const PairFlag& f : diceFlags(m_dice, roi->name, m_section - 1)) flags << flagKindName(f.kind) + QStringLiteral(": ") + f.text;
-  m_pairFlags->setText(flags.isEmpty() ? (m_section > 0 ? tr("Pair %1–%2: no flags").arg(m_section).arg(m_section + 1) : QString())
-                                       : tr("Pair %1–%2: %3").arg(m_section).arg(m_section + 1).arg(flags.join(QStringLiteral("; "))));
+    for (const PairFlag& f : diceFlags(m_dice, roi->name, m_section - 1))
+      flags << flagKindName(f.kind) + QStringLiteral(": ") + f.text;
+  m_pairFlags->setText(
+      flags.isEmpty() ? (m_section > 0 ? tr("Pair %1–%2: no flags").arg(m_section).arg(m_section + 1) : QString())
+                      : tr("Pair %1–%2: %3").arg(m_section).arg(m_section + 1).arg(flags.join(QStringLiteral("; "))));
   m_pairFlags->setStyleSheet(flags.isEmpty() ? QString() : QStringLiteral("color: #b00000; font-weight: bold"));
   const RenderedSection r = m_renderer->result(m_section);
   const cv::Size size = m_frame->imageSize();
   if (!r.error.isEmpty()) m_status->setText(tr("Cannot render section %1: %2").arg(m_section + 1).arg(r.error));
   else if (r.image)
     m_status->setText(tr("%1 × %2 px at 1:%3, rendered in %4 ms")
-                          .arg(size.width).arg(size.height).arg(m_frame->downsample).arg(qRound(r.milliseconds)));
+                          .arg(size.width)
+                          .arg(size.height)
+                          .arg(m_frame->downsample)
+                          .arg(qRound(r.milliseconds)));
   else m_status->setText(tr("Rendering…"));
 }
 
@@ -328,7 +338,8 @@ void AlignmentCheckView::fillFlagList() {
       all.insert(all.end(), dice.begin(), dice.end());
     }
     for (const PairFlag& f : all) {
-      auto* item = new QListWidgetItem(tr("Pair %1–%2 — %3: %4").arg(s).arg(s + 1).arg(flagKindName(f.kind), f.text), m_flagList);
+      auto* item = new QListWidgetItem(tr("Pair %1–%2 — %3: %4").arg(s).arg(s + 1).arg(flagKindName(f.kind), f.text),
+                                       m_flagList);
       item->setData(Qt::UserRole, s);
       item->setForeground(f.kind == PairFlagKind::Failed ? QColor(176, 0, 0) : QColor(160, 90, 0));
     }

@@ -53,7 +53,7 @@ class AlignmentCheckView : public QWidget {
   int sections() const;
   void setMode(CheckMode mode);
   CheckMode mode() const { return m_mode; }
-  void setBlend(double weight);      // of the current section, 0..1
+  void setBlend(double weight);  // of the current section, 0..1
   void setTileSize(int px);
   void setResolution(double downsample);  // ROI frames; 0 = fit into 2048 px
   void setEditing(bool on);

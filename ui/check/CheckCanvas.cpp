@@ -138,9 +138,15 @@ bool CheckCanvas::handlesKey(const QKeyEvent* e) const {
     return e->key() == Qt::Key_Z || e->key() == Qt::Key_Y;
   if (mods != Qt::NoModifier) return false;
   switch (e->key()) {
-    case Qt::Key_PageUp: case Qt::Key_PageDown: case Qt::Key_BracketLeft: case Qt::Key_BracketRight:
-    case Qt::Key_B: case Qt::Key_C: case Qt::Key_D: case Qt::Key_F: case Qt::Key_S:
-      return true;
+    case Qt::Key_PageUp:
+    case Qt::Key_PageDown:
+    case Qt::Key_BracketLeft:
+    case Qt::Key_BracketRight:
+    case Qt::Key_B:
+    case Qt::Key_C:
+    case Qt::Key_D:
+    case Qt::Key_F:
+    case Qt::Key_S: return true;
     default: return false;
   }
 }
@@ -163,8 +169,10 @@ void CheckCanvas::keyPressEvent(QKeyEvent* e) {
     return;
   }
   switch (e->key()) {
-    case Qt::Key_PageUp: case Qt::Key_BracketLeft: Q_EMIT navigate(-1); break;
-    case Qt::Key_PageDown: case Qt::Key_BracketRight: Q_EMIT navigate(1); break;
+    case Qt::Key_PageUp:
+    case Qt::Key_BracketLeft: Q_EMIT navigate(-1); break;
+    case Qt::Key_PageDown:
+    case Qt::Key_BracketRight: Q_EMIT navigate(1); break;
     case Qt::Key_B: Q_EMIT modeRequested(CheckMode::Blend); break;
     case Qt::Key_C: Q_EMIT modeRequested(CheckMode::Checkerboard); break;
     case Qt::Key_D: Q_EMIT modeRequested(CheckMode::Difference); break;

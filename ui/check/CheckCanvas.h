@@ -19,12 +19,15 @@ class CheckCanvas : public QWidget {
   void setPlaceholder(const QString& text);
   void setEditing(bool on);
   bool editing() const { return m_editing; }
-  void setBrushRadius(double imagePx) { m_brushRadius = imagePx; update(); }
+  void setBrushRadius(double imagePx) {
+    m_brushRadius = imagePx;
+    update();
+  }
 
-  void fit();                    // the whole composition in the widget
-  void setZoom(double zoom);     // widget px per image px, about the widget centre
+  void fit();                 // the whole composition in the widget
+  void setZoom(double zoom);  // widget px per image px, about the widget centre
   double zoom() const { return m_zoom; }
-  QPointF widgetToImage(QPointF widget) const;   // composition px
+  QPointF widgetToImage(QPointF widget) const;  // composition px
   QPointF imageToWidget(QPointF image) const;
   // Widget position of image px `p` of the current panel (for tests and the brush).
   QPointF currentToWidget(QPointF p) const { return imageToWidget(p + currentPanelOrigin(m_content)); }

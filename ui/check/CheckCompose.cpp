@@ -42,7 +42,8 @@ void drawContours(QPainter& p, const CheckContent& c, QPointF origin) {
   p.scale(c.maskScale, c.maskScale);
   p.setRenderHint(QPainter::Antialiasing, false);
   p.setBrush(Qt::NoBrush);
-  for (const auto& [polys, colour] : {std::pair{&c.contoursPrevious, kPreviousContour}, std::pair{&c.contoursCurrent, kCurrentContour}}) {
+  for (const auto& [polys, colour] :
+       {std::pair{&c.contoursPrevious, kPreviousContour}, std::pair{&c.contoursCurrent, kCurrentContour}}) {
     QPen pen{QColor::fromRgb(colour)};
     pen.setWidth(2);
     pen.setCosmetic(true);  // 2 screen px whatever the zoom

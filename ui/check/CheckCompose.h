@@ -14,15 +14,15 @@ enum class CheckMode { SideBySide, Blend, Checkerboard, Difference, Flicker };
 
 struct CheckContent {
   std::shared_ptr<const QImage> current, previous;  // either may be null (not rendered, none)
-  QSize imageSize;                                   // size of one rendered section
+  QSize imageSize;                                  // size of one rendered section
   CheckMode mode = CheckMode::SideBySide;
-  double blend = 0.5;        // weight of `current` in Blend mode
-  int tile = 64;             // checkerboard tile side in image px
-  bool flickerCurrent = true;  // Flicker mode: which one is shown now
+  double blend = 0.5;                                    // weight of `current` in Blend mode
+  int tile = 64;                                         // checkerboard tile side in image px
+  bool flickerCurrent = true;                            // Flicker mode: which one is shown now
   QVector<QPolygonF> contoursPrevious, contoursCurrent;  // in mask px
-  double maskScale = 1;      // image px per mask px
-  QPointF maskOrigin;        // image px of mask px (0, 0) (masks made for another box)
-  QImage editMask;           // the current section's mask while editing (Indexed8 0/255), or null
+  double maskScale = 1;                                  // image px per mask px
+  QPointF maskOrigin;                                    // image px of mask px (0, 0) (masks made for another box)
+  QImage editMask;  // the current section's mask while editing (Indexed8 0/255), or null
 };
 
 // Size of the whole composition in image px (two panels side by side, else one).

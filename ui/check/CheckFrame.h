@@ -14,16 +14,16 @@
 namespace wsi::ui {
 
 struct CheckFrame {
-  int roi = -1;                     // index into StackRegistration::rois; -1 = the whole stack
+  int roi = -1;  // index into StackRegistration::rois; -1 = the whole stack
   std::string roiName;
-  cv::Rect2d rect0;                 // reference level-0 px
-  double downsample = 1;            // level-0 px per rendered px
-  std::vector<std::string> files;   // per section, stack order
-  std::vector<Transform> toRef;     // per section: level-0 slice -> reference level-0
-  int generation = 0;               // distinguishes frames with the same content but new inputs
+  cv::Rect2d rect0;                // reference level-0 px
+  double downsample = 1;           // level-0 px per rendered px
+  std::vector<std::string> files;  // per section, stack order
+  std::vector<Transform> toRef;    // per section: level-0 slice -> reference level-0
+  int generation = 0;              // distinguishes frames with the same content but new inputs
 
   int sections() const { return static_cast<int>(files.size()); }
-  cv::Size imageSize() const;       // rendered size in px
+  cv::Size imageSize() const;  // rendered size in px
   bool whole() const { return roi < 0; }
 };
 

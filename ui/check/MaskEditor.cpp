@@ -101,7 +101,8 @@ void MaskEditor::dab(cv::Point2d point0, double radius0, bool erase) {
   const int r = std::max(1, int(std::lround(radius0 / m.downsample)));
   const cv::Scalar value(erase ? 0 : 255);
   const cv::Point c(int(std::lround(p.x)), int(std::lround(p.y)));
-  if (m_hasLast) cv::line(m_work, cv::Point(int(std::lround(m_last.x)), int(std::lround(m_last.y))), c, value, 2 * r, cv::LINE_8);
+  if (m_hasLast)
+    cv::line(m_work, cv::Point(int(std::lround(m_last.x)), int(std::lround(m_last.y))), c, value, 2 * r, cv::LINE_8);
   cv::circle(m_work, c, r, value, cv::FILLED, cv::LINE_8);
   m_last = p;
   m_hasLast = true;

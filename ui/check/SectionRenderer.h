@@ -3,8 +3,8 @@
 // renderWarped) off the GUI thread: a private pool of two workers, the newest request first,
 // queued requests that are no longer wanted dropped, results kept as shared immutable QImages in
 // a small cache bounded in bytes. Only the GUI thread calls the public functions.
-#include <QObject>
 #include <QImage>
+#include <QObject>
 #include <QString>
 #include <QThreadPool>
 #include <deque>
@@ -23,7 +23,7 @@ class SlidePool;
 struct RenderedSection {
   std::shared_ptr<const QImage> image;  // null on error
   QString error;
-  double milliseconds = 0;              // time spent in the worker
+  double milliseconds = 0;  // time spent in the worker
 };
 
 class SectionRenderer : public QObject {

@@ -64,7 +64,8 @@ bool CoreJob::startErased(std::function<void(Progress&)> work, std::function<voi
       Progress progress(sink, cancel.get());
       work(progress);
     });
-    QMetaObject::invokeMethod(this, [this, outcome, deliver] { end(outcome, deliver); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [this, outcome, deliver] { end(outcome, deliver); }, Qt::QueuedConnection);
   };
   m_thread = QThread::create(std::move(run));
   m_thread->setObjectName(m_threadName);

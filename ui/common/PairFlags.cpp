@@ -30,7 +30,8 @@ void regionalFlags(const RegionalResult& r, std::vector<PairFlag>& out) {
     else if (l.status == StageStatus::Fallback && l.level < 0)  // a note on the whole pair, not a level
       out.push_back({PairFlagKind::Fallback, Text::tr("regional: %1").arg(q(l.message))});
     else if (l.status == StageStatus::Fallback)
-      out.push_back({PairFlagKind::Fallback, Text::tr("regional level %1 kept the incoming estimate: %2").arg(l.level).arg(q(l.message))});
+      out.push_back({PairFlagKind::Fallback,
+                     Text::tr("regional level %1 kept the incoming estimate: %2").arg(l.level).arg(q(l.message))});
   }
   if (r.status == StageStatus::Failed) out.push_back({PairFlagKind::Failed, Text::tr("regional stage failed")});
 }
@@ -50,7 +51,8 @@ std::vector<PairFlag> pairFlags(const PairReport& pair, int roi) {
     return out;
   }
   if (pair.lowWholeConfidence)
-    out.push_back({PairFlagKind::LowConfidence, Text::tr("low whole-tissue confidence (%1)").arg(pair.whole.confidence, 0, 'f', 3)});
+    out.push_back({PairFlagKind::LowConfidence,
+                   Text::tr("low whole-tissue confidence (%1)").arg(pair.whole.confidence, 0, 'f', 3)});
   if (pair.whole.status == StageStatus::Failed || pair.whole.status == StageStatus::Fallback)
     out.push_back({PairFlagKind::Fallback, Text::tr("whole-tissue fallback: %1").arg(q(pair.whole.message))});
   else if (pair.status == StageStatus::Fallback && !pair.lowWholeConfidence && !pair.message.empty())
@@ -59,7 +61,8 @@ std::vector<PairFlag> pairFlags(const PairReport& pair, int roi) {
   if (roi >= 0 && r < pair.regional.size()) regionalFlags(pair.regional[r], out);
   if (roi >= 0 && r < pair.fine.size() &&
       (pair.fine[r].status == StageStatus::Fallback || pair.fine[r].status == StageStatus::Failed))
-    out.push_back({PairFlagKind::Fallback, Text::tr("fine stage kept the regional result: %1").arg(q(pair.fine[r].message))});
+    out.push_back(
+        {PairFlagKind::Fallback, Text::tr("fine stage kept the regional result: %1").arg(q(pair.fine[r].message))});
   return out;
 }
 
@@ -82,10 +85,10 @@ std::vector<PairFlag> diceFlags(const std::vector<DiceSeries>& series, const std
   const QLocale locale;
   for (const DiceSeries& s : series) {
     if (s.roi != roi || std::find(s.drops.begin(), s.drops.end(), k) == s.drops.end()) continue;
-    out.push_back({PairFlagKind::DiceDrop, Text::tr("Dice %1, median %2 (%3)")
-                                               .arg(locale.toString(s.values[size_t(k)], 'f', 2),
-                                                    locale.toString(median(s.values), 'f', 2),
-                                                    diceSourceLabel(s.source, s.edited))});
+    out.push_back({PairFlagKind::DiceDrop,
+                   Text::tr("Dice %1, median %2 (%3)")
+                       .arg(locale.toString(s.values[size_t(k)], 'f', 2), locale.toString(median(s.values), 'f', 2),
+                            diceSourceLabel(s.source, s.edited))});
   }
   return out;
 }
@@ -106,14 +109,16 @@ QString levelDetails(const RegionalResult& regional) {
   for (const LevelResult& l : regional.levels)
     if (l.level >= 0)
       lines << Text::tr("level %1: %2 matches of %3 / %4 key points, %5 proposals, %6 % agree")
-                 .arg(l.level)
-                 .arg(l.matches)
-                 .arg(l.keypointsFixed)
-                 .arg(l.keypointsMoving)
-                 .arg(l.proposals)
-                 .arg(qRound(100 * l.agreement));
+                   .arg(l.level)
+                   .arg(l.matches)
+                   .arg(l.keypointsFixed)
+                   .arg(l.keypointsMoving)
+                   .arg(l.proposals)
+                   .arg(qRound(100 * l.agreement));
   if (regional.context0.area() > 0)
-    lines << Text::tr("registered on %1 × %2 px around the box").arg(regional.context0.width).arg(regional.context0.height);
+    lines << Text::tr("registered on %1 × %2 px around the box")
+                 .arg(regional.context0.width)
+                 .arg(regional.context0.height);
   const LocalMisfit& m = regional.misfit;
   if (m.known()) {
     const QLocale locale;

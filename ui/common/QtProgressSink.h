@@ -18,8 +18,8 @@ class QtProgressSink : public QObject, public ProgressSink {
   explicit QtProgressSink(int minIntervalMs = 100, QObject* parent = nullptr);
   // Forget the throttle state; call before a new run (not while one is reporting).
   void reset();
-  // Any worker thread (serialised by a mutex). Passes the first report, every stage change, the last unit of a stage and at
-  // most one report per interval otherwise.
+  // Any worker thread (serialised by a mutex). Passes the first report, every stage change, the last unit of a stage
+  // and at most one report per interval otherwise.
   void report(ProgressStage stage, int done, int total, const std::string& detail) override;
 
  Q_SIGNALS:

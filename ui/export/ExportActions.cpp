@@ -69,7 +69,8 @@ bool ExportActions::saveScreenshot(const QString& path) const {
 }
 
 void ExportActions::askScreenshot() {
-  QString path = QFileDialog::getSaveFileName(&m_window, tr("Save Screenshot of View"), QString(), tr("PNG image (*.png)"));
+  QString path =
+      QFileDialog::getSaveFileName(&m_window, tr("Save Screenshot of View"), QString(), tr("PNG image (*.png)"));
   if (path.isEmpty()) return;
   if (!path.endsWith(QStringLiteral(".png"), Qt::CaseInsensitive)) path += QStringLiteral(".png");
   if (!saveScreenshot(path))

@@ -19,7 +19,9 @@
 namespace wsi::ui {
 namespace {
 
-bool usesFormat(ExportKind k) { return k == ExportKind::RoiStack || k == ExportKind::WholeStack || k == ExportKind::Masks; }
+bool usesFormat(ExportKind k) {
+  return k == ExportKind::RoiStack || k == ExportKind::WholeStack || k == ExportKind::Masks;
+}
 bool usesDownsample(ExportKind k) {
   return k == ExportKind::RoiStack || k == ExportKind::WholeStack || k == ExportKind::Elastix;
 }
@@ -67,12 +69,14 @@ void ExportDialog::buildForm() {
   m_kind->addItem(tr("elastix/transformix TransformParameters"), itemData(ExportKind::Elastix));
   m_kind->addItem(tr("Registered lumen masks"), itemData(ExportKind::Masks));
   m_kind->addItem(tr("Dice report (CSV)"), itemData(ExportKind::Dice));
-  m_kind->addItem(tr("QuPath annotations (GeoJSON per slide: ROI boxes, lumen outlines)"), itemData(ExportKind::GeoJson));
+  m_kind->addItem(tr("QuPath annotations (GeoJSON per slide: ROI boxes, lumen outlines)"),
+                  itemData(ExportKind::GeoJson));
   m_format = new QComboBox(this);
   m_format->addItem(tr("TIFF stack (ImageJ/Fiji)"), itemData(StackFormat::ImageJTiff));
   m_format->addItem(tr("OME-TIFF"), itemData(StackFormat::OmeTiff));
   m_roi = new QComboBox(this);
-  for (const auto& r : m_input->transforms.rois) m_roi->addItem(QString::fromStdString(r.name), QString::fromStdString(r.name));
+  for (const auto& r : m_input->transforms.rois)
+    m_roi->addItem(QString::fromStdString(r.name), QString::fromStdString(r.name));
   if (m_input->transforms.rois.size() > 1) m_roi->addItem(tr("All ROIs (elastix, masks, Dice, GeoJSON)"), QString());
   m_downsample = new QDoubleSpinBox(this);
   m_downsample->setRange(1, 4096);

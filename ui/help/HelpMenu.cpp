@@ -14,8 +14,8 @@
 #include <QTextBrowser>
 #include <QVBoxLayout>
 
-#include <opencv2/core/version.hpp>
 #include <vtkVersion.h>
+#include <opencv2/core/version.hpp>
 
 namespace wsi::ui {
 namespace {
@@ -37,12 +37,13 @@ QString userGuidePath() {
 }
 
 QString aboutText() {
-  return Text::tr("<h3>WSIStack %1</h3>"
-                  "<p>Regional registration of serial whole-slide image stacks around a vessel, the alignment "
-                  "check, the lumen in 3D and the exports for Fiji, QuPath and ParaView.</p>"
-                  "<p>Built with Qt %2 (running on %3), OpenCV %4, VTK %5.</p>"
-                  "<p>The method: Paknezhad et al., “Regional Registration of Whole Slide Image Stacks "
-                  "Containing Highly Deformed Artefacts”.</p>")
+  return Text::tr(
+             "<h3>WSIStack %1</h3>"
+             "<p>Regional registration of serial whole-slide image stacks around a vessel, the alignment "
+             "check, the lumen in 3D and the exports for Fiji, QuPath and ParaView.</p>"
+             "<p>Built with Qt %2 (running on %3), OpenCV %4, VTK %5.</p>"
+             "<p>The method: Paknezhad et al., “Regional Registration of Whole Slide Image Stacks "
+             "Containing Highly Deformed Artefacts”.</p>")
       .arg(QStringLiteral(WSI_VERSION), QStringLiteral(QT_VERSION_STR), QString::fromLatin1(qVersion()),
            QStringLiteral(CV_VERSION), QString::fromLatin1(vtkVersion::GetVTKVersion()));
 }

@@ -96,7 +96,8 @@ int slideForGeoJson(const QString& file, const std::vector<std::string>& slides)
   for (size_t i = 0; i < slides.size(); ++i) {
     const QFileInfo slide(QString::fromStdString(slides[i]));
     for (const QString& candidate : {slide.fileName(), slide.completeBaseName()}) {
-      const bool prefix = stem.startsWith(candidate) && (stem.size() == candidate.size() || !stem[candidate.size()].isLetterOrNumber());
+      const bool prefix =
+          stem.startsWith(candidate) && (stem.size() == candidate.size() || !stem[candidate.size()].isLetterOrNumber());
       if (prefix && candidate.size() > bestLength) best = int(i), bestLength = candidate.size();
     }
   }
@@ -121,23 +122,28 @@ GeoImportOutcome importGeoJson(const GeoImportRequest& request, Progress& progre
     QStringList notes;
     FileShapes s = shapesOf(file, slide, onReference, notes);
     report << Text::tr("%1 → section %2 (%3): %n ROI box(es), ", nullptr, int(s.boxes.size()))
-                      .arg(QFileInfo(file).fileName()).arg(slide + 1).arg(name(slides[size_t(slide)])) +
+                      .arg(QFileInfo(file).fileName())
+                      .arg(slide + 1)
+                      .arg(name(slides[size_t(slide)])) +
                   Text::tr("%n lumen outline(s)", nullptr, int(s.outlines.size()));
     if (s.ignored > 0)
-      report << Text::tr("  %n ROI outline(s) off the reference slide ignored (ROIs are drawn on the reference)", nullptr, s.ignored);
+      report << Text::tr("  %n ROI outline(s) off the reference slide ignored (ROIs are drawn on the reference)",
+                         nullptr, s.ignored);
     report << notes;
     out.rois.insert(out.rois.end(), s.boxes.begin(), s.boxes.end());
     shapes.push_back(std::move(s));
   }
   bool anyOutline = false;
   for (const FileShapes& s : shapes) anyOutline = anyOutline || !s.outlines.empty();
-  if (anyOutline && !request.registration) report << Text::tr("Lumen outlines need a registration: register first, then import them.");
+  if (anyOutline && !request.registration)
+    report << Text::tr("Lumen outlines need a registration: register first, then import them.");
   if (anyOutline && request.registration) out.lumen = lumenFrom(*request.registration, shapes, report, progress);
   out.report = report.join(QLatin1Char('\n'));
   return out;
 }
 
-GeoJsonImportJob::GeoJsonImportJob(QObject* parent) : QObject(parent), m_job(new CoreJob(QStringLiteral("geojson import"), this)) {
+GeoJsonImportJob::GeoJsonImportJob(QObject* parent)
+    : QObject(parent), m_job(new CoreJob(QStringLiteral("geojson import"), this)) {
   m_job->setCancelWins(true);
   connect(m_job, &CoreJob::failed, this, [this](const QString& message) {
     auto o = std::make_shared<GeoImportOutcome>();
@@ -154,8 +160,9 @@ GeoJsonImportJob::GeoJsonImportJob(QObject* parent) : QObject(parent), m_job(new
 GeoJsonImportJob::~GeoJsonImportJob() = default;
 
 bool GeoJsonImportJob::start(GeoImportRequest request) {
-  return m_job->start([request = std::move(request)](Progress& p) { return importGeoJson(request, p); },
-                      [this](GeoImportOutcome o) { Q_EMIT finished(std::make_shared<const GeoImportOutcome>(std::move(o))); });
+  return m_job->start(
+      [request = std::move(request)](Progress& p) { return importGeoJson(request, p); },
+      [this](GeoImportOutcome o) { Q_EMIT finished(std::make_shared<const GeoImportOutcome>(std::move(o))); });
 }
 
 bool GeoJsonImportJob::isRunning() const { return m_job->isRunning(); }

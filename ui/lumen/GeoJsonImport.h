@@ -26,9 +26,9 @@ struct GeoImportRequest {
 
 struct GeoImportOutcome {
   std::shared_ptr<const StackRegistration> registration;
-  std::vector<RoiSpec> rois;       // rectangles of the reference slide
-  std::vector<LumenEntry> lumen;   // one per ROI that got an outline (origin Imported)
-  QString report;                  // one line per file, then what was ignored
+  std::vector<RoiSpec> rois;      // rectangles of the reference slide
+  std::vector<LumenEntry> lumen;  // one per ROI that got an outline (origin Imported)
+  QString report;                 // one line per file, then what was ignored
   QString error;
   bool cancelled = false;
 };

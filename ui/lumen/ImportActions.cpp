@@ -57,8 +57,8 @@ MaskImportDialog* ImportActions::openMaskImport() {
 }
 
 void ImportActions::askGeoJson() {
-  const QStringList files = QFileDialog::getOpenFileNames(&m_window, tr("QuPath annotations, one file per slide"), QString(),
-                                                          tr("GeoJSON (*.geojson *.json);;All files (*)"));
+  const QStringList files = QFileDialog::getOpenFileNames(&m_window, tr("QuPath annotations, one file per slide"),
+                                                          QString(), tr("GeoJSON (*.geojson *.json);;All files (*)"));
   if (!files.isEmpty()) importGeoJson(files);
 }
 
@@ -70,8 +70,9 @@ bool ImportActions::importGeoJson(const QStringList& files) {
   request.files = files;
   for (size_t i : s.stack()->activeIndices()) request.slides.push_back(s.stack()->slice(i).path());
   const int ref = request.registration ? -1 : s.referenceSlice();
-  request.referenceSlide = request.registration ? request.registration->files.at(size_t(request.registration->reference))
-                                                : (ref >= 0 ? s.stack()->slice(size_t(ref)).path() : std::string());
+  request.referenceSlide = request.registration
+                               ? request.registration->files.at(size_t(request.registration->reference))
+                               : (ref >= 0 ? s.stack()->slice(size_t(ref)).path() : std::string());
   if (!m_job->start(std::move(request))) return false;
   m_window.statusBar()->showMessage(tr("Importing %n GeoJSON file(s)…", nullptr, int(files.size())));
   updateEnabled();
@@ -98,9 +99,11 @@ void ImportActions::onGeoJson(const std::shared_ptr<const GeoImportOutcome>& o) 
     if (!o->lumen.empty()) {
       std::vector<LumenEntry> lumen = o->lumen;
       for (const LumenEntry& old : s.lumen())
-        if (std::none_of(lumen.begin(), lumen.end(), [&](const LumenEntry& e) { return e.masks.roiName == old.masks.roiName; }))
+        if (std::none_of(lumen.begin(), lumen.end(),
+                         [&](const LumenEntry& e) { return e.masks.roiName == old.masks.roiName; }))
           lumen.push_back(old);
-      if (!s.setLumen(std::move(lumen), o->registration)) text += QLatin1Char('\n') + tr("The result changed meanwhile: the outlines were not used.");
+      if (!s.setLumen(std::move(lumen), o->registration))
+        text += QLatin1Char('\n') + tr("The result changed meanwhile: the outlines were not used.");
     }
   }
   m_lastReport = text;

@@ -40,13 +40,16 @@ void MaskImportDialog::buildForm() {
   m_filesLabel = new QLabel(tr("no files chosen"), this);
   m_pattern = new QComboBox(this);
   m_pattern->setEditable(true);
-  m_pattern->addItems({QStringLiteral("{stem}_mask.png"), QStringLiteral("{stem}.png"), QStringLiteral("{stem}_mask.tif"),
-                       QStringLiteral("{roi}/{stem}_mask.png"), QStringLiteral("mask-{index2}.png"), QStringLiteral("order")});
-  m_pattern->setToolTip(tr("{stem}: slide file name without extension, {index}: position in the stack (1-based), "
-                           "{index0}: 0-based, {index2}/{index3}: zero-padded, {roi}: ROI name; "
-                           "order: the folder's images in natural order, one per section"));
+  m_pattern->addItems({QStringLiteral("{stem}_mask.png"), QStringLiteral("{stem}.png"),
+                       QStringLiteral("{stem}_mask.tif"), QStringLiteral("{roi}/{stem}_mask.png"),
+                       QStringLiteral("mask-{index2}.png"), QStringLiteral("order")});
+  m_pattern->setToolTip(
+      tr("{stem}: slide file name without extension, {index}: position in the stack (1-based), "
+         "{index0}: 0-based, {index2}/{index3}: zero-padded, {roi}: ROI name; "
+         "order: the folder's images in natural order, one per section"));
   m_frame = new QComboBox(this);
-  m_frame->addItem(tr("Whole slide (any resolution; scaled to level 0)"), QString::fromLatin1(toString(MaskFrame::FullSlide)));
+  m_frame->addItem(tr("Whole slide (any resolution; scaled to level 0)"),
+                   QString::fromLatin1(toString(MaskFrame::FullSlide)));
   m_frame->addItem(tr("The ROI box of the registered stack"), QString::fromLatin1(toString(MaskFrame::Roi)));
   m_roi = new QComboBox(this);
   if (const auto reg = m_session.result()) {
@@ -103,7 +106,9 @@ void MaskImportDialog::setFiles(const QStringList& files) {
 }
 
 void MaskImportDialog::setPattern(const QString& pattern) { m_pattern->setCurrentText(pattern); }
-void MaskImportDialog::setFrame(const QString& frame) { m_frame->setCurrentIndex(std::max(0, m_frame->findData(frame))); }
+void MaskImportDialog::setFrame(const QString& frame) {
+  m_frame->setCurrentIndex(std::max(0, m_frame->findData(frame)));
+}
 void MaskImportDialog::setRoi(const QString& roi) { m_roi->setCurrentIndex(std::max(0, m_roi->findData(roi))); }
 QString MaskImportDialog::reportText() const { return m_report->toPlainText(); }
 
@@ -145,12 +150,14 @@ void MaskImportDialog::onFinished(const std::shared_ptr<const MaskImportOutcome>
   // The imported ROIs replace theirs; the others keep what they had.
   std::vector<LumenEntry> lumen = outcome->lumen;
   for (const LumenEntry& old : m_session.lumen()) {
-    const bool replaced = std::any_of(lumen.begin(), lumen.end(), [&](const LumenEntry& e) { return e.masks.roiName == old.masks.roiName; });
+    const bool replaced = std::any_of(lumen.begin(), lumen.end(),
+                                      [&](const LumenEntry& e) { return e.masks.roiName == old.masks.roiName; });
     if (!replaced) lumen.push_back(old);
   }
   const bool ok = m_session.setLumen(std::move(lumen), outcome->registration);
   m_report->setPlainText(outcome->report + QLatin1Char('\n') +
-                         (ok ? tr("Imported the masks of %n ROI(s); their Dice is in the Results tab.", nullptr, int(outcome->lumen.size()))
+                         (ok ? tr("Imported the masks of %n ROI(s); their Dice is in the Results tab.", nullptr,
+                                  int(outcome->lumen.size()))
                              : tr("The result changed during the import: the masks were not used.")));
   Q_EMIT importFinished(ok);
 }

@@ -25,7 +25,7 @@ class MaskImportDialog : public QDialog {
  public:
   explicit MaskImportDialog(Session& session, QWidget* parent = nullptr);
 
-  void setFolder(const QString& dir);      // and "from a folder"
+  void setFolder(const QString& dir);       // and "from a folder"
   void setFiles(const QStringList& files);  // and "these files, in section order"
   void setPattern(const QString& pattern);  // "order" = the folder's images in natural order
   void setFrame(const QString& frame);      // "full-slide" | "roi"

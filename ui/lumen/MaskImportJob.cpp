@@ -14,8 +14,9 @@ namespace {
 std::vector<std::string> notesOf(const MaskImportReport& report) {
   std::vector<std::string> out;
   for (const MaskMatch& m : report.sections)
-    out.push_back(m.maskFile.empty() ? m.note : QFileInfo(QString::fromStdString(m.maskFile)).fileName().toStdString() +
-                                                    ": " + m.note);
+    out.push_back(m.maskFile.empty()
+                      ? m.note
+                      : QFileInfo(QString::fromStdString(m.maskFile)).fileName().toStdString() + ": " + m.note);
   return out;
 }
 
@@ -35,7 +36,8 @@ MaskImportReport matchFilesInOrder(const std::vector<std::string>& slides, const
     }
     report.sections.push_back(std::move(m));
   }
-  for (qsizetype i = qsizetype(slides.size()); i < files.size(); ++i) report.unusedFiles.push_back(files[i].toStdString());
+  for (qsizetype i = qsizetype(slides.size()); i < files.size(); ++i)
+    report.unusedFiles.push_back(files[i].toStdString());
   return report;
 }
 
@@ -59,14 +61,18 @@ MaskImportOutcome importLumenMasks(const MaskImportRequest& request, Progress& p
     entry.masks = importMasks(frame, report, request.params);
     if (first) unusedByAll = report.unusedFiles;
     else
-      unusedByAll.erase(std::remove_if(unusedByAll.begin(), unusedByAll.end(), [&](const std::string& f) {
-                          return std::find(report.unusedFiles.begin(), report.unusedFiles.end(), f) == report.unusedFiles.end();
-                        }), unusedByAll.end());
+      unusedByAll.erase(std::remove_if(unusedByAll.begin(), unusedByAll.end(),
+                                       [&](const std::string& f) {
+                                         return std::find(report.unusedFiles.begin(), report.unusedFiles.end(), f) ==
+                                                report.unusedFiles.end();
+                                       }),
+                        unusedByAll.end());
     first = false;
     report.unusedFiles.clear();  // listed once below
     entry.origin = MaskOrigin::Imported;
     entry.notes = notesOf(report);
-    out.report += QStringLiteral("ROI %1: %2").arg(QString::fromStdString(roi.name), QString::fromStdString(report.text()));
+    out.report +=
+        QStringLiteral("ROI %1: %2").arg(QString::fromStdString(roi.name), QString::fromStdString(report.text()));
     out.lumen.push_back(std::move(entry));
     progress.check();
   }
@@ -76,7 +82,8 @@ MaskImportOutcome importLumenMasks(const MaskImportRequest& request, Progress& p
   return out;
 }
 
-MaskImportJob::MaskImportJob(QObject* parent) : QObject(parent), m_job(new CoreJob(QStringLiteral("mask import"), this)) {
+MaskImportJob::MaskImportJob(QObject* parent)
+    : QObject(parent), m_job(new CoreJob(QStringLiteral("mask import"), this)) {
   m_job->setCancelWins(true);
   connect(m_job, &CoreJob::failed, this, [this](const QString& message) {
     auto o = std::make_shared<MaskImportOutcome>();

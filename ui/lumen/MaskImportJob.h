@@ -19,17 +19,17 @@ class CoreJob;
 
 struct MaskImportRequest {
   std::shared_ptr<const StackRegistration> registration;
-  QString folder;          // either a folder (with params.pattern, or "order") …
-  QStringList files;       // … or the files, one per section in stack order
+  QString folder;     // either a folder (with params.pattern, or "order") …
+  QStringList files;  // … or the files, one per section in stack order
   MaskImportParams params;
-  QString roi;             // empty: every ROI of the registration
+  QString roi;  // empty: every ROI of the registration
 };
 
 struct MaskImportOutcome {
   std::shared_ptr<const StackRegistration> registration;  // what the masks were imported for
-  std::vector<LumenEntry> lumen;  // one per imported ROI (origin Imported, notes per section)
-  QString report;                 // per ROI: one line per section, then the unused files
-  QString error;                  // empty when every ROI was imported
+  std::vector<LumenEntry> lumen;                          // one per imported ROI (origin Imported, notes per section)
+  QString report;                                         // per ROI: one line per section, then the unused files
+  QString error;                                          // empty when every ROI was imported
   bool cancelled = false;
 };
 

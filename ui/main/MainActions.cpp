@@ -51,12 +51,10 @@ void MainActions::createEditMenu() {
   connect(redo, &QAction::triggered, model, &RoiModel::redo);
   connect(stack, &QUndoStack::canUndoChanged, undo, &QAction::setEnabled);
   connect(stack, &QUndoStack::canRedoChanged, redo, &QAction::setEnabled);
-  connect(stack, &QUndoStack::undoTextChanged, undo, [this](const QString& t) {
-    undo->setText(t.isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(t));
-  });
-  connect(stack, &QUndoStack::redoTextChanged, redo, [this](const QString& t) {
-    redo->setText(t.isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(t));
-  });
+  connect(stack, &QUndoStack::undoTextChanged, undo,
+          [this](const QString& t) { undo->setText(t.isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(t)); });
+  connect(stack, &QUndoStack::redoTextChanged, redo,
+          [this](const QString& t) { redo->setText(t.isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(t)); });
   undo->setEnabled(stack->canUndo());
   redo->setEnabled(stack->canRedo());
   undo->setShortcuts({QKeySequence::Undo});
@@ -72,9 +70,8 @@ void MainActions::createEditMenu() {
   deleteRoi = editMenu->addAction(tr("&Delete ROI"), m_window, &MainWindow::deleteSelectedRoi);
   deleteRoi->setShortcut(QKeySequence::Delete);
   editMenu->addSeparator();
-  useAsReference = editMenu->addAction(tr("Use Current Slice as Re&ference"), m_window, [this] {
-    m_window->setReferenceSlice(m_window->currentSlice());
-  });
+  useAsReference = editMenu->addAction(tr("Use Current Slice as Re&ference"), m_window,
+                                       [this] { m_window->setReferenceSlice(m_window->currentSlice()); });
   useAsReference->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
   useAsReference->setToolTip(tr("Register the stack onto the current slice; the ROIs are drawn on it (Ctrl+R)"));
 }

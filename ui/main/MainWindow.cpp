@@ -33,7 +33,7 @@ namespace wsi::ui {
 namespace {
 const QString kRecentStacksKey = QStringLiteral("recentStacks");
 constexpr int kNoticeMs = 10000;
-}
+}  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_session(new Session(this)) {
   initResources();
@@ -76,8 +76,10 @@ void MainWindow::connectSession() {
   connect(m_session, &Session::stackOpened, this, &MainWindow::onStackOpened);
   connect(m_session, &Session::stackChanged, this, &MainWindow::onStackChanged);
   connect(m_session, &Session::modifiedChanged, this, &QWidget::setWindowModified);
-  connect(m_session, &Session::notice, this, [this](const QString& text) { statusBar()->showMessage(text, kNoticeMs); });
-  connect(roiModel(), &RoiModel::rejected, this, [this](const QString& why) { statusBar()->showMessage(why, kNoticeMs); });
+  connect(m_session, &Session::notice, this,
+          [this](const QString& text) { statusBar()->showMessage(text, kNoticeMs); });
+  connect(roiModel(), &RoiModel::rejected, this,
+          [this](const QString& why) { statusBar()->showMessage(why, kNoticeMs); });
 }
 
 void MainWindow::createDocks() {
@@ -136,7 +138,7 @@ bool MainWindow::openPaths(const QStringList& paths) {
 
 void MainWindow::onStackOpened() {
   m_view->setSlide(nullptr);  // until the new stack's first slice is open
-  m_view->clearTiles();        // the old stack's tiles: never shown again, memory back
+  m_view->clearTiles();       // the old stack's tiles: never shown again, memory back
   m_referenceShown.clear();
   m_currentPath.clear();
   m_current = -1;
@@ -187,7 +189,8 @@ void MainWindow::setCurrentSlice(int index) {
   m_opener->open(slice, [this, generation, first, path = slice.path()](SlidePtr slide, QString error) {
     if (generation != m_openGeneration) return;  // the user has moved on
     const QString name = QFileInfo(QString::fromStdString(path)).fileName();
-    m_view->setPlaceholderText(error.isEmpty() ? QString() : tr("Cannot open this slice:\n%1").arg(name + QStringLiteral(": ") + error));
+    m_view->setPlaceholderText(
+        error.isEmpty() ? QString() : tr("Cannot open this slice:\n%1").arg(name + QStringLiteral(": ") + error));
     m_view->setSlide(slide, !first && m_view->slide());  // keep the view only from a slide that was shown
     updateStatus();
     if (error.isEmpty()) return;

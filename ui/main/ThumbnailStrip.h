@@ -36,7 +36,7 @@ class ThumbnailStrip : public QListWidget {
   void orderChanged(QStringList paths);
   void inclusionChanged(int row, bool included);
   void sliceActivated(int row);
-  void referenceRequested(int row);  // "Use as Reference Slice" in the context menu
+  void referenceRequested(int row);                                 // "Use as Reference Slice" in the context menu
   void sliceUnreadable(const QString& path, const QString& error);  // its thumbnail could not be read
 
  protected:

@@ -30,14 +30,14 @@ const QString kSuffix = QStringLiteral("wsiproj");
 
 ProjectController::ProjectController(MainWindow& window) : QObject(&window), m_window(window) {
   m_askSave = [this](const QString& name) {
-    QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
-                    tr("The project “%1” has unsaved changes.").arg(name),
+    QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"), tr("The project “%1” has unsaved changes.").arg(name),
                     QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, &m_window);
     box.setInformativeText(tr("Do you want to save them?"));
     box.setDefaultButton(QMessageBox::Save);
     const int answer = box.exec();
-    return answer == QMessageBox::Save ? CloseAnswer::Save
-                                       : answer == QMessageBox::Discard ? CloseAnswer::Discard : CloseAnswer::Cancel;
+    return answer == QMessageBox::Save      ? CloseAnswer::Save
+           : answer == QMessageBox::Discard ? CloseAnswer::Discard
+                                            : CloseAnswer::Cancel;
   };
   m_showMessage = [this](const QString& title, const QString& text) { QMessageBox::warning(&m_window, title, text); };
   const QString filter = tr("WSIStack projects (*.wsiproj);;JSON files (*.json);;All files (*)");
@@ -77,7 +77,8 @@ void ProjectController::createActions() {
 
 void ProjectController::connectChanges() {
   connect(m_window.session(), &Session::stackOpened, this, &ProjectController::onStackOpened);
-  connect(m_window.session(), &Session::stackChanged, this, &ProjectController::updateTitle);  // MainWindow may set its own
+  connect(m_window.session(), &Session::stackChanged, this,
+          &ProjectController::updateTitle);  // MainWindow may set its own
 }
 
 QString ProjectController::displayName() const {
@@ -164,8 +165,7 @@ bool ProjectController::applyProject(const QString& path, const Project& project
                                           .arg(project.reference + 1)
                                           .arg(m_window.referenceSlice() + 1),
                                       15000);
-  else
-    m_window.statusBar()->showMessage(tr("Opened the project %1").arg(QDir::toNativeSeparators(m_path)), 5000);
+  else m_window.statusBar()->showMessage(tr("Opened the project %1").arg(QDir::toNativeSeparators(m_path)), 5000);
   return true;
 }
 

@@ -46,8 +46,8 @@ class ProjectController : public QObject {
   // Loads `path` and replaces the session (asking first when it has unsaved changes). On any
   // error the session is left as it was and a message names the file and the field.
   bool openProject(const QString& path);
-  bool save();                              // Save As when the project has no file yet
-  bool saveAs(const QString& path = {});    // empty: ask for a name
+  bool save();                            // Save As when the project has no file yet
+  bool saveAs(const QString& path = {});  // empty: ask for a name
   // True when the caller may go on (saved, discarded or nothing to save); false = cancelled.
   bool maybeSave();
   // The session as it is now counts as unchanged (e.g. after the command line placed its ROIs).

@@ -21,8 +21,8 @@ class JsonForm : public QWidget {
  public:
   struct Options {
     std::map<std::string, QStringList> choices;  // dotted path ("regional.fit") → allowed strings
-    std::vector<std::string> hidden;  // no editor; keep the value of the last setValue() (or the shape's)
-    std::vector<std::string> first;   // dotted paths laid out first within their object
+    std::vector<std::string> hidden;             // no editor; keep the value of the last setValue() (or the shape's)
+    std::vector<std::string> first;              // dotted paths laid out first within their object
   };
   JsonForm(const Json& shape, Options options, QWidget* parent = nullptr);
 

@@ -35,8 +35,15 @@ JsonForm::Options formOptions() {
   o.choices = ParamsDialog::stringChoices();
   o.hidden = {"reference"};
   // Pipeline order for the sections; the most used settings first inside them.
-  o.first = {"regionalEnabled", "wholeTissue", "regional", "fine", "fine.enabled", "regional.levels", "regional.fit",
-             "regional.cost", "wholeTissue.analysisMaxSide"};
+  o.first = {"regionalEnabled",
+             "wholeTissue",
+             "regional",
+             "fine",
+             "fine.enabled",
+             "regional.levels",
+             "regional.fit",
+             "regional.cost",
+             "wholeTissue.analysisMaxSide"};
   return o;
 }
 
@@ -75,8 +82,8 @@ ParamsDialog::ParamsDialog(const RegistrationParams& params, QWidget* parent)
   m_problems->setStyleSheet(QStringLiteral("color: #b00000;"));
   m_problems->setTextInteractionFlags(Qt::TextSelectableByMouse);
   m_problems->hide();
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel |
-                                       QDialogButtonBox::RestoreDefaults);
+  auto* buttons =
+      new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel | QDialogButtonBox::RestoreDefaults);
   buttons->button(QDialogButtonBox::RestoreDefaults)->setText(tr("Defaults"));
   connect(buttons, &QDialogButtonBox::accepted, this, &ParamsDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &ParamsDialog::reject);

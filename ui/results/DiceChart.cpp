@@ -1,8 +1,8 @@
 #include "ui/results/DiceChart.h"
 
 #include <QCategoryAxis>
-#include <QCoreApplication>
 #include <QChart>
+#include <QCoreApplication>
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QValueAxis>
@@ -90,7 +90,8 @@ void fillDiceChart(QChart& chart, size_t pairs, const std::vector<DiceSeries>& s
   } else {
     delete drops;
   }
-  chart.setTitle(Text::tr("Dice per consecutive pair"));  // "no masks yet" is said below the chart (a long title is cut)
+  chart.setTitle(
+      Text::tr("Dice per consecutive pair"));  // "no masks yet" is said below the chart (a long title is cut)
 }
 
 }  // namespace wsi::ui

@@ -51,7 +51,8 @@ ResultsPanel::ResultsPanel(QWidget* parent)
   m_chart->legend()->hide();  // the summary names the series in their colours
   m_stale->setObjectName(QStringLiteral("stale"));
   m_stale->setWordWrap(true);
-  m_stale->setStyleSheet(QStringLiteral("background: #fff3c4; color: #6b4e00; padding: 6px; border: 1px solid #e0c060"));
+  m_stale->setStyleSheet(
+      QStringLiteral("background: #fff3c4; color: #6b4e00; padding: 6px; border: 1px solid #e0c060"));
   m_time->setObjectName(QStringLiteral("time"));
   m_stats->setObjectName(QStringLiteral("stats"));
   m_stats->setWordWrap(true);
@@ -60,12 +61,12 @@ ResultsPanel::ResultsPanel(QWidget* parent)
   m_table->setHorizontalHeaderLabels({tr("Pair"), tr("ROI"), tr("Status"), tr("Whole tissue"), tr("Angle (°)"),
                                       tr("Regional"), tr("Agreement per level"), tr("Fine"), tr("Stack residual (px)"),
                                       tr("Dice"), tr("Flags")});
-  m_table->horizontalHeaderItem(Residual)
-      ->setToolTip(tr("How far the pair lies from the placement solved over every pair and the skip pairs "
-                      "(Register ▸ Parameters ▸ Stack ▸ Skip pairs); empty when that is off."));
-  m_table->horizontalHeaderItem(Agreement)
-      ->setToolTip(tr("Share of the key-point proposals that agree with the chosen transform, coarse to fine "
-                      "(kept: the level kept the incoming estimate). Hover a cell for the matches per level."));
+  m_table->horizontalHeaderItem(Residual)->setToolTip(
+      tr("How far the pair lies from the placement solved over every pair and the skip pairs "
+         "(Register ▸ Parameters ▸ Stack ▸ Skip pairs); empty when that is off."));
+  m_table->horizontalHeaderItem(Agreement)->setToolTip(
+      tr("Share of the key-point proposals that agree with the chosen transform, coarse to fine "
+         "(kept: the level kept the incoming estimate). Hover a cell for the matches per level."));
   m_table->verticalHeader()->hide();
   // Interactive columns: the table never asks the dock for more width than it has.
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
@@ -224,12 +225,16 @@ void ResultsPanel::fillSummary() {
     if (!s.drops.empty()) {
       QStringList pairs;
       for (int k : s.drops) pairs << tr("%1–%2").arg(k + 1).arg(k + 2);
-      line += QLatin1Char(' ') + tr("— Dice drop at pair %1", nullptr, int(s.drops.size())).arg(pairs.join(QStringLiteral(", ")));
+      line += QLatin1Char(' ') +
+              tr("— Dice drop at pair %1", nullptr, int(s.drops.size())).arg(pairs.join(QStringLiteral(", ")));
     }
     const QString mark = QStringLiteral("<span style=\"color:%1\">■</span> ").arg(colourOf(s.roi, i).name());
     lines << mark + line.toHtmlEscaped();
   }
-  if (lines.isEmpty()) lines << tr("Dice: no lumen masks yet — segment them (3D vessel ▸ Segment lumen) or import them (File ▸ Import Lumen Masks…).").toHtmlEscaped();
+  if (lines.isEmpty())
+    lines << tr("Dice: no lumen masks yet — segment them (3D vessel ▸ Segment lumen) or import them (File ▸ Import "
+                "Lumen Masks…).")
+                 .toHtmlEscaped();
   m_stats->setText(lines.join(QStringLiteral("<br>")));
 }
 

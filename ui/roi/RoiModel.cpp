@@ -28,9 +28,7 @@ class AddRoiCommand : public QUndoCommand {
 class RemoveRoiCommand : public QUndoCommand {
  public:
   RemoveRoiCommand(RoiModel* model, int index)
-      : QUndoCommand(RoiModel::tr("Delete %1").arg(model->item(index).name)),
-        m_model(model),
-        m_index(index),
+      : QUndoCommand(RoiModel::tr("Delete %1").arg(model->item(index).name)), m_model(model), m_index(index),
         m_item(model->item(index)) {}
   void redo() override { m_model->removeRaw(m_index); }
   void undo() override { m_model->insertRaw(m_index, m_item); }
@@ -91,9 +89,9 @@ QRect RoiModel::clampBox(QRect box) const {
 bool RoiModel::tooSmall(const QRect& box) {
   if (box.width() >= kMinSide && box.height() >= kMinSide) return false;
   const QString size = tr("%1 × %2 px").arg(std::max(0, box.width())).arg(std::max(0, box.height()));
-  Q_EMIT rejected(
-      box.isEmpty() ? tr("An ROI needs an area inside the slide: this box has none.")
-                    : tr("An ROI must be at least %1 × %1 level-0 px: %2 is too small.").arg(kMinSide).arg(size));
+  Q_EMIT rejected(box.isEmpty()
+                      ? tr("An ROI needs an area inside the slide: this box has none.")
+                      : tr("An ROI must be at least %1 × %1 level-0 px: %2 is too small.").arg(kMinSide).arg(size));
   return true;
 }
 

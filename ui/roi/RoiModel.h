@@ -4,11 +4,11 @@
 // guard (the session: a running registration must not see its ROIs change). Boxes smaller than
 // kMinSide level-0 px per side are refused with rejected().
 #include <QColor>
-#include <functional>
 #include <QObject>
 #include <QRect>
 #include <QSize>
 #include <QString>
+#include <functional>
 #include <optional>
 #include <vector>
 

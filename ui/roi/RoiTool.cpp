@@ -13,22 +13,14 @@ constexpr double kHandle = 5.0;  // half size of a handle, widget px
 
 QPointF handlePoint(const QRectF& r, int h) {
   switch (h) {
-    case 0:
-      return r.topLeft();
-    case 1:
-      return r.topRight();
-    case 2:
-      return r.bottomRight();
-    case 3:
-      return r.bottomLeft();
-    case 4:
-      return QPointF(r.center().x(), r.top());
-    case 5:
-      return QPointF(r.right(), r.center().y());
-    case 6:
-      return QPointF(r.center().x(), r.bottom());
-    default:
-      return QPointF(r.left(), r.center().y());
+    case 0: return r.topLeft();
+    case 1: return r.topRight();
+    case 2: return r.bottomRight();
+    case 3: return r.bottomLeft();
+    case 4: return QPointF(r.center().x(), r.top());
+    case 5: return QPointF(r.right(), r.center().y());
+    case 6: return QPointF(r.center().x(), r.bottom());
+    default: return QPointF(r.left(), r.center().y());
   }
 }
 

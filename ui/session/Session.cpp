@@ -220,7 +220,8 @@ void Session::setEditedMasks(const std::vector<RegisteredMasks>& masks) {
   if (!m_result) return;
   std::vector<LumenEntry> next;
   for (const RegisteredMasks& m : masks) {
-    auto old = std::find_if(m_lumen.begin(), m_lumen.end(), [&](const LumenEntry& e) { return e.masks.roiName == m.roiName; });
+    auto old =
+        std::find_if(m_lumen.begin(), m_lumen.end(), [&](const LumenEntry& e) { return e.masks.roiName == m.roiName; });
     LumenEntry e;
     if (old != m_lumen.end()) e = *old;
     else e.origin = MaskOrigin::Drawn;
@@ -271,8 +272,9 @@ bool Session::confirmStopWork(const QString& action) {
 bool Session::mayChangeInputs() {
   const auto it = m_work.find(Work::Registration);
   if (m_loading || it == m_work.end() || it->second.stopAsked) return true;
-  const QString question = tr("A registration is running on the current slices, reference, ROIs and parameters. "
-                              "Cancel it to make this change?");
+  const QString question =
+      tr("A registration is running on the current slices, reference, ROIs and parameters. "
+         "Cancel it to make this change?");
   if (!m_askStop || !m_askStop(question)) return false;
   it->second.stopAsked = true;
   if (it->second.cancel) it->second.cancel();

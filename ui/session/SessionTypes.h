@@ -26,7 +26,7 @@ std::vector<std::string> inputDifferences(const RunInputs& was, const RunInputs&
 // Where a set of lumen masks came from.
 // Drawn: painted by hand in the alignment check on a section that had no mask.
 enum class MaskOrigin { Segmented, Imported, Drawn };
-std::string toString(MaskOrigin origin);                 // "segmented" | "imported" | "drawn"
+std::string toString(MaskOrigin origin);                // "segmented" | "imported" | "drawn"
 MaskOrigin maskOriginFromString(const std::string& s);  // UsageError on anything else
 
 // The lumen masks of one ROI of the session's result.

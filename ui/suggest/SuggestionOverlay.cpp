@@ -9,8 +9,8 @@ namespace wsi::ui {
 
 namespace {
 
-constexpr double kButton = 18;                  // px, side of the ✓ / ✕ buttons
-const QColor kSuggestColour(255, 214, 0);        // amber: no ROI palette colour, visible on H&E and glass
+constexpr double kButton = 18;             // px, side of the ✓ / ✕ buttons
+const QColor kSuggestColour(255, 214, 0);  // amber: no ROI palette colour, visible on H&E and glass
 const QColor kAcceptColour(40, 150, 60), kDismissColour(190, 50, 40);
 
 }  // namespace

@@ -107,10 +107,9 @@ void VesselSuggestActions::cancel() {
 void VesselSuggestActions::onResult(const SuggestResult& result) {
   m_overlay->setSuggestions(result.suggestions);
   updateShown();
-  end(result.suggestions.empty()
-          ? tr("No vessels found on the reference slice.")
-          : tr("%n vessel(s) suggested: ✓ makes one an ROI, ✕ dismisses it.", nullptr,
-               static_cast<int>(result.suggestions.size())));
+  end(result.suggestions.empty() ? tr("No vessels found on the reference slice.")
+                                 : tr("%n vessel(s) suggested: ✓ makes one an ROI, ✕ dismisses it.", nullptr,
+                                      static_cast<int>(result.suggestions.size())));
 }
 
 void VesselSuggestActions::end(const QString& message) {

@@ -17,10 +17,10 @@ class CoreJob;
 
 struct LumenSegmentResult {
   std::shared_ptr<const StackRegistration> registration;  // what was segmented
-  std::vector<RegisteredMasks> masks;  // one per ROI, in the registration's ROI order
-  std::vector<std::vector<std::string>> notes;  // [roi][section]: what the segmentation says of it
-  std::vector<std::vector<LumenSectionReport>> reports;  // [roi][section]: status and leak flags
-  std::string error;                   // empty when every ROI was segmented
+  std::vector<RegisteredMasks> masks;                     // one per ROI, in the registration's ROI order
+  std::vector<std::vector<std::string>> notes;            // [roi][section]: what the segmentation says of it
+  std::vector<std::vector<LumenSectionReport>> reports;   // [roi][section]: status and leak flags
+  std::string error;                                      // empty when every ROI was segmented
   bool cancelled = false;
 };
 

@@ -13,14 +13,16 @@ Vessel3DDocks::Vessel3DDocks(MainWindow& window) : QObject(&window), m_window(wi
   Session* session = window.session();
   connect(session, &Session::lumenChanged, this, &Vessel3DDocks::update);
   connect(session, &Session::resultChanged, this, &Vessel3DDocks::update);
-  connect(m_dock, &VesselDock::lumenSegmented, this,
-          [session](const std::vector<RegisteredMasks>& masks, const std::shared_ptr<const StackRegistration>& forResult,
-                    const std::vector<std::vector<std::string>>& notes) {
-            std::vector<LumenEntry> lumen;
-            for (size_t r = 0; r < masks.size(); ++r)
-              lumen.push_back({masks[r], MaskOrigin::Segmented, false, r < notes.size() ? notes[r] : std::vector<std::string>{}});
-            session->setLumen(std::move(lumen), forResult);
-          });
+  connect(
+      m_dock, &VesselDock::lumenSegmented, this,
+      [session](const std::vector<RegisteredMasks>& masks, const std::shared_ptr<const StackRegistration>& forResult,
+                const std::vector<std::vector<std::string>>& notes) {
+        std::vector<LumenEntry> lumen;
+        for (size_t r = 0; r < masks.size(); ++r)
+          lumen.push_back(
+              {masks[r], MaskOrigin::Segmented, false, r < notes.size() ? notes[r] : std::vector<std::string>{}});
+        session->setLumen(std::move(lumen), forResult);
+      });
   connect(m_dock, &VesselDock::segmentationRunning, this, [this, session](bool running) {
     session->setWorkRunning(Work::Segmentation, running, [this] { m_dock->cancelSegmentation(); });
   });

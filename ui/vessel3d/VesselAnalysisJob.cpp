@@ -56,8 +56,8 @@ DiameterProfile trunkDiameterProfile(const VesselAnalysis& a) {
     const VesselBranch* b = branchById(a, id);
     if (!b || b->points.empty()) continue;
     std::vector<CentrelinePoint> pts = b->points;
-    if (!points.empty() && (pts.back().position - points.back().position).norm() <
-                               (pts.front().position - points.back().position).norm())
+    if (!points.empty() &&
+        (pts.back().position - points.back().position).norm() < (pts.front().position - points.back().position).norm())
       std::reverse(pts.begin(), pts.end());
     points.insert(points.end(), pts.begin(), pts.end());
   }

@@ -5,13 +5,13 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTabWidget>
 #include <QTableWidget>
-#include <QHeaderView>
 #include <QVBoxLayout>
 
 #include "core/common/Error.h"
@@ -30,9 +30,8 @@ VesselAnalysisPanel::VesselAnalysisPanel(QWidget* parent)
     : QWidget(parent), m_chart(new QChart), m_job(new CoreJob(QStringLiteral("vessel"), this)) {
   m_job->setCancelWins(true);  // a result finished after Cancel is dropped
   connect(m_job, &CoreJob::progress, this, &VesselAnalysisPanel::onProgress);
-  connect(m_job, &CoreJob::failed, this, [this](const QString& message) {
-    finish(tr("The vessels could not be analysed: %1").arg(message));
-  });
+  connect(m_job, &CoreJob::failed, this,
+          [this](const QString& message) { finish(tr("The vessels could not be analysed: %1").arg(message)); });
   connect(m_job, &CoreJob::cancelled, this, [this] { finish(tr("Vessel analysis cancelled.")); });
   m_table = new QTableWidget;
   m_table->verticalHeader()->hide();
@@ -97,13 +96,12 @@ void VesselAnalysisPanel::analyse() {
   VesselAnalysisParams params;
   params.sectionThicknessUm = m_thicknessUm;
   const std::vector<const void*> identity = maskIdentity(m_masks);
-  m_job->start(
-      [copies = std::move(copies), params](Progress& p) { return analyseVessels(copies, params, p); },
-      [this, identity](const std::shared_ptr<const VesselAnalysisResults>& r) {
-        auto shown = std::make_shared<VesselAnalysisResults>(*r);
-        shown->maskData = identity;  // of the GUI's masks, not of the copies analysed
-        onAnalysed(shown);
-      });
+  m_job->start([copies = std::move(copies), params](Progress& p) { return analyseVessels(copies, params, p); },
+               [this, identity](const std::shared_ptr<const VesselAnalysisResults>& r) {
+                 auto shown = std::make_shared<VesselAnalysisResults>(*r);
+                 shown->maskData = identity;  // of the GUI's masks, not of the copies analysed
+                 onAnalysed(shown);
+               });
   m_progress->setRange(0, 0);
   m_status->setText(tr("Analysing the vessels…"));
   updateState();
@@ -247,9 +245,11 @@ void VesselAnalysisPanel::exportDialog() {
   path = withFilterSuffix(path, filter);
   try {
     const QStringList files = exportAnalysis(path);
-    m_status->setText(tr("Exported %n file(s): %1", nullptr, static_cast<int>(files.size())).arg(files.join(QStringLiteral(", "))));
+    m_status->setText(
+        tr("Exported %n file(s): %1", nullptr, static_cast<int>(files.size())).arg(files.join(QStringLiteral(", "))));
   } catch (const std::exception& e) {
-    QMessageBox::warning(this, tr("Export vessel analysis"), tr("The analysis could not be written: %1").arg(userMessage(e)));
+    QMessageBox::warning(this, tr("Export vessel analysis"),
+                         tr("The analysis could not be written: %1").arg(userMessage(e)));
   }
 }
 

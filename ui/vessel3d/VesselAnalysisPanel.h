@@ -1,11 +1,11 @@
 #pragma once
 // The 3D dock's vessel analysis: "Analyse" runs core/vessel's morphometry of every ROI's lumen
 // masks on a worker (progress, Cancel), then shows the figures (length, tortuosity, mean and
-// smallest diameter, volume, surface, branch points; a table on the "Figures" tab) in µm where the slides' µm/px is known (else
-// level-0 px, said so), the diameter along each vessel as a chart ("Diameter" tab), and hands the centre lines to
-// the 3D view (centrelinesChanged). "Export analysis…" writes JSON + CSV, the figures as CSV or
-// the centre lines as VTP. New masks or another section thickness make the shown analysis out of
-// date: its centre lines leave the view and the figures say so.
+// smallest diameter, volume, surface, branch points; a table on the "Figures" tab) in µm where the slides' µm/px is
+// known (else level-0 px, said so), the diameter along each vessel as a chart ("Diameter" tab), and hands the centre
+// lines to the 3D view (centrelinesChanged). "Export analysis…" writes JSON + CSV, the figures as CSV or the centre
+// lines as VTP. New masks or another section thickness make the shown analysis out of date: its centre lines leave the
+// view and the figures say so.
 #include <QColor>
 #include <QString>
 #include <QStringList>
@@ -79,9 +79,9 @@ class VesselAnalysisPanel : public QWidget {
   QPushButton* m_export = nullptr;
   QProgressBar* m_progress = nullptr;
   QLabel* m_status = nullptr;
-  QTabWidget* m_tabs = nullptr;    // "Diameter" (the chart) and "Figures" (the table)
+  QTabWidget* m_tabs = nullptr;  // "Diameter" (the chart) and "Figures" (the table)
   QTableWidget* m_table = nullptr;
-  QString m_figuresText;            // the figures as lines of text (figuresText)
+  QString m_figuresText;  // the figures as lines of text (figuresText)
   QChart* m_chart = nullptr;
   QChartView* m_chartView = nullptr;
   CoreJob* m_job = nullptr;

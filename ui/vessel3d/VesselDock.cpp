@@ -25,8 +25,8 @@ namespace wsi::ui {
 
 VesselDock::VesselDock(QWidget* parent)
     : QWidget(parent), m_view(new VesselView), m_debounce(new QTimer(this)),
-      m_build(new CoreJob(QStringLiteral("mesh"), this)),
-      m_segmenter(new LumenSegmentRunner(this)), m_analysis(new VesselAnalysisPanel) {
+      m_build(new CoreJob(QStringLiteral("mesh"), this)), m_segmenter(new LumenSegmentRunner(this)),
+      m_analysis(new VesselAnalysisPanel) {
   m_debounce->setSingleShot(true);
   m_debounce->setInterval(300);
   connect(m_debounce, &QTimer::timeout, this, &VesselDock::startBuild);
@@ -136,10 +136,8 @@ void VesselDock::onSegmented(const std::shared_ptr<const LumenSegmentResult>& re
   updateState();
   if (!result->error.empty())
     m_status->setText(tr("The lumen could not be segmented: %1").arg(QString::fromStdString(result->error)));
-  else if (result->cancelled)
-    m_status->setText(tr("Lumen segmentation cancelled; the masks are as they were."));
-  else
-    m_status->setText(tr("Lumen segmented in %n ROI(s).", nullptr, static_cast<int>(result->masks.size())));
+  else if (result->cancelled) m_status->setText(tr("Lumen segmentation cancelled; the masks are as they were."));
+  else m_status->setText(tr("Lumen segmented in %n ROI(s).", nullptr, static_cast<int>(result->masks.size())));
   Q_EMIT segmentationRunning(false);
   if (result->error.empty() && !result->cancelled) {
     m_lumenNotes.clear();
@@ -152,8 +150,8 @@ void VesselDock::onSegmented(const std::shared_ptr<const LumenSegmentResult>& re
                                  ? QString::fromStdString(rep.flags.empty() ? std::string() : rep.flags.front())
                                  : tr("no lumen found");
         const QString roi = QString::fromStdString(result->masks[r].roiName);
-        m_lumenNotes.push_back({result->masks[r].roiName, k, mask.data,
-                                tr("%1 section %2: %3").arg(roi).arg(k + 1).arg(what)});
+        m_lumenNotes.push_back(
+            {result->masks[r].roiName, k, mask.data, tr("%1 section %2: %3").arg(roi).arg(k + 1).arg(what)});
       }
     Q_EMIT lumenSegmented(result->masks, result->registration, result->notes);
   }
@@ -237,8 +235,9 @@ void VesselDock::onProgress(ProgressStage stage, int done, int total, const QStr
     if (!detail.isEmpty()) m_status->setText(tr("Building the 3D surface of %1…").arg(detail));
   } else if (m_building && stage == ProgressStage::Mesh) {  // core/mesh: the steps of one ROI
     if (!detail.isEmpty())
-      m_status->setText(m_buildingRoi.isEmpty() ? tr("Building the 3D surface: %1…").arg(meshStep(detail))
-                                                : tr("Building the 3D surface of %1: %2…").arg(m_buildingRoi, meshStep(detail)));
+      m_status->setText(m_buildingRoi.isEmpty()
+                            ? tr("Building the 3D surface: %1…").arg(meshStep(detail))
+                            : tr("Building the 3D surface of %1: %2…").arg(m_buildingRoi, meshStep(detail)));
   } else if (m_building && stage == ProgressStage::Sections) {
     m_progress->setRange(0, std::max(1, total));
     m_progress->setValue(done);
@@ -247,8 +246,9 @@ void VesselDock::onProgress(ProgressStage stage, int done, int total, const QStr
     m_progress->setRange(0, total);
     m_progress->setValue(done);
     const QString file = QFileInfo(detail).fileName();  // core reports the slide's path
-    m_status->setText(file.isEmpty() ? tr("Segmenting the lumen…")
-                                     : tr("Segmenting the lumen: section %1 of %2 (%3)…").arg(done + 1).arg(total).arg(file));
+    m_status->setText(file.isEmpty()
+                          ? tr("Segmenting the lumen…")
+                          : tr("Segmenting the lumen: section %1 of %2 (%3)…").arg(done + 1).arg(total).arg(file));
   }
 }
 
@@ -286,16 +286,15 @@ void VesselDock::showMeshes() {
     const RoiMesh& m = m_meshes->registered[i];
     const QString name = QString::fromStdString(m.roiName);
     reg.push_back({name, colourFor(m.roiName, i), m.mesh});
-    if (m.stats.triangles == 0)
-      lines << tr("%1: no lumen in the masks").arg(name);
-    else
-      lines << meshSummary(name, m.stats, physicalUnits(m.roiName));
+    if (m.stats.triangles == 0) lines << tr("%1: no lumen in the masks").arg(name);
+    else lines << meshSummary(name, m.stats, physicalUnits(m.roiName));
   }
   for (size_t i = 0; i < m_meshes->unregistered.size(); ++i) {
     const RoiMesh& m = m_meshes->unregistered[i];
     unreg.push_back({QString::fromStdString(m.roiName), colourFor(m.roiName, i), m.mesh});
   }
-  if (!m_meshes->error.empty()) lines << tr("The 3D surface could not be built: %1").arg(QString::fromStdString(m_meshes->error));
+  if (!m_meshes->error.empty())
+    lines << tr("The 3D surface could not be built: %1").arg(QString::fromStdString(m_meshes->error));
   lines << lumenNotes();
   m_view->setSurfaces(std::move(reg), std::move(unreg));
   m_view->setSectionPlanes(toSectionPlanes(*m_meshes));
@@ -312,8 +311,7 @@ QStringList VesselDock::lumenNotes() const {
   QStringList out;
   for (const LumenNote& n : m_lumenNotes)
     for (const RegisteredMasks& m : m_masks)
-      if (m.roiName == n.roi && n.section < m.sections.size() && m.sections[n.section].data == n.mask)
-        out << n.text;
+      if (m.roiName == n.roi && n.section < m.sections.size() && m.sections[n.section].data == n.mask) out << n.text;
   return out;
 }
 
@@ -358,9 +356,11 @@ void VesselDock::exportDialog() {
   path = withFilterSuffix(path, filter);
   try {
     const QStringList files = exportMeshes(path);
-    m_status->setText(tr("Exported %n mesh file(s): %1", nullptr, static_cast<int>(files.size())).arg(files.join(QStringLiteral(", "))));
+    m_status->setText(tr("Exported %n mesh file(s): %1", nullptr, static_cast<int>(files.size()))
+                          .arg(files.join(QStringLiteral(", "))));
   } catch (const std::exception& e) {
-    QMessageBox::warning(this, tr("Export mesh"), tr("The mesh could not be written: %1").arg(QString::fromUtf8(e.what())));
+    QMessageBox::warning(this, tr("Export mesh"),
+                         tr("The mesh could not be written: %1").arg(QString::fromUtf8(e.what())));
   }
 }
 

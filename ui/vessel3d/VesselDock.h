@@ -2,8 +2,8 @@
 // The "3D vessel" panel: the VesselView plus what feeds it. Given the lumen masks and the
 // registration, it builds the surfaces on a worker thread (debounced: edits in a row make one
 // rebuild, a newer request cancels the running one), shows progress and the mesh figures, and
-// exports the meshes; below the view the vessel analysis (VesselAnalysisPanel). Section thickness is editable (default 4 µm). Knows nothing of MainWindow:
-// Vessel3DDocks wires it.
+// exports the meshes; below the view the vessel analysis (VesselAnalysisPanel). Section thickness is editable (default
+// 4 µm). Knows nothing of MainWindow: Vessel3DDocks wires it.
 #include <QColor>
 #include <QString>
 #include <QWidget>
@@ -59,7 +59,7 @@ class VesselDock : public QWidget {
   QStringList exportMeshes(const QString& path) const;
 
  Q_SIGNALS:
-  void meshesReady();        // a build finished (successfully or not) and the view shows it
+  void meshesReady();  // a build finished (successfully or not) and the view shows it
   // For the session: the masks, the registration they were segmented for, and per ROI and section
   // what the segmentation says.
   void lumenSegmented(const std::vector<RegisteredMasks>& masks,
@@ -102,7 +102,7 @@ class VesselDock : public QWidget {
   std::vector<std::pair<std::string, QColor>> m_colours;
   std::shared_ptr<const VesselMeshes> m_meshes;
   bool m_building = false;
-  bool m_pending = false;  // inputs changed while a build was running
+  bool m_pending = false;     // inputs changed while a build was running
   bool m_wantPlanes = false;  // the section planes were asked for: every build renders them
   // Sections the last segmentation flagged (leak, implausible) or found nothing in, shown under the
   // mesh figures while the mask shown is still the one segmented (`mask`: its pixel data).

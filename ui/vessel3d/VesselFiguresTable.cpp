@@ -22,20 +22,28 @@ QString surfaceText(const VesselAnalysis& a) {
 
 QStringList rowTexts(const VesselAnalysis& a) {
   const bool um = a.units.micrometres;
-  return {QString::fromStdString(a.roiName), lengthText(a.length, um), lengthText(a.trunkLength, um),
-          tortuosityText(a.tortuosity), lengthText(2 * a.meanRadius, um), lengthText(2 * a.minRadius, um),
-          volumeText(a.volume, um), surfaceText(a), QLocale().toString(static_cast<int>(a.branchPoints.size()))};
+  return {QString::fromStdString(a.roiName),
+          lengthText(a.length, um),
+          lengthText(a.trunkLength, um),
+          tortuosityText(a.tortuosity),
+          lengthText(2 * a.meanRadius, um),
+          lengthText(2 * a.minRadius, um),
+          volumeText(a.volume, um),
+          surfaceText(a),
+          QLocale().toString(static_cast<int>(a.branchPoints.size()))};
 }
 
 }  // namespace
 
 QString vesselFiguresLine(const VesselAnalysis& a) {
   const QString roi = QString::fromStdString(a.roiName);
-  if (a.status != StageStatus::Ok) return VesselAnalysisPanel::tr("%1: not analysed: %2").arg(roi, QString::fromStdString(a.message));
+  if (a.status != StageStatus::Ok)
+    return VesselAnalysisPanel::tr("%1: not analysed: %2").arg(roi, QString::fromStdString(a.message));
   const QStringList t = rowTexts(a);
-  QString line = VesselAnalysisPanel::tr("%1: length %2 (trunk %3), tortuosity %4, diameter %5 (smallest %6), volume %7")
-                     .arg(t[kColRoi], t[kColLength], t[kColTrunk], t[kColTortuosity], t[kColDiameter], t[kColSmallest],
-                          t[kColVolume]);
+  QString line =
+      VesselAnalysisPanel::tr("%1: length %2 (trunk %3), tortuosity %4, diameter %5 (smallest %6), volume %7")
+          .arg(t[kColRoi], t[kColLength], t[kColTrunk], t[kColTortuosity], t[kColDiameter], t[kColSmallest],
+               t[kColVolume]);
   if (std::isfinite(a.surface)) line += VesselAnalysisPanel::tr(", surface %1").arg(t[kColSurface]);
   line += VesselAnalysisPanel::tr(", %n branch point(s)", nullptr, static_cast<int>(a.branchPoints.size()));
   if (!a.units.micrometres) line += QLatin1Char(' ') + VesselAnalysisPanel::tr("(µm/px unknown: level-0 px)");
@@ -45,8 +53,10 @@ QString vesselFiguresLine(const VesselAnalysis& a) {
 void fillFiguresTable(QTableWidget& table, const std::vector<VesselAnalysis>& rois) {
   table.clear();
   table.setColumnCount(kFiguresColumns);
-  table.setHorizontalHeaderLabels({VesselAnalysisPanel::tr("ROI"), VesselAnalysisPanel::tr("Length"), VesselAnalysisPanel::tr("Trunk"), VesselAnalysisPanel::tr("Tortuosity"),
-                                   VesselAnalysisPanel::tr("Diameter"), VesselAnalysisPanel::tr("Smallest"), VesselAnalysisPanel::tr("Volume"), VesselAnalysisPanel::tr("Surface"),
+  table.setHorizontalHeaderLabels({VesselAnalysisPanel::tr("ROI"), VesselAnalysisPanel::tr("Length"),
+                                   VesselAnalysisPanel::tr("Trunk"), VesselAnalysisPanel::tr("Tortuosity"),
+                                   VesselAnalysisPanel::tr("Diameter"), VesselAnalysisPanel::tr("Smallest"),
+                                   VesselAnalysisPanel::tr("Volume"), VesselAnalysisPanel::tr("Surface"),
                                    VesselAnalysisPanel::tr("Branch points")});
   table.setRowCount(static_cast<int>(rois.size()));
   for (int r = 0; r < static_cast<int>(rois.size()); ++r) {

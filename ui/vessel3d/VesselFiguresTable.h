@@ -12,7 +12,15 @@ class QTableWidget;
 namespace wsi::ui {
 
 enum FiguresColumn {
-  kColRoi, kColLength, kColTrunk, kColTortuosity, kColDiameter, kColSmallest, kColVolume, kColSurface, kColBranchPoints,
+  kColRoi,
+  kColLength,
+  kColTrunk,
+  kColTortuosity,
+  kColDiameter,
+  kColSmallest,
+  kColVolume,
+  kColSurface,
+  kColBranchPoints,
   kFiguresColumns
 };
 

@@ -19,16 +19,16 @@ namespace wsi::ui {
 
 // The registered ROI image of one section, placed where the mesh puts that section.
 struct PlaneImage {
-  cv::Mat rgb;           // RGB CV_8UC3, empty when the slide could not be read
-  cv::Rect2d rectUm;     // x/y extent in mesh coordinates (µm)
-  double zUm = 0;        // the section's height in the mesh (z-scale 1)
+  cv::Mat rgb;        // RGB CV_8UC3, empty when the slide could not be read
+  cv::Rect2d rectUm;  // x/y extent in mesh coordinates (µm)
+  double zUm = 0;     // the section's height in the mesh (z-scale 1)
 };
 
 struct RoiMesh {
   std::string roiName;
   vtkSmartPointer<vtkPolyData> mesh;  // never modified after the job
   MeshStats stats;
-  std::vector<PlaneImage> planes;     // registered mesh only, when asked for
+  std::vector<PlaneImage> planes;  // registered mesh only, when asked for
 };
 
 struct VesselMeshes {
@@ -40,8 +40,8 @@ struct VesselMeshes {
 };
 
 struct VesselMeshInput {
-  std::vector<RegisteredMasks> masks;              // deep copies: the GUI may edit its own
-  std::vector<std::vector<Transform>> toRef;       // [i] slice -> reference of masks[i]; empty = none
+  std::vector<RegisteredMasks> masks;         // deep copies: the GUI may edit its own
+  std::vector<std::vector<Transform>> toRef;  // [i] slice -> reference of masks[i]; empty = none
   MeshParams params;
   std::vector<std::string> files;  // the registered slices, for the section planes
   bool planes = false;             // also render each section's registered ROI image
@@ -49,8 +49,7 @@ struct VesselMeshInput {
 };
 
 // Copies the masks and finds each ROI's transforms in the registration by name (then by order).
-VesselMeshInput makeMeshInput(const std::vector<RegisteredMasks>& masks,
-                              const std::vector<std::string>& roiNames,
+VesselMeshInput makeMeshInput(const std::vector<RegisteredMasks>& masks, const std::vector<std::string>& roiNames,
                               const std::vector<std::vector<Transform>>& finalToRef, const MeshParams& params);
 
 // The masks "before registration": section k shows its own slice at the ROI box, i.e.

@@ -99,7 +99,8 @@ vtkSmartPointer<vtkActor> lineActor(const CentrelineShape& s) {
 vtkSmartPointer<vtkActor> branchPointActor(const CentrelineShape& s) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto verts = vtkSmartPointer<vtkCellArray>::New();
-  for (const auto& b : s.branchPoints) verts->InsertNextCell(1, std::array<vtkIdType, 1>{points->InsertNextPoint(b.data())}.data());
+  for (const auto& b : s.branchPoints)
+    verts->InsertNextCell(1, std::array<vtkIdType, 1>{points->InsertNextPoint(b.data())}.data());
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(points);
   poly->SetVerts(verts);
@@ -188,7 +189,8 @@ void VesselScene::setZScale(double s) {
 
 long VesselScene::triangleCount() const {
   long n = 0;
-  for (const auto& a : m_surfaces) n += static_cast<long>(vtkPolyData::SafeDownCast(a->GetMapper()->GetInput())->GetNumberOfPolys());
+  for (const auto& a : m_surfaces)
+    n += static_cast<long>(vtkPolyData::SafeDownCast(a->GetMapper()->GetInput())->GetNumberOfPolys());
   return n;
 }
 

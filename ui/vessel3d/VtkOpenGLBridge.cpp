@@ -43,8 +43,7 @@ const char* keySym(int key) {
 }  // namespace
 
 VtkOpenGLBridge::VtkOpenGLBridge(QWidget* parent)
-    : QOpenGLWidget(parent),
-      m_window(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
+    : QOpenGLWidget(parent), m_window(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
       m_interactor(vtkSmartPointer<vtkGenericRenderWindowInteractor>::New()) {
   setFocusPolicy(Qt::StrongFocus);
   setUpdateBehavior(QOpenGLWidget::NoPartialUpdate);
@@ -55,8 +54,8 @@ VtkOpenGLBridge::VtkOpenGLBridge(QWidget* parent)
   m_window->SetReadyForRendering(false);
   m_window->SetFrameBlitModeToNoBlit();
   m_window->SetMultiSamples(0);
-  for (unsigned long id : {vtkCommand::WindowMakeCurrentEvent, vtkCommand::WindowIsCurrentEvent,
-                           vtkCommand::WindowFrameEvent})
+  for (unsigned long id :
+       {vtkCommand::WindowMakeCurrentEvent, vtkCommand::WindowIsCurrentEvent, vtkCommand::WindowFrameEvent})
     m_window->AddObserver(id, this, &VtkOpenGLBridge::onWindowEvent);
 
   m_interactor->SetRenderWindow(m_window);

@@ -44,12 +44,15 @@ void OverviewNavigator::onSlide() {
     } catch (const std::exception&) {
       // no overview for an unreadable slide: the view itself shows the error
     }
-    QMetaObject::invokeMethod(this, [this, image, generation] {
-      if (generation != m_generation) return;
-      m_thumb = image;
-      place();
-      update();
-    }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this,
+        [this, image, generation] {
+          if (generation != m_generation) return;
+          m_thumb = image;
+          place();
+          update();
+        },
+        Qt::QueuedConnection);
   });
 }
 
@@ -70,7 +73,8 @@ QRectF OverviewNavigator::viewportFrame() const {
   const cv::Size s0 = m_slide->levelSize(0);
   const QRectF img = imageRect();
   const double k = img.width() / double(s0.width);
-  const QPointF a = m_view->widgetToLevel0(QPointF(0, 0)), b = m_view->widgetToLevel0(QPointF(m_view->width(), m_view->height()));
+  const QPointF a = m_view->widgetToLevel0(QPointF(0, 0)),
+                b = m_view->widgetToLevel0(QPointF(m_view->width(), m_view->height()));
   return QRectF(img.left() + a.x() * k, img.top() + a.y() * k, (b.x() - a.x()) * k, (b.y() - a.y()) * k) & img;
 }
 

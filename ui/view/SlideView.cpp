@@ -25,7 +25,8 @@ int loaderThreads() { return std::clamp(QThread::idealThreadCount(), 2, 4); }
 }  // namespace
 
 SlideView::SlideView(QWidget* parent)
-    : QWidget(parent), m_cache(std::make_unique<TileCache>(kCacheBytes)), m_loader(new TileLoader(loaderThreads(), this)) {
+    : QWidget(parent), m_cache(std::make_unique<TileCache>(kCacheBytes)),
+      m_loader(new TileLoader(loaderThreads(), this)) {
   setMouseTracking(true);
   setFocusPolicy(Qt::StrongFocus);
   setAttribute(Qt::WA_OpaquePaintEvent);

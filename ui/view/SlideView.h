@@ -9,8 +9,8 @@
 #include <QRectF>
 #include <QRegion>
 #include <QWidget>
-#include <vector>
 #include <memory>
+#include <vector>
 
 #include "core/io/SlideSource.h"
 #include "ui/view/TileCache.h"

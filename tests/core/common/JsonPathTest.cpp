@@ -9,7 +9,7 @@ using namespace wsi;
 // UTF-8 one stays a plain string (every earlier file still reads).
 TEST(JsonPath, RoundTripsUtf8AndOtherBytes) {
   for (const std::string& p : {std::string("/data/stack dir/section-01.tif"), std::string("/data/Schnitt ä 1.svs"),
-                              std::string("/data/caf\xe9-\xff\xfe/s.tif"), std::string("")}) {
+                               std::string("/data/caf\xe9-\xff\xfe/s.tif"), std::string("")}) {
     const Json j = pathToJson(p);
     const Json reread = Json::parse(dumpJson(j));
     EXPECT_EQ(pathFromJson(reread, "t.json"), p);

@@ -35,8 +35,8 @@ void writeMhd(const std::string& base, const cv::Mat& grey, double ds, double un
   std::ofstream h(base + ".mhd");
   const double origin = 0.5 * (ds - 1) * unit;
   h << "ObjectType = Image\nNDims = 2\nDimSize = " << grey.cols << ' ' << grey.rows
-    << "\nElementType = MET_UCHAR\nElementSpacing = " << ds * unit << ' ' << ds * unit
-    << "\nOffset = " << origin << ' ' << origin << "\nElementDataFile = " << fs::path(base).filename().string() << ".raw\n";
+    << "\nElementType = MET_UCHAR\nElementSpacing = " << ds * unit << ' ' << ds * unit << "\nOffset = " << origin << ' '
+    << origin << "\nElementDataFile = " << fs::path(base).filename().string() << ".raw\n";
   std::ofstream raw(base + ".raw", std::ios::binary);
   for (int r = 0; r < grey.rows; ++r) raw.write(reinterpret_cast<const char*>(grey.ptr(r)), grey.cols);
 }
@@ -126,7 +126,8 @@ TEST_F(ElastixExportTest, TransformixResamplesLikeOurWarp) {
     // Our own warp agrees with transformix as closely as the direct warp does.
     EXPECT_LT(meanAbsDiff(result, grey(renderWarped(*slide, t, 4, {0, 0, 1024, 1024}))), 0.8) << unit;
     EXPECT_GT(meanAbsDiff(moving, cv::Mat(moving.size(), CV_8UC1, cv::Scalar(255))), 10) << "tissue in view";
-    std::cerr << "transformix vs direct warp: " << d << ", vs renderWarped: "
-              << meanAbsDiff(result, grey(renderWarped(*slide, t, 4, {0, 0, 1024, 1024}))) << " (" << unit << ")\n";
+    std::cerr << "transformix vs direct warp: " << d
+              << ", vs renderWarped: " << meanAbsDiff(result, grey(renderWarped(*slide, t, 4, {0, 0, 1024, 1024})))
+              << " (" << unit << ")\n";
   }
 }

@@ -3,8 +3,8 @@
 // import giving the same polygons within 1 px.
 #include "core/export/GeoJson.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -23,7 +23,8 @@ double segmentDistance(const cv::Point2d& p, const cv::Point2d& a, const cv::Poi
 
 double distanceToRing(const cv::Point2d& p, const std::vector<cv::Point2d>& ring) {
   double best = 1e300;
-  for (size_t i = 0; i < ring.size(); ++i) best = std::min(best, segmentDistance(p, ring[i], ring[(i + 1) % ring.size()]));
+  for (size_t i = 0; i < ring.size(); ++i)
+    best = std::min(best, segmentDistance(p, ring[i], ring[(i + 1) % ring.size()]));
   return best;
 }
 
@@ -144,7 +145,8 @@ TEST_F(GeoJsonTest, RoiBoxesMapBackOntoEachSlide) {
   }
   // At least one section is rotated enough that its box is no longer axis-aligned.
   bool rotated = false;
-  for (size_t k = 0; k < t.files.size(); ++k) rotated = rotated || !asRectangle(exportedFor(out, t.files[k])[0].polygons[0]);
+  for (size_t k = 0; k < t.files.size(); ++k)
+    rotated = rotated || !asRectangle(exportedFor(out, t.files[k])[0].polygons[0]);
   EXPECT_TRUE(rotated);
 }
 

@@ -117,15 +117,15 @@ TEST_F(StackExportTest, WholeStackAsOmeTiffHasTheSizesInTheXmlAndBandedPixels) {
   EXPECT_EQ(attribute(xml, "Pixels", "PhysicalSizeXUnit"), "µm");
   int tiffData = 0;
   const std::regex tiffDataRe("<TiffData IFD=\"(\\d+)\"[^>]*FirstZ=\"(\\d+)\"");
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), tiffDataRe);
-       it != std::sregex_iterator(); ++it, ++tiffData)
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), tiffDataRe); it != std::sregex_iterator();
+       ++it, ++tiffData)
     EXPECT_EQ((*it)[1].str(), (*it)[2].str());
   EXPECT_EQ(tiffData, n);
   EXPECT_NE(xml.find("</OME>"), std::string::npos);
   for (int k = 0; k < n; ++k) {
     const cv::Mat page = f.page(k);
-    const cv::Mat expected = renderWarped(*openSlide(in.transforms.files[size_t(k)]), in.transforms.wholeToRef[size_t(k)],
-                                          4, cv::Rect2d(0, 0, 1024, 1024));
+    const cv::Mat expected = renderWarped(*openSlide(in.transforms.files[size_t(k)]),
+                                          in.transforms.wholeToRef[size_t(k)], 4, cv::Rect2d(0, 0, 1024, 1024));
     ASSERT_EQ(page.size(), expected.size());
     cv::Mat diff;
     cv::absdiff(page, expected, diff);
@@ -143,8 +143,8 @@ TEST_F(StackExportTest, BandsAndBlocksSampleTheSameGridAsOneRender) {
   const ExportResult r = runExport(in, p, outDir("blocks"), Progress::none());
   TiffFile f(r.files.at(0));
   const int k = 1;
-  const cv::Mat expected = renderWarped(*openSlide(in.transforms.files[k]), in.transforms.wholeToRef[k], 1,
-                                        cv::Rect2d(0, 0, 1024, 1024));
+  const cv::Mat expected =
+      renderWarped(*openSlide(in.transforms.files[k]), in.transforms.wholeToRef[k], 1, cv::Rect2d(0, 0, 1024, 1024));
   const cv::Mat page = f.page(k);
   ASSERT_EQ(page.size(), expected.size());
   cv::Mat diff;
@@ -210,7 +210,8 @@ TEST_F(StackExportTest, TransformsJsonReloadsToTheSameMatrices) {
   reg.sliceStatus.assign(reg.files.size(), StageStatus::Ok);
   ExportParams p;
   p.kind = ExportKind::Transforms;
-  const ExportResult r = runExport(exportInputFrom(reg, RegistrationParams{}), p, outDir("transforms"), Progress::none());
+  const ExportResult r =
+      runExport(exportInputFrom(reg, RegistrationParams{}), p, outDir("transforms"), Progress::none());
   ASSERT_EQ(r.files.size(), 1u);
   const StackTransforms back = readTransformsJson(r.files[0]);
   ASSERT_EQ(back.files, reg.files);

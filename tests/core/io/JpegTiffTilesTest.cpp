@@ -3,9 +3,9 @@
 // back to OpenSlide, which reports it.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <cmath>
 #include <random>
 
 #include <opencv2/core.hpp>
@@ -44,7 +44,8 @@ TEST(JpegTiffTiles, SamePixelsAsOpenSlideAtEveryLevel) {
       // Where the downsample is not an integer OpenSlide reads from a rounded level-0 position
       // and resamples by a fraction of a pixel; the direct read is the level's own pixels.
       const double ds = direct.level(level).downsample;
-      EXPECT_LE(maxAbsDiff(a, b), ds == std::round(ds) ? 0.0 : 4.0) << "level " << level << " rect " << x << "," << y << " " << w << "x" << h;
+      EXPECT_LE(maxAbsDiff(a, b), ds == std::round(ds) ? 0.0 : 4.0)
+          << "level " << level << " rect " << x << "," << y << " " << w << "x" << h;
     }
   }
 }
@@ -73,8 +74,16 @@ TEST(JpegTiffTiles, DamagedTileFallsBackToOpenSlidesError) {
       cv::Mat a, b;
       // A fresh source per tile: OpenSlide's errors are sticky for the handle.
       const OpenSlideSource direct(path, true), viaOpenSlide(path, false);
-      try { a = direct.readRegion(0, r); } catch (const IoError& e) { e1 = e.what(); }
-      try { b = viaOpenSlide.readRegion(0, r); } catch (const IoError& e) { e2 = e.what(); }
+      try {
+        a = direct.readRegion(0, r);
+      } catch (const IoError& e) {
+        e1 = e.what();
+      }
+      try {
+        b = viaOpenSlide.readRegion(0, r);
+      } catch (const IoError& e) {
+        e2 = e.what();
+      }
       EXPECT_EQ(e1.empty(), e2.empty()) << tx << "," << ty << ": [" << e1 << "] vs [" << e2 << "]";
       if (!e2.empty()) ++damaged;
       if (e1.empty() && e2.empty()) {

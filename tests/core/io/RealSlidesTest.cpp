@@ -12,7 +12,7 @@ namespace fs = std::filesystem;
 
 std::string dataFile(const std::string& rel) { return std::string(WSI_SHARED_DATA_DIR) + "/" + rel; }
 
-#define REQUIRE_DATA(rel)                                                            \
+#define REQUIRE_DATA(rel) \
   if (!fs::exists(dataFile(rel))) GTEST_SKIP() << "shared test data absent: " << dataFile(rel)
 
 // Every level's region must decode to something that is not blank white.
@@ -20,7 +20,8 @@ void expectReadable(const SlideSource& s) {
   const int last = s.levelCount() - 1;
   const cv::Size sz = s.levelSize(last);
   const cv::Size r(std::min(sz.width, 256), std::min(sz.height, 256));
-  const cv::Mat m = s.readRegion(last, cv::Rect((sz.width - r.width) / 2, (sz.height - r.height) / 2, r.width, r.height));
+  const cv::Mat m =
+      s.readRegion(last, cv::Rect((sz.width - r.width) / 2, (sz.height - r.height) / 2, r.width, r.height));
   EXPECT_LT(cv::mean(m)[1], 254.0) << s.path();
 }
 

@@ -81,8 +81,8 @@ TEST(SlideSource, Thumbnail) {
 TEST(SlideSource, MppFromProperties) {
   using Props = std::map<std::string, std::string>;
   EXPECT_DOUBLE_EQ(*mppFromProperties(Props{{"openslide.mpp-x", "0.25"}, {"tiff.XResolution", "10"}}, 'x'), 0.25);
-  EXPECT_NEAR(*mppFromProperties(Props{{"tiff.YResolution", "20000"}, {"tiff.ResolutionUnit", "centimeter"}}, 'y'),
-              0.5, 1e-12);
+  EXPECT_NEAR(*mppFromProperties(Props{{"tiff.YResolution", "20000"}, {"tiff.ResolutionUnit", "centimeter"}}, 'y'), 0.5,
+              1e-12);
   EXPECT_NEAR(*mppFromProperties(Props{{"tiff.XResolution", "101600"}, {"tiff.ResolutionUnit", "inch"}}, 'x'), 0.25,
               1e-12);
   // placeholder resolution (10 px/cm = 1000 um/px), no unit, unparsable: unknown

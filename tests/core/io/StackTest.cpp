@@ -29,7 +29,8 @@ TEST(NaturalSort, DigitsNumericallyCaseInsensitive) {
 
 TEST(Stack, OpenFolderSortsSkipsAndReportsBadSlice) {
   const std::string dir = test::scratchDir("stack_folder");
-  for (const char* n : {"s10.tif", "s2.tif", "s1.tif"}) writePyramidTiff(dir + "/" + n, test::patternImage(300, 200), {});
+  for (const char* n : {"s10.tif", "s2.tif", "s1.tif"})
+    writePyramidTiff(dir + "/" + n, test::patternImage(300, 200), {});
   std::ofstream(dir + "/s3.svs") << "not a slide";
   std::ofstream(dir + "/.hidden.tif") << "x";
   std::ofstream(dir + "/s4.tif.part") << "x";

@@ -46,7 +46,8 @@ TEST(LumenDice, CsvAndJsonWriters) {
   const std::vector<RoiDice> d = {consecutiveDice(fourSections())};
   const std::string csv = diceToCsv(d);
   EXPECT_NE(csv.find("roi,pair,section_a,section_b,dice\n\"v,1\",1,1,2,1\n\"v,1\",2,2,3,0.5\n\"v,1\",3,3,4,\n"),
-            std::string::npos) << csv;
+            std::string::npos)
+      << csv;
   EXPECT_NE(csv.find("\"v,1\",mean,,,0.75\n\"v,1\",std,,,0.25\n"), std::string::npos) << csv;
   const Json j = diceToJson(d);
   EXPECT_EQ(j["rois"][0]["roi"], "v,1");

@@ -120,8 +120,8 @@ TEST(LumenDrawnVessel, GapInTheWallIntoGlassIsFlaggedAsALeak) {
   cv::Mat rgb = tissue({200, 200}, 7);
   const cv::Mat truth = drawVessel(rgb, 7);
   const cv::Scalar glass(240, 240, 240);
-  rgb(cv::Rect(165, 0, 35, 200)).setTo(glass);                              // glass along the right side
-  cv::rectangle(rgb, cv::Rect(120, 88, 50, 24), glass, cv::FILLED);         // the gap, wide open
+  rgb(cv::Rect(165, 0, 35, 200)).setTo(glass);                       // glass along the right side
+  cv::rectangle(rgb, cv::Rect(120, 88, 50, 24), glass, cv::FILLED);  // the gap, wide open
   const SectionLumen r = segmentSection(rgb, {100, 100}, cv::Mat(), LumenParams{});
   std::cout << "[ measured ] leaking vessel: " << r.report.text() << ", Dice against the wall's inside "
             << (r.mask.empty() ? 0.0 : dice(r.mask, truth)) << "\n";
@@ -138,7 +138,6 @@ TEST(LumenDrawnVessel, GapInTheWallIntoGlassIsFlaggedAsALeak) {
   EXPECT_EQ(c.report.status, LumenStatus::Ok) << c.report.text();
   EXPECT_GE(dice(c.mask, truth2), 0.9);
 }
-
 
 LumenSectionReport withArea(double area) {
   LumenSectionReport r;

@@ -45,7 +45,8 @@ struct ImportFixture : ::testing::Test {
 TEST_F(ImportFixture, FullSlideMasksAtAnyLevelLandInTheRegisteredFrame) {
   for (int side : {1024, 512}) {
     const std::string d = dir("full" + std::to_string(side));
-    for (size_t k = 0; k < frame.files.size(); ++k) cv::imwrite(d + "/" + stem(k) + "_mask.png", fullSlideMask(k, side));
+    for (size_t k = 0; k < frame.files.size(); ++k)
+      cv::imwrite(d + "/" + stem(k) + "_mask.png", fullSlideMask(k, side));
     MaskImportReport report = matchMaskFiles(frame.files, d, MaskImportParams{});
     EXPECT_EQ(report.matched(), int(frame.files.size())) << report.text();
     const RegisteredMasks masks = importMasks(frame, report, MaskImportParams{});
@@ -75,7 +76,8 @@ TEST_F(ImportFixture, ReportsWhatMatchedByPatternAndByOrder) {
   MaskImportParams byIndex;
   byIndex.pattern = "m{index2}.tif";
   const std::string d2 = dir("index");
-  for (size_t k = 0; k < frame.files.size(); ++k) cv::imwrite(d2 + "/m0" + std::to_string(k + 1) + ".tif", fullSlideMask(k, 256));
+  for (size_t k = 0; k < frame.files.size(); ++k)
+    cv::imwrite(d2 + "/m0" + std::to_string(k + 1) + ".tif", fullSlideMask(k, 256));
   EXPECT_EQ(matchMaskFiles(frame.files, d2, byIndex).matched(), int(frame.files.size()));
   MaskImportParams byOrder;
   byOrder.pattern = "order";

@@ -6,8 +6,8 @@
 #include <iostream>
 
 #include <gtest/gtest.h>
-#include <opencv2/imgproc.hpp>
 #include <vtkPointData.h>
+#include <opencv2/imgproc.hpp>
 
 #include "core/common/Error.h"
 
@@ -26,7 +26,8 @@ RegisteredMasks tube(double radiusUm, int n, cv::Point2d shiftPerSection = {0, 0
   const cv::Size size = m.maskSize();
   for (int k = 0; k < n; ++k) {
     cv::Mat s = cv::Mat::zeros(size, CV_8UC1);
-    const cv::Point2d c(size.width / 2.0 - 0.5 + k * shiftPerSection.x, size.height / 2.0 - 0.5 + k * shiftPerSection.y);
+    const cv::Point2d c(size.width / 2.0 - 0.5 + k * shiftPerSection.x,
+                        size.height / 2.0 - 0.5 + k * shiftPerSection.y);
     // Pixel (x,y) is inside when its centre lies within the radius (exact rasterisation).
     for (int y = 0; y < size.height; ++y)
       for (int x = 0; x < size.width; ++x)

@@ -21,8 +21,8 @@ TEST(Dice, KnownOverlaps) {
   const cv::Size s(100, 80);
   const cv::Mat a = box(s, {10, 10, 40, 20});  // 800 px
   EXPECT_DOUBLE_EQ(dice(a, a), 1.0);
-  EXPECT_DOUBLE_EQ(dice(a, box(s, {60, 10, 20, 20})), 0.0);     // disjoint
-  EXPECT_DOUBLE_EQ(dice(a, box(s, {30, 10, 40, 20})), 0.5);     // half of each: 2·400 / 1600
+  EXPECT_DOUBLE_EQ(dice(a, box(s, {60, 10, 20, 20})), 0.0);               // disjoint
+  EXPECT_DOUBLE_EQ(dice(a, box(s, {30, 10, 40, 20})), 0.5);               // half of each: 2·400 / 1600
   EXPECT_DOUBLE_EQ(dice(a, box(s, {10, 10, 20, 20})), 2.0 * 400 / 1200);  // one inside the other
   EXPECT_DOUBLE_EQ(dice(a, cv::Mat(s, CV_8U, cv::Scalar(0))), 0.0);       // one empty
   EXPECT_TRUE(std::isnan(dice(cv::Mat(s, CV_8U, cv::Scalar(0)), cv::Mat(s, CV_8U, cv::Scalar(0)))));

@@ -48,9 +48,11 @@ GroundTruth tiltedVessel(const std::string& dir) {
     const std::string file = "masks/s" + std::to_string(i) + ".png";
     cv::imwrite(dir + "/" + file, mask);
     const int x0 = 200 + 10 * i - 32, y0 = 300 - 32;
-    sections.push_back({{"file", "s" + std::to_string(i) + ".tif"}, {"block_to_section", transformToJson(Transform::Identity())},
-                        {"z_um", 4.0 * i},
-                        {"vessels", {{{"id", "v1"}, {"mask", file}, {"mask_offset", {x0, y0}}, {"roi_center", {200.0, 300.0}}}}}});
+    sections.push_back(
+        {{"file", "s" + std::to_string(i) + ".tif"},
+         {"block_to_section", transformToJson(Transform::Identity())},
+         {"z_um", 4.0 * i},
+         {"vessels", {{{"id", "v1"}, {"mask", file}, {"mask_offset", {x0, y0}}, {"roi_center", {200.0, 300.0}}}}}});
   }
   const Json gt = {{"mpp", 0.5}, {"vessels", {{{"id", "v1"}, {"roi", {100, 200, 200, 200}}}}}, {"sections", sections}};
   std::ofstream(dir + "/ground_truth.json") << gt.dump();

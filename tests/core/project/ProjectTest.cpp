@@ -1,11 +1,11 @@
 #include "core/project/Project.h"
 
-#include <filesystem>
+#include <unistd.h>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -72,9 +72,7 @@ Project sampleProject() {
   return p;
 }
 
-void writeText(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
+void writeText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 // Loads a file whose JSON is `j` with `edit` applied; returns the IoError message.
 std::string loadError(const std::string& text) {
@@ -225,7 +223,10 @@ TEST(Project, WrongTypesNameTheField) {
       {[](Json& j) { j["slices"] = Json::object(); }, "slices: must be a list"},
       {[](Json& j) { j["slices"][1]["excluded"] = 1; }, "slices[1].excluded: must be true or false"},
       {[](Json& j) { j["slices"][0].erase("file"); }, "slices[0].file: missing"},
-      {[](Json& j) { j["rois"][1]["box"] = {1, 2, "3", 4}; }, "rois[1].box"},
+      {[](Json& j) {
+         j["rois"][1]["box"] = {1, 2, "3", 4};
+       },
+       "rois[1].box"},
       {[](Json& j) { j["rois"][0]["colour"] = "red"; }, "rois[0].colour: must be \"#rrggbb\""},
       {[](Json& j) { j["rois"][0]["name"] = 7; }, "rois[0].name: must be a string"},
       {[](Json& j) { j["params"]["regional"]["levels"] = 2.5; }, "params.regional.levels: must be a whole number"},
@@ -238,12 +239,17 @@ TEST(Project, WrongTypesNameTheField) {
       {[](Json& j) { j["extra"] = 1; }, "extra: unknown key"},
       {[](Json& j) { j["result"]["transforms"]["slices"][0]["rois"].erase(1); }, "different number of ROIs"},
       {[](Json& j) { j["result"].erase("transforms"); }, "result.transforms: missing"},
-      {[](Json& j) { j["result"]["report"]["pairs"][0]["status"] = "great"; }, "result.report.pairs[0].status: must be one of ok, fallback, failed, skipped, got \"great\""},
-      {[](Json& j) { j["result"]["report"]["pairs"][1]["moving"] = 7; }, "result.report.pairs[1]: slice index out of range"},
+      {[](Json& j) { j["result"]["report"]["pairs"][0]["status"] = "great"; },
+       "result.report.pairs[0].status: must be one of ok, fallback, failed, skipped, got \"great\""},
+      {[](Json& j) { j["result"]["report"]["pairs"][1]["moving"] = 7; },
+       "result.report.pairs[1]: slice index out of range"},
       {[](Json& j) { j["result"]["report"]["pairs"][0].erase("whole_tissue"); }, "result.report: malformed"},
       {[](Json& j) { j["result"]["dice"][1][0] = 1.5; }, "result.dice[1]: values must be numbers in [0, 1]"},
       {[](Json& j) { j["result"]["dice"].erase(1); }, "result.dice: must hold one list per ROI"},
-      {[](Json& j) { j["result"]["dice"][0] = {0.1, 0.2, 0.3}; }, "result.dice[0]: more values than consecutive pairs"},
+      {[](Json& j) {
+         j["result"]["dice"][0] = {0.1, 0.2, 0.3};
+       },
+       "result.dice[0]: more values than consecutive pairs"},
       {[](Json& j) { j["result"]["extra"] = 0; }, "result.extra: unknown key"},
   };
   for (const auto& c : cases) {
@@ -309,11 +315,18 @@ TEST(Project, LumenMasksRoundTrip) {
   // Damaged entries name their field.
   const std::vector<std::pair<std::function<void(Json&)>, std::string>> cases = {
       {[](Json& j) { j["result"]["lumen"][0]["sections"].erase(0); }, "result.lumen[0].sections: must hold one entry"},
-      {[](Json& j) { j["result"]["lumen"][0]["sections"][0] = "not base64!"; }, "result.lumen[0].sections[0]: must be base64"},
-      {[](Json& j) { j["result"]["lumen"][0]["sections"][0] = toBase64({1, 2, 3}); }, "sections[0]: not a readable PNG"},
+      {[](Json& j) { j["result"]["lumen"][0]["sections"][0] = "not base64!"; },
+       "result.lumen[0].sections[0]: must be base64"},
+      {[](Json& j) {
+         j["result"]["lumen"][0]["sections"][0] = toBase64({1, 2, 3});
+       },
+       "sections[0]: not a readable PNG"},
       {[](Json& j) { j["result"]["lumen"][0]["downsample"] = 0; }, "result.lumen[0].downsample: must be a number > 0"},
       {[](Json& j) { j["result"]["lumen"][0]["origin"] = "guessed"; }, "result.lumen[0].origin"},
-      {[](Json& j) { j["result"]["lumen"][0]["box"] = {1, 2, 3, 4}; }, "the ROI frame 2x2"},
+      {[](Json& j) {
+         j["result"]["lumen"][0]["box"] = {1, 2, 3, 4};
+       },
+       "the ROI frame 2x2"},
   };
   for (const auto& [edit, field] : cases) {
     Json j = projectToJson(p);

@@ -197,7 +197,6 @@ TEST(FineMI, ParamsValidateAndRoundTrip) {
   EXPECT_EQ(Json(p).get<FineParams>().seed, p.seed);
 }
 
-
 // By hand: the default 8000 samples x 2000 iterations on a 512^2 ROI (WSI_FINE_SIZE=n for n^2).
 //   wsistack_core_tests --gtest_also_run_disabled_tests --gtest_filter='FineMI.DISABLED_TimingDefault512'
 TEST(FineMI, DISABLED_TimingDefault512) {

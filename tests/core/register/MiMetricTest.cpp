@@ -57,11 +57,13 @@ double referenceMi(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask, int 
       n += 1;
     }
   for (int i = 0; i < bins; ++i)
-    for (int j = 0; j < bins; ++j) pa[size_t(i)] += joint[size_t(i * bins + j)], pb[size_t(j)] += joint[size_t(i * bins + j)];
+    for (int j = 0; j < bins; ++j)
+      pa[size_t(i)] += joint[size_t(i * bins + j)], pb[size_t(j)] += joint[size_t(i * bins + j)];
   double mi = 0;
   for (int i = 0; i < bins; ++i)
     for (int j = 0; j < bins; ++j)
-      if (const double p = joint[size_t(i * bins + j)]; p > 0) mi += p / n * std::log(p * n / (pa[size_t(i)] * pb[size_t(j)]));
+      if (const double p = joint[size_t(i * bins + j)]; p > 0)
+        mi += p / n * std::log(p * n / (pa[size_t(i)] * pb[size_t(j)]));
   return mi;
 }
 
@@ -82,14 +84,16 @@ TEST(MiMetric, PeaksAtTheTrueTransformOfARestainedImage) {
   cv::Mat fm;
   const cv::Mat fixed = texturedDisc({200, 180}, 70, 1, fm);
   const Transform truth = rigidAbout(0.2, 100, 90, 6, -4);  // moving -> fixed
-  const cv::Mat moving = warp(fixed, truth.inverse(), cv::INTER_LINEAR), mm = warp(fm, truth.inverse(), cv::INTER_NEAREST);
+  const cv::Mat moving = warp(fixed, truth.inverse(), cv::INTER_LINEAR),
+                mm = warp(fm, truth.inverse(), cv::INTER_NEAREST);
   cv::Mat restained;
   cv::exp(-2.0 * moving, restained);  // another stain: a non-linear, inverted relation
   const MiMetric metric(fixed, fm, restained, mm, 1.0);
   const double atTruth = metric.score(truth);
   EXPECT_GT(atTruth, 0.5);
-  for (const Transform& off : std::vector<Transform>{rigidAbout(0.2, 100, 90, 8, -4), rigidAbout(0.2, 100, 90, 6, -2),
-                               rigidAbout(0.23, 100, 90, 6, -4), Transform(Transform::Identity())})
+  for (const Transform& off :
+       std::vector<Transform>{rigidAbout(0.2, 100, 90, 8, -4), rigidAbout(0.2, 100, 90, 6, -2),
+                              rigidAbout(0.23, 100, 90, 6, -4), Transform(Transform::Identity())})
     EXPECT_LT(metric.score(off), 0.9 * atTruth);
 }
 
@@ -97,9 +101,11 @@ TEST(MiMetric, ASampledGridScoresLikeEveryPixel) {
   cv::Mat fm;
   const cv::Mat fixed = texturedDisc({300, 300}, 130, 5, fm);
   const Transform truth = rigidAbout(-0.1, 150, 150, 3.5, 2.25);
-  const cv::Mat moving = warp(fixed, truth.inverse(), cv::INTER_LINEAR), mm = warp(fm, truth.inverse(), cv::INTER_NEAREST);
+  const cv::Mat moving = warp(fixed, truth.inverse(), cv::INTER_LINEAR),
+                mm = warp(fm, truth.inverse(), cv::INTER_NEAREST);
   const MiMetric all(fixed, fm, moving, mm, 1.0), sampled(fixed, fm, moving, mm, 1.0, 5000);
-  for (const Transform& t : std::vector<Transform>{truth, rigidAbout(-0.1, 150, 150, 5.5, 2.25), rigidAbout(-0.05, 150, 150, 3.5, 2.25)})
+  for (const Transform& t :
+       std::vector<Transform>{truth, rigidAbout(-0.1, 150, 150, 5.5, 2.25), rigidAbout(-0.05, 150, 150, 3.5, 2.25)})
     EXPECT_NEAR(sampled.score(t), all.score(t), 0.05 * all.score(truth));
   EXPECT_GT(sampled.score(truth), sampled.score(rigidAbout(-0.1, 150, 150, 4.5, 2.25)));
 }

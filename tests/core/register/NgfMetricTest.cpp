@@ -59,7 +59,8 @@ TEST(NgfRefine, RecoversARigidPoseFromANearbyStart) {
   ASSERT_EQ(scorer.levels(), 3);
   Progress progress;
   ScoredPose pose{rigidAbout(0.05, 200, 180, 3, 0), 0};
-  for (int l = scorer.levels() - 1; l >= 0; --l) pose = scorer.refine(l, pose.movingToFixed, PoseModel::Rigid, progress);
+  for (int l = scorer.levels() - 1; l >= 0; --l)
+    pose = scorer.refine(l, pose.movingToFixed, PoseModel::Rigid, progress);
   const cv::Point2d c(200, 180), corner(80, 60);
   EXPECT_LT(cv::norm(apply(pose.movingToFixed, c) - apply(truth, c)), 0.5);
   EXPECT_LT(cv::norm(apply(pose.movingToFixed, corner) - apply(truth, corner)), 0.8);

@@ -50,10 +50,8 @@ TEST(PoseGraph, SkipPairsBridgeABadPair) {
   for (int i = 0; i < 8; ++i)
     for (const auto& p : kBox) EXPECT_LT(errorAt(r.toRef[i], truth[i], p), 0.5) << "slice " << i;
   for (size_t k = 0; k < edges.size(); ++k) {
-    if (k == 3)
-      EXPECT_GT(r.edgeResidual[k], 15.0);
-    else
-      EXPECT_LT(r.edgeResidual[k], 0.5) << "edge " << k;
+    if (k == 3) EXPECT_GT(r.edgeResidual[k], 15.0);
+    else EXPECT_LT(r.edgeResidual[k], 0.5) << "edge " << k;
   }
   EXPECT_LT(r.edgeWeight[3], 0.05);
 }

@@ -66,7 +66,7 @@ TEST_F(StackRegistrarTest, RecoversTheStackAroundAVessel) {
     return VariantScore{};
   };
   const VariantScore none = find("none"), regional = find("regional"), truth = find("truth");
-  EXPECT_LT(none.dice.mean, 0.3);                       // the sections really are moved
+  EXPECT_LT(none.dice.mean, 0.3);                        // the sections really are moved
   EXPECT_GT(regional.dice.mean, 0.9 * truth.dice.mean);  // close to the ceiling
   EXPECT_LE(regional.treMedian, 2.0);
   EXPECT_LE(regional.treMax, 6.0);
@@ -179,7 +179,10 @@ TEST_F(StackRegistrarTest, TransformsFileRoundTrips) {
   }
   EXPECT_TRUE(fs::exists(out + "/report.csv") && fs::exists(out + "/params.json"));
   // A malformed or non-finite transforms file is a clear error naming the file.
-  { std::ofstream(out + "/bad.json") << R"({"reference":0,"rois":[],"slices":[{"file":"a","whole_tissue":[[1,0,NaN]]}]})"; }
+  {
+    std::ofstream(out + "/bad.json")
+        << R"({"reference":0,"rois":[],"slices":[{"file":"a","whole_tissue":[[1,0,NaN]]}]})";
+  }
   EXPECT_THROW(readTransformsJson(out + "/bad.json"), IoError);
 }
 

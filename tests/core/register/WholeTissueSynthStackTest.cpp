@@ -18,7 +18,8 @@ void runStack(uint64_t seed, int sections, int side, WholeTissueParams params, d
   sp.sections = sections;
   sp.width = sp.height = side;
   const Json gt = synthGroundTruth(sp);
-  const std::string method = std::string(toString(params.segment.method)) + " " + std::to_string(params.search.coarseMaxSide) + "/" +
+  const std::string method = std::string(toString(params.segment.method)) + " " +
+                             std::to_string(params.search.coarseMaxSide) + "/" +
                              std::to_string(params.search.refineMaxSide);
   const double ds = side / 512.0;
   std::vector<PreparedSlice> slices;

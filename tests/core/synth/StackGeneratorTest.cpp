@@ -134,9 +134,11 @@ TEST(StackGenerator, TrueTransformsMapTheRoiCentreOntoTheLumen) {
       for (const Json& q : line)
         if (std::abs(q[2].get<double>() - gt["sections"][i]["z_um"].get<double>()) < 1e-6)
           for (const Json& q0 : line)
-            if (std::abs(q0[2].get<double>()) < 1e-6) drift = std::hypot(q[0].get<double>() - q0[0].get<double>(), q[1].get<double>() - q0[1].get<double>());
+            if (std::abs(q0[2].get<double>()) < 1e-6)
+              drift = std::hypot(q[0].get<double>() - q0[0].get<double>(), q[1].get<double>() - q0[1].get<double>());
       EXPECT_LT(cv::norm(predicted - centroid), drift + 6.0) << "vessel " << v << " section " << i;
-      const cv::Point2d rc(gt["sections"][i]["vessels"][v]["roi_center"][0], gt["sections"][i]["vessels"][v]["roi_center"][1]);
+      const cv::Point2d rc(gt["sections"][i]["vessels"][v]["roi_center"][0],
+                           gt["sections"][i]["vessels"][v]["roi_center"][1]);
       EXPECT_LT(cv::norm(rc - centroid), drift + 4.0) << "roi_center, vessel " << v << " section " << i;
     }
   }

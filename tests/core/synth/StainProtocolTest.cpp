@@ -42,9 +42,9 @@ cv::Mat unmix(const cv::Mat& rgb, const Json& vectors, const std::vector<std::st
 
 struct Rendered {
   cv::Mat rgb;
-  Json gt, stain;              // the ground truth and its sections[i].stain
-  cv::Mat lumen, wall, tissue; // CV_8U masks over the whole section
-  std::vector<cv::Mat> lumens; // per vessel, over the whole section
+  Json gt, stain;               // the ground truth and its sections[i].stain
+  cv::Mat lumen, wall, tissue;  // CV_8U masks over the whole section
+  std::vector<cv::Mat> lumens;  // per vessel, over the whole section
 };
 
 // Section 1 of the stack, with the union of its lumens, a 1..4 px ring outside them (inside every

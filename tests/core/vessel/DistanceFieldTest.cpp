@@ -37,8 +37,8 @@ TEST(DistanceField, OutsideTheGridCountsAsLumen) {
   LumenVolume v = randomVolume(9, 9, 5, 1.0, 1);
   v.lumen[v.grid.index(4, 4, 0)] = 0;  // one background voxel on the bottom face
   const std::vector<float> d = lumenDistance(v);
-  EXPECT_NEAR(d[v.grid.index(4, 4, 4)], 16.0, 1e-4);   // straight up: four sections of 4
-  EXPECT_NEAR(d[v.grid.index(0, 4, 0)], 4.0, 1e-4);    // along x, spacing 1
+  EXPECT_NEAR(d[v.grid.index(4, 4, 4)], 16.0, 1e-4);  // straight up: four sections of 4
+  EXPECT_NEAR(d[v.grid.index(0, 4, 0)], 4.0, 1e-4);   // along x, spacing 1
   EXPECT_NEAR(sampleField(v.grid, d, v.grid.centre(4, 4, 2) + Eigen::Vector3d(0, 0, 2)), 10.0, 1e-4);
 }
 

@@ -19,18 +19,19 @@ CentrelineScore analyseAndScore(const std::vector<synth::VesselTube>& tubes, con
   EXPECT_EQ(a.status, StageStatus::Ok) << a.message;
   const TruthVesselModel truth = test::phantomTruth(tubes, s);
   const CentrelineScore sc = scoreCentreline(a, truth, 20);
-  std::printf("[ vessel ] %s: %zu branches, %zu branch points, centreline median %.2f um (p90 %.2f), radius error %.1f %%, "
-              "trunk %.1f um vs %.1f um (%+.1f %%), tortuosity %.3f\n",
-              name, a.branches.size(), a.branchPoints.size(), sc.medianDistance, sc.p90Distance,
-              100 * sc.medianRadiusError, sc.trunkLength, sc.trueLength, 100 * sc.lengthError, a.tortuosity);
+  std::printf(
+      "[ vessel ] %s: %zu branches, %zu branch points, centreline median %.2f um (p90 %.2f), radius error %.1f %%, "
+      "trunk %.1f um vs %.1f um (%+.1f %%), tortuosity %.3f\n",
+      name, a.branches.size(), a.branchPoints.size(), sc.medianDistance, sc.p90Distance, 100 * sc.medianRadiusError,
+      sc.trunkLength, sc.trueLength, 100 * sc.lengthError, a.tortuosity);
   for (size_t k = 0; k < sc.branchPointDistances.size(); ++k)
     std::printf("[ vessel ] %s: true branch point %zu found within %.1f um\n", name, k + 1, sc.branchPointDistances[k]);
   if (std::getenv("WSI_VESSEL_DEBUG"))
     for (const auto& b : a.branches)
-      std::printf("  branch %d parent %d %s->%s len %.1f r %.1f  (%.1f,%.1f,%.1f) -> (%.1f,%.1f,%.1f)\n", b.id, b.parent,
-                  toString(b.startKind), toString(b.endKind), b.length, b.meanRadius, b.points.front().position.x(),
-                  b.points.front().position.y(), b.points.front().position.z(), b.points.back().position.x(),
-                  b.points.back().position.y(), b.points.back().position.z());
+      std::printf("  branch %d parent %d %s->%s len %.1f r %.1f  (%.1f,%.1f,%.1f) -> (%.1f,%.1f,%.1f)\n", b.id,
+                  b.parent, toString(b.startKind), toString(b.endKind), b.length, b.meanRadius,
+                  b.points.front().position.x(), b.points.front().position.y(), b.points.front().position.z(),
+                  b.points.back().position.x(), b.points.back().position.y(), b.points.back().position.z());
   if (out) *out = a;
   return sc;
 }

@@ -21,7 +21,8 @@ struct PhantomStack {
 };
 
 inline cv::Point2d phantomPixelCentre(const PhantomStack& s, int col, int row) {
-  return {s.box0.x + s.downsample * col + 0.5 * (s.downsample - 1), s.box0.y + s.downsample * row + 0.5 * (s.downsample - 1)};
+  return {s.box0.x + s.downsample * col + 0.5 * (s.downsample - 1),
+          s.box0.y + s.downsample * row + 0.5 * (s.downsample - 1)};
 }
 
 inline RegisteredMasks phantomMasks(const std::vector<synth::VesselTube>& tubes, const PhantomStack& s) {

@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <unistd.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <unistd.h>
 
 #include "core/common/Error.h"
 #include "core/io/SlideFactory.h"
@@ -31,7 +31,8 @@ struct TrueLumen {
 
 // Section 1 of a generated one-section stack (written once per seed and vessel count).
 std::string generatedSlide(uint64_t seed, int vessels) {
-  const fs::path dir = fs::path(WSI_TEST_TMP_DIR) / "suggest" / ("demo-" + std::to_string(seed) + "-" + std::to_string(vessels));
+  const fs::path dir =
+      fs::path(WSI_TEST_TMP_DIR) / "suggest" / ("demo-" + std::to_string(seed) + "-" + std::to_string(vessels));
   if (!fs::is_regular_file(dir / "ground_truth.json")) {
     SynthParams p = synthPreset("demo");
     p.sections = 1;
@@ -79,7 +80,8 @@ TEST(VesselSuggest, FindsTheGeneratedVessels) {
       int f = 0, ok = 0, sought = 0;
       for (const auto& t : lumens)
         if (t.radius >= 10)  // the target: lumens of radius >= 10 px at level 0
-          ++sought, f += std::any_of(r.suggestions.begin(), r.suggestions.end(), [&](const auto& s) { return sameLumen(s, t); });
+          ++sought, f += std::any_of(r.suggestions.begin(), r.suggestions.end(),
+                                     [&](const auto& s) { return sameLumen(s, t); });
       for (const auto& s : r.suggestions)
         ok += std::any_of(lumens.begin(), lumens.end(), [&](const auto& t) { return sameLumen(s, t); });
       std::printf("[ suggest ] seed %d, %d vessels: %d of %zu lumens found, %d of %zu suggestions right, %.2f s\n",

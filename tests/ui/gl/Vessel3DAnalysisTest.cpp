@@ -10,8 +10,8 @@
 #include <QLineSeries>
 #include <QPushButton>
 #include <QSignalSpy>
-#include <QTableWidget>
 #include <QTabWidget>
+#include <QTableWidget>
 #include <QTest>
 #include <QValueAxis>
 #include <cmath>
@@ -26,8 +26,8 @@
 #include "tests/core/vessel/VesselPhantom.h"
 #include "tests/ui/SessionTestSupport.h"
 #include "ui/main/MainWindow.h"
-#include "ui/vessel3d/Vessel3DDocks.h"
 #include "ui/vessel3d/MeshSummary.h"
+#include "ui/vessel3d/Vessel3DDocks.h"
 #include "ui/vessel3d/VesselAnalysisPanel.h"
 #include "ui/vessel3d/VesselDock.h"
 #include "ui/vessel3d/VesselFiguresTable.h"

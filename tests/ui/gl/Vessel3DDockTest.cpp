@@ -13,11 +13,11 @@
 #include <QTest>
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
 #include <vtkPolyData.h>
+#include <opencv2/imgproc.hpp>
 
-#include "core/metrics/GroundTruth.h"
 #include "core/mesh/VesselMesh.h"
+#include "core/metrics/GroundTruth.h"
 #include "core/synth/StackGenerator.h"
 #include "tests/ui/SessionTestSupport.h"
 #include "ui/main/MainWindow.h"

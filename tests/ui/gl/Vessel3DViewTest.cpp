@@ -138,7 +138,8 @@ class Vessel3DViewTest : public QObject {
     const QImage emptyBoth = m_view->grabImage();
     QCOMPARE(emptyBoth.size(), both.size());
     const double l = differingFraction(left, emptyBoth.copy(0, 0, left.width(), left.height()));
-    const double r = differingFraction(right, emptyBoth.copy(both.width() - right.width(), 0, right.width(), right.height()));
+    const double r =
+        differingFraction(right, emptyBoth.copy(both.width() - right.width(), 0, right.width(), right.height()));
     qInfo("before/after: %.1f %% and %.1f %% covered", 100 * l, 100 * r);
     QVERIFY(l > 0.03);
     QVERIFY(r > 0.03);

@@ -2,15 +2,15 @@
 // choices from validate(), refusal of a bad value with the message shown, defaults button.
 #include <filesystem>
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QApplication>
 #include <QLabel>
-#include <QWheelEvent>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSpinBox>
+#include <QWheelEvent>
 #include <QtTest>
 
 #include "ui/register/JsonForm.h"

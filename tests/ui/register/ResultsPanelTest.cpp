@@ -116,7 +116,7 @@ void ResultsPanelTest::rowsSeriesAndStats() {
   QCOMPARE(panel.table()->item(0, ResultsPanel::Regional)->text(), QStringLiteral("fallback"));
   QCOMPARE(panel.table()->item(1, ResultsPanel::Regional)->text(), QStringLiteral("ok"));
   QCOMPARE(panel.table()->item(1, ResultsPanel::Status)->text(), QStringLiteral("fallback"));  // the pair's worst
-  QCOMPARE(panel.table()->item(1, ResultsPanel::Flags)->text(), QString());  // but vessel 2 itself is fine
+  QCOMPARE(panel.table()->item(1, ResultsPanel::Flags)->text(), QString());               // but vessel 2 itself is fine
   QCOMPARE(panel.table()->item(7, ResultsPanel::Pair)->text(), QStringLiteral("5 → 4"));  // rows in stack order
   QCOMPARE(panel.table()->item(2, ResultsPanel::Flags)->text(), QString());
   QCOMPARE(panel.table()->item(2, ResultsPanel::Angle)->text(), QStringLiteral("20.0"));
@@ -124,7 +124,8 @@ void ResultsPanelTest::rowsSeriesAndStats() {
   QCOMPARE(panel.table()->item(2, ResultsPanel::Residual)->text(), QString());
   QCOMPARE(panel.table()->item(4, ResultsPanel::Pair)->text(), QStringLiteral("4 → 3"));
   QCOMPARE(panel.table()->item(4, ResultsPanel::Residual)->text(), QStringLiteral("6.2"));
-  QCOMPARE(panel.table()->item(4, ResultsPanel::Agreement)->text(), QStringLiteral("50 % | 70 % | 90 %"));  // the note is no level
+  QCOMPARE(panel.table()->item(4, ResultsPanel::Agreement)->text(),
+           QStringLiteral("50 % | 70 % | 90 %"));  // the note is no level
   QVERIFY(panel.table()->item(4, ResultsPanel::Residual)->toolTip().contains(QStringLiteral("slice 2")));
   QVERIFY2(panel.table()->item(4, ResultsPanel::Flags)->text().contains(QStringLiteral("inconsistent")),
            qPrintable(panel.table()->item(4, ResultsPanel::Flags)->text()));
@@ -135,9 +136,11 @@ void ResultsPanelTest::rowsSeriesAndStats() {
   QVERIFY(panel.table()->item(7, ResultsPanel::Flags)->toolTip().contains(QStringLiteral("5.3 px apart")));
   // (no translator here: the English plural forms come from wsistack_en.ts, PluralFormsTest)
   const QString apart = panel.table()->item(7, ResultsPanel::Agreement)->toolTip();
-  QVERIFY2(apart.contains(QStringLiteral("5.3 px (median of 6 block")) && apart.contains(QStringLiteral("7.0 px at most")),
-           qPrintable(apart));
-  QVERIFY(panel.table()->item(6, ResultsPanel::Agreement)->toolTip().contains(QStringLiteral("0.8 px (median of 1 block")));
+  QVERIFY2(
+      apart.contains(QStringLiteral("5.3 px (median of 6 block")) && apart.contains(QStringLiteral("7.0 px at most")),
+      qPrintable(apart));
+  QVERIFY(
+      panel.table()->item(6, ResultsPanel::Agreement)->toolTip().contains(QStringLiteral("0.8 px (median of 1 block")));
   QCOMPARE(panel.table()->item(6, ResultsPanel::Flags)->text(), QStringLiteral("deformed"));
   QCOMPARE(panel.table()->item(5, ResultsPanel::Flags)->text(), QString());
   const auto series = panel.chart()->series();
@@ -197,7 +200,8 @@ void ResultsPanelTest::flagsDiceDrops() {
            qPrintable(panel.table()->item(dropRow, ResultsPanel::Flags)->text()));
   QVERIFY(panel.table()->item(dropRow, ResultsPanel::Flags)->toolTip().contains(QStringLiteral("median 0.93")));
   QVERIFY(!panel.table()->item(0, ResultsPanel::Flags)->text().contains(QStringLiteral("Dice drop")));
-  QVERIFY2(panel.summaryText().contains(QStringLiteral("vessel 1 (segmented, edited): Dice")), qPrintable(panel.summaryText()));
+  QVERIFY2(panel.summaryText().contains(QStringLiteral("vessel 1 (segmented, edited): Dice")),
+           qPrintable(panel.summaryText()));
   QVERIFY2(panel.summaryText().contains(QStringLiteral("Dice drop at pair 3–4")), qPrintable(panel.summaryText()));
   QCOMPARE(panel.chart()->series().size(), 2);  // the line and the drop markers
   panel.resize(820, 640);
