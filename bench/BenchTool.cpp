@@ -96,8 +96,9 @@ int lumenDice(const std::string& fixed, const std::string& moving, const cv::Mat
     for (int c = 0; c < 3; ++c) toRef(r, c) = m.at<double>(r, c);
   t.finalToRef = {{wsi::identity(), toRef}};
   const wsi::RoiFrame frame = wsi::roiFrame(t, 0, 0);
-  std::vector<wsi::LumenSectionReport> reports;
-  const wsi::RegisteredMasks masks = wsi::segmentLumen(frame, wsi::LumenParams{}, wsi::Progress::none(), {}, &reports);
+  const wsi::LumenStack lumen = wsi::segmentLumen(frame, wsi::LumenParams{}, wsi::Progress::none());
+  const wsi::RegisteredMasks& masks = lumen.masks;
+  const std::vector<wsi::LumenSectionReport>& reports = lumen.reports;
   for (size_t k = 0; k < reports.size(); ++k) std::cerr << "section " << k + 1 << ": " << reports[k].text() << '\n';
   const double d = wsi::consecutiveDice(masks).pairDice.at(0);
   std::printf("%.4f %d %d\n", std::isfinite(d) ? d : 0.0, cv::countNonZero(masks.sections[0]),

@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   frame.sizes0 = {cv::Size(1024, 1024), cv::Size(1024, 1024)};
   frame.downsample = (data[0] & 4) ? 2 : 1;
   wsi::MaskImportParams params;
-  params.frame = (data[0] & 1) ? "roi" : "full-slide";
+  params.frame = (data[0] & 1) ? wsi::MaskFrame::Roi : wsi::MaskFrame::FullSlide;
   wsi::fuzz::expectOnlyWsiErrors("matchMaskFiles+importMasks", [&] {
     wsi::MaskImportReport report = wsi::matchMaskFiles(frame.files, dir, params);
     const wsi::RegisteredMasks m = wsi::importMasks(frame, report, params);

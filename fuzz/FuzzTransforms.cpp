@@ -7,7 +7,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string path = wsi::fuzz::scratchPath("transforms.json");
   wsi::fuzz::writeFile(path, data, size);
   wsi::fuzz::expectOnlyWsiErrors("readTransformsJson", [&] {
-    const wsi::LoadedTransforms t = wsi::readTransformsJson(path);
+    const wsi::StackTransforms t = wsi::readTransformsJson(path);
     // What users of the result do first: index the per-ROI, per-slice matrices.
     for (size_t r = 0; r < t.rois.size(); ++r)
       for (size_t i = 0; i < t.files.size(); ++i) (void)t.finalToRef.at(r).at(i)(0, 0);

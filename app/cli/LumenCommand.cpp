@@ -56,11 +56,11 @@ RegisteredMasks importFor(const RoiFrame& frame, const LumenOptions& o) {
   return masks;
 }
 
-RegisteredMasks segmentFor(const RoiFrame& frame, const LumenOptions& o, Progress& progress,
-                           std::vector<LumenSectionReport>& reports) {
+LumenStack segmentFor(const RoiFrame& frame, const LumenOptions& o, Progress& progress) {
   LumenParams p;
   if (!o.paramsFile.empty()) p = paramsFromJson<LumenParams>(readJsonFile(o.paramsFile), o.paramsFile);
-  RegisteredMasks masks = segmentLumen(frame, p, progress, parseSeed(o.seed), &reports);
+  LumenStack lumen = segmentLumen(frame, p, progress, parseSeed(o.seed));
+  const std::vector<LumenSectionReport>& reports = lumen.reports;
   std::printf("ROI %s: segmented %zu section(s) at downsample %g\n", frame.roi.name.c_str(), reports.size(),
               frame.downsample);
   for (size_t k = 0; k < reports.size(); ++k) std::printf("  section %zu: %s\n", k + 1, reports[k].text().c_str());
@@ -69,7 +69,7 @@ RegisteredMasks segmentFor(const RoiFrame& frame, const LumenOptions& o, Progres
   if (const int flagged = flaggedCount(reports); flagged > 0 || missing > 0)
     std::fprintf(stderr, "wsistack-cli: warning: ROI %s: %d section(s) flagged, %d without a lumen (see masks.json)\n",
                  frame.roi.name.c_str(), flagged, missing);
-  return masks;
+  return lumen;
 }
 
 void run(const LumenOptions& o) {
@@ -84,9 +84,9 @@ void run(const LumenOptions& o) {
   std::vector<RoiDice> dice;
   for (int r : rois) {
     const RoiFrame frame = roiFrame(t, r, o.downsample);
-    std::vector<LumenSectionReport> reports;
-    const RegisteredMasks masks = o.importDir.empty() ? segmentFor(frame, o, progress, reports) : importFor(frame, o);
-    writeMaskFolder((fs::path(o.out) / frame.roi.name).string(), masks, frame.files, reports);
+    const LumenStack lumen = o.importDir.empty() ? segmentFor(frame, o, progress) : LumenStack{importFor(frame, o), {}};
+    const RegisteredMasks& masks = lumen.masks;
+    writeMaskFolder((fs::path(o.out) / frame.roi.name).string(), masks, frame.files, lumen.reports);
     dice.push_back(consecutiveDice(masks));
     std::printf("ROI %s: Dice of consecutive sections %.4f ± %.4f (%d pair(s))\n", frame.roi.name.c_str(),
                 dice.back().stats.mean, dice.back().stats.std, dice.back().stats.count);

@@ -195,8 +195,8 @@ cv::Mat renderSection(const RoiFrame& f, int k) {
 
 }  // namespace
 
-RegisteredMasks segmentLumen(const RoiFrame& frame, const LumenParams& params, Progress& progress,
-                             std::optional<cv::Point2d> seed0, std::vector<LumenSectionReport>* reports) {
+LumenStack segmentLumen(const RoiFrame& frame, const LumenParams& params, Progress& progress,
+                        std::optional<cv::Point2d> seed0) {
   check::throwIfInvalid(params.validate(), "lumen parameters");
   const cv::Rect& box = frame.roi.box0;
   const cv::Point2d s0 = seed0.value_or(cv::Point2d(box.x + box.width / 2.0, box.y + box.height / 2.0));
@@ -228,8 +228,7 @@ RegisteredMasks segmentLumen(const RoiFrame& frame, const LumenParams& params, P
   for (int k = frame.reference - 1; k >= 0; --k) run(k, k + 1);
   progress.report(ProgressStage::Lumen, n, n);
   flagSections(rep, params.flagLimits());
-  if (reports) *reports = std::move(rep);
-  return out;
+  return {std::move(out), std::move(rep)};
 }
 
 }  // namespace wsi

@@ -66,10 +66,15 @@ struct SectionLumen {
 // the neighbour comparison is segmentLumen's.
 SectionLumen segmentSection(const cv::Mat& rgb, cv::Point2d seed, const cv::Mat& previous, const LumenParams& params);
 
+// The lumen of every section of an ROI, and what the segmentation says of each.
+struct LumenStack {
+  RegisteredMasks masks;
+  std::vector<LumenSectionReport> reports;  // one per section
+};
+
 // The whole stack in `frame`. `seed0` in reference level-0 px (default: the ROI centre); UsageError
-// when it lies outside the ROI. Unreadable slices get an empty Mat. `reports` receives one per section.
-RegisteredMasks segmentLumen(const RoiFrame& frame, const LumenParams& params, Progress& progress,
-                             std::optional<cv::Point2d> seed0 = std::nullopt,
-                             std::vector<LumenSectionReport>* reports = nullptr);
+// when it lies outside the ROI. Unreadable slices get an empty Mat.
+LumenStack segmentLumen(const RoiFrame& frame, const LumenParams& params, Progress& progress,
+                        std::optional<cv::Point2d> seed0 = std::nullopt);
 
 }  // namespace wsi

@@ -14,8 +14,9 @@ std::shared_ptr<const LumenSegmentResult> segmentAllRois(std::shared_ptr<const S
   const CaughtOutcome caught = runCaught([&] {
     for (size_t roi = 0; roi < registration->rois.size(); ++roi) {
       const RoiFrame frame = roiFrame(*registration, static_cast<int>(roi), 0);  // automatic mask size
-      out->reports.emplace_back();
-      out->masks.push_back(segmentLumen(frame, LumenParams{}, progress, std::nullopt, &out->reports.back()));
+      LumenStack lumen = segmentLumen(frame, LumenParams{}, progress);
+      out->masks.push_back(std::move(lumen.masks));
+      out->reports.push_back(std::move(lumen.reports));
       std::vector<std::string> notes;
       for (const LumenSectionReport& r : out->reports.back()) notes.push_back(r.text());
       out->notes.push_back(std::move(notes));

@@ -21,8 +21,9 @@ TEST(LumenPaknezhad, BothSectionsSegmentedPlasmaIncludedDiceAbove085) {
   const StackRegistration reg =
       registerStack({dir + "slice1.png", dir + "slice2.png"}, {roi}, RegistrationParams{}, Progress::none());
   const RoiFrame frame = roiFrame(reg, 0, 0);
-  std::vector<LumenSectionReport> reports;
-  const RegisteredMasks masks = segmentLumen(frame, LumenParams{}, Progress::none(), std::nullopt, &reports);
+  const LumenStack lumen = segmentLumen(frame, LumenParams{}, Progress::none());
+  const RegisteredMasks& masks = lumen.masks;
+  const std::vector<LumenSectionReport>& reports = lumen.reports;
   ASSERT_EQ(masks.sections.size(), 2u);
   const double d = consecutiveDice(masks).pairDice[0];
   for (size_t k = 0; k < 2; ++k) std::cout << "[ measured ] section " << k + 1 << ": " << reports[k].text() << "\n";

@@ -25,8 +25,9 @@ Scores segmentTiny(double downsample) {
   for (size_t v = 0; v < truth.vessels.size(); ++v) {
     RoiFrame f = test::truthFrame(truth, int(v), 0, downsample);
     f.sizes0.assign(f.files.size(), cv::Size(1024, 1024));
-    std::vector<LumenSectionReport> notes;
-    const RegisteredMasks masks = segmentLumen(f, LumenParams{}, Progress::none(), std::nullopt, &notes);
+    const LumenStack lumen = segmentLumen(f, LumenParams{}, Progress::none());
+    const RegisteredMasks& masks = lumen.masks;
+    const std::vector<LumenSectionReport>& notes = lumen.reports;
     for (size_t k = 0; k < masks.sections.size(); ++k) {
       const cv::Mat own = test::truthMask(truth, f, k, f.roi.name, false);
       const cv::Mat merged = test::truthMask(truth, f, k, f.roi.name, true);
@@ -90,7 +91,7 @@ TEST(LumenSegmenter, MasksHaveTheContractSizeWhenTheBoxDoesNotDivide) {
   const GroundTruth truth = readGroundTruth(test::tinyStackDir());
   RoiFrame f = test::truthFrame(truth, 0, 0, 2.0);
   f.roi.box0 = cv::Rect(f.roi.box0.x, f.roi.box0.y, 301, 297);  // 150.5 x 148.5 mask px: cvRound != lround
-  const RegisteredMasks m = segmentLumen(f, LumenParams{}, Progress::none());
+  const RegisteredMasks m = segmentLumen(f, LumenParams{}, Progress::none()).masks;
   for (const auto& s : m.sections) EXPECT_EQ(s.size(), m.maskSize());
 }
 
