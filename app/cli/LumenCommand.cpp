@@ -51,8 +51,7 @@ RegisteredMasks importFor(const RoiFrame& frame, const LumenOptions& o) {
   RegisteredMasks masks = importMasks(frame, report, o.import);
   std::printf("ROI %s: %s", frame.roi.name.c_str(), report.text().c_str());
   for (const auto& m : report.sections)
-    if (m.note == "empty mask" || m.note == "no lumen inside the ROI")
-      std::fprintf(stderr, "wsistack-cli: warning: %s: %s\n", m.maskFile.c_str(), m.note.c_str());
+    if (m.warning) std::fprintf(stderr, "wsistack-cli: warning: %s: %s\n", m.maskFile.c_str(), m.note.c_str());
   return masks;
 }
 

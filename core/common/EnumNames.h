@@ -9,6 +9,7 @@
 // value without a word. paramsFromJson (Json.inl) reports every refused name with its key.
 // Qt Test: QCOMPARE of two such values is ambiguous (QTest::toString against this one, which
 // returns a literal QTest must not free); compare with QVERIFY2(a == b, toString(a)).
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -55,11 +56,18 @@ const char* toString(E value) {
   return "?";
 }
 
+// The value named `name`; nothing when the table has no such name.
+template <NamedEnum E>
+std::optional<E> findName(std::string_view name) {
+  for (const auto& [e, n] : EnumNames<E>::names)
+    if (n == name) return e;
+  return std::nullopt;
+}
+
 // UnknownName(subject, …) when `name` is not in the table.
 template <NamedEnum E>
 E enumFromName(std::string_view name, const std::string& subject) {
-  for (const auto& [e, n] : EnumNames<E>::names)
-    if (n == name) return e;
+  if (const std::optional<E> e = findName<E>(name)) return *e;
   throw UnknownName(subject, std::string(name), namesOf<E>());
 }
 

@@ -158,8 +158,8 @@ RegisteredMasks importMasks(const RoiFrame& frame, MaskImportReport& report, con
     if (m.maskFile.empty()) continue;
     const cv::Mat mask = readBinaryMask(m.maskFile);
     cv::Mat placed = maskToFrame(frame, m.section, mask, params, m.maskFile);
-    if (cv::countNonZero(mask) == 0) m.note = "empty mask";
-    else if (cv::countNonZero(placed) == 0) m.note = "no lumen inside the ROI";
+    if (cv::countNonZero(mask) == 0) m.note = "empty mask", m.warning = true;
+    else if (cv::countNonZero(placed) == 0) m.note = "no lumen inside the ROI", m.warning = true;
     out.sections[size_t(m.section)] = placed;
   }
   return out;

@@ -41,6 +41,7 @@ struct MaskMatch {
   // "matched", "no file <name>", and the warnings (not errors) "empty mask" (all zero) and "no lumen
   // inside the ROI" (the mask has lumen, none of it in the ROI).
   std::string note;
+  bool warning = false;  // the note is one of the warnings
 };
 
 struct MaskImportReport {

@@ -21,6 +21,17 @@
 
 namespace wsi {
 
+// The steps of buildVesselSurface, reported by name as the detail of ProgressStage::Mesh.
+enum class MeshStep { StackingMasks, Surface, Smoothing, Decimation, Normals };
+template <>
+struct EnumNames<MeshStep> {
+  static constexpr std::pair<MeshStep, std::string_view> names[] = {{MeshStep::StackingMasks, "stacking masks"},
+                                                                    {MeshStep::Surface, "surface"},
+                                                                    {MeshStep::Smoothing, "smoothing"},
+                                                                    {MeshStep::Decimation, "decimation"},
+                                                                    {MeshStep::Normals, "normals"}};
+};
+
 struct MeshParams {
   double sectionThicknessUm = 4;   // distance between consecutive sections (paper: 4 µm)
   double zScale = 1;               // presentation factor on z (the paper compresses z); 1 = true scale

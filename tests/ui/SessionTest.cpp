@@ -120,7 +120,7 @@ void SessionTest::staleWhenInputsChange() {
   QVERIFY(m_docks->resultsPanel()->staleText().isEmpty());
   // Moving the ROI: stale, and both the Results tab and the alignment check say so.
   s.roiModel()->setBox(0, QRect(320, 250, 350, 300));
-  QCOMPARE(s.staleReasons(), std::vector<std::string>{"rois"});
+  QVERIFY(s.staleReasons() == std::vector<StaleReason>{StaleReason::Rois});
   QVERIFY2(m_docks->resultsPanel()->staleText().contains(QStringLiteral("the ROIs")),
            qPrintable(m_docks->resultsPanel()->staleText()));
   QCOMPARE(m_check->view()->staleText(), s.staleText());
@@ -135,15 +135,15 @@ void SessionTest::staleWhenInputsChange() {
   RegistrationParams p = s.params();
   p.regional.levels = 3;
   QVERIFY(s.setParams(p));
-  QCOMPARE(s.staleReasons(), std::vector<std::string>{"params"});
+  QVERIFY(s.staleReasons() == std::vector<StaleReason>{StaleReason::Params});
   QVERIFY(s.setParams(RegistrationParams{}));
   QVERIFY(!s.isStale());
   m_window->thumbnailStrip()->moveSlice(3, 2);
-  QVERIFY(s.staleReasons() == std::vector<std::string>{"slices"});
+  QVERIFY(s.staleReasons() == std::vector<StaleReason>{StaleReason::Slices});
   m_window->thumbnailStrip()->moveSlice(2, 3);
   QVERIFY(!s.isStale());
   QVERIFY(m_window->setReferenceSlice(2));
-  QCOMPARE(s.staleReasons(), std::vector<std::string>{"reference"});
+  QVERIFY(s.staleReasons() == std::vector<StaleReason>{StaleReason::Reference});
   QVERIFY(s.result());  // stale, not dropped
   // Another stack: the result and its masks are gone.
   QVERIFY(m_window->openPaths({m_stackB}));

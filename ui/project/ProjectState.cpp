@@ -78,7 +78,7 @@ bool applyProject(Session& session, const Project& project, QString* why) {
     session.setResult(reg, inputs, project.result->dicePerRoi);
     std::vector<LumenEntry> lumen;
     for (const ProjectLumen& l : project.result->lumen)
-      lumen.push_back({l.masks, maskOriginFromString(l.origin), l.edited, l.notes});
+      lumen.push_back({l.masks, enumFromName<MaskOrigin>(l.origin, "lumen origin"), l.edited, l.notes});
     if (!lumen.empty()) session.setLumen(std::move(lumen), reg);
   }
   session.markClean();

@@ -57,11 +57,13 @@ RunInputs Session::currentInputs() const {
 QString Session::staleText() const {
   if (m_staleReasons.empty()) return {};
   QStringList parts;
-  for (const std::string& r : m_staleReasons) {
-    if (r == "slices") parts << tr("the order or selection of the slices");
-    else if (r == "reference") parts << tr("the reference slice");
-    else if (r == "rois") parts << tr("the ROIs");
-    else if (r == "params") parts << tr("the parameters");
+  for (const StaleReason r : m_staleReasons) {
+    switch (r) {
+      case StaleReason::Slices: parts << tr("the order or selection of the slices"); break;
+      case StaleReason::Reference: parts << tr("the reference slice"); break;
+      case StaleReason::Rois: parts << tr("the ROIs"); break;
+      case StaleReason::Params: parts << tr("the parameters"); break;
+    }
   }
   return tr("This result is out of date: %1 changed since it was computed. Register again to update it.")
       .arg(parts.join(tr(", ", "list separator")));
@@ -295,7 +297,7 @@ void Session::inputsChanged() {
 }
 
 void Session::updateStale() {
-  std::vector<std::string> reasons;
+  std::vector<StaleReason> reasons;
   if (m_result) reasons = inputDifferences(m_resultInputs, currentInputs());
   if (reasons == m_staleReasons) return;
   m_staleReasons = std::move(reasons);

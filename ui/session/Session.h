@@ -52,7 +52,7 @@ class Session : public QObject {
   // Dice of the generator's true masks for the result ([roi][k]); empty without ground truth.
   const std::vector<std::vector<double>>& truthDice() const { return m_truthDice; }
   bool isStale() const { return !m_staleReasons.empty(); }
-  const std::vector<std::string>& staleReasons() const { return m_staleReasons; }  // inputDifferences()
+  const std::vector<StaleReason>& staleReasons() const { return m_staleReasons; }  // inputDifferences()
   QString staleText() const;  // translated sentence, empty when current
   const std::vector<LumenEntry>& lumen() const { return m_lumen; }
   std::vector<RegisteredMasks> lumenMasks() const;
@@ -133,7 +133,7 @@ class Session : public QObject {
   std::shared_ptr<const StackRegistration> m_result;
   RunInputs m_resultInputs;
   std::vector<std::vector<double>> m_truthDice;
-  std::vector<std::string> m_staleReasons;
+  std::vector<StaleReason> m_staleReasons;
   std::vector<LumenEntry> m_lumen;
   std::vector<DiceSeries> m_dice;
   struct RunningWork {

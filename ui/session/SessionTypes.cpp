@@ -21,31 +21,16 @@ Json paramsWithoutReference(RegistrationParams p) {
 
 }  // namespace
 
-std::vector<std::string> inputDifferences(const RunInputs& was, const RunInputs& now) {
-  std::vector<std::string> out;
-  if (was.files != now.files) out.push_back("slices");
+std::vector<StaleReason> inputDifferences(const RunInputs& was, const RunInputs& now) {
+  std::vector<StaleReason> out;
+  if (was.files != now.files) out.push_back(StaleReason::Slices);
   const bool sameReference = was.reference >= 0 && now.reference >= 0 && size_t(was.reference) < was.files.size() &&
                              size_t(now.reference) < now.files.size() &&
                              was.files[size_t(was.reference)] == now.files[size_t(now.reference)];
-  if (!sameReference) out.push_back("reference");
-  if (!sameRois(was.rois, now.rois)) out.push_back("rois");
-  if (paramsWithoutReference(was.params) != paramsWithoutReference(now.params)) out.push_back("params");
+  if (!sameReference) out.push_back(StaleReason::Reference);
+  if (!sameRois(was.rois, now.rois)) out.push_back(StaleReason::Rois);
+  if (paramsWithoutReference(was.params) != paramsWithoutReference(now.params)) out.push_back(StaleReason::Params);
   return out;
-}
-
-std::string toString(MaskOrigin origin) {
-  switch (origin) {
-    case MaskOrigin::Segmented: return "segmented";
-    case MaskOrigin::Imported: return "imported";
-    case MaskOrigin::Drawn: return "drawn";
-  }
-  return "segmented";
-}
-
-MaskOrigin maskOriginFromString(const std::string& s) {
-  for (MaskOrigin o : {MaskOrigin::Segmented, MaskOrigin::Imported, MaskOrigin::Drawn})
-    if (s == toString(o)) return o;
-  throw UsageError("lumen origin", "must be \"segmented\", \"imported\" or \"drawn\", got \"" + s + "\"");
 }
 
 }  // namespace wsi::ui

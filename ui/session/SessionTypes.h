@@ -20,14 +20,16 @@ struct RunInputs {
   RegistrationParams params;
 };
 
-// Which parts of `now` differ from `was`: "slices", "reference", "rois", "params" (empty: none).
-std::vector<std::string> inputDifferences(const RunInputs& was, const RunInputs& now);
+// What changed in the inputs since a result was computed (the order or selection of the slices, the
+// reference slice, the ROIs, the parameters).
+enum class StaleReason { Slices, Reference, Rois, Params };
 
-// Where a set of lumen masks came from.
+// Which parts of `now` differ from `was`, in that order (empty: none).
+std::vector<StaleReason> inputDifferences(const RunInputs& was, const RunInputs& now);
+
+// Where a set of lumen masks came from (its name in project files: see EnumNames below).
 // Drawn: painted by hand in the alignment check on a section that had no mask.
 enum class MaskOrigin { Segmented, Imported, Drawn };
-std::string toString(MaskOrigin origin);                // "segmented" | "imported" | "drawn"
-MaskOrigin maskOriginFromString(const std::string& s);  // UsageError on anything else
 
 // The lumen masks of one ROI of the session's result.
 struct LumenEntry {
@@ -50,3 +52,10 @@ struct DiceSeries {
 };
 
 }  // namespace wsi::ui
+
+template <>
+struct wsi::EnumNames<wsi::ui::MaskOrigin> {
+  static constexpr std::pair<ui::MaskOrigin, std::string_view> names[] = {{ui::MaskOrigin::Segmented, "segmented"},
+                                                                          {ui::MaskOrigin::Imported, "imported"},
+                                                                          {ui::MaskOrigin::Drawn, "drawn"}};
+};

@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 
 #include "core/common/Progress.h"
+#include "core/mesh/VesselMesh.h"
 #include "ui/common/CoreJob.h"
 #include "ui/roi/RoiModel.h"
 #include "ui/vessel3d/ExportPaths.h"
@@ -215,14 +216,18 @@ void VesselDock::onBuilt(const std::shared_ptr<const VesselMeshes>& result) {
 
 namespace {
 
-// core/mesh's step names, translated for the progress line.
-QString meshStep(const QString& step) {
-  if (step == QLatin1String("stacking masks")) return VesselDock::tr("stacking the masks");
-  if (step == QLatin1String("surface")) return VesselDock::tr("extracting the surface");
-  if (step == QLatin1String("smoothing")) return VesselDock::tr("smoothing");
-  if (step == QLatin1String("decimation")) return VesselDock::tr("simplifying");
-  if (step == QLatin1String("normals")) return VesselDock::tr("shading");
-  return step;
+// core/mesh's steps (MeshStep, by name in the progress detail), translated for the progress line.
+QString meshStep(const QString& detail) {
+  const std::optional<MeshStep> step = findName<MeshStep>(detail.toStdString());
+  if (!step) return detail;
+  switch (*step) {
+    case MeshStep::StackingMasks: return VesselDock::tr("stacking the masks");
+    case MeshStep::Surface: return VesselDock::tr("extracting the surface");
+    case MeshStep::Smoothing: return VesselDock::tr("smoothing");
+    case MeshStep::Decimation: return VesselDock::tr("simplifying");
+    case MeshStep::Normals: return VesselDock::tr("shading");
+  }
+  return detail;
 }
 
 }  // namespace

@@ -130,6 +130,7 @@ TEST_F(ImportFixture, BadMasksGiveClearErrors) {
   r = matchMaskFiles(frame.files, d, MaskImportParams{});
   const RegisteredMasks masks = importMasks(frame, r, MaskImportParams{});
   EXPECT_EQ(r.sections[0].note, "empty mask");
+  EXPECT_TRUE(r.sections[0].warning);
   ASSERT_FALSE(masks.sections[0].empty());
   EXPECT_EQ(cv::countNonZero(masks.sections[0]), 0);
   EXPECT_THROW(matchMaskFiles(frame.files, d + "/missing", MaskImportParams{}), IoError);
