@@ -44,18 +44,21 @@ void walk(const Json& want, const Json& got, const std::string& path, std::vecto
   }
 }
 
-void replaceRefused(const Json& defaults, Json& given, const std::string& path, const std::string& value,
-                    const std::vector<std::string>& names, std::vector<std::string>& out) {
+// The refused name where `defaults` holds a name of the refused enum: reported with its key, and
+// replaced by the default so that parsing goes on.
+void replaceRefused(const Json& defaults, Json& given, const std::string& path, const UnknownName& refused,
+                    std::vector<std::string>& out) {
   if (given.is_object() && defaults.is_object()) {
     for (auto it = given.begin(); it != given.end(); ++it)
       if (defaults.contains(it.key()))
-        replaceRefused(defaults.at(it.key()), it.value(), path.empty() ? it.key() : path + "." + it.key(), value, names,
+        replaceRefused(defaults.at(it.key()), it.value(), path.empty() ? it.key() : path + "." + it.key(), refused,
                        out);
     return;
   }
-  if (!given.is_string() || !defaults.is_string() || given.get_ref<const std::string&>() != value) return;
+  if (!given.is_string() || !defaults.is_string() || given.get_ref<const std::string&>() != refused.value()) return;
+  const std::vector<std::string>& names = refused.names();
   if (std::find(names.begin(), names.end(), defaults.get_ref<const std::string&>()) == names.end()) return;
-  out.push_back(path + ": " + UnknownName({}, value, names).reason());
+  out.push_back(path + ": " + refused.reason());
   given = defaults;
 }
 
@@ -63,7 +66,7 @@ void replaceRefused(const Json& defaults, Json& given, const std::string& path, 
 
 int replaceRefusedName(const Json& defaults, Json& given, const UnknownName& refused, std::vector<std::string>& out) {
   const size_t before = out.size();
-  replaceRefused(defaults, given, "", refused.value(), refused.names(), out);
+  replaceRefused(defaults, given, "", refused, out);
   return int(out.size() - before);
 }
 

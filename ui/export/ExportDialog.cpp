@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "ui/common/EnumCombo.h"
 #include "ui/export/ExportWorker.h"
 
 namespace wsi::ui {
@@ -26,16 +27,6 @@ bool usesDownsample(ExportKind k) {
   return k == ExportKind::RoiStack || k == ExportKind::WholeStack || k == ExportKind::Elastix;
 }
 bool perRoi(ExportKind k) { return k != ExportKind::WholeStack && k != ExportKind::Transforms; }
-
-// A combo box item's data: the name the CLI and the files use (EnumNames).
-template <NamedEnum E>
-QString itemData(E value) {
-  return QString::fromLatin1(toString(value));
-}
-template <NamedEnum E>
-E valueOf(const QComboBox* box) {
-  return enumFromName<E>(box->currentData().toString().toStdString(), "export dialog");
-}
 
 }  // namespace
 
@@ -63,17 +54,17 @@ ExportDialog::ExportDialog(std::shared_ptr<const ExportInput> input, QWidget* pa
 
 void ExportDialog::buildForm() {
   m_kind = new QComboBox(this);
-  m_kind->addItem(tr("Registered ROI stack"), itemData(ExportKind::RoiStack));
-  m_kind->addItem(tr("Whole registered stack"), itemData(ExportKind::WholeStack));
-  m_kind->addItem(tr("Transforms (transforms.json)"), itemData(ExportKind::Transforms));
-  m_kind->addItem(tr("elastix/transformix TransformParameters"), itemData(ExportKind::Elastix));
-  m_kind->addItem(tr("Registered lumen masks"), itemData(ExportKind::Masks));
-  m_kind->addItem(tr("Dice report (CSV)"), itemData(ExportKind::Dice));
+  m_kind->addItem(tr("Registered ROI stack"), enumItemData(ExportKind::RoiStack));
+  m_kind->addItem(tr("Whole registered stack"), enumItemData(ExportKind::WholeStack));
+  m_kind->addItem(tr("Transforms (transforms.json)"), enumItemData(ExportKind::Transforms));
+  m_kind->addItem(tr("elastix/transformix TransformParameters"), enumItemData(ExportKind::Elastix));
+  m_kind->addItem(tr("Registered lumen masks"), enumItemData(ExportKind::Masks));
+  m_kind->addItem(tr("Dice report (CSV)"), enumItemData(ExportKind::Dice));
   m_kind->addItem(tr("QuPath annotations (GeoJSON per slide: ROI boxes, lumen outlines)"),
-                  itemData(ExportKind::GeoJson));
+                  enumItemData(ExportKind::GeoJson));
   m_format = new QComboBox(this);
-  m_format->addItem(tr("TIFF stack (ImageJ/Fiji)"), itemData(StackFormat::ImageJTiff));
-  m_format->addItem(tr("OME-TIFF"), itemData(StackFormat::OmeTiff));
+  m_format->addItem(tr("TIFF stack (ImageJ/Fiji)"), enumItemData(StackFormat::ImageJTiff));
+  m_format->addItem(tr("OME-TIFF"), enumItemData(StackFormat::OmeTiff));
   m_roi = new QComboBox(this);
   for (const auto& r : m_input->transforms.rois)
     m_roi->addItem(QString::fromStdString(r.name), QString::fromStdString(r.name));
@@ -116,7 +107,7 @@ void ExportDialog::buildForm() {
 }
 
 void ExportDialog::updateEnabled() {
-  const ExportKind kind = valueOf<ExportKind>(m_kind);
+  const ExportKind kind = enumValueOf<ExportKind>(m_kind);
   const bool running = m_worker->isRunning();
   const bool masks = kind == ExportKind::Masks || kind == ExportKind::Dice;
   m_format->setEnabled(!running && usesFormat(kind));
@@ -133,8 +124,8 @@ void ExportDialog::updateEnabled() {
 
 ExportParams ExportDialog::params() const {
   ExportParams p;
-  p.kind = valueOf<ExportKind>(m_kind);
-  p.format = valueOf<StackFormat>(m_format);
+  p.kind = enumValueOf<ExportKind>(m_kind);
+  p.format = enumValueOf<StackFormat>(m_format);
   p.roi = perRoi(p.kind) ? m_roi->currentData().toString().toStdString() : std::string();
   p.downsample = m_downsample->value();
   p.sectionThicknessUm = m_thickness->value();

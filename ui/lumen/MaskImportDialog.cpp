@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "ui/common/EnumCombo.h"
 #include "ui/lumen/MaskImportJob.h"
 #include "ui/session/Session.h"
 
@@ -48,9 +49,8 @@ void MaskImportDialog::buildForm() {
          "{index0}: 0-based, {index2}/{index3}: zero-padded, {roi}: ROI name; "
          "order: the folder's images in natural order, one per section"));
   m_frame = new QComboBox(this);
-  m_frame->addItem(tr("Whole slide (any resolution; scaled to level 0)"),
-                   QString::fromLatin1(toString(MaskFrame::FullSlide)));
-  m_frame->addItem(tr("The ROI box of the registered stack"), QString::fromLatin1(toString(MaskFrame::Roi)));
+  m_frame->addItem(tr("Whole slide (any resolution; scaled to level 0)"), enumItemData(MaskFrame::FullSlide));
+  m_frame->addItem(tr("The ROI box of the registered stack"), enumItemData(MaskFrame::Roi));
   m_roi = new QComboBox(this);
   if (const auto reg = m_session.result()) {
     if (reg->rois.size() > 1) m_roi->addItem(tr("Every ROI"), QString());
@@ -127,7 +127,7 @@ bool MaskImportDialog::startImport() {
   if (m_fromFolder->isChecked()) request.folder = m_folder->text().trimmed();
   else request.files = m_files;
   request.params.pattern = m_pattern->currentText().trimmed().toStdString();
-  request.params.frame = enumFromName<MaskFrame>(m_frame->currentData().toString().toStdString(), "mask frame");
+  request.params.frame = enumValueOf<MaskFrame>(m_frame);
   request.roi = m_roi->currentData().toString();
   if (!m_job->start(std::move(request))) return false;
   m_session.setWorkRunning(Work::MaskImport, true, [this] { m_job->cancel(); });
