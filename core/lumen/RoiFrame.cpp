@@ -16,14 +16,15 @@ double autoDownsample(const cv::Rect& box) {
 
 void completeFrame(RoiFrame& f, double downsample) {
   if (f.roi.box0.width <= 0 || f.roi.box0.height <= 0) throw UsageError("ROI " + f.roi.name, "empty box");
-  if (f.sizes0.size() != f.files.size()) {
-    f.sizes0.assign(f.files.size(), cv::Size());
-    for (size_t i = 0; i < f.files.size(); ++i) {
-      try {
-        f.sizes0[i] = openSlide(f.files[i])->levelSize(0);
-      } catch (const IoError&) {
-        if (int(i) == f.reference) throw;
-      }
+  // Sizes not known (none given, or 0x0: a registration read back from its files does not hold them)
+  // are read from the slides; an unreadable slide other than the reference stays 0x0.
+  f.sizes0.resize(f.files.size());
+  for (size_t i = 0; i < f.files.size(); ++i) {
+    if (f.sizes0[i].area() > 0) continue;
+    try {
+      f.sizes0[i] = openSlide(f.files[i])->levelSize(0);
+    } catch (const IoError&) {
+      if (int(i) == f.reference) throw;
     }
   }
   const SlidePtr ref = openSlide(f.files.at(size_t(f.reference)));

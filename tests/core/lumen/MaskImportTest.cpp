@@ -158,5 +158,24 @@ TEST_F(ImportFixture, RoiOutsideTheReferenceSlideIsRefused) {
   EXPECT_THROW(findRoi(t.rois, "nope"), UsageError);
 }
 
+// A registration reopened from a project holds no level-0 sizes (0x0): the frame reads them from
+// the slides, so full-slide masks can be imported into it (they could not: "slide size unknown").
+TEST_F(ImportFixture, AReopenedRegistrationGetsItsSlideSizes) {
+  StackRegistration reg;
+  reg.reference = 0;
+  reg.files = frame.files;
+  reg.rois = {{"v1", frame.roi.box0}};
+  reg.finalToRef = {frame.toRef};
+  reg.sizes0.assign(frame.files.size(), cv::Size());
+  const RoiFrame f = roiFrame(reg, 0, 2.0);
+  for (const cv::Size& s : f.sizes0) EXPECT_EQ(s, cv::Size(1024, 1024));
+  const std::string d = dir("reopened");
+  for (size_t k = 0; k < frame.files.size(); ++k) cv::imwrite(d + "/" + stem(k) + "_mask.png", fullSlideMask(k, 512));
+  MaskImportReport report = matchMaskFiles(f.files, d, MaskImportParams{});
+  const RegisteredMasks masks = importMasks(f, report, MaskImportParams{});
+  for (size_t k = 0; k < frame.files.size(); ++k)
+    EXPECT_GE(dice(masks.sections[k], test::truthMask(truth, f, k, "v1", false)), 0.93) << "section " << k + 1;
+}
+
 }  // namespace
 }  // namespace wsi
