@@ -20,11 +20,16 @@ struct LevelDims {
   int64_t height;
 };
 
+// Borders are replicated from the band's own pixels: a band is often a part of a bigger buffer
+// (the last, shorter band of a level; a caller's image), and copyMakeBorder would otherwise fill the
+// border with the buffer's pixels beyond the band — other rows, or memory never written.
+constexpr int kReplicateOwn = cv::BORDER_REPLICATE | cv::BORDER_ISOLATED;
+
 // Exact 2x2 average (the last odd row/column is replicated first).
 cv::Mat halve(const cv::Mat& band) {
   cv::Mat src = band;
   if (band.cols % 2 || band.rows % 2) {
-    cv::copyMakeBorder(band, src, 0, band.rows % 2, 0, band.cols % 2, cv::BORDER_REPLICATE);
+    cv::copyMakeBorder(band, src, 0, band.rows % 2, 0, band.cols % 2, kReplicateOwn);
   }
   cv::Mat half;
   cv::resize(src, half, cv::Size(src.cols / 2, src.rows / 2), 0, 0, cv::INTER_AREA);
@@ -83,7 +88,7 @@ struct PyramidTiffWriter::Impl {
       for (int i = range.start; i < range.end; ++i) {
         const int x = i * ts, w = std::min(ts, band.cols - x);
         const cv::Mat part = band(cv::Rect(x, 0, w, band.rows));
-        cv::copyMakeBorder(part, padded, 0, ts - band.rows, 0, ts - w, cv::BORDER_REPLICATE);
+        cv::copyMakeBorder(part, padded, 0, ts - band.rows, 0, ts - w, kReplicateOwn);
         cv::cvtColor(padded, bgr, cv::COLOR_RGB2BGR);
         cv::imencode(".jpg", bgr, jpegs[size_t(i)], params);
       }

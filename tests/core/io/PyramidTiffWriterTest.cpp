@@ -60,6 +60,33 @@ TEST(PyramidTiffWriter, OpenSlideReadsBackLevelsPixelsAndMpp) {
   EXPECT_THROW(s->readRegion(4, cv::Rect(0, 0, 10, 10)), UsageError);
 }
 
+// The edge tiles are padded with the image's own last row and column, whatever lies beyond it in
+// memory: the image here is the top of a buffer whose rows below are red. Taken from the buffer, the
+// padding bled into the last visible rows through JPEG's 16-row colour blocks, and in the smaller
+// levels (written from a reused band buffer) it was memory never written, so two runs of the
+// generator wrote different slides.
+TEST(PyramidTiffWriter, EdgeTilesArePaddedWithTheImagesOwnPixels) {
+  const std::string dir = test::scratchDir("pyramid_padding");
+  const std::string path = dir + "/grey.tif";
+  cv::Mat buffer(600, 600, CV_8UC3, cv::Scalar(255, 0, 0));  // RGB red
+  cv::Mat grey = buffer(cv::Rect(0, 0, 600, 200));           // 200 rows: one partial tile row
+  grey.setTo(cv::Scalar(128, 128, 128));
+  const cv::Mat part = grey(cv::Rect(0, 0, 591, 200));  // and a partial tile column
+  PyramidTiffWriter::Options opt;
+  opt.tileSize = 256;
+  writePyramidTiff(path, part, opt);
+  const SlidePtr s = openSlide(path);
+  ASSERT_EQ(s->levelCount(), 3);  // 591x200, 296x100, 148x50
+  for (int level = 0; level < s->levelCount(); ++level) {
+    const cv::Mat back = s->readRegion(level, cv::Rect(cv::Point(0, 0), s->levelSize(level)));
+    cv::Mat diff;
+    cv::absdiff(back, cv::Scalar(128, 128, 128), diff);
+    double worst = 0;
+    cv::minMaxLoc(diff.reshape(1), nullptr, &worst);
+    EXPECT_LE(worst, 4.0) << "level " << level;
+  }
+}
+
 TEST(PyramidTiffWriter, ConcurrentReadsAgree) {
   const std::string path = test::scratchDir("concurrent") + "/c.tif";
   writePyramidTiff(path, test::patternImage(1024, 1024), {});
