@@ -59,13 +59,16 @@ def collect_accuracy(results, seeds):
             row = {"seed": s, "roi": v["roi"], "vessel": v["vessel"], "m": {}}
             for col, run, var in METHODS:
                 if run not in evals:  # not run: an empty column (n/a)
-                    row["m"][col] = {"dice": [], "pair_tre": [], "tre": [], "lumen_error": [], "tilt": None}
+                    row["m"][col] = {"dice": [], "pair_tre": [], "tre": [], "lumen_error": [], "lumen_error_local": [],
+                                     "tissue_pair_tre": [], "tilt": None}
                     continue
                 sc = variant(evals[run]["vessels"][k], var)
                 row["m"][col] = {k: [x for x in v if x is not None]  # null: no lumen in either mask of the pair
                                  for k, v in (("dice", sc["pair_dice"]), ("pair_tre", sc["pair_tre_px"]),
                                               ("tre", sc["tre_px"][1:]),
-                                              ("lumen_error", sc.get("lumen_error_px", [])[1:]))}
+                                              ("lumen_error", sc.get("lumen_error_px", [])[1:]),
+                                              ("lumen_error_local", (sc.get("lumen_error_local_px") or [])[1:]),
+                                              ("tissue_pair_tre", sc.get("tissue_pair_tre_px") or []))}
                 row["m"][col]["tilt"] = sc.get("tilt_deg")
             rows.append(row)
     return rows
@@ -180,16 +183,26 @@ def geometry_table(rows):
     """Issue 17: the lumen centres against the true rigid transforms' (centreline error, every
     section but the reference) and each vessel's tilt against the truth's."""
     cols = ["whole-tissue", "+regional", "+fine", "elastix-1", "elastix-2"]
-    lines = ["| method | lumen centre error median px | p95 px | tilt error median ° | max ° | vessels |", "|---|---|---|---|---|---|"]
+    lines = ["| method | lumen centre error median px | p95 px | against the tissue's own motion: median px | p95 px "
+             "| tilt error median ° | max ° | vessels | tissue pair TRE median px | p95 px |", "|---" * 10 + "|"]
     out = {}
     for c in cols:
         err = sum((r["m"][c]["lumen_error"] for r in rows), [])
         tilt = [abs(r["m"][c]["tilt"] - r["m"]["truth"]["tilt"]) for r in rows
                 if r["m"][c]["tilt"] is not None and r["m"]["truth"]["tilt"] is not None]
+        # The tissue landmarks around the ROI (ground truth's roi_landmarks; empty for older stacks).
+        tissue = sum((r["m"][c]["tissue_pair_tre"] for r in rows), [])
+        local = sum((r["m"][c]["lumen_error_local"] for r in rows), [])
+        if not err and not tilt and not tissue and not local:  # not run (SKIP_FINE): no row of NaNs
+            continue
         out[c] = {"lumen_error_median_px": median(err), "lumen_error_p95_px": percentile(err, 0.95),
-                  "tilt_error_median_deg": median(tilt), "tilt_error_max_deg": max(tilt) if tilt else float("nan")}
-        lines.append("| %s | %.2f | %.2f | %.2f | %.2f | %d |" % (c, out[c]["lumen_error_median_px"], out[c]["lumen_error_p95_px"],
-                                                            out[c]["tilt_error_median_deg"], out[c]["tilt_error_max_deg"], len(tilt)))
+                  "tilt_error_median_deg": median(tilt), "tilt_error_max_deg": max(tilt) if tilt else float("nan"),
+                  "tissue_pair_tre_median_px": median(tissue), "tissue_pair_tre_p95_px": percentile(tissue, 0.95),
+                  "lumen_error_local_median_px": median(local), "lumen_error_local_p95_px": percentile(local, 0.95)}
+        lines.append("| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %d | %.2f | %.2f |" % (
+            c, out[c]["lumen_error_median_px"], out[c]["lumen_error_p95_px"], out[c]["lumen_error_local_median_px"],
+            out[c]["lumen_error_local_p95_px"], out[c]["tilt_error_median_deg"], out[c]["tilt_error_max_deg"], len(tilt),
+            out[c]["tissue_pair_tre_median_px"], out[c]["tissue_pair_tre_p95_px"]))
     return lines, out
 
 

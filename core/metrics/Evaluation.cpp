@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -18,6 +20,7 @@ struct SectionMask {
   cv::Mat mask;
   cv::Point offset;
   cv::Point2d roiCenter;
+  std::vector<cv::Point2d> landmarks;
   bool present = false;
 };
 
@@ -30,6 +33,7 @@ std::vector<SectionMask> loadMasks(const GroundTruth& truth, const std::string& 
     if (out[i].mask.empty()) throw IoError(v->maskPath, "cannot read lumen mask");
     out[i].offset = v->maskOffset;
     out[i].roiCenter = v->roiCenter;
+    out[i].landmarks = v->landmarks;
     out[i].present = true;
   }
   return out;
@@ -75,6 +79,26 @@ double percentile95(std::vector<double> v) {
   return v[size_t(std::lround(0.95 * double(v.size() - 1)))];
 }
 
+// Median over the landmarks known in both sections of the distance between their registered positions.
+double landmarkTre(const SectionMask& a, const Transform& ta, const SectionMask& b, const Transform& tb) {
+  std::vector<double> d;
+  for (size_t k = 0; k < a.landmarks.size() && k < b.landmarks.size(); ++k)
+    if (std::isfinite(a.landmarks[k].x) && std::isfinite(b.landmarks[k].x))
+      d.push_back(cv::norm(apply(tb, b.landmarks[k]) - apply(ta, a.landmarks[k])));
+  return median(d);  // NaN when none
+}
+
+// Each section's distance from `reference`'s lumen centre; median and p95 over every section but `ref`.
+void lumenErrors(const std::vector<cv::Point2d>& centres, const std::vector<cv::Point2d>& reference, int ref,
+                 std::vector<double>& error, double& med, double& p95) {
+  for (size_t i = 0; i < centres.size(); ++i)
+    error.push_back(cv::norm(centres[i] - reference[i]));  // NaN where either has no lumen
+  std::vector<double> others;
+  for (size_t i = 0; i < error.size(); ++i)
+    if (int(i) != ref && std::isfinite(error[i])) others.push_back(error[i]);
+  if (!others.empty()) med = median(others), p95 = percentile95(others);
+}
+
 VariantScore score(const std::vector<SectionMask>& masks, const cv::Rect& box, int ref, const NamedTransforms& nt,
                    const std::vector<double>& zUm, double mpp) {
   VariantScore s;
@@ -101,12 +125,20 @@ VariantScore score(const std::vector<SectionMask>& masks, const cv::Rect& box, i
     s.pairTre.push_back(
         ok ? cv::norm(apply(nt.second[i + 1], masks[i + 1].roiCenter) - apply(nt.second[i], masks[i].roiCenter)) : nan);
   }
+  for (size_t i = 0; i < n; ++i) s.tissueTre.push_back(landmarkTre(masks[ref], nt.second[ref], masks[i], nt.second[i]));
+  for (size_t i = 0; i + 1 < n; ++i)
+    s.tissuePairTre.push_back(landmarkTre(masks[i], nt.second[i], masks[i + 1], nt.second[i + 1]));
   for (size_t i = 0; i < n; ++i) s.lumenCentre.push_back(centroidOf(warped[i], box, ds));
   s.tiltDeg = tiltOf(s.lumenCentre, zUm, mpp);
   s.dice = meanStd(s.pairDice);
   std::vector<double> others;
   for (size_t i = 0; i < n; ++i)
     if (int(i) != ref) others.push_back(s.tre[i]);
+  std::vector<double> tissueOthers;
+  for (size_t i = 0; i < n; ++i)
+    if (int(i) != ref) tissueOthers.push_back(s.tissueTre[i]);
+  s.tissueTreMedian = median(tissueOthers);
+  s.tissuePairTreMedian = median(s.tissuePairTre);
   s.treMedian = median(others);
   s.treMax = maxFinite(others);
   s.pairTreMedian = median(s.pairTre);
@@ -129,19 +161,39 @@ VesselEvaluation evaluateVessel(const GroundTruth& truth, const std::string& ves
                                        " transforms for " + std::to_string(masks.size()) + " sections");
     ev.variants.push_back(score(masks, roiBox, ref, v, zUm, truth.mpp));
   }
-  const auto truthScore =
-      std::find_if(ev.variants.begin(), ev.variants.end(), [](const VariantScore& s) { return s.variant == "truth"; });
-  if (truthScore == ev.variants.end()) return ev;
-  const std::vector<cv::Point2d> trueCentres = truthScore->lumenCentre;
+  const auto centresOf = [&ev](const char* name) -> std::optional<std::vector<cv::Point2d>> {
+    for (const VariantScore& s : ev.variants)
+      if (s.variant == name) return s.lumenCentre;
+    return std::nullopt;
+  };
+  const auto trueCentres = centresOf("truth"), localCentres = centresOf("truth-local");
   for (VariantScore& s : ev.variants) {
-    for (size_t i = 0; i < s.lumenCentre.size(); ++i)
-      s.lumenError.push_back(cv::norm(s.lumenCentre[i] - trueCentres[i]));  // NaN where either has no lumen
-    std::vector<double> others;
-    for (size_t i = 0; i < s.lumenError.size(); ++i)
-      if (int(i) != ref && std::isfinite(s.lumenError[i])) others.push_back(s.lumenError[i]);
-    if (!others.empty()) s.lumenErrorMedian = median(others), s.lumenErrorP95 = percentile95(others);
+    if (trueCentres) lumenErrors(s.lumenCentre, *trueCentres, ref, s.lumenError, s.lumenErrorMedian, s.lumenErrorP95);
+    if (localCentres)
+      lumenErrors(s.lumenCentre, *localCentres, ref, s.lumenErrorLocal, s.lumenErrorLocalMedian, s.lumenErrorLocalP95);
   }
   return ev;
+}
+
+std::vector<Transform> localTrueTransforms(const GroundTruth& truth, const std::string& id, int ref) {
+  const TruthVesselSection* r = truth.sections.at(size_t(ref)).vessel(id);
+  if (!r || r->landmarks.empty()) return {};
+  std::vector<Transform> out;
+  for (size_t i = 0; i < truth.sections.size(); ++i) {
+    const TruthVesselSection* v = truth.sections[i].vessel(id);
+    std::vector<Eigen::Vector2d> from, to;
+    for (size_t k = 0; v && k < v->landmarks.size() && k < r->landmarks.size(); ++k)
+      if (std::isfinite(v->landmarks[k].x) && std::isfinite(r->landmarks[k].x))
+        from.emplace_back(v->landmarks[k].x, v->landmarks[k].y), to.emplace_back(r->landmarks[k].x, r->landmarks[k].y);
+    if (from.size() < 3) {
+      out.push_back(truth.trueToRef(int(i), ref));
+      continue;
+    }
+    Eigen::Matrix2Xd a(2, Eigen::Index(from.size())), b(2, Eigen::Index(from.size()));
+    for (size_t k = 0; k < from.size(); ++k) a.col(Eigen::Index(k)) = from[k], b.col(Eigen::Index(k)) = to[k];
+    out.push_back(Eigen::umeyama(a, b, false));  // rotation and translation, no scale
+  }
+  return out;
 }
 
 std::string matchVessel(const GroundTruth& truth, const std::string& name, const cv::Rect& box, int ref) {
@@ -157,11 +209,15 @@ std::string matchVessel(const GroundTruth& truth, const std::string& name, const
   return best;
 }
 
-int pairsWorseThanTruth(const VariantScore& s, const VariantScore& truth, double marginPx) {
+int pairsWorseThanTruth(const std::vector<double>& pairs, const std::vector<double>& truthPairs, double marginPx) {
   int n = 0;
-  for (size_t i = 0; i < s.pairTre.size() && i < truth.pairTre.size(); ++i)
-    n += std::isfinite(s.pairTre[i]) && std::isfinite(truth.pairTre[i]) && s.pairTre[i] > truth.pairTre[i] + marginPx;
+  for (size_t i = 0; i < pairs.size() && i < truthPairs.size(); ++i)
+    n += std::isfinite(pairs[i]) && std::isfinite(truthPairs[i]) && pairs[i] > truthPairs[i] + marginPx;
   return n;
+}
+
+int pairsWorseThanTruth(const VariantScore& s, const VariantScore& truth, double marginPx) {
+  return pairsWorseThanTruth(s.pairTre, truth.pairTre, marginPx);
 }
 
 }  // namespace wsi

@@ -1,6 +1,7 @@
 #include "core/metrics/GroundTruth.h"
 
 #include <filesystem>
+#include <limits>
 
 #include "core/common/Error.h"
 #include "core/common/Json.h"
@@ -36,6 +37,10 @@ GroundTruth readGroundTruth(const std::string& dir) {
         tv.maskPath = (std::filesystem::path(dir) / v.at("mask").get<std::string>()).string();
         tv.maskOffset = {v.at("mask_offset").at(0).get<int>(), v.at("mask_offset").at(1).get<int>()};
         tv.roiCenter = {v.at("roi_center").at(0).get<double>(), v.at("roi_center").at(1).get<double>()};
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        for (const auto& p : v.value("roi_landmarks", Json::array()))
+          tv.landmarks.push_back(p.is_null() ? cv::Point2d(nan, nan)
+                                             : cv::Point2d(p.at(0).get<double>(), p.at(1).get<double>()));
         ts.vessels.push_back(tv);
       }
       gt.sections.push_back(std::move(ts));

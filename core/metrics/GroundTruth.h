@@ -15,6 +15,9 @@ struct TruthVesselSection {
   std::string maskPath;   // absolute
   cv::Point maskOffset;   // level-0 px of the mask's top-left in the section
   cv::Point2d roiCenter;  // where the reference ROI centre's tissue lies in this section
+  // Where the tissue landmarks around the reference ROI lie in this section, in the same order in
+  // every section; NaN where a landmark falls into a gap or fold here (none in older ground truth).
+  std::vector<cv::Point2d> landmarks;
 };
 
 struct TruthSection {

@@ -38,6 +38,8 @@ RegistrationEvaluation evaluateRegistration(const GroundTruth& truth, const Stac
     if (withFine || differ(t.finalToRef[r], t.regionalToRef[r])) variants.push_back({"fine", t.finalToRef[r]});
     variants.push_back({"truth", trueT});
     const std::string id = matchVessel(truth, t.rois[r].name, t.rois[r].box0, t.reference);
+    if (auto local = localTrueTransforms(truth, id, t.reference); !local.empty())
+      variants.push_back({"truth-local", std::move(local)});
     VesselEvaluation v = evaluateVessel(truth, id, t.rois[r].box0, t.reference, variants);
     v.roi = t.rois[r].name;
     ev.vessels.push_back(std::move(v));
@@ -75,11 +77,21 @@ Json RegistrationEvaluation::toJson() const {
                                    {"tilt_deg", finiteOrNull(s.tiltDeg)},
                                    {"lumen_error_median_px", finiteOrNull(s.lumenErrorMedian)},
                                    {"lumen_error_p95_px", finiteOrNull(s.lumenErrorP95)},
-                                   {"lumen_error_px", finiteOrNull(s.lumenError)}};
+                                   {"lumen_error_px", finiteOrNull(s.lumenError)},
+                                   {"lumen_error_local_median_px", finiteOrNull(s.lumenErrorLocalMedian)},
+                                   {"lumen_error_local_p95_px", finiteOrNull(s.lumenErrorLocalP95)},
+                                   {"lumen_error_local_px", finiteOrNull(s.lumenErrorLocal)},
+                                   {"tissue_tre_median_px", finiteOrNull(s.tissueTreMedian)},
+                                   {"tissue_tre_px", finiteOrNull(s.tissueTre)},
+                                   {"tissue_pair_tre_median_px", finiteOrNull(s.tissuePairTreMedian)},
+                                   {"tissue_pair_tre_px", finiteOrNull(s.tissuePairTre)}};
     if (const VariantScore* truth = truthOf(v))
       for (const auto& s : v.variants)
-        if (&s != truth)
+        if (&s != truth) {
           jv["variants"][s.variant]["pairs_worse_than_truth"] = pairsWorseThanTruth(s, *truth, kWorseMarginPx);
+          jv["variants"][s.variant]["tissue_pairs_worse_than_truth"] =
+              pairsWorseThanTruth(s.tissuePairTre, truth->tissuePairTre, kWorseMarginPx);
+        }
     out.push_back(jv);
   }
   return {{"vessels", out}};
@@ -87,13 +99,14 @@ Json RegistrationEvaluation::toJson() const {
 
 std::string RegistrationEvaluation::toCsv() const {
   std::ostringstream s;
-  s << "roi,vessel,variant,pair,dice,pair_tre_px,tre_px,lumen_error_px\n";
+  s << "roi,vessel,variant,pair,dice,pair_tre_px,tre_px,lumen_error_px,tissue_pair_tre_px,tissue_tre_px\n";
   for (const auto& v : vessels)
     for (const auto& sc : v.variants)
       for (size_t i = 0; i < sc.pairDice.size(); ++i)
         s << v.roi << ',' << v.vessel << ',' << sc.variant << ',' << i << "-" << i + 1 << ',' << sc.pairDice[i] << ','
           << sc.pairTre[i] << ',' << sc.tre[i + 1] << ','
-          << (i + 1 < sc.lumenError.size() ? sc.lumenError[i + 1] : std::nan("")) << '\n';
+          << (i + 1 < sc.lumenError.size() ? sc.lumenError[i + 1] : std::nan("")) << ',' << sc.tissuePairTre[i] << ','
+          << sc.tissueTre[i + 1] << '\n';
   return s.str();
 }
 
@@ -109,7 +122,15 @@ std::string RegistrationEvaluation::summary() const {
            (std::isfinite(sc.lumenErrorMedian) ? "   lumen centre error median " + fmt(sc.lumenErrorMedian, "%.2f") +
                                                      " px (p95 " + fmt(sc.lumenErrorP95, "%.2f") + ")"
                                                : std::string()) +
-           (std::isfinite(sc.tiltDeg) ? "   tilt " + fmt(sc.tiltDeg, "%.1f") + "°" : std::string()) + "\n";
+           (std::isfinite(sc.lumenErrorLocalMedian)
+                ? ", against the tissue's own motion " + fmt(sc.lumenErrorLocalMedian, "%.2f") + " px (p95 " +
+                      fmt(sc.lumenErrorLocalP95, "%.2f") + ")"
+                : std::string()) +
+           (std::isfinite(sc.tiltDeg) ? "   tilt " + fmt(sc.tiltDeg, "%.1f") + "°" : std::string()) +
+           (std::isfinite(sc.tissuePairTreMedian) ? "   tissue pair TRE median " + fmt(sc.tissuePairTreMedian, "%.2f") +
+                                                        " px (to reference " + fmt(sc.tissueTreMedian, "%.2f") + ")"
+                                                  : std::string()) +
+           "\n";
     const VariantScore* truth = truthOf(v);
     for (const auto& sc : v.variants)
       if (truth && (sc.variant == "regional" || sc.variant == "fine"))

@@ -1,6 +1,7 @@
 // Ground truth of a synthetic stack (output contract, format_version 1): per section the rigid
 // block->section transform, stain, artefacts with boxes, and per vessel a lumen mask rendered
-// through the same mapping as the image, its area and where the reference ROI centre lands.
+// through the same mapping as the image, its area, where the reference ROI centre lands and where the
+// tissue landmarks around it land.
 #include <algorithm>
 #include <cmath>
 
@@ -98,10 +99,41 @@ Json centerline(const TissueBlock& block, const synth::VesselTube& t) {
   return pts;
 }
 
+// Tissue landmarks of a vessel's ROI (section 0, block px): 8 points on a ring of 0.3 × the box side
+// about its centre, kept when they lie in tissue, clear of every vessel's lumen and wall. The ROI
+// centre lies in the lumen — glass, which no image shows moving — so the evaluation also measures the
+// registration at these points of the tissue around it.
+std::vector<cv::Point2d> tissueLandmarks(const SectionModel& m, const cv::Rect& box) {
+  const cv::Point2d c(box.x + box.width / 2.0, box.y + box.height / 2.0);
+  std::vector<cv::Point2d> out;
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * CV_PI / 4;
+    const cv::Point2d s = c + 0.3 * box.width * cv::Point2d(std::cos(a), std::sin(a));
+    float bx, by;
+    MapState st;
+    m.toBlock(float(s.x), float(s.y), bx, by, st);
+    bool clear = !st.white && !st.doubled && m.insideTissue(bx, by, 0);
+    for (const auto& v : m.vessels()) clear = clear && std::hypot(bx - v.cx, by - v.cy) > v.outer();
+    if (clear) out.push_back({bx, by});
+  }
+  return out;
+}
+
+// Where block point `b` lies in section `m`; null where it falls into a gap or a fold there.
+Json landmarkInSection(const SectionModel& m, const cv::Point2d& b) {
+  const cv::Point2d s = m.toSection(b.x, b.y);
+  float bx, by;
+  MapState st;
+  m.toBlock(float(s.x), float(s.y), bx, by, st);
+  if (st.white || st.doubled || std::hypot(bx - b.x, by - b.y) > 0.5) return nullptr;
+  return {s.x, s.y};
+}
+
 }  // namespace
 
 GroundTruthBuilder::GroundTruthBuilder(const TissueBlock& block)
-    : m_block(block), m_rois(block.tubes().size()), m_roiBlock(block.tubes().size()) {}
+    : m_block(block), m_rois(block.tubes().size()), m_roiBlock(block.tubes().size()),
+      m_landmarksBlock(block.tubes().size()) {}
 
 void GroundTruthBuilder::addSection(const SectionModel& m, std::vector<SynthVesselMask>& masks) {
   const int i = m.index();
@@ -122,14 +154,18 @@ void GroundTruthBuilder::addSection(const SectionModel& m, std::vector<SynthVess
       MapState st;
       m.toBlock(float(r.x + r.width / 2.0), float(r.y + r.height / 2.0), bx, by, st);
       m_roiBlock[v.tube] = {bx, by};
+      m_landmarksBlock[v.tube] = tissueLandmarks(m, r);
     }
     const cv::Point2d rc = m.toSection(m_roiBlock[v.tube].x, m_roiBlock[v.tube].y);
+    Json landmarks = Json::array();
+    for (const cv::Point2d& b : m_landmarksBlock[v.tube]) landmarks.push_back(landmarkInSection(m, b));
     const std::string file = "masks/" + sectionName(i) + "_" + mask.id + ".png";
     vessels.push_back({{"id", mask.id},
                        {"mask", file},
                        {"mask_offset", {mask.offset.x, mask.offset.y}},
                        {"lumen_area_px", area},
                        {"roi_center", {rc.x, rc.y}},
+                       {"roi_landmarks", landmarks},
                        {"content_px", mask.contentPx},
                        {"content_fraction", area > 0 ? double(mask.contentPx) / area : 0.0}});
     masks.push_back(std::move(mask));

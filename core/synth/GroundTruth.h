@@ -21,6 +21,7 @@ class GroundTruthBuilder {
   Json m_sections = Json::array();
   std::vector<cv::Rect> m_rois;
   std::vector<cv::Point2d> m_roiBlock;
+  std::vector<std::vector<cv::Point2d>> m_landmarksBlock;  // per tube: tissue points around its ROI centre
 };
 
 }  // namespace wsi::synth

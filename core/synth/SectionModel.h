@@ -70,6 +70,8 @@ class SectionModel {
   cv::Point2d toSection(double bx, double by) const;
   // Rigid part only (no warp, no artefacts).
   cv::Point2d rigidToSection(double bx, double by) const;
+  // Whether block point (bx, by) lies inside the tissue outline at this depth, `margin` px in.
+  bool insideTissue(double bx, double by, double margin) const;
 
  private:
   void makeStain(std::mt19937_64& rng);
@@ -78,7 +80,6 @@ class SectionModel {
   void makeWarp(std::mt19937_64& rng);
   void makeArtefacts(std::mt19937_64& rng);
   void makeDebris(std::mt19937_64& rng);
-  bool insideTissue(double bx, double by, double margin) const;
   cv::Point2d randomTissuePoint(std::mt19937_64& rng, double maxRel) const;
   inline void warp(float sx, float sy, float& wx, float& wy) const {
     const float gx = std::clamp(sx * m_warpInv, 0.f, float(m_warpN - 1) - 1e-3f);

@@ -38,7 +38,8 @@ TEST(Evaluation, PairsWorseThanTheTrueRigidTransforms) {
 
 // A hand-made ground truth: 5 sections 4 µm apart at 0.5 µm/px, one lumen (a disc of radius 12 px)
 // whose centre moves 10 px right per section — 5 µm per 4 µm of depth, a tilt of atan(1.25).
-GroundTruth tiltedVessel(const std::string& dir) {
+// `landmarks`: tissue landmarks written for every section (null where one falls into a gap).
+GroundTruth tiltedVessel(const std::string& dir, const Json& landmarks = nullptr) {
   namespace fs = std::filesystem;
   fs::create_directories(dir + "/masks");
   Json sections = Json::array();
@@ -53,6 +54,7 @@ GroundTruth tiltedVessel(const std::string& dir) {
          {"block_to_section", transformToJson(Transform::Identity())},
          {"z_um", 4.0 * i},
          {"vessels", {{{"id", "v1"}, {"mask", file}, {"mask_offset", {x0, y0}}, {"roi_center", {200.0, 300.0}}}}}});
+    if (!landmarks.is_null()) sections.back()["vessels"][0]["roi_landmarks"] = landmarks[size_t(i)];
   }
   const Json gt = {{"mpp", 0.5}, {"vessels", {{{"id", "v1"}, {"roi", {100, 200, 200, 200}}}}}, {"sections", sections}};
   std::ofstream(dir + "/ground_truth.json") << gt.dump();
@@ -86,6 +88,74 @@ TEST(Evaluation, LumenCentreErrorAndTiltAgainstTheTruth) {
   EXPECT_GT(std::abs(o.tiltDeg - t.tiltDeg), 1.0);
   EXPECT_NEAR(s.tiltDeg, 0.0, 0.1);
   EXPECT_NEAR(s.lumenError[4], 40.0, 0.05);
+  std::filesystem::remove_all(dir);
+}
+
+// The ROI centre lies in the lumen: a rotation about it leaves its TRE at 0, while the tissue
+// landmarks around it move. Four landmarks 60 px from the centre; section 2 turned 5° about the
+// centre moves each by 2 · 60 · sin(2.5°) = 5.23 px against sections 1 and 3. A landmark missing in
+// a section (null: a gap there) is left out of that section's pairs; older ground truth without
+// landmarks gives NaN.
+TEST(Evaluation, TissueLandmarksSeeARotationThatTheRoiCentreDoesNot) {
+  const std::string dir = std::string(WSI_TEST_TMP_DIR) + "/eval-landmarks-" + std::to_string(::getpid());
+  Json ring = Json::array();
+  for (int i = 0; i < 5; ++i) {
+    Json s = {{260.0, 300.0}, {200.0, 360.0}, {140.0, 300.0}, {200.0, 240.0}};
+    if (i == 3) s[1] = nullptr;
+    ring.push_back(s);
+  }
+  const GroundTruth truth = tiltedVessel(dir, ring);
+  ASSERT_EQ(truth.sections[3].vessels[0].landmarks.size(), 4u);
+  EXPECT_TRUE(std::isnan(truth.sections[3].vessels[0].landmarks[1].x));
+  std::vector<Transform> identity(5, Transform::Identity()), turned = identity;
+  turned[2] = rigidAbout(5 * CV_PI / 180, 200, 300, 0, 0);
+  const VesselEvaluation ev =
+      evaluateVessel(truth, "v1", cv::Rect(100, 200, 200, 200), 0, {{"truth", identity}, {"turned", turned}});
+  const VariantScore &t = ev.variants[0], &r = ev.variants[1];
+  const double moved = 2 * 60 * std::sin(2.5 * CV_PI / 180);
+  EXPECT_NEAR(r.pairTre[1], 0.0, 1e-6);  // the ROI centre does not see it
+  EXPECT_NEAR(r.tissuePairTre[1], moved, 0.01);
+  EXPECT_NEAR(r.tissuePairTre[2], moved, 0.01);  // three landmarks: the null one left out
+  EXPECT_NEAR(r.tissuePairTre[0], 0.0, 1e-9);
+  EXPECT_NEAR(r.tissueTre[2], moved, 0.01);
+  EXPECT_NEAR(t.tissuePairTreMedian, 0.0, 1e-9);
+  EXPECT_EQ(pairsWorseThanTruth(r.tissuePairTre, t.tissuePairTre, 2.0), 2);
+  std::filesystem::remove_all(dir);
+
+  const GroundTruth old = tiltedVessel(dir);
+  const VesselEvaluation oldEv = evaluateVessel(old, "v1", cv::Rect(100, 200, 200, 200), 0, {{"truth", identity}});
+  EXPECT_TRUE(std::isnan(oldEv.variants[0].tissuePairTreMedian));
+  std::filesystem::remove_all(dir);
+}
+
+// A warp that moved the tissue around the ROI 6 px right in section 3: the tissue landmarks' own
+// rigid motion ("truth-local") undoes it, the true rigid transforms do not. A registration that
+// follows the tissue is 6 px off the global truth's lumen centre there and on the local truth's.
+TEST(Evaluation, LocalTruthFollowsTheTissueLandmarks) {
+  const std::string dir = std::string(WSI_TEST_TMP_DIR) + "/eval-local-" + std::to_string(::getpid());
+  Json ring = Json::array();
+  for (int i = 0; i < 5; ++i) {
+    const double dx = i == 3 ? 6 : 0;
+    ring.push_back({{260.0 + dx, 300.0}, {200.0 + dx, 360.0}, {140.0 + dx, 300.0}, {200.0 + dx, 240.0}});
+  }
+  ring[1][2] = nullptr;  // 3 of 4 known in section 1: still fitted
+  const GroundTruth truth = tiltedVessel(dir, ring);
+  const std::vector<Transform> local = localTrueTransforms(truth, "v1", 0);
+  ASSERT_EQ(local.size(), 5u);
+  EXPECT_TRUE(local[3].isApprox(rigid(0, -6, 0), 1e-9));
+  EXPECT_TRUE(local[1].isApprox(Transform::Identity(), 1e-9));
+  EXPECT_TRUE(localTrueTransforms(truth, "no-such-vessel", 0).empty());
+  const std::vector<Transform> identity(5, Transform::Identity());
+  const VesselEvaluation ev = evaluateVessel(truth, "v1", cv::Rect(100, 200, 200, 200), 0,
+                                             {{"truth", identity}, {"truth-local", local}, {"follows", local}});
+  const VariantScore& follows = ev.variants[2];
+  EXPECT_NEAR(follows.lumenError[3], 6.0, 0.05);
+  EXPECT_NEAR(follows.lumenErrorLocal[3], 0.0, 1e-6);
+  EXPECT_NEAR(follows.lumenErrorLocalMedian, 0.0, 1e-6);
+  EXPECT_NEAR(ev.variants[0].lumenErrorLocal[3], 6.0, 0.05);
+  EXPECT_NEAR(follows.tissuePairTre[2], 0.0, 1e-6);  // the landmarks brought together
+  std::filesystem::remove_all(dir);
+  EXPECT_TRUE(localTrueTransforms(tiltedVessel(dir), "v1", 0).empty());  // no landmarks: no local truth
   std::filesystem::remove_all(dir);
 }
 

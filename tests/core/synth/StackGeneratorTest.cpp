@@ -144,6 +144,45 @@ TEST(StackGenerator, TrueTransformsMapTheRoiCentreOntoTheLumen) {
   }
 }
 
+// The tissue landmarks: on a ring of 0.3 × the box side about the ROI centre in the reference section,
+// at most 8 per vessel and at least half of them over the stack (those in tissue, off the lumens; a
+// branch beside its parent keeps fewer), and in every other section where the true
+// rigid transform puts them give or take the section's warp (median within 6 px; a landmark in a gap
+// or fold is null there).
+TEST(StackGenerator, TissueLandmarksRingTheRoiAndFollowTheSections) {
+  const SynthParams p = tiny(2);
+  const Json gt = synthGroundTruth(p, nullptr);
+  const Transform b0 = transformFromJson(gt["sections"][0]["block_to_section"], "b0");
+  size_t kept = 0;
+  for (size_t v = 0; v < gt["vessels"].size(); ++v) {
+    const cv::Rect roi = rectFromJson(gt["vessels"][v]["roi"], "roi");
+    const cv::Point2d c0(roi.x + roi.width / 2.0, roi.y + roi.height / 2.0);
+    const Json& l0 = gt["sections"][0]["vessels"][v]["roi_landmarks"];
+    kept += l0.size();
+    EXPECT_LE(l0.size(), 8u);
+    std::vector<double> off;
+    int known = 0, total = 0;
+    for (size_t k = 0; k < l0.size(); ++k) {
+      ASSERT_FALSE(l0[k].is_null());
+      const cv::Point2d q0(l0[k][0].get<double>(), l0[k][1].get<double>());
+      EXPECT_NEAR(cv::norm(q0 - c0), 0.3 * roi.width, 0.5) << "vessel " << v << " landmark " << k;
+      for (int i = 1; i < p.sections; ++i) {
+        const Json& q = gt["sections"][i]["vessels"][v]["roi_landmarks"].at(k);
+        ++total;
+        if (q.is_null()) continue;
+        ++known;
+        const Transform toRef = b0 * transformFromJson(gt["sections"][i]["block_to_section"], "bi").inverse();
+        off.push_back(cv::norm(apply(toRef.inverse(), q0) - cv::Point2d(q[0].get<double>(), q[1].get<double>())));
+      }
+    }
+    EXPECT_GE(known, 0.8 * total) << "vessel " << v;
+    ASSERT_FALSE(off.empty());
+    std::nth_element(off.begin(), off.begin() + off.size() / 2, off.end());
+    EXPECT_LT(off[off.size() / 2], 6.0) << "vessel " << v;
+  }
+  EXPECT_GE(kept, 4 * gt["vessels"].size());
+}
+
 TEST(StackGenerator, WritesSlidesOpenSlideReadsBack) {
   SynthParams p = tiny(4);
   p.sections = 2;
