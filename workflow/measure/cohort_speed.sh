@@ -2,20 +2,22 @@
 # Wall time of a generated cohort: the stacks one by one with wsistack-cli by hand (the same
 # commands the workflow runs, the CLI's default threads), against the workflow with -j 2 (and
 # -j 1); and whether every stack's transforms.json is the same file both ways.
-#   workflow/measure/cohort_speed.sh CLI WORKDIR [STACKS=20] [REPEATS=3]
-# Stacks: 'synth --preset tiny' (4 x 1024^2 px) seeds 1..STACKS, ROIs v1 and v3. Repeats alternate
-# the ways of running (the machine may be shared); prints each run and the medians.
+#   workflow/measure/cohort_speed.sh CLI WORKDIR [STACKS=20] [REPEATS=3] [SIDE=1024]
+# Stacks: 'synth --preset tiny' (4 x SIDE^2 px; the preset's 1024 by default) seeds 1..STACKS, ROIs
+# v1 and v3. Repeats alternate the ways of running (the machine may be shared); prints each run and
+# the medians.
 set -euo pipefail
 cli=$(realpath "$1")
 work=$(realpath -m "$2")
 n=${3:-20}
 repeats=${4:-3}
+side=${5:-1024}
 snakefile=$(cd "$(dirname "$0")/.." && pwd)/Snakefile
 mkdir -p "$work/data"
 printf 'stack\tslides\trois\n' >"$work/cohort.tsv"
 for ((k = 1; k <= n; k++)); do
   s=$work/data/s$k
-  [[ -f $s/ground_truth.json ]] || "$cli" synth --preset tiny --seed "$k" --out "$s" --force >/dev/null 2>&1
+  [[ -f $s/ground_truth.json ]] || "$cli" synth --preset tiny --size "$side" --seed "$k" --out "$s" --force >/dev/null 2>&1
   printf 's%d\t%s\t%s\n' "$k" "$s" "$("$cli" rois "$s" | grep -E ',v[13]$' | paste -sd';')" >>"$work/cohort.tsv"
 done
 
