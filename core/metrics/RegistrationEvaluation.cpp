@@ -122,11 +122,11 @@ std::string RegistrationEvaluation::summary() const {
            (std::isfinite(sc.lumenErrorMedian) ? "   lumen centre error median " + fmt(sc.lumenErrorMedian, "%.2f") +
                                                      " px (p95 " + fmt(sc.lumenErrorP95, "%.2f") + ")"
                                                : std::string()) +
-           (std::isfinite(sc.lumenErrorLocalMedian)
-                ? ", against the tissue's own motion " + fmt(sc.lumenErrorLocalMedian, "%.2f") + " px (p95 " +
-                      fmt(sc.lumenErrorLocalP95, "%.2f") + ")"
-                : std::string()) +
            (std::isfinite(sc.tiltDeg) ? "   tilt " + fmt(sc.tiltDeg, "%.1f") + "°" : std::string()) +
+           (std::isfinite(sc.lumenErrorLocalMedian)
+                ? "   lumen centre error against the tissue's own motion " + fmt(sc.lumenErrorLocalMedian, "%.2f") +
+                      " px (p95 " + fmt(sc.lumenErrorLocalP95, "%.2f") + ")"
+                : std::string()) +
            (std::isfinite(sc.tissuePairTreMedian) ? "   tissue pair TRE median " + fmt(sc.tissuePairTreMedian, "%.2f") +
                                                         " px (to reference " + fmt(sc.tissueTreMedian, "%.2f") + ")"
                                                   : std::string()) +

@@ -39,6 +39,10 @@ for v in json.load(open(sys.argv[1]))["vessels"]:
     assert t["lumen_error_median_px"] == 0, t["lumen_error_median_px"]
     assert 0 <= t["tilt_deg"] <= 90 and 0 <= r["tilt_deg"] <= 90
     assert len(r["lumen_error_px"]) == len(r["tre_px"])
+    # The tissue landmarks around the ROI: measured for every pair, and the local truth (their own
+    # rigid motion) is its own lumen centres' reference.
+    assert len(r["tissue_pair_tre_px"]) == len(r["pair_tre_px"]) and r["tissue_pair_tre_median_px"] is not None
+    assert v["variants"]["truth-local"]["lumen_error_local_median_px"] == 0
 PY
 
 # A second run into the same folder needs --force; the first result stays intact.
