@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "core/synth/Noise.h"
@@ -89,13 +90,21 @@ void TissueBlock::makeTubes() {
     t.id = "v" + std::to_string(v + 1);
     t.mpp = m_params.mpp;
     t.r0 = s * uniform(rng, m_params.lumenRadiusMin, m_params.lumenRadiusMax);
-    for (int attempt = 0; attempt < 400; ++attempt) {  // keep vessels apart and well inside the tissue
+    // Keep vessels apart (4 x the sum of the radii) and well inside the tissue. When no draw is that
+    // far from the others (large lumens in a small section), the draw farthest from them (in sums of
+    // radii) is kept, not the last one: that could lie on another vessel and merge the two lumens.
+    double best = -1;
+    Eigen::Vector2d bestP0 = {m_outline.cx, m_outline.cy};
+    for (int attempt = 0; attempt < 400; ++attempt) {
       const double rr = placeR * std::sqrt(uniform(rng, 0, 1)), aa = uniform(rng, 0, 2 * kPi);
-      t.p0 = {m_outline.cx + rr * std::cos(aa), m_outline.cy + rr * std::sin(aa)};
-      bool ok = rr + 3 * t.r0 < placeR * 1.3;
-      for (const auto& o : m_tubes) ok = ok && (o.p0 - t.p0).norm() > 4.0 * (o.r0 + t.r0);
-      if (ok) break;
+      const Eigen::Vector2d p0 = {m_outline.cx + rr * std::cos(aa), m_outline.cy + rr * std::sin(aa)};
+      double apart = std::numeric_limits<double>::infinity();  // distance to the nearest, in sums of radii
+      for (const auto& o : m_tubes) apart = std::min(apart, (o.p0 - p0).norm() / (o.r0 + t.r0));
+      const double score = rr + 3 * t.r0 < placeR * 1.3 ? apart : -1;
+      if (score > best) best = score, bestP0 = p0;
+      if (score > 4.0) break;
     }
+    t.p0 = bestP0;
     const double tilt = uniform(rng, 0.15, 1.0) * m_params.maxTiltDeg * kPi / 180, az = uniform(rng, 0, 2 * kPi);
     t.g = std::tan(tilt) * Eigen::Vector2d(std::cos(az), std::sin(az));
     t.w = 2 * kPi / uniform(rng, 150, 400);

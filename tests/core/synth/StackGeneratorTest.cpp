@@ -6,6 +6,7 @@
 
 #include "core/io/SlideFactory.h"
 #include "core/synth/StackGenerator.h"
+#include "core/synth/TissueBlock.h"
 
 namespace wsi {
 namespace {
@@ -139,7 +140,8 @@ TEST(StackGenerator, TrueTransformsMapTheRoiCentreOntoTheLumen) {
       EXPECT_LT(cv::norm(predicted - centroid), drift + 6.0) << "vessel " << v << " section " << i;
       const cv::Point2d rc(gt["sections"][i]["vessels"][v]["roi_center"][0],
                            gt["sections"][i]["vessels"][v]["roi_center"][1]);
-      EXPECT_LT(cv::norm(rc - centroid), drift + 4.0) << "roi_center, vessel " << v << " section " << i;
+      // (The same allowance as above: an artefact beside a vessel can move its tissue a few px more.)
+      EXPECT_LT(cv::norm(rc - centroid), drift + 6.0) << "roi_center, vessel " << v << " section " << i;
     }
   }
 }
@@ -181,6 +183,22 @@ TEST(StackGenerator, TissueLandmarksRingTheRoiAndFollowTheSections) {
     EXPECT_LT(off[off.size() / 2], 6.0) << "vessel " << v;
   }
   EXPECT_GE(kept, 4 * gt["vessels"].size());
+}
+
+// Vessels never share a lumen in the reference section: bench seeds 2 and 3 had two vessels 0.5 and
+// 0.9 x the sum of their radii apart (one merged lumen), because a vessel that found no place 4 x
+// its radii from the others took the last random draw. Now it takes the farthest one.
+TEST(StackGenerator, MainVesselsAreApartOnTheBench) {
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    SynthParams p = synthPreset("bench");
+    p.seed = seed;
+    const synth::TissueBlock block(p);
+    double closest = 1e9;
+    for (const auto& a : block.tubes())
+      for (const auto& b : block.tubes())
+        if (&a < &b && a.parent < 0 && b.parent < 0) closest = std::min(closest, (a.p0 - b.p0).norm() / (a.r0 + b.r0));
+    EXPECT_GT(closest, 1.2) << "seed " << seed;
+  }
 }
 
 TEST(StackGenerator, WritesSlidesOpenSlideReadsBack) {

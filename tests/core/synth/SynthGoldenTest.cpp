@@ -1,6 +1,8 @@
 // The existing presets must render exactly as before the stain protocols existed: FNV-1a hashes of
 // whole sections of the tiny preset, recorded from the generator before that change (commit e6bf096).
-// A deliberate change of the default rendering must update them and say so in its commit.
+// A deliberate change of the default rendering must update them and say so in its commit. Updated
+// once since: vessels that find no place 4 x their radii apart take the farthest draw, not the last
+// (which could merge two lumens).
 #include <cstdint>
 #include <cstdio>
 
@@ -24,7 +26,7 @@ uint64_t fnv1a(const cv::Mat& m) {
 
 TEST(SynthGolden, TinyPresetRendersAsBeforeTheStainProtocols) {
   const SynthParams p = synthPreset("tiny");
-  const uint64_t expected[] = {0xf5b491a1518ada0bULL, 0x8d83820763fd42dbULL};
+  const uint64_t expected[] = {0xe60f33d80477e3d7ULL, 0x429d8c2187a52620ULL};
   for (int s = 0; s < 2; ++s) {
     const uint64_t h = fnv1a(renderSynthRegion(p, s, cv::Rect(0, 0, p.width, p.height)));
     std::printf("section %d: 0x%016llxULL\n", s, static_cast<unsigned long long>(h));
@@ -36,7 +38,7 @@ TEST(SynthGolden, DemoPresetRendersAsBeforeTheStainProtocols) {
   const SynthParams p = synthPreset("demo");
   const uint64_t h = fnv1a(renderSynthRegion(p, 3, cv::Rect(1536, 1536, 1024, 1024)));
   std::printf("demo: 0x%016llxULL\n", static_cast<unsigned long long>(h));
-  EXPECT_EQ(h, 0x8cbba7c59cb7de2bULL);
+  EXPECT_EQ(h, 0x8b1489816096006cULL);
 }
 
 }  // namespace wsi
