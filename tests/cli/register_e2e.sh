@@ -35,7 +35,8 @@ grep -Eq "^  regional .*lumen centre error median [0-9.]+ px \(p95 [0-9.]+\) +ti
 python3 - "$WORK/out/evaluation.json" <<'PY' || fail "evaluation.json geometry"
 import json, sys
 for v in json.load(open(sys.argv[1]))["vessels"]:
-    t, r = v["variants"]["truth"], v["variants"]["regional"]
+    # (No "regional" variant where the regional stage kept the whole-tissue transforms: the same.)
+    t, r = v["variants"]["truth"], v["variants"].get("regional", v["variants"]["whole-tissue"])
     assert t["lumen_error_median_px"] == 0, t["lumen_error_median_px"]
     assert 0 <= t["tilt_deg"] <= 90 and 0 <= r["tilt_deg"] <= 90
     assert len(r["lumen_error_px"]) == len(r["tre_px"])
