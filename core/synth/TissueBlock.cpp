@@ -90,9 +90,10 @@ void TissueBlock::makeTubes() {
     t.id = "v" + std::to_string(v + 1);
     t.mpp = m_params.mpp;
     t.r0 = s * uniform(rng, m_params.lumenRadiusMin, m_params.lumenRadiusMax);
-    // Keep vessels apart (4 x the sum of the radii) and well inside the tissue. When no draw is that
-    // far from the others (large lumens in a small section), the draw farthest from them (in sums of
-    // radii) is kept, not the last one: that could lie on another vessel and merge the two lumens.
+    // Keep vessels apart (4 x the sum of the radii) and well inside the tissue. When no draw is
+    // both (large lumens in a small section), the draw farthest from the others (in sums of radii)
+    // is kept, not the last one, which could lie on another vessel and merge the two lumens. (Every
+    // draw lies within 0.62 of the tissue's radius, as the last one did.)
     double best = -1;
     Eigen::Vector2d bestP0 = {m_outline.cx, m_outline.cy};
     for (int attempt = 0; attempt < 400; ++attempt) {
@@ -100,9 +101,11 @@ void TissueBlock::makeTubes() {
       const Eigen::Vector2d p0 = {m_outline.cx + rr * std::cos(aa), m_outline.cy + rr * std::sin(aa)};
       double apart = std::numeric_limits<double>::infinity();  // distance to the nearest, in sums of radii
       for (const auto& o : m_tubes) apart = std::min(apart, (o.p0 - p0).norm() / (o.r0 + t.r0));
-      const double score = rr + 3 * t.r0 < placeR * 1.3 ? apart : -1;
-      if (score > best) best = score, bestP0 = p0;
-      if (score > 4.0) break;
+      if (rr + 3 * t.r0 < placeR * 1.3 && apart > 4.0) {
+        bestP0 = p0;
+        break;
+      }
+      if (apart > best) best = apart, bestP0 = p0;
     }
     t.p0 = bestP0;
     const double tilt = uniform(rng, 0.15, 1.0) * m_params.maxTiltDeg * kPi / 180, az = uniform(rng, 0, 2 * kPi);

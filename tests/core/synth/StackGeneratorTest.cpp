@@ -186,19 +186,22 @@ TEST(StackGenerator, TissueLandmarksRingTheRoiAndFollowTheSections) {
 }
 
 // Vessels never share a lumen in the reference section: bench seeds 2 and 3 had two vessels 0.5 and
-// 0.9 x the sum of their radii apart (one merged lumen), because a vessel that found no place 4 x
-// its radii from the others took the last random draw. Now it takes the farthest one.
-TEST(StackGenerator, MainVesselsAreApartOnTheBench) {
-  for (uint64_t seed = 1; seed <= 6; ++seed) {
-    SynthParams p = synthPreset("bench");
-    p.seed = seed;
-    const synth::TissueBlock block(p);
-    double closest = 1e9;
-    for (const auto& a : block.tubes())
-      for (const auto& b : block.tubes())
-        if (&a < &b && a.parent < 0 && b.parent < 0) closest = std::min(closest, (a.p0 - b.p0).norm() / (a.r0 + b.r0));
-    EXPECT_GT(closest, 1.2) << "seed " << seed;
-  }
+// 0.9 x the sum of their radii apart (one merged lumen), and every tiny seed had lumens touching,
+// because a vessel that found no place 4 x its radii from the others took the last random draw.
+// Now it takes the farthest one.
+TEST(StackGenerator, MainVesselsAreApart) {
+  for (const char* preset : {"bench", "tiny"})
+    for (uint64_t seed = 1; seed <= 6; ++seed) {
+      SynthParams p = synthPreset(preset);
+      p.seed = seed;
+      const synth::TissueBlock block(p);
+      double closest = 1e9;
+      for (const auto& a : block.tubes())
+        for (const auto& b : block.tubes())
+          if (&a < &b && a.parent < 0 && b.parent < 0)
+            closest = std::min(closest, (a.p0 - b.p0).norm() / (a.r0 + b.r0));
+      EXPECT_GT(closest, 1.5) << preset << " seed " << seed;
+    }
 }
 
 TEST(StackGenerator, WritesSlidesOpenSlideReadsBack) {
