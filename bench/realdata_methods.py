@@ -29,6 +29,11 @@ def pair_methods(o, engines, pair):
         methods[e.name + " whole+regional"] = {"matrix": tr["slices"][1]["rois"][0]["regional"], "kind": "ours",
                                                "engine": e.name, "status": runs.pair_status(rr),
                                                "seconds": rr.get("seconds"), "wall_seconds": wr}
+        roi = tr["slices"][1]["rois"][0]
+        if roi.get("matrix") not in (None, roi["regional"]):  # the fine stage ran (register --fine) and moved it
+            methods[e.name + " whole+regional+fine"] = {"matrix": roi["matrix"], "kind": "ours", "engine": e.name,
+                                                        "status": runs.pair_status(rr), "seconds": rr.get("seconds"),
+                                                        "wall_seconds": wr}
     ex = runs.elastix_rounds(o.tool, o.params_dir, pair["fixed"], pair["moving"], pair["roi"],
                              os.path.join(o.out, "elastix", pair["name"]))
     s1 = ex["seconds"]["round1"]
