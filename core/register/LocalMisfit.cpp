@@ -85,13 +85,15 @@ LocalMisfit measureLocalMisfit(const RoiImage& fixed, const RoiImage& moving, co
       cv::Point at;
       cv::minMaxLoc(score, nullptr, &peak, nullptr, &at);
       if (!(peak > minResponse)) continue;
+      // A best match on the edge of the search window is no peak: the correlation still rises
+      // outward, toward something the window does not reach (a neighbouring wall or lumen), or the
+      // block has none. Such a block is not counted (it read a steady ~20 px on aligned pairs).
+      if (at.x == 0 || at.y == 0 || at.x + 1 == score.cols || at.y + 1 == score.rows) continue;
       double dx = at.x - kSearchPx, dy = at.y - kSearchPx;
-      if (at.x > 0 && at.x + 1 < score.cols)
-        dx += parabolaOffset(score.at<float>(at.y, at.x - 1), score.at<float>(at.y, at.x),
-                             score.at<float>(at.y, at.x + 1));
-      if (at.y > 0 && at.y + 1 < score.rows)
-        dy += parabolaOffset(score.at<float>(at.y - 1, at.x), score.at<float>(at.y, at.x),
-                             score.at<float>(at.y + 1, at.x));
+      dx +=
+          parabolaOffset(score.at<float>(at.y, at.x - 1), score.at<float>(at.y, at.x), score.at<float>(at.y, at.x + 1));
+      dy +=
+          parabolaOffset(score.at<float>(at.y - 1, at.x), score.at<float>(at.y, at.x), score.at<float>(at.y + 1, at.x));
       const double px = std::hypot(dx, dy) * toLevel0;
       shifts.push_back(px);
       if (gx == 1 && gy == 1) out.centrePx = px;

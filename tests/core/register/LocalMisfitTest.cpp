@@ -53,6 +53,17 @@ TEST(LocalMisfit, WrongEstimateLeavesTheCentreApartInLevel0Px) {
   EXPECT_NEAR(level2.centrePx, 4 * wrong.centrePx, 1e-9);
 }
 
+// Moved 18 px, beyond the ±16 px searched: a block's best match lies on the edge of the window,
+// which is no peak (the correlation still rises outward), so no block reads a shift there — before,
+// every block read ~16 px, and aligned pairs of a generated stack were flagged at a steady 20 px.
+TEST(LocalMisfit, ABestMatchOnTheSearchEdgeIsNotCounted) {
+  const cv::Mat img = texturedImage({400, 400}, 5);
+  const LocalMisfit m =
+      measureLocalMisfit(roiImage(img), roiImage(shifted(img, 18, 0)), Transform::Identity(), 1.0, kResponse);
+  EXPECT_EQ(m.blocks, 0);
+  EXPECT_FALSE(m.known());
+}
+
 // The right part of the section slid 8 px down (a tear or a fold beside the vessel): the centre
 // still agrees, but the right-hand blocks are 8 px apart — two or more of them.
 TEST(LocalMisfit, DeformedPartOfTheBoxShowsInTheSecondLargestBlock) {

@@ -297,7 +297,7 @@ TEST_F(StackRegistrarTest, BoxesStillApartAfterRegistrationAreFlagged) {
     ASSERT_TRUE(m.known()) << "pair " << pair.moving;
     EXPECT_LT(m.medianPx, p.regional.flagMisfitPx) << "pair " << pair.moving;
     EXPECT_EQ(pair.regional[0].status, StageStatus::Ok) << "pair " << pair.moving;
-    median = std::max(median, m.medianPx);
+    if (m.blocks >= 3) median = std::max(median, m.medianPx);  // a median needs 3 blocks (below)
     if (std::isfinite(m.secondPx)) second = std::max(second, m.secondPx);
   }
   const StackRegistration back = registrationFromJson(transformsToJson(first, p), reportToJson(first), "test");
@@ -316,7 +316,7 @@ TEST_F(StackRegistrarTest, BoxesStillApartAfterRegistrationAreFlagged) {
     auto has = [&](LevelIssue issue) {
       return std::any_of(rr.levels.begin(), rr.levels.end(), [&](const LevelResult& l) { return l.issue == issue; });
     };
-    const bool aboveCentre = rr.misfit.medianPx > p.regional.flagMisfitPx;
+    const bool aboveCentre = rr.misfit.blocks >= 3 && rr.misfit.medianPx > p.regional.flagMisfitPx;
     EXPECT_EQ(has(LevelIssue::Misaligned), aboveCentre) << "pair " << pair.moving;
     EXPECT_EQ(has(LevelIssue::Deformed), !aboveCentre && rr.misfit.secondPx > p.regional.flagDeformationPx);
     misaligned += aboveCentre;
