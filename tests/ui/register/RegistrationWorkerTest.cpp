@@ -2,6 +2,7 @@
 // ok pairs and Dice from the ground truth, cancel stops within a second, a bad ROI fails with a
 // message naming it; the results panel is filled and saved as a screenshot.
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include <QChart>
@@ -42,6 +43,14 @@ class RegistrationWorkerTest : public QObject {
  private:
   std::vector<std::string> files() const;
   RoiSpec roi(int k) const { return {m_truth.vessels.at(k).id, m_truth.vessels.at(k).roi}; }
+  // The generator's box (drawn on section 1) carried onto slice `slice` by the true rigid motion, for
+  // a registration with that slice as the reference: the box then holds the vessel there too.
+  RoiSpec roiOn(int k, int slice) const {
+    const cv::Rect b = m_truth.vessels.at(k).roi;
+    const cv::Point2d c = apply(m_truth.trueToRef(0, slice), cv::Point2d(b.x + b.width / 2.0, b.y + b.height / 2.0));
+    return {m_truth.vessels.at(k).id,
+            cv::Rect(int(std::lround(c.x - b.width / 2.0)), int(std::lround(c.y - b.height / 2.0)), b.width, b.height)};
+  }
   std::string m_dir;
   GroundTruth m_truth;
 };
@@ -155,7 +164,7 @@ void RegistrationWorkerTest::panelRunsAndFillsTheResults() {
   panel.run();
   QCOMPARE(failedSpy.count(), 1);
   QVERIFY(!panel.worker()->isRunning());
-  panel.setInputProvider([this] { return RegistrationInput{files(), {roi(1), roi(0)}, 1}; });
+  panel.setInputProvider([this] { return RegistrationInput{files(), {roiOn(1, 1), roiOn(0, 1)}, 1}; });
   QSignalSpy ready(&panel, &RegisterPanel::resultReady);
   panel.resize(420, 120);
   panel.show();
