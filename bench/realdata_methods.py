@@ -26,10 +26,10 @@ def pair_methods(o, engines, pair):
         methods[e.name + " whole"] = {"matrix": tw["slices"][1]["whole_tissue"], "kind": "ours", "engine": e.name,
                                       "status": runs.pair_status(rw, roi=False), "seconds": rw.get("seconds"),
                                       "wall_seconds": ww}
-        methods[e.name + " whole+regional"] = {"matrix": tr["slices"][1]["rois"][0]["regional"], "kind": "ours",
+        roi = tr["slices"][1]["rois"][0]
+        methods[e.name + " whole+regional"] = {"matrix": roi["regional"], "kind": "ours",
                                                "engine": e.name, "status": runs.pair_status(rr),
                                                "seconds": rr.get("seconds"), "wall_seconds": wr}
-        roi = tr["slices"][1]["rois"][0]
         if roi.get("matrix") not in (None, roi["regional"]):  # the fine stage ran (register --fine) and moved it
             methods[e.name + " whole+regional+fine"] = {"matrix": roi["matrix"], "kind": "ours", "engine": e.name,
                                                         "status": runs.pair_status(rr), "seconds": rr.get("seconds"),

@@ -88,15 +88,21 @@ double landmarkTre(const SectionMask& a, const Transform& ta, const SectionMask&
   return median(d);  // NaN when none
 }
 
+// The values of every section but the reference (the figures against the reference leave it out).
+std::vector<double> butReference(const std::vector<double>& perSection, int ref) {
+  std::vector<double> out;
+  for (size_t i = 0; i < perSection.size(); ++i)
+    if (int(i) != ref) out.push_back(perSection[i]);
+  return out;
+}
+
 // Each section's distance from `reference`'s lumen centre; median and p95 over every section but `ref`.
 void lumenErrors(const std::vector<cv::Point2d>& centres, const std::vector<cv::Point2d>& reference, int ref,
                  std::vector<double>& error, double& med, double& p95) {
   for (size_t i = 0; i < centres.size(); ++i)
     error.push_back(cv::norm(centres[i] - reference[i]));  // NaN where either has no lumen
-  std::vector<double> others;
-  for (size_t i = 0; i < error.size(); ++i)
-    if (int(i) != ref && std::isfinite(error[i])) others.push_back(error[i]);
-  if (!others.empty()) med = median(others), p95 = percentile95(others);
+  const std::vector<double> others = butReference(error, ref);
+  med = median(others), p95 = percentile95(others);  // NaN when no section has a lumen
 }
 
 VariantScore score(const std::vector<SectionMask>& masks, const cv::Rect& box, int ref, const NamedTransforms& nt,
@@ -131,13 +137,8 @@ VariantScore score(const std::vector<SectionMask>& masks, const cv::Rect& box, i
   for (size_t i = 0; i < n; ++i) s.lumenCentre.push_back(centroidOf(warped[i], box, ds));
   s.tiltDeg = tiltOf(s.lumenCentre, zUm, mpp);
   s.dice = meanStd(s.pairDice);
-  std::vector<double> others;
-  for (size_t i = 0; i < n; ++i)
-    if (int(i) != ref) others.push_back(s.tre[i]);
-  std::vector<double> tissueOthers;
-  for (size_t i = 0; i < n; ++i)
-    if (int(i) != ref) tissueOthers.push_back(s.tissueTre[i]);
-  s.tissueTreMedian = median(tissueOthers);
+  const std::vector<double> others = butReference(s.tre, ref);
+  s.tissueTreMedian = median(butReference(s.tissueTre, ref));
   s.tissuePairTreMedian = median(s.tissuePairTre);
   s.treMedian = median(others);
   s.treMax = maxFinite(others);
