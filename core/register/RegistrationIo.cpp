@@ -94,6 +94,13 @@ const PairReport* pairOf(const StackRegistration& reg, int slice) {
   return nullptr;
 }
 
+// The confidence transforms.json gives ROI `r` of slice `i` (moved by pair `p`, null for the reference).
+double placementConfidence(const StackRegistration& reg, const PairReport* p, size_t r, size_t i) {
+  if (i == size_t(reg.reference)) return 1.0;
+  if (p && r < p->regional.size()) return p->regional[r].confidence;
+  return p ? p->whole.confidence : 0.0;
+}
+
 // The slide extent the translation bound is measured in (core/register/TransformPlausibility.h).
 double slideExtentOf(const std::vector<RoiSpec>& rois) {
   double extent = kLargestSlidePx;
@@ -116,7 +123,32 @@ Transform storedMatrix(const Json& j, const std::string& subject, const std::str
   return t;
 }
 
+// A slice's level-0 size [w, h]: positive and at most the largest slide we accept.
+cv::Size storedSize(const Json& j, const std::string& subject, const std::string& field) {
+  if (!j.is_array() || j.size() != 2 || !j[0].is_number_integer() || !j[1].is_number_integer())
+    throw IoError(subject, "transforms." + field + ": must be [width, height] in px");
+  const long long w = j[0].get<long long>(), h = j[1].get<long long>();
+  if (w <= 0 || h <= 0 || w > kLargestSlidePx || h > kLargestSlidePx)
+    throw IoError(subject,
+                  "transforms." + field + ": " + std::to_string(w) + "x" + std::to_string(h) + " is not a slide size");
+  return {int(w), int(h)};
+}
+
 }  // namespace
+
+StackTransforms storedTransforms(const StackRegistration& reg) {
+  StackTransforms t = reg;
+  t.roiOk.assign(reg.rois.size(), std::vector<bool>(reg.files.size(), true));
+  t.roiConfidence.assign(reg.rois.size(), std::vector<double>(reg.files.size(), 1.0));
+  for (size_t i = 0; i < reg.files.size(); ++i) {
+    const PairReport* p = pairOf(reg, int(i));
+    for (size_t r = 0; r < reg.rois.size(); ++r) {
+      t.roiOk[r][i] = !p || p->status == StageStatus::Ok;
+      t.roiConfidence[r][i] = placementConfidence(reg, p, r, i);
+    }
+  }
+  return t;
+}
 
 Json transformsToJson(const StackRegistration& reg, const RegistrationParams& params) {
   Json slices = Json::array();
@@ -126,11 +158,10 @@ Json transformsToJson(const StackRegistration& reg, const RegistrationParams& pa
               {"file", pathToJson(reg.files[i])},
               {"status", toString(reg.sliceStatus[i])},
               {"whole_tissue", transformToJson(reg.wholeToRef[i])}};
+    if (i < reg.sizes0.size() && reg.sizes0[i].area() > 0) s["size"] = {reg.sizes0[i].width, reg.sizes0[i].height};
     Json rois = Json::array();
     for (size_t r = 0; r < reg.rois.size(); ++r) {
-      const double conf = i == size_t(reg.reference)      ? 1.0
-                          : (p && r < p->regional.size()) ? p->regional[r].confidence
-                                                          : (p ? p->whole.confidence : 0.0);
+      const double conf = placementConfidence(reg, p, r, i);
       rois.push_back({{"roi", reg.rois[r].name},
                       {"regional", transformToJson(reg.regionalToRef[r][i])},
                       {"matrix", transformToJson(reg.finalToRef[r][i])},
@@ -190,6 +221,8 @@ StackTransforms transformsFromJson(const Json& j, const std::string& subject) {
     for (const auto& r : j.at("rois")) t.rois.push_back({r.at("name"), rectFromJson(r.at("box"), subject)});
     t.regionalToRef.resize(t.rois.size());
     t.finalToRef.resize(t.rois.size());
+    t.roiOk.resize(t.rois.size());
+    t.roiConfidence.resize(t.rois.size());
     const double extent = slideExtentOf(t.rois);
     const Json& slices = j.at("slices");
     for (size_t i = 0; i < slices.size(); ++i) {
@@ -197,12 +230,18 @@ StackTransforms transformsFromJson(const Json& j, const std::string& subject) {
       const std::string field = "slices[" + std::to_string(i) + "]";
       t.files.push_back(pathFromJson(s.at("file"), subject));
       t.wholeToRef.push_back(storedMatrix(s.at("whole_tissue"), subject, field + ".whole_tissue", extent));
+      t.sizes0.push_back(s.contains("size") ? storedSize(s.at("size"), subject, field + ".size") : cv::Size());
       const auto& rois = s.at("rois");
       if (rois.size() != t.rois.size()) throw IoError(subject, "transforms: a slice lists a different number of ROIs");
       for (size_t r = 0; r < rois.size(); ++r) {
         const std::string roiField = field + ".rois[" + std::to_string(r) + "]";
         t.regionalToRef[r].push_back(storedMatrix(rois[r].at("regional"), subject, roiField + ".regional", extent));
         t.finalToRef[r].push_back(storedMatrix(rois[r].at("matrix"), subject, roiField + ".matrix", extent));
+        const std::string status = rois[r].value("status", std::string("ok"));
+        t.roiOk[r].push_back(status == "ok" || status == "reference");
+        const double conf = rois[r].value("confidence", 1.0);
+        if (!std::isfinite(conf)) throw IoError(subject, "transforms." + roiField + ".confidence: not a number");
+        t.roiConfidence[r].push_back(conf);
       }
     }
   } catch (const nlohmann::json::exception& e) {

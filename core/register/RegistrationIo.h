@@ -20,6 +20,10 @@ StackTransforms readTransformsJson(const std::string& path);
 // The same from JSON in memory (a project file embeds transforms.json); `subject` names the source.
 StackTransforms transformsFromJson(const Json& j, const std::string& subject);
 
+// The transforms of a registration in memory as readTransformsJson would give them back (ROI
+// status and confidence filled in).
+StackTransforms storedTransforms(const StackRegistration& reg);
+
 // Writes the four files into `dir` (created if missing), each atomically.
 void writeRegistration(const std::string& dir, const StackRegistration& reg, const RegistrationParams& params);
 

@@ -71,7 +71,6 @@ struct PairReport {
 
 // A registration run: the stack's transforms and how each pair went.
 struct StackRegistration : StackTransforms {
-  std::vector<cv::Size> sizes0;          // level-0 size per slice (0x0 if unreadable)
   std::vector<StageStatus> sliceStatus;  // Failed when the slice could not be read
   std::vector<PairReport> pairs;         // in processing order
   double seconds = 0;

@@ -24,6 +24,12 @@ struct StackTransforms {
   std::vector<Transform> wholeToRef;                  // [slice] whole-tissue chain
   std::vector<std::vector<Transform>> regionalToRef;  // [roi][slice] after the regional stage
   std::vector<std::vector<Transform>> finalToRef;     // [roi][slice] after fine (= regional if off)
+  // [roi][slice], as transforms.json says them: whether the pair's status was ok (the reference
+  // slice counts as ok) and the ROI's confidence. Empty when not known (every placement then ok).
+  std::vector<std::vector<bool>> roiOk;
+  std::vector<std::vector<double>> roiConfidence;
+  // Level-0 size per slice (0x0 where unknown: transforms.json before format 1.1, an unreadable slide).
+  std::vector<cv::Size> sizes0;
 };
 
 }  // namespace wsi
