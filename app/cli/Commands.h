@@ -22,6 +22,7 @@ void addLumenCommand(CLI::App& app);
 void addMeshCommand(CLI::App& app);
 void addAnalyseCommand(CLI::App& app);
 void addSuggestCommand(CLI::App& app);
+void addMapCommand(CLI::App& app);
 
 // An option for a named enum (core/common/EnumNames.h): its names on the command line, anything else
 // refused by CLI11 with the list of names. `value` must outlive the parse.
@@ -33,6 +34,15 @@ CLI::Option* addEnumOption(CLI::App* cmd, const std::string& name, E& value, con
       ->check(CLI::IsMember(namesOf<E>()))
       ->default_str(toString(value));
 }
+
+}  // namespace wsi::cli
+
+#include "core/field/MergedField.h"
+
+namespace wsi::cli {
+
+// The merged field's options (--field-reach, --field-step), shared by export and map.
+void addFieldOptions(CLI::App* cmd, FieldParams& p);
 
 // Set by the subcommand callbacks; main returns it.
 int& exitCode();

@@ -60,14 +60,18 @@ void addExportCommand(CLI::App& app) {
       ->required();
   addEnumOption(cmd, "--what", p.kind,
                 "roi-stack | whole-stack | transforms | elastix | masks | dice | geojson (QuPath: per slide, the "
-                "ROI boxes and lumen outlines on the original slide)")
+                "ROI boxes and lumen outlines on the original slide) | field (the merged field per section: "
+                "displacement image and elastix DeformationFieldTransform)")
       ->required();
+  addEnumOption(cmd, "--field", p.field,
+                "whole-stack: merged (one smooth field per section from every ROI) | whole-tissue (its matrix)");
+  addFieldOptions(cmd, p.fieldParams);
   addEnumOption(cmd, "--format", p.format, "Stacks: tiff (ImageJ/Fiji) | ome-tiff");
   cmd->add_option("--downsample", p.downsample, "Level-0 px per output px (1 = level 0)");
   cmd->add_option("--roi", p.roi, "ROI name (default: the first; elastix/masks/dice: every ROI)");
   cmd->add_option("--thickness", p.sectionThicknessUm, "Section thickness in µm (z spacing of the stacks)");
   cmd->add_flag("--deflate", p.deflate, "Deflate-compressed TIFF pages");
-  addEnumOption(cmd, "--elastix-unit", p.elastixUnit, "Physical unit of the elastix files: px | um | mm");
+  addEnumOption(cmd, "--elastix-unit", p.elastixUnit, "Physical unit of the elastix and field files: px | um | mm");
   cmd->add_option("--masks", o->masks,
                   "For masks/dice/geojson: a folder from 'wsistack-cli lumen' or a generated stack (repeatable)");
   cmd->add_option("--out", o->out, "Output folder")->required();

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   addMeshCommand(app);
   addAnalyseCommand(app);
   addSuggestCommand(app);
+  addMapCommand(app);
 
   try {
     app.parse(argc, argv);

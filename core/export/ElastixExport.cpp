@@ -26,16 +26,48 @@ Transform scaling(cv::Point2d s) {
 
 }  // namespace
 
-std::string elastixParameters(const Transform& sliceToRef, const ElastixGrid& grid) {
+namespace {
+
+// The output grid of a TransformParameters file: size, spacing and origin in physical units.
+struct PhysicalGrid {
+  int w = 1, h = 1;
+  cv::Point2d spacing, origin, centre;
+};
+
+PhysicalGrid physicalGrid(const ElastixGrid& grid) {
   const double ds = grid.downsample;
-  const int w = std::max(1, int(std::lround(grid.rect0.width / ds))),
-            h = std::max(1, int(std::lround(grid.rect0.height / ds)));
-  const cv::Point2d spacing(ds * grid.unitRef.x, ds * grid.unitRef.y);
+  PhysicalGrid p;
+  p.w = std::max(1, int(std::lround(grid.rect0.width / ds)));
+  p.h = std::max(1, int(std::lround(grid.rect0.height / ds)));
+  p.spacing = {ds * grid.unitRef.x, ds * grid.unitRef.y};
   // Physical position of output pixel (0, 0)'s centre (Transform.h pixelScale: pixel j of a grid of
   // step ds is centred on level-0 ds·j + (ds − 1)/2).
   const double half = 0.5 * (ds - 1);
-  const cv::Point2d origin((grid.rect0.x + half) * grid.unitRef.x, (grid.rect0.y + half) * grid.unitRef.y);
-  const cv::Point2d centre(origin.x + spacing.x * (w - 1) / 2, origin.y + spacing.y * (h - 1) / 2);
+  p.origin = {(grid.rect0.x + half) * grid.unitRef.x, (grid.rect0.y + half) * grid.unitRef.y};
+  p.centre = {p.origin.x + p.spacing.x * (p.w - 1) / 2, p.origin.y + p.spacing.y * (p.h - 1) / 2};
+  return p;
+}
+
+// Everything after the transform's own lines: the images, the grid and the resampling.
+std::string gridLines(const PhysicalGrid& p, const ElastixGrid& grid) {
+  std::ostringstream s;
+  s << "(InitialTransformParametersFileName \"NoInitialTransform\")\n(HowToCombineTransforms \"Compose\")\n"
+    << "(FixedImageDimension 2)\n(MovingImageDimension 2)\n"
+    << "(FixedInternalImagePixelType \"float\")\n(MovingInternalImagePixelType \"float\")\n"
+    << "(Size " << p.w << ' ' << p.h << ")\n(Index 0 0)\n"
+    << "(Spacing " << g(p.spacing.x) << ' ' << g(p.spacing.y) << ")\n"
+    << "(Origin " << g(p.origin.x) << ' ' << g(p.origin.y) << ")\n(Direction 1 0 0 1)\n(UseDirectionCosines \"true\")\n"
+    << "(ResampleInterpolator \"FinalBSplineInterpolator\")\n(FinalBSplineInterpolationOrder 1)\n"
+    << "(Resampler \"DefaultResampler\")\n(DefaultPixelValue " << grid.defaultPixel << ")\n"
+    << "(ResultImageFormat \"mhd\")\n(ResultImagePixelType \"unsigned char\")\n(CompressResultImage \"false\")\n";
+  return s.str();
+}
+
+}  // namespace
+
+std::string elastixParameters(const Transform& sliceToRef, const ElastixGrid& grid) {
+  const PhysicalGrid p = physicalGrid(grid);
+  const cv::Point2d centre = p.centre;
   // Fixed physical -> moving physical; elastix: T(x) = A (x - c) + t + c, so t = b + A c - c.
   const Transform m =
       scaling(grid.unitMoving) * sliceToRef.inverse() * scaling({1 / grid.unitRef.x, 1 / grid.unitRef.y});
@@ -46,16 +78,17 @@ std::string elastixParameters(const Transform& sliceToRef, const ElastixGrid& gr
     << "(Transform \"AffineTransform\")\n(NumberOfParameters 6)\n"
     << "(TransformParameters " << g(m(0, 0)) << ' ' << g(m(0, 1)) << ' ' << g(m(1, 0)) << ' ' << g(m(1, 1)) << ' '
     << g(tx) << ' ' << g(ty) << ")\n"
-    << "(InitialTransformParametersFileName \"NoInitialTransform\")\n(HowToCombineTransforms \"Compose\")\n"
-    << "(FixedImageDimension 2)\n(MovingImageDimension 2)\n"
-    << "(FixedInternalImagePixelType \"float\")\n(MovingInternalImagePixelType \"float\")\n"
-    << "(Size " << w << ' ' << h << ")\n(Index 0 0)\n"
-    << "(Spacing " << g(spacing.x) << ' ' << g(spacing.y) << ")\n"
-    << "(Origin " << g(origin.x) << ' ' << g(origin.y) << ")\n(Direction 1 0 0 1)\n(UseDirectionCosines \"true\")\n"
     << "(CenterOfRotationPoint " << g(centre.x) << ' ' << g(centre.y) << ")\n"
-    << "(ResampleInterpolator \"FinalBSplineInterpolator\")\n(FinalBSplineInterpolationOrder 1)\n"
-    << "(Resampler \"DefaultResampler\")\n(DefaultPixelValue " << grid.defaultPixel << ")\n"
-    << "(ResultImageFormat \"mhd\")\n(ResultImagePixelType \"unsigned char\")\n(CompressResultImage \"false\")\n";
+    << gridLines(p, grid);
+  return s.str();
+}
+
+std::string elastixFieldParameters(const std::string& fieldMhd, const ElastixGrid& grid) {
+  std::ostringstream s;
+  s << "// WSIStack " WSI_VERSION ": merged field, reference frame (fixed) -> slice (moving), physical coordinates\n"
+    << "(Transform \"DeformationFieldTransform\")\n(NumberOfParameters 0)\n"
+    << "(DeformationFieldFileName \"" << fieldMhd << "\")\n(DeformationFieldInterpolationOrder 1)\n"
+    << gridLines(physicalGrid(grid), grid);
   return s.str();
 }
 

@@ -24,4 +24,8 @@ struct ElastixGrid {
 // centre of the output grid) that makes transformix resample the slice like renderWarped.
 std::string elastixParameters(const Transform& sliceToRef, const ElastixGrid& grid);
 
+// The same for a deformation: a DeformationFieldTransform reading the displacement image `fieldMhd`
+// (core/export/FieldExport: fixed physical point -> its displacement to the moving physical point).
+std::string elastixFieldParameters(const std::string& fieldMhd, const ElastixGrid& grid);
+
 }  // namespace wsi

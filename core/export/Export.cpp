@@ -39,6 +39,7 @@ void dispatch(Context& c, ExportKind kind) {
       c.folder.writeText("transforms.json", dumpJson(c.input.transformsJson));
       return;
     case ExportKind::Elastix: return writeElastix(c, selectRois(c.input, roi));
+    case ExportKind::Field: return writeFieldFiles(c);
     case ExportKind::Masks:
       for (const RegisteredMasks* m : selectMasks(c.input, roi)) writeMaskStack(c, *m);
       return;
@@ -68,7 +69,7 @@ int roiIndex(const std::vector<RoiSpec>& rois, const std::string& name) {
 ExportInput exportInputFrom(const StackRegistration& reg, const RegistrationParams& params) {
   ExportInput in;
   in.transformsJson = transformsToJson(reg, params);
-  in.transforms = reg;
+  in.transforms = storedTransforms(reg);
   in.inputs = reg.files;
   return in;
 }

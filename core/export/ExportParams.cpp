@@ -10,6 +10,7 @@ std::vector<std::string> ExportParams::validate() const {
   check::above(problems, "sectionThicknessUm", sectionThicknessUm, 0.0);
   check::above(problems, "bandMegabytes", bandMegabytes, 0.0);
   check::atLeast(problems, "blockColumns", blockColumns, 16);
+  for (const std::string& p : fieldParams.validate()) problems.push_back("fieldParams." + p);
   return problems;
 }
 

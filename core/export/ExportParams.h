@@ -5,11 +5,15 @@
 #include <vector>
 
 #include "core/common/Json.h"
+#include "core/field/MergedField.h"
 
 namespace wsi {
 
 // GeoJson: per section, the ROI boxes and lumen outlines on that section's slide (QuPath).
-enum class ExportKind { RoiStack, WholeStack, Transforms, Elastix, Masks, Dice, GeoJson };
+// Field: per section, the merged field as a displacement image and an elastix transform.
+enum class ExportKind { RoiStack, WholeStack, Transforms, Elastix, Masks, Dice, GeoJson, Field };
+// What carries a whole section into the reference frame (core/field/MergedField.h).
+enum class SectionMapping { Merged, WholeTissue };
 // ImageJ: multi-page TIFF with ImageJ's description (Fiji opens it as a stack with the spacing);
 // OmeTiff: the OME-XML in the first page's description, one plane (IFD) per section.
 enum class StackFormat { ImageJTiff, OmeTiff };
@@ -23,7 +27,12 @@ struct EnumNames<ExportKind> {
       {ExportKind::RoiStack, "roi-stack"},    {ExportKind::WholeStack, "whole-stack"},
       {ExportKind::Transforms, "transforms"}, {ExportKind::Elastix, "elastix"},
       {ExportKind::Masks, "masks"},           {ExportKind::Dice, "dice"},
-      {ExportKind::GeoJson, "geojson"}};
+      {ExportKind::GeoJson, "geojson"},       {ExportKind::Field, "field"}};
+};
+template <>
+struct EnumNames<SectionMapping> {
+  static constexpr std::pair<SectionMapping, std::string_view> names[] = {
+      {SectionMapping::Merged, "merged"}, {SectionMapping::WholeTissue, "whole-tissue"}};
 };
 template <>
 struct EnumNames<StackFormat> {
@@ -47,9 +56,12 @@ struct ExportParams {
   bool force = false;         // write into a folder that already has files
   double bandMegabytes = 32;  // pixels rendered at once (a page is written in row bands)
   int blockColumns = 1024;    // a band is rendered in blocks this wide (bounds a rotated source read)
+  SectionMapping field = SectionMapping::Merged;  // whole-stack: the merged field or the whole-tissue matrix
+  FieldParams fieldParams;
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ExportParams, kind, format, roi, downsample, sectionThicknessUm,
-                                                deflate, elastixUnit, force, bandMegabytes, blockColumns)
+                                                deflate, elastixUnit, force, bandMegabytes, blockColumns, field,
+                                                fieldParams)
 
 }  // namespace wsi

@@ -18,6 +18,8 @@ void writeWholeStack(Context& c);
 void writeMaskStack(Context& c, const RegisteredMasks& masks);
 void writeDiceCsv(Context& c, const std::vector<const RegisteredMasks*>& masks);
 void writeElastix(Context& c, const std::vector<int>& rois);
+// Per section: field-<k>.mhd/.raw (displacement image), TransformParameters.field.<k>.txt, and field.json.
+void writeFieldFiles(Context& c);
 // One <slide stem>.geojson per section: the ROI boxes of `rois` and the outlines of `masks` (may be empty).
 void writeGeoJsonFiles(Context& c, const std::vector<int>& rois, const std::vector<const RegisteredMasks*>& masks);
 

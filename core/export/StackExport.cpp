@@ -8,6 +8,7 @@
 #include "core/common/Error.h"
 #include "core/export/ExportSteps.h"
 #include "core/export/TiffStack.h"
+#include "core/field/FieldRender.h"
 #include "core/io/SlideFactory.h"
 #include "core/lumen/LumenDice.h"
 #include "core/register/WarpedRegion.h"
@@ -43,21 +44,29 @@ SlidePtr openReference(const Context& c) {
   return openSlide(c.input.transforms.files.at(size_t(c.input.transforms.reference)));
 }
 
+// How a section reaches the reference frame: a matrix, or a merged field where it has one.
+struct SectionMap {
+  Transform toRef = Transform::Identity();
+  const SectionField* field = nullptr;
+};
+
 // Output rows of `band` starting at reference level-0 point `origin0`, rendered in column blocks of
 // at most `blockCols` px: a rotated section's source region then stays small even for wide pages.
-void renderBand(const SlideSource& slide, const Transform& toRef, double ds, cv::Point2d origin0, int blockCols,
+void renderBand(const SlideSource& slide, const SectionMap& map, double ds, cv::Point2d origin0, int blockCols,
                 cv::Mat& band, const Progress& progress) {
   for (int u = 0; u < band.cols; u += blockCols) {
     progress.check();
     const int cols = std::min(blockCols, band.cols - u);
     const cv::Rect2d r(origin0.x + u * ds, origin0.y, cols * ds, band.rows * ds);
-    renderWarped(slide, toRef, ds, r).copyTo(band.colRange(u, u + cols));
+    const cv::Mat block = map.field && !map.field->pulls().empty() ? renderThroughField(slide, *map.field, ds, r)
+                                                                   : renderWarped(slide, map.toRef, ds, r);
+    block.copyTo(band.colRange(u, u + cols));
   }
 }
 
 // One section: opened, rendered band by band; an unreadable slide becomes white pages and a warning.
 void writeSection(Context& c, TiffStackWriter& w, const TiffStackLayout& l, const Frame& f, size_t k,
-                  const Transform& toRef) {
+                  const SectionMap& toRef) {
   const std::string& file = c.input.transforms.files[k];
   const double ds = c.params.downsample;
   const int bandRows = std::max(1, int(c.params.bandMegabytes * 1048576.0 / (3.0 * l.size.width)));
@@ -84,7 +93,10 @@ void writeSection(Context& c, TiffStackWriter& w, const TiffStackLayout& l, cons
   }
 }
 
-void writeStack(Context& c, const std::string& name, const Frame& f, const std::vector<Transform>& toRef) {
+// `fieldOf(k)`, when given, builds section k's merged field just before it is written (one field in
+// memory at a time).
+void writeStack(Context& c, const std::string& name, const Frame& f, const std::vector<Transform>& toRef,
+                const std::function<SectionField(size_t)>& fieldOf = {}) {
   const TiffStackLayout l = stackLayout(c, f, 3, name);
   const std::string fileName = stackFileName(name, c.params);
   TiffStackWriter w(c.folder.begin(fileName), c.folder.target(fileName), l);
@@ -92,7 +104,15 @@ void writeStack(Context& c, const std::string& name, const Frame& f, const std::
   for (size_t k = 0; k < files.size(); ++k) {
     c.progress.report(ProgressStage::Export, int(k), int(files.size()),
                       fileName + ": " + std::filesystem::path(files[k]).filename().string());
-    writeSection(c, w, l, f, k, toRef[k]);
+    SectionMap map{toRef[k], nullptr};
+    SectionField field;
+    if (fieldOf) {
+      field = fieldOf(k);
+      map.field = &field;
+      for (const std::string& n : field.notes())
+        c.result.warnings.push_back("section " + std::to_string(k + 1) + ": " + n);
+    }
+    writeSection(c, w, l, f, k, map);
   }
   w.close();
   c.folder.finish(fileName);
@@ -114,7 +134,11 @@ void writeRoiStack(Context& c, int roi) {
 void writeWholeStack(Context& c) {
   const SlidePtr ref = openReference(c);
   const cv::Size s = ref->levelSize(0);
-  writeStack(c, "whole-stack", frameOf(*ref, cv::Rect2d(0, 0, s.width, s.height)), c.input.transforms.wholeToRef);
+  const StackTransforms& t = c.input.transforms;
+  std::function<SectionField(size_t)> fieldOf;
+  if (c.params.field == SectionMapping::Merged)
+    fieldOf = [&](size_t k) { return mergedField(t, int(k), s, c.params.fieldParams); };
+  writeStack(c, "whole-stack", frameOf(*ref, cv::Rect2d(0, 0, s.width, s.height)), t.wholeToRef, fieldOf);
 }
 
 void writeMaskStack(Context& c, const RegisteredMasks& m) {

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/export/ElastixExport.h"
+#include "core/field/FieldRender.h"
 #include "core/io/SlideFactory.h"
 #include "core/register/WarpedRegion.h"
 #include "tests/core/export/ExportFixture.h"
@@ -130,4 +131,54 @@ TEST_F(ElastixExportTest, TransformixResamplesLikeOurWarp) {
               << ", vs renderWarped: " << meanAbsDiff(result, grey(renderWarped(*slide, t, 4, {0, 0, 1024, 1024})))
               << " (" << unit << ")\n";
   }
+}
+
+// The merged field exported for transformix (displacement image + DeformationFieldTransform)
+// resamples a section like our own render through the field; over the ROI box that is the ROI's
+// transform, not the whole-tissue one.
+TEST_F(ElastixExportTest, TransformixResamplesThroughTheMergedField) {
+  if (!fs::exists("/usr/bin/transformix")) GTEST_SKIP() << "transformix is not installed (Debian package elastix)";
+  ExportInput in = input();
+  const int k = 2;
+  const cv::Rect box = in.transforms.rois[0].box0;
+  const cv::Point2d c(box.x + box.width / 2.0, box.y + box.height / 2.0);
+  // ROI 0 of section 2 found the section 12 px further right and 1.5° turned: the field must follow it.
+  in.transforms.finalToRef[0][k] = compose(rigidAbout(0.026, c.x, c.y, 12, -6), in.transforms.wholeToRef[k]);
+  // The other ROIs' boxes overlap this one (where the field blends them); flagged here, they do not pull.
+  const size_t n = in.transforms.files.size();
+  in.transforms.roiOk.assign(in.transforms.rois.size(), std::vector<bool>(n, true));
+  in.transforms.roiConfidence.assign(in.transforms.rois.size(), std::vector<double>(n, 1.0));
+  for (size_t r = 1; r < in.transforms.rois.size(); ++r) in.transforms.roiOk[r][k] = false;
+  ExportParams p;
+  p.kind = ExportKind::Field;
+  p.downsample = 4;
+  p.fieldParams.gridStepPx = 16;
+  const std::string out = outDir("field");
+  const ExportResult r = runExport(in, p, out, Progress::none());
+  EXPECT_EQ(r.files.size(), in.transforms.files.size() * 3 + 1) << "per section .raw, .mhd, .txt; field.json";
+  const Json summary = readJsonFile(out + "/field.json");
+  EXPECT_EQ(summary.at("sections").at(k).at("pulls"), Json::array({in.transforms.rois[0].name}));
+  EXPECT_EQ(summary.at("sections").at(1).at("pulls").size(), in.transforms.rois.size());
+  EXPECT_GT(summary.at("sections").at(k).at("min_jacobian").get<double>(), 0.5);
+  const SlidePtr slide = openSlide(in.transforms.files[k]);
+  const cv::Mat moving = grey(slide->readRegionAt(4, {0, 0, 1024, 1024}));
+  writeMhd(out + "/moving", moving, 4, 1.0);
+  const std::string cmd = "transformix -in '" + out + "/moving.mhd' -tp '" + out + "/TransformParameters.field." +
+                          std::to_string(k) + ".txt' -out '" + out + "' > '" + out + "/transformix.log' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << out << "/transformix.log";
+  const cv::Mat result = readRaw(out + "/result.raw", {256, 256});
+  ASSERT_FALSE(result.empty());
+  const SectionField field = mergedField(in.transforms, k, slide->levelSize(0), p.fieldParams);
+  const cv::Mat ours = grey(renderThroughField(*slide, field, 4, {0, 0, 1024, 1024}));
+  const cv::Mat whole = grey(renderWarped(*slide, in.transforms.wholeToRef[k], 4, {0, 0, 1024, 1024}));
+  const cv::Rect b4(box.x / 4, box.y / 4, box.width / 4, box.height / 4);
+  const double toOurs = meanAbsDiff(result(b4), ours(b4)), toWhole = meanAbsDiff(result(b4), whole(b4));
+  std::cerr << "transformix through the field vs our render in the box: " << toOurs << ", vs whole-tissue: " << toWhole
+            << "; whole image vs ours: " << meanAbsDiff(result, ours) << "\n";
+  EXPECT_LT(toOurs, 0.8);
+  EXPECT_GT(toWhole, 4 * toOurs) << "the field must differ from the whole-tissue warp in the box";
+  EXPECT_LT(meanAbsDiff(result, ours), 0.8);
+  // Our render through the field equals the ROI's own warp over the box.
+  const cv::Mat roiWarp = grey(renderWarped(*slide, in.transforms.finalToRef[0][k], 4, {0, 0, 1024, 1024}));
+  EXPECT_LT(meanAbsDiff(ours(b4), roiWarp(b4)), 0.5);
 }
