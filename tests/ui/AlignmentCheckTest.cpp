@@ -10,6 +10,7 @@
 #include <QTimer>
 #include <QtTest>
 
+#include "core/io/SlideFactory.h"
 #include "core/register/StackRegistrar.h"
 #include "tests/ui/AlignmentCheckTestData.h"
 #include "ui/check/AlignmentCheckView.h"
@@ -29,6 +30,7 @@ class AlignmentCheckTest : public QObject {
   void checkerboardAlternatesSources();
   void listsFlaggedPairs();
   void wholeStackAtLowMagnification();
+  void wholeStackThroughTheMergedField();
   void renderTimeAtLevel0();
   void staleRequestsAreDropped();
   void hiddenViewRendersNothing();
@@ -189,6 +191,46 @@ void AlignmentCheckTest::wholeStackAtLowMagnification() {
   view.setMode(CheckMode::Blend);
   settle(view);
   saveScreenshot(view, QStringLiteral("alignment-check-whole-stack.png"));
+}
+
+// The whole stack through the merged field follows a ROI's own transform over its box; the
+// whole-tissue choice does not (issue 14).
+void AlignmentCheckTest::wholeStackThroughTheMergedField() {
+  auto reg = std::make_shared<StackRegistration>(*m_data->registered);
+  const cv::Rect box = reg->rois[0].box0;
+  // Section 1's ROI placement 24 px to the right of the whole-tissue one (its pair is ok).
+  reg->finalToRef[0][1] = compose(rigid(0, 24, 0), reg->wholeToRef[1]);
+  AlignmentCheckView view;
+  view.resize(900, 700);
+  view.show();
+  view.setRegistration(reg);
+  const auto wholeImage = [&](int item) {
+    view.setRoi(item);
+    view.setSection(1);
+    settle(view);
+    const auto img = view.renderer()->result(1).image;
+    return img ? *img : QImage();
+  };
+  const QImage merged = wholeImage(-1), whole = wholeImage(-2);
+  QVERIFY(!merged.isNull() && !whole.isNull());
+  QVERIFY(view.frame()->whole());
+  const double ds = view.frame()->downsample;
+  const QRect b(int(box.x / ds), int(box.y / ds), int(box.width / ds), int(box.height / ds));
+  const QRect far(0, 0, std::max(1, b.x() / 3), std::max(1, b.y() / 3));  // a corner of the slide, far from the box
+  QVERIFY2(meanAbsDiff(merged.copy(b), whole.copy(b)) > 3, "the field must follow the ROI over its box");
+  QVERIFY(meanAbsDiff(merged.copy(far), whole.copy(far)) < meanAbsDiff(merged.copy(b), whole.copy(b)) / 3);
+  // Over the box it is the ROI's own warp (the ROI frame's render at the same scale).
+  const cv::Mat roiWarp = renderWarped(*openSlide(reg->files[1]), reg->finalToRef[0][1], ds,
+                                       cv::Rect2d(b.x() * ds, b.y() * ds, b.width() * ds, b.height() * ds));
+  const QImage roiImage = QImage(roiWarp.data, roiWarp.cols, roiWarp.rows, int(roiWarp.step), QImage::Format_RGB888)
+                              .convertToFormat(QImage::Format_RGB32);
+  qInfo() << "box: merged vs ROI warp" << meanAbsDiff(merged.copy(b), roiImage) << "whole vs ROI warp"
+          << meanAbsDiff(whole.copy(b), roiImage) << "merged vs whole" << meanAbsDiff(merged.copy(b), whole.copy(b));
+  QVERIFY(meanAbsDiff(merged.copy(b), roiImage) < meanAbsDiff(whole.copy(b), roiImage) / 3);
+  view.setRoi(-1);
+  view.setMode(CheckMode::Blend);
+  settle(view);
+  saveScreenshot(view, QStringLiteral("alignment-check-whole-stack-merged.png"));
 }
 
 void AlignmentCheckTest::renderTimeAtLevel0() {

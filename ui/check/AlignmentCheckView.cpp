@@ -90,11 +90,12 @@ void AlignmentCheckView::setRegistration(std::shared_ptr<const StackRegistration
       const QString name = QString::fromStdString(m_registration->rois[i].name);  // already "ROI 1", "vessel 2"…
       m_roiBox->addItem(name.isEmpty() ? QString::fromStdString(defaultRoiName(int(i) + 1, {})) : name, int(i));
     }
-    m_roiBox->addItem(tr("Whole stack (low magnification)"), -1);
+    m_roiBox->addItem(tr("Whole stack, merged field (low magnification)"), -1);
+    m_roiBox->addItem(tr("Whole stack, whole-tissue transform (low magnification)"), -2);
   }
   const int rois = m_registration ? int(m_registration->rois.size()) : 0;
   // A new registration shows the first ROI unless the whole stack was chosen.
-  m_roi = rois == 0 ? -1 : (m_wantWhole ? -1 : std::clamp(m_roi, 0, rois - 1));
+  m_roi = rois == 0 ? -1 : (m_wantWhole ? m_wholeItem : std::clamp(m_roi, 0, rois - 1));
   m_roiBox->setCurrentIndex(std::max(0, m_roiBox->findData(m_roi)));
   m_section = m_registration ? std::clamp(m_section, 0, std::max(0, int(m_registration->files.size()) - 1)) : 0;
   rebuildFrame();
@@ -117,8 +118,9 @@ void AlignmentCheckView::setDiceSeries(std::vector<DiceSeries> series) {
 
 void AlignmentCheckView::setRoi(int roi) {
   if (!m_registration) return;
-  m_roi = std::clamp(roi, -1, int(m_registration->rois.size()) - 1);
+  m_roi = std::clamp(roi, -2, int(m_registration->rois.size()) - 1);
   m_wantWhole = m_roi < 0;
+  if (m_wantWhole) m_wholeItem = m_roi;
   m_roiBox->setCurrentIndex(std::max(0, m_roiBox->findData(m_roi)));
   rebuildFrame();
 }
@@ -220,7 +222,7 @@ void AlignmentCheckView::rebuildFrame() {
     m_frame.reset();
   } else {
     auto f = std::make_shared<CheckFrame>(m_roi >= 0 ? roiFrame(*m_registration, m_roi, m_resolution)
-                                                     : wholeFrame(*m_registration));
+                                                     : wholeFrame(*m_registration, 1500, m_roi == -1));
     f->generation = ++m_generation;
     m_frame = std::move(f);
   }

@@ -98,6 +98,7 @@ class AlignmentCheckView : public QWidget {
   std::shared_ptr<const StackRegistration> m_registration;
   std::shared_ptr<const CheckFrame> m_frame;
   int m_roi = 0, m_section = 0, m_generation = 0;
+  int m_wholeItem = -1;  // the whole stack as last chosen: -1 merged field, -2 whole-tissue transform
   CheckMode m_mode = CheckMode::SideBySide;
   double m_blend = 0.5, m_resolution = 0;
   int m_tile = 64, m_radius = 12;

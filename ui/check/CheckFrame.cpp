@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/register/RegistrationIo.h"
+
 namespace wsi::ui {
 
 cv::Size CheckFrame::imageSize() const {
@@ -30,7 +32,7 @@ CheckFrame roiFrame(const StackRegistration& reg, int roi, double downsample) {
   return f;
 }
 
-CheckFrame wholeFrame(const StackRegistration& reg, int maxSide) {
+CheckFrame wholeFrame(const StackRegistration& reg, int maxSide, bool merged) {
   CheckFrame f;
   const size_t ref = static_cast<size_t>(std::max(0, reg.reference));
   cv::Size size0 = ref < reg.sizes0.size() ? reg.sizes0[ref] : cv::Size();
@@ -41,6 +43,13 @@ CheckFrame wholeFrame(const StackRegistration& reg, int maxSide) {
   f.files = reg.files;
   f.toRef = reg.wholeToRef;
   f.toRef.resize(f.files.size(), Transform::Identity());
+  if (merged && !reg.rois.empty() && size0.area() > 0) {
+    const StackTransforms t = storedTransforms(reg);
+    FieldParams p;
+    p.gridStepPx = std::max(p.gridStepPx, 2 * f.downsample);
+    for (size_t k = 0; k < f.files.size(); ++k)
+      f.fields.push_back(std::make_shared<const SectionField>(mergedField(t, int(k), size0, p)));
+  }
   return f;
 }
 

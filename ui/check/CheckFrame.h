@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/common/Transform.h"
+#include "core/field/MergedField.h"
 #include "core/register/StackRegistrar.h"
 
 namespace wsi::ui {
@@ -20,7 +21,9 @@ struct CheckFrame {
   double downsample = 1;           // level-0 px per rendered px
   std::vector<std::string> files;  // per section, stack order
   std::vector<Transform> toRef;    // per section: level-0 slice -> reference level-0
-  int generation = 0;              // distinguishes frames with the same content but new inputs
+  // The whole stack through the merged field: per section its field (null, or no pull: toRef).
+  std::vector<std::shared_ptr<const SectionField>> fields;
+  int generation = 0;  // distinguishes frames with the same content but new inputs
 
   int sections() const { return static_cast<int>(files.size()); }
   cv::Size imageSize() const;  // rendered size in px
@@ -31,7 +34,8 @@ struct CheckFrame {
 double fitDownsample(cv::Size2d size0, int maxSide);
 // The frame of ROI `roi` (finalToRef), rendered at `downsample` (<= 0: fit into 2048 px).
 CheckFrame roiFrame(const StackRegistration& reg, int roi, double downsample = 0);
-// The whole reference slide with the whole-tissue transforms (wholeToRef), fitted into `maxSide`.
-CheckFrame wholeFrame(const StackRegistration& reg, int maxSide = 1500);
+// The whole reference slide fitted into `maxSide`, with the whole-tissue transforms (wholeToRef) and,
+// when `merged`, every section's merged field (core/field/MergedField.h, a grid of 2 rendered px).
+CheckFrame wholeFrame(const StackRegistration& reg, int maxSide = 1500, bool merged = true);
 
 }  // namespace wsi::ui

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <mutex>
 
+#include "core/field/FieldRender.h"
 #include "core/io/SlideFactory.h"
 #include "core/register/WarpedRegion.h"
 
@@ -49,7 +50,10 @@ RenderedSection renderSection(const std::shared_ptr<const CheckFrame>& frame, co
   try {
     const size_t s = static_cast<size_t>(section);
     const SlidePtr slide = pool->open(frame->files.at(s));
-    const cv::Mat rgb = renderWarped(*slide, frame->toRef.at(s), frame->downsample, frame->rect0);
+    const SectionField* field = s < frame->fields.size() ? frame->fields[s].get() : nullptr;
+    const cv::Mat rgb = field && !field->pulls().empty()
+                            ? renderThroughField(*slide, *field, frame->downsample, frame->rect0)
+                            : renderWarped(*slide, frame->toRef.at(s), frame->downsample, frame->rect0);
     out.image = std::make_shared<const QImage>(toQImage(rgb));
   } catch (const std::exception& e) {
     out.error = QString::fromLocal8Bit(e.what());

@@ -24,9 +24,11 @@ bool usesFormat(ExportKind k) {
   return k == ExportKind::RoiStack || k == ExportKind::WholeStack || k == ExportKind::Masks;
 }
 bool usesDownsample(ExportKind k) {
-  return k == ExportKind::RoiStack || k == ExportKind::WholeStack || k == ExportKind::Elastix;
+  return k == ExportKind::RoiStack || k == ExportKind::WholeStack || k == ExportKind::Elastix || k == ExportKind::Field;
 }
-bool perRoi(ExportKind k) { return k != ExportKind::WholeStack && k != ExportKind::Transforms; }
+bool perRoi(ExportKind k) {
+  return k != ExportKind::WholeStack && k != ExportKind::Transforms && k != ExportKind::Field;
+}
 
 }  // namespace
 
@@ -62,6 +64,15 @@ void ExportDialog::buildForm() {
   m_kind->addItem(tr("Dice report (CSV)"), enumItemData(ExportKind::Dice));
   m_kind->addItem(tr("QuPath annotations (GeoJSON per slide: ROI boxes, lumen outlines)"),
                   enumItemData(ExportKind::GeoJson));
+  m_kind->addItem(tr("Merged field (displacement images, elastix DeformationFieldTransform)"),
+                  enumItemData(ExportKind::Field));
+  m_field = new QComboBox(this);
+  m_field->addItem(tr("Merged field (every ROI, smooth in between)"), enumItemData(SectionMapping::Merged));
+  m_field->addItem(tr("Whole-tissue transform"), enumItemData(SectionMapping::WholeTissue));
+  m_field->setToolTip(
+      tr("How the whole registered stack carries each section into the reference frame: one "
+         "smooth field that equals each ROI's transform over its box, or the single "
+         "whole-tissue transform"));
   m_format = new QComboBox(this);
   m_format->addItem(tr("TIFF stack (ImageJ/Fiji)"), enumItemData(StackFormat::ImageJTiff));
   m_format->addItem(tr("OME-TIFF"), enumItemData(StackFormat::OmeTiff));
@@ -86,6 +97,7 @@ void ExportDialog::buildForm() {
   form->addRow(tr("Export", "form label: what to export"), m_kind);
   form->addRow(tr("Format"), m_format);
   form->addRow(tr("ROI"), m_roi);
+  form->addRow(tr("Sections mapped by"), m_field);
   form->addRow(tr("Downsample"), m_downsample);
   form->addRow(tr("Section thickness"), m_thickness);
   form->addRow(tr("Folder"), folderRow);
@@ -114,6 +126,7 @@ void ExportDialog::updateEnabled() {
   m_downsample->setEnabled(!running && usesDownsample(kind));
   m_thickness->setEnabled(!running && usesFormat(kind));
   m_roi->setEnabled(!running && perRoi(kind));
+  m_field->setEnabled(!running && kind == ExportKind::WholeStack);
   m_kind->setEnabled(!running);
   m_folder->setEnabled(!running);
   m_browse->setEnabled(!running);
@@ -128,6 +141,7 @@ ExportParams ExportDialog::params() const {
   p.format = enumValueOf<StackFormat>(m_format);
   p.roi = perRoi(p.kind) ? m_roi->currentData().toString().toStdString() : std::string();
   p.downsample = m_downsample->value();
+  p.field = enumValueOf<SectionMapping>(m_field);
   p.sectionThicknessUm = m_thickness->value();
   p.force = m_force;
   return p;

@@ -62,6 +62,7 @@ class ExportDialog : public QDialog {
   QComboBox* m_kind = nullptr;
   QComboBox* m_format = nullptr;
   QComboBox* m_roi = nullptr;
+  QComboBox* m_field = nullptr;  // whole stack: merged field or whole-tissue transform
   QDoubleSpinBox* m_downsample = nullptr;
   QDoubleSpinBox* m_thickness = nullptr;
   QLineEdit* m_folder = nullptr;
