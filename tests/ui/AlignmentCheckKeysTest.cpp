@@ -135,10 +135,11 @@ void AlignmentCheckKeysTest::roiChooserShowsTheNames() {
   view.setRegistration(namedRois(*m_data->registered));
   QComboBox* roiBox = comboWith(view, QStringLiteral("Whole stack"));
   QVERIFY(roiBox);
-  QCOMPARE(roiBox->count(), 3);
+  QCOMPARE(roiBox->count(), 4);
   QCOMPARE(roiBox->itemText(0), QStringLiteral("ROI 1"));  // as it is named, not "ROI ROI 1"
   QCOMPARE(roiBox->itemText(1), QStringLiteral("ROI 2"));  // an unnamed ROI is numbered
-  QVERIFY(roiBox->itemText(2).startsWith(QStringLiteral("Whole stack")));
+  QVERIFY(roiBox->itemText(2).startsWith(QStringLiteral("Whole stack, merged field")));
+  QVERIFY(roiBox->itemText(3).startsWith(QStringLiteral("Whole stack, whole-tissue")));
   QTRY_VERIFY_WITH_TIMEOUT(view.settled(), 30000);
   saveScreenshot(view, QStringLiteral("alignment-check-roi-names.png"));
   roiBox->showPopup();

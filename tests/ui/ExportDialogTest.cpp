@@ -10,6 +10,7 @@
 #include <QTest>
 #include <fstream>
 
+#include "core/common/Json.h"
 #include "core/metrics/GroundTruth.h"
 #include "core/synth/StackGenerator.h"
 #include "tests/ui/SessionTestSupport.h"
@@ -27,6 +28,7 @@ class ExportDialogTest : public QObject {
  private Q_SLOTS:
   void initTestCase();
   void exportsRoiStack();
+  void exportsTheMergedField();
   void asksBeforeANonEmptyFolder();
   void showsErrorsNamingTheFolder();
   void cancelLeavesNothing();
@@ -81,6 +83,28 @@ void ExportDialogTest::exportsRoiStack() {
   QVERIFY2(dialog.statusText().contains(QStringLiteral("Exported 1 file")), qPrintable(dialog.statusText()));
   QDir().mkpath(QStringLiteral(WSI_SCREENSHOT_DIR));
   dialog.grab().save(QStringLiteral(WSI_SCREENSHOT_DIR "/export-dialog.png"));
+}
+
+// The merged field from the dialog: per section a displacement image, its elastix file, and field.json.
+void ExportDialogTest::exportsTheMergedField() {
+  auto reg = registration();
+  reg->finalToRef[0][1] = compose(rigid(0, 15, -5), reg->wholeToRef[1]);  // ROI 1 pulls section 2
+  auto in = std::make_shared<ExportInput>(exportInputFrom(*reg, RegistrationParams{}));
+  ExportDialog dialog(in);
+  dialog.setFolder(out(QStringLiteral("field")));
+  dialog.choose(QStringLiteral("field"), QString(), 4);
+  dialog.show();
+  QSignalSpy done(&dialog, &ExportDialog::exportFinished);
+  QVERIFY(dialog.startExport());
+  QVERIFY(done.wait(20000));
+  const QStringList files = done.at(0).at(0).toStringList();
+  QCOMPARE(files.size(), 3 * int(reg->files.size()) + 1);
+  QVERIFY(files.contains(out(QStringLiteral("field/field.1.mhd"))));
+  QVERIFY(files.contains(out(QStringLiteral("field/TransformParameters.field.1.txt"))));
+  const Json j = readJsonFile(out(QStringLiteral("field/field.json")).toStdString());
+  QCOMPARE(j.at("sections").size(), reg->files.size());
+  QVERIFY(!j.at("sections").at(1).at("pulls").empty());
+  QVERIFY(j.at("sections").at(0).at("pulls").empty());  // the reference
 }
 
 void ExportDialogTest::asksBeforeANonEmptyFolder() {
