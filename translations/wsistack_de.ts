@@ -2,6 +2,19 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de" sourcelanguage="en">
 <context>
+    <name>RegisteredSections</name>
+    <message>
+        <location filename="../ui/main/RegisteredSections.cpp" line="+21"/>
+        <source>no registration yet</source>
+        <translation>noch keine Registrierung</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>this slice is not in the registration</source>
+        <translation>dieser Schnitt ist nicht in der Registrierung</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui</name>
     <message>
         <location filename="../ui/main/LaunchOptions.cpp" line="+28"/>
@@ -86,12 +99,12 @@
     </message>
     <message>
         <location line="+4"/>
-        <location line="+37"/>
+        <location line="+38"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location line="-36"/>
+        <location line="-37"/>
         <source>Checkerboard tile size (rendered px)</source>
         <translation>Feldgröße des Schachbretts (gerenderte Pixel)</translation>
     </message>
@@ -141,7 +154,7 @@
         <translation>Die Ausrichtungsprüfung in einem eigenen großen Fenster anzeigen</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>Edit lumen</source>
         <translation>Lumen bearbeiten</translation>
     </message>
@@ -186,7 +199,7 @@
         <translation>Wiederholen (Ctrl+Shift+Z oder Ctrl+Y in der Ansicht)</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>Register the stack to check the alignment here.</source>
         <translation>Registrieren Sie den Stapel, um hier die Ausrichtung zu prüfen.</translation>
     </message>
@@ -196,32 +209,37 @@
         <translation>Paare mit Hinweisen; zum Anzeigen auf ein Paar klicken</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+32"/>
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../ui/check/AlignmentCheckView.cpp" line="+92"/>
-        <source>Whole stack (low magnification)</source>
-        <translation>Gesamter Stapel (geringe Vergrößerung)</translation>
+        <location filename="../ui/check/AlignmentCheckView.cpp" line="+93"/>
+        <source>Whole stack, merged field (low magnification)</source>
+        <translation>Ganzer Stapel, zusammengeführtes Feld (geringe Vergrößerung)</translation>
     </message>
     <message>
-        <location line="+178"/>
+        <location line="+1"/>
+        <source>Whole stack, whole-tissue transform (low magnification)</source>
+        <translation>Ganzer Stapel, Transformation des ganzen Gewebes (geringe Vergrößerung)</translation>
+    </message>
+    <message>
+        <location line="+179"/>
         <source>Rendering section %1…</source>
         <translation>Schnitt %1 wird gerendert…</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+31"/>
         <source>Section %1 / %2: %3 (green) over %4 (blue)</source>
         <translation>Schnitt %1 / %2: %3 (grün) über %4 (blau)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Section %1 / %2: %3 (the first: nothing to compare with)</source>
         <translation>Schnitt %1 / %2: %3 (erster Schnitt: kein Vergleich)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Pair %1–%2: no flags</source>
         <translation>Paar %1–%2: keine Hinweise</translation>
     </message>
@@ -241,7 +259,7 @@
         <translation>%1 × %2 px bei 1:%3, gerendert in %4 ms</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>Rendering…</source>
         <translation>Wird gerendert…</translation>
     </message>
@@ -251,7 +269,7 @@
         <translation>Paar %1–%2 — %3: %4</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>No pair is flagged.</source>
         <translation>Für kein Paar liegen Hinweise vor.</translation>
     </message>
@@ -320,7 +338,7 @@
         <translation>Den registrierten Stapel, Transformationen, Masken oder Dice-Werte für andere Programme exportieren</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+50"/>
         <source>Save Screenshot of View</source>
         <translation>Screenshot der Ansicht speichern</translation>
     </message>
@@ -343,7 +361,7 @@
 <context>
     <name>wsi::ui::ExportDialog</name>
     <message>
-        <location filename="../ui/export/ExportDialog.cpp" line="+42"/>
+        <location filename="../ui/export/ExportDialog.cpp" line="+37"/>
         <location line="+2"/>
         <source>Export</source>
         <comment>window title</comment>
@@ -401,6 +419,26 @@
     </message>
     <message>
         <location line="+2"/>
+        <source>Merged field (displacement images, elastix DeformationFieldTransform)</source>
+        <translation>Zusammengeführtes Feld (Verschiebungsbilder, elastix-DeformationFieldTransform)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Merged field (every ROI, smooth in between)</source>
+        <translation>Zusammengeführtes Feld (jede ROI, dazwischen glatt)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Whole-tissue transform</source>
+        <translation>Transformation des ganzen Gewebes</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How the whole registered stack carries each section into the reference frame: one smooth field that equals each ROI&apos;s transform over its box, or the single whole-tissue transform</source>
+        <translation>Wie der ganze registrierte Stapel jeden Schnitt in den Referenzrahmen bringt: ein glattes Feld, das über jedem ROI-Rahmen dessen Transformation entspricht, oder die eine Transformation des ganzen Gewebes</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>TIFF stack (ImageJ/Fiji)</source>
         <translation>TIFF-Stapel (ImageJ/Fiji)</translation>
     </message>
@@ -410,7 +448,7 @@
         <translation>OME-TIFF</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>All ROIs (elastix, masks, Dice, GeoJSON)</source>
         <translation>Alle ROIs (elastix, Masken, Dice, GeoJSON)</translation>
     </message>
@@ -447,6 +485,11 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>Sections mapped by</source>
+        <translation>Schnitte abgebildet durch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Downsample</source>
         <translation>Verkleinerungsfaktor</translation>
     </message>
@@ -467,12 +510,12 @@
         <translation>Exportieren</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+27"/>
         <source>No lumen masks yet: segment or import them first.</source>
         <translation>Noch keine Lumenmasken: Segmentieren oder importieren Sie diese zuerst.</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>Export into folder</source>
         <translation>In Ordner exportieren</translation>
     </message>
@@ -526,7 +569,7 @@
         <translation>  der Umriss „%1“ auf %2 liegt in keiner ROI: ignoriert</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+33"/>
         <source>%1: no slide of that name in the stack: skipped</source>
         <translation>%1: kein Schnitt dieses Namens im Stapel: übersprungen</translation>
     </message>
@@ -539,7 +582,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+2"/>
+        <location line="+4"/>
         <source>%n lumen outline(s)</source>
         <translation>
             <numerusform>%n Lumenumriss</numerusform>
@@ -555,7 +598,7 @@
         </translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>Lumen outlines need a registration: register first, then import them.</source>
         <translation>Lumenumrisse brauchen eine Registrierung: erst registrieren, dann importieren.</translation>
     </message>
@@ -568,7 +611,7 @@
         <translation>&lt;h3&gt;WSIStack %1&lt;/h3&gt;&lt;p&gt;Regionale Registrierung von Serienschnitt-Stapeln ganzer Objektträger um ein Gefäß, die Ausrichtungsprüfung, das Lumen in 3D und die Exporte für Fiji, QuPath und ParaView.&lt;/p&gt;&lt;p&gt;Erstellt mit Qt %2 (läuft mit %3), OpenCV %4, VTK %5.&lt;/p&gt;&lt;p&gt;Die Methode: Paknezhad et al., „Regional Registration of Whole Slide Image Stacks Containing Highly Deformed Artefacts“.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>WSIStack User Guide</source>
         <translation>WSIStack-Benutzerhandbuch</translation>
     </message>
@@ -646,7 +689,7 @@
         <translation>GeoJSON (*.geojson *.json);;Alle Dateien (*)</translation>
     </message>
     <message numerus="yes">
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Importing %n GeoJSON file(s)…</source>
         <translation>
             <numerusform>Importiere %n GeoJSON-Datei…</numerusform>
@@ -664,7 +707,7 @@
         <translation>Der Import wurde abgebrochen; nichts hat sich geändert.</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source>The result changed meanwhile: the outlines were not used.</source>
         <translation>Das Ergebnis hat sich inzwischen geändert: die Umrisse wurden nicht übernommen.</translation>
     </message>
@@ -751,22 +794,22 @@
     </message>
     <message>
         <location line="-6"/>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location line="-3"/>
+        <location line="-2"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Rückgängig: %1</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Wiederholen: %1</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>&amp;ROI Tool</source>
         <translation>R&amp;OI-Werkzeug</translation>
     </message>
@@ -786,7 +829,7 @@
         <translation>Aktuellen Schnitt als Re&amp;ferenz verwenden</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Register the stack onto the current slice; the ROIs are drawn on it (Ctrl+R)</source>
         <translation>Den Stapel auf den aktuellen Schnitt registrieren; die ROIs werden auf ihm gezeichnet (Strg+R)</translation>
     </message>
@@ -826,7 +869,17 @@
         <translation>Vor&amp;heriger Schnitt</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+2"/>
+        <source>&amp;Registered Sections</source>
+        <translation>&amp;Registrierte Schnitte</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Show every section in the reference frame, through its merged field (each ROI&apos;s transform over its box, smooth in between); off: the original slides</source>
+        <translation>Jeden Schnitt im Referenzrahmen zeigen, durch sein zusammengeführtes Feld (über jedem ROI-Rahmen dessen Transformation, dazwischen glatt); aus: die Originalschnitte</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>&amp;Magnification</source>
         <translation>&amp;Vergrößerung</translation>
     </message>
@@ -869,23 +922,23 @@
 <context>
     <name>wsi::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main/MainWindow.cpp" line="+40"/>
-        <location line="+129"/>
+        <location filename="../ui/main/MainWindow.cpp" line="+41"/>
+        <location line="+134"/>
         <source>WSIStack</source>
         <translation>WSIStack</translation>
     </message>
     <message>
-        <location line="-125"/>
+        <location line="-130"/>
         <source>Work is running</source>
         <translation>Eine Arbeit läuft</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Cannot read tiles: %1</source>
         <translation>Kacheln können nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+33"/>
         <source>Slices</source>
         <translation>Schnitte</translation>
     </message>
@@ -917,14 +970,29 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
 Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Cannot open this slice:
 %1</source>
         <translation>Dieser Schnitt kann nicht geöffnet werden:
 %1</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+5"/>
+        <source>the registration is out of date</source>
+        <translation>die Registrierung ist veraltet</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>registered</source>
+        <translation>registriert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>original: %1</source>
+        <translation>Original: %1</translation>
+    </message>
+    <message>
+        <location line="+56"/>
         <source>Opening another stack</source>
         <translation>Einen anderen Stapel zu öffnen</translation>
     </message>
@@ -934,7 +1002,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Beenden</translation>
     </message>
     <message>
-        <location line="-57"/>
+        <location line="-59"/>
         <source>Open a folder of slides</source>
         <translation>Ordner mit Schnitten öffnen</translation>
     </message>
@@ -965,7 +1033,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
 <context>
     <name>wsi::ui::MaskImportDialog</name>
     <message>
-        <location filename="../ui/lumen/MaskImportDialog.cpp" line="+24"/>
+        <location filename="../ui/lumen/MaskImportDialog.cpp" line="+25"/>
         <source>Import Lumen Masks</source>
         <translation>Lumenmasken importieren</translation>
     </message>
@@ -990,7 +1058,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>keine Dateien gewählt</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <source>{stem}: slide file name without extension, {index}: position in the stack (1-based), {index0}: 0-based, {index2}/{index3}: zero-padded, {roi}: ROI name; order: the folder&apos;s images in natural order, one per section</source>
         <translation>{stem}: Dateiname des Schnitts ohne Endung, {index}: Position im Stapel (ab 1), {index0}: ab 0, {index2}/{index3}: mit Nullen aufgefüllt, {roi}: ROI-Name; order: die Bilder des Ordners in natürlicher Reihenfolge, eines je Schnitt</translation>
     </message>
@@ -1068,7 +1136,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         </translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -1093,7 +1161,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Nichts wurde importiert: %1</translation>
     </message>
     <message numerus="yes">
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Imported the masks of %n ROI(s); their Dice is in the Results tab.</source>
         <translation>
             <numerusform>Die Masken von %n ROI importiert; ihr Dice steht im Reiter Ergebnisse.</numerusform>
@@ -1101,7 +1169,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         </translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The result changed during the import: the masks were not used.</source>
         <translation>Das Ergebnis hat sich während des Imports geändert: die Masken wurden nicht übernommen.</translation>
     </message>
@@ -1137,7 +1205,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>regional: %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>regional level %1 kept the incoming estimate: %2</source>
         <translation>regionale Registrierung hat auf Ebene %1 die eingehende Schätzung beibehalten: %2</translation>
     </message>
@@ -1152,7 +1220,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>low whole-tissue confidence (%1)</source>
         <translation>geringe Konfidenz der Gesamtgewebe-Registrierung (%1)</translation>
     </message>
@@ -1167,7 +1235,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Ersatzverfahren: %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>fine stage kept the regional result: %1</source>
         <translation>Feinregistrierung hat das regionale Ergebnis beibehalten: %1</translation>
     </message>
@@ -1212,12 +1280,12 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>verformt</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Dice %1, median %2 (%3)</source>
         <translation>Dice %1, Median %2 (%3)</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+12"/>
         <source>kept</source>
         <translation>beibehalten</translation>
     </message>
@@ -1237,7 +1305,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>auf %1 × %2 px um die Box registriert</translation>
     </message>
     <message numerus="yes">
-        <location line="+4"/>
+        <location line="+6"/>
         <source>still apart after registration: %1 px (median of %n block(s)), %2 px at most</source>
         <translation>
             <numerusform>nach der Registrierung noch versetzt: %1 px (Median von %n Block), höchstens %2 px</numerusform>
@@ -1746,7 +1814,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
 <context>
     <name>wsi::ui::ParamsDialog</name>
     <message>
-        <location filename="../ui/register/ParamsDialog.cpp" line="+68"/>
+        <location filename="../ui/register/ParamsDialog.cpp" line="+75"/>
         <source>Registration parameters</source>
         <translation>Registrierungsparameter</translation>
     </message>
@@ -1769,7 +1837,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>The project “%1” has unsaved changes.</source>
         <translation>Das Projekt „%1“ hat ungespeicherte Änderungen.</translation>
     </message>
@@ -1779,7 +1847,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>WSIStack projects (*.wsiproj);;JSON files (*.json);;All files (*)</source>
         <translation>WSIStack-Projekte (*.wsiproj);;JSON-Dateien (*.json);;Alle Dateien (*)</translation>
     </message>
@@ -1814,7 +1882,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Projekt speichern &amp;unter…</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>%1 (not saved as a project)</source>
         <translation>%1 (nicht als Projekt gespeichert)</translation>
     </message>
@@ -1885,7 +1953,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Der Referenzschnitt %1 des Projekts ist ausgeschlossen; Schnitt %2 ist die Referenz.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Opened the project %1</source>
         <translation>Projekt %1 geöffnet</translation>
     </message>
@@ -2089,13 +2157,13 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>übersprungen</translation>
     </message>
     <message>
-        <location filename="../ui/results/DiceChart.cpp" line="+93"/>
+        <location filename="../ui/results/DiceChart.cpp" line="+94"/>
         <location filename="../ui/results/ResultsPanel.cpp" line="+20"/>
         <source>Dice per consecutive pair</source>
         <translation>Dice benachbarter Schnitte</translation>
     </message>
     <message>
-        <location filename="../ui/results/ResultsPanel.cpp" line="+10"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+11"/>
         <source>Pair</source>
         <translation>Paar</translation>
     </message>
@@ -2140,7 +2208,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Sprungpaar auf Schnitt %1: %2 px von der Lösung</translation>
     </message>
     <message numerus="yes">
-        <location line="+32"/>
+        <location line="+33"/>
         <source>— Dice drop at pair %1</source>
         <translation>
             <numerusform>— Dice-Einbruch beim Paar %1</numerusform>
@@ -2148,12 +2216,12 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         </translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Dice: no lumen masks yet — segment them (3D vessel ▸ Segment lumen) or import them (File ▸ Import Lumen Masks…).</source>
         <translation>Dice: noch keine Lumenmasken — segmentieren (3D-Gefäß ▸ Lumen segmentieren) oder importieren (Datei ▸ Lumenmasken importieren…).</translation>
     </message>
     <message>
-        <location line="-171"/>
+        <location line="-173"/>
         <source>Fine</source>
         <translation>Fein</translation>
     </message>
@@ -2178,7 +2246,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Noch keine Registrierung.</translation>
     </message>
     <message>
-        <location filename="../ui/results/DiceChart.cpp" line="-68"/>
+        <location filename="../ui/results/DiceChart.cpp" line="-69"/>
         <source>consecutive pair (slices)</source>
         <translation>benachbartes Paar (Schnitte)</translation>
     </message>
@@ -2267,7 +2335,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>%1 löschen</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+62"/>
         <source>An ROI needs an area inside the slide: this box has none.</source>
         <translation>Eine ROI braucht eine Fläche im Schnitt: dieser Rahmen hat keine.</translation>
     </message>
@@ -2306,7 +2374,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::SectionRenderer</name>
     <message>
-        <location filename="../ui/check/SectionRenderer.cpp" line="+57"/>
+        <location filename="../ui/check/SectionRenderer.cpp" line="+61"/>
         <source>unknown error</source>
         <translation>unbekannter Fehler</translation>
     </message>
@@ -2314,7 +2382,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::Session</name>
     <message>
-        <location filename="../ui/session/Session.cpp" line="+61"/>
+        <location filename="../ui/session/Session.cpp" line="+62"/>
         <source>the order or selection of the slices</source>
         <translation>die Reihenfolge oder Auswahl der Schnitte</translation>
     </message>
@@ -2334,19 +2402,19 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>die Parameter</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>This result is out of date: %1 changed since it was computed. Register again to update it.</source>
         <translation>Dieses Ergebnis ist veraltet: seit seiner Berechnung wurde geändert: %1. Registrieren Sie erneut, um es zu aktualisieren.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+195"/>
+        <location line="+196"/>
         <source>, </source>
         <comment>list separator</comment>
         <translation>, </translation>
     </message>
     <message>
-        <location line="-185"/>
+        <location line="-186"/>
         <source>Opening another stack</source>
         <translation>Einen anderen Stapel zu öffnen</translation>
     </message>
@@ -2386,7 +2454,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Lumenmasken, die für ein früheres Ergebnis erstellt wurden, wurden verworfen.</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>a registration</source>
         <translation>Eine Registrierung</translation>
     </message>
@@ -2406,7 +2474,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>%1 läuft. %2 bricht sie ab. Fortfahren?</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>A registration is running on the current slices, reference, ROIs and parameters. Cancel it to make this change?</source>
         <translation>Eine Registrierung läuft mit den aktuellen Schnitten, der Referenz, den ROIs und Parametern. Abbrechen, um diese Änderung vorzunehmen?</translation>
     </message>
@@ -2422,7 +2490,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::SlideView</name>
     <message>
-        <location filename="../ui/view/SlideView.cpp" line="+320"/>
+        <location filename="../ui/view/SlideView.cpp" line="+321"/>
         <source>Open a folder of slides (Ctrl+O) or drop slides here</source>
         <translation>Öffnen Sie einen Ordner mit Schnitten (Ctrl+O) oder legen Sie Schnitte hier ab</translation>
     </message>
@@ -2569,19 +2637,19 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
     </message>
     <message>
         <location filename="../ui/vessel3d/VesselAnalysisPanel.cpp" line="+34"/>
-        <location line="+98"/>
+        <location line="+96"/>
         <source>The vessels could not be analysed: %1</source>
         <translation>Die Gefäße konnten nicht analysiert werden: %1</translation>
     </message>
     <message>
-        <location line="-96"/>
-        <location line="+100"/>
+        <location line="-95"/>
+        <location line="+99"/>
         <source>Vessel analysis cancelled.</source>
         <translation>Gefäßanalyse abgebrochen.</translation>
     </message>
     <message>
-        <location line="-90"/>
-        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="+49"/>
+        <location line="-89"/>
+        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="+58"/>
         <source>Diameter</source>
         <translation>Durchmesser</translation>
     </message>
@@ -2592,12 +2660,12 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
     </message>
     <message>
         <location line="+14"/>
-        <location line="+141"/>
+        <location line="+140"/>
         <source>Analyse</source>
         <translation>Analysieren</translation>
     </message>
     <message>
-        <location line="-140"/>
+        <location line="-139"/>
         <source>Centre line, diameter, length, tortuosity and branch points of every ROI&apos;s lumen</source>
         <translation>Mittellinie, Durchmesser, Länge, Tortuosität und Verzweigungspunkte des Lumens jeder ROI</translation>
     </message>
@@ -2622,7 +2690,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Die Kennzahlen (JSON, CSV) oder die Mittellinien (VTP) schreiben</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+39"/>
         <source>Analysing the vessels…</source>
         <translation>Die Gefäße werden analysiert…</translation>
     </message>
@@ -2661,17 +2729,17 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
     </message>
     <message>
         <location line="+35"/>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Export vessel analysis</source>
         <translation>Gefäßanalyse exportieren</translation>
     </message>
     <message>
-        <location line="-8"/>
+        <location line="-9"/>
         <source>Figures and centre lines, JSON + CSV (*.json);;Figures, CSV (*.csv);;Centre lines, VTK XML polydata (*.vtp)</source>
         <translation>Kennzahlen und Mittellinien, JSON + CSV (*.json);;Kennzahlen, CSV (*.csv);;Mittellinien, VTK-XML-Polydata (*.vtp)</translation>
     </message>
     <message numerus="yes">
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Exported %n file(s): %1</source>
         <translation>
             <numerusform>%n Datei exportiert: %1</numerusform>
@@ -2679,12 +2747,12 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         </translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>The analysis could not be written: %1</source>
         <translation>Die Analyse konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="-29"/>
+        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="-38"/>
         <source>%1 µm²</source>
         <translation>%1 µm²</translation>
     </message>
@@ -2694,12 +2762,12 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>%1 px²</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+21"/>
         <source>%1: not analysed: %2</source>
         <translation>%1: nicht analysiert: %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>%1: length %2 (trunk %3), tortuosity %4, diameter %5 (smallest %6), volume %7</source>
         <translation>%1: Länge %2 (Stamm %3), Tortuosität %4, Durchmesser %5 (kleinster %6), Volumen %7</translation>
     </message>
@@ -2732,7 +2800,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Länge</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Trunk</source>
         <translation>Stamm</translation>
     </message>
@@ -2747,7 +2815,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Kleinster</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Volume</source>
         <translation>Volumen</translation>
     </message>
@@ -2770,7 +2838,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
 <context>
     <name>wsi::ui::VesselDock</name>
     <message>
-        <location filename="../ui/vessel3d/VesselDock.cpp" line="+67"/>
+        <location filename="../ui/vessel3d/VesselDock.cpp" line="+68"/>
         <source> µm</source>
         <translation> µm</translation>
     </message>
@@ -2786,18 +2854,18 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+254"/>
+        <location line="+256"/>
         <source>Segment lumen</source>
         <translation>Lumen segmentieren</translation>
     </message>
     <message>
-        <location line="-253"/>
-        <location line="+254"/>
+        <location line="-255"/>
+        <location line="+256"/>
         <source>Find the lumen in every registered section (semi-automatic)</source>
         <translation>Das Lumen in jedem registrierten Schnitt finden (halbautomatisch)</translation>
     </message>
     <message>
-        <location line="-252"/>
+        <location line="-254"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -2813,12 +2881,12 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
     </message>
     <message>
         <location line="+37"/>
-        <location line="+129"/>
+        <location line="+133"/>
         <source>Segmenting the lumen…</source>
         <translation>Lumen wird segmentiert…</translation>
     </message>
     <message>
-        <location line="-120"/>
+        <location line="-124"/>
         <source>Cancelling the lumen segmentation…</source>
         <translation>Breche die Lumensegmentierung ab…</translation>
     </message>
@@ -2828,12 +2896,12 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Das Lumen konnte nicht segmentiert werden: %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Lumen segmentation cancelled; the masks are as they were.</source>
         <translation>Lumensegmentierung abgebrochen; die Masken sind wie zuvor.</translation>
     </message>
     <message numerus="yes">
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Lumen segmented in %n ROI(s).</source>
         <translation>
             <numerusform>Lumen in %n ROI segmentiert.</numerusform>
@@ -2856,7 +2924,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>3D-Oberfläche wird erstellt…</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+28"/>
         <source>stacking the masks</source>
         <translation>stapele die Masken</translation>
     </message>
@@ -2881,12 +2949,12 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>schattiere</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Building the 3D surface of %1…</source>
         <translation>3D-Oberfläche von %1 wird erstellt…</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Building the 3D surface: %1…</source>
         <translation>Baue die 3D-Oberfläche: %1…</translation>
     </message>
@@ -2901,12 +2969,12 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Schnittbilder von %1 werden gerendert…</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Segmenting the lumen: section %1 of %2 (%3)…</source>
         <translation>Segmentiere das Lumen: Schnitt %1 von %2 (%3)…</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+38"/>
         <source>%1: no lumen in the masks</source>
         <translation>%1: kein Lumen in den Masken</translation>
     </message>
@@ -2916,7 +2984,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Die 3D-Oberfläche konnte nicht erstellt werden: %1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+28"/>
         <source>Segment again</source>
         <translation>Erneut segmentieren</translation>
     </message>
@@ -2937,12 +3005,12 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
     </message>
     <message>
         <location line="+20"/>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Export mesh</source>
         <translation>Netz exportieren</translation>
     </message>
     <message>
-        <location line="-7"/>
+        <location line="-8"/>
         <source>STL (*.stl);;PLY (*.ply);;VTK XML polydata (*.vtp);;Wavefront OBJ (*.obj)</source>
         <translation>STL (*.stl);;PLY (*.ply);;VTK-XML-PolyData (*.vtp);;Wavefront OBJ (*.obj)</translation>
     </message>
@@ -2955,7 +3023,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         </translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>The mesh could not be written: %1</source>
         <translation>Das Netz konnte nicht geschrieben werden: %1</translation>
     </message>
@@ -3047,7 +3115,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Den Gefäßvorschlag anhalten</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+42"/>
         <source>No vessels found on the reference slice.</source>
         <translation>Auf dem Referenzschnitt wurden keine Gefäße gefunden.</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>wsi::ui::ExportDialog</name>
     <message numerus="yes">
-        <location filename="../ui/export/ExportDialog.cpp" line="+191"/>
+        <location filename="../ui/export/ExportDialog.cpp" line="+200"/>
         <source>Exported %n file(s) to %1 in %2 s.</source>
         <translation>
             <numerusform>Exported %n file to %1 in %2 s.</numerusform>
@@ -23,7 +23,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+74"/>
+        <location line="+75"/>
         <source>%1 → section %2 (%3): %n ROI box(es), </source>
         <translation>
             <numerusform>%1 → section %2 (%3): %n ROI box, </numerusform>
@@ -31,7 +31,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+2"/>
+        <location line="+4"/>
         <source>%n lumen outline(s)</source>
         <translation>
             <numerusform>%n lumen outline</numerusform>
@@ -50,7 +50,7 @@
 <context>
     <name>wsi::ui::ImportActions</name>
     <message numerus="yes">
-        <location filename="../ui/lumen/ImportActions.cpp" line="+76"/>
+        <location filename="../ui/lumen/ImportActions.cpp" line="+77"/>
         <source>Importing %n GeoJSON file(s)…</source>
         <translation>
             <numerusform>Importing %n GeoJSON file…</numerusform>
@@ -61,7 +61,7 @@
 <context>
     <name>wsi::ui::MaskImportDialog</name>
     <message numerus="yes">
-        <location filename="../ui/lumen/MaskImportDialog.cpp" line="+100"/>
+        <location filename="../ui/lumen/MaskImportDialog.cpp" line="+103"/>
         <source>%n file(s), the first %1</source>
         <translation>
             <numerusform>%n file, %1</numerusform>
@@ -69,7 +69,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+53"/>
+        <location line="+56"/>
         <source>Imported the masks of %n ROI(s); their Dice is in the Results tab.</source>
         <translation>
             <numerusform>Imported the masks of %n ROI; their Dice is in the Results tab.</numerusform>
@@ -80,7 +80,7 @@
 <context>
     <name>wsi::ui::PairFlags</name>
     <message numerus="yes">
-        <location filename="../ui/common/PairFlags.cpp" line="+120"/>
+        <location filename="../ui/common/PairFlags.cpp" line="+125"/>
         <source>still apart after registration: %1 px (median of %n block(s)), %2 px at most</source>
         <translation>
             <numerusform>still apart after registration: %1 px (median of %n block), %2 px at most</numerusform>
@@ -91,7 +91,7 @@
 <context>
     <name>wsi::ui::ProjectController</name>
     <message numerus="yes">
-        <location filename="../ui/project/ProjectController.cpp" line="+135"/>
+        <location filename="../ui/project/ProjectController.cpp" line="+136"/>
         <source>The project %1 refers to %n slide file(s) that do not exist (moved or renamed?):
 %2
 
@@ -128,7 +128,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
 <context>
     <name>wsi::ui::ResultsPanel</name>
     <message numerus="yes">
-        <location filename="../ui/results/ResultsPanel.cpp" line="+213"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+214"/>
         <source>%n slices registered onto slice %1 in %2 s</source>
         <translation>
             <numerusform>%n slice registered onto slice %1 in %2 s</numerusform>
@@ -144,7 +144,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+7"/>
+        <location line="+8"/>
         <source>— Dice drop at pair %1</source>
         <translation>
             <numerusform>— Dice drop at pair %1</numerusform>
@@ -155,7 +155,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
 <context>
     <name>wsi::ui::VesselAnalysisPanel</name>
     <message numerus="yes">
-        <location filename="../ui/vessel3d/VesselAnalysisPanel.cpp" line="+143"/>
+        <location filename="../ui/vessel3d/VesselAnalysisPanel.cpp" line="+141"/>
         <source>Analysed %n ROI(s).</source>
         <translation>
             <numerusform>Analysed %n ROI.</numerusform>
@@ -163,7 +163,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+107"/>
+        <location line="+108"/>
         <source>Exported %n file(s): %1</source>
         <translation>
             <numerusform>Exported %n file: %1</numerusform>
@@ -171,7 +171,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="+40"/>
+        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="+48"/>
         <source>, %n branch point(s)</source>
         <translation>
             <numerusform>, %n branch point</numerusform>
@@ -182,7 +182,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
 <context>
     <name>wsi::ui::VesselDock</name>
     <message numerus="yes">
-        <location filename="../ui/vessel3d/VesselDock.cpp" line="+142"/>
+        <location filename="../ui/vessel3d/VesselDock.cpp" line="+141"/>
         <source>Lumen segmented in %n ROI(s).</source>
         <translation>
             <numerusform>Lumen segmented in %n ROI.</numerusform>
@@ -190,7 +190,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+219"/>
+        <location line="+223"/>
         <source>Exported %n mesh file(s): %1</source>
         <translation>
             <numerusform>Exported %n mesh file: %1</numerusform>
@@ -209,7 +209,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
 <context>
     <name>wsi::ui::VesselSuggestActions</name>
     <message numerus="yes">
-        <location filename="../ui/suggest/VesselSuggestActions.cpp" line="+112"/>
+        <location filename="../ui/suggest/VesselSuggestActions.cpp" line="+111"/>
         <source>%n vessel(s) suggested: ✓ makes one an ROI, ✕ dismisses it.</source>
         <translation>
             <numerusform>%n vessel suggested: ✓ makes it an ROI, ✕ dismisses it.</numerusform>

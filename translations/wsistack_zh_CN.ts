@@ -2,6 +2,19 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN" sourcelanguage="en">
 <context>
+    <name>RegisteredSections</name>
+    <message>
+        <location filename="../ui/main/RegisteredSections.cpp" line="+21"/>
+        <source>no registration yet</source>
+        <translation>尚无配准</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>this slice is not in the registration</source>
+        <translation>此切片不在配准中</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui</name>
     <message>
         <location filename="../ui/main/LaunchOptions.cpp" line="+28"/>
@@ -86,12 +99,12 @@
     </message>
     <message>
         <location line="+4"/>
-        <location line="+37"/>
+        <location line="+38"/>
         <source> px</source>
         <translation> 像素</translation>
     </message>
     <message>
-        <location line="-36"/>
+        <location line="-37"/>
         <source>Checkerboard tile size (rendered px)</source>
         <translation>棋盘格方块大小（渲染像素）</translation>
     </message>
@@ -141,7 +154,7 @@
         <translation>在单独的大窗口中显示对齐检查</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>Edit lumen</source>
         <translation>编辑管腔</translation>
     </message>
@@ -186,7 +199,7 @@
         <translation>重做（在视图中按 Ctrl+Shift+Z 或 Ctrl+Y）</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>Register the stack to check the alignment here.</source>
         <translation>请先配准切片堆栈，然后在此检查对齐情况。</translation>
     </message>
@@ -196,32 +209,37 @@
         <translation>已标记的切片对；单击其中一项即可显示</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+32"/>
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../ui/check/AlignmentCheckView.cpp" line="+92"/>
-        <source>Whole stack (low magnification)</source>
-        <translation>整个切片堆栈（低倍率）</translation>
+        <location filename="../ui/check/AlignmentCheckView.cpp" line="+93"/>
+        <source>Whole stack, merged field (low magnification)</source>
+        <translation>整个堆栈，合并场（低倍）</translation>
     </message>
     <message>
-        <location line="+178"/>
+        <location line="+1"/>
+        <source>Whole stack, whole-tissue transform (low magnification)</source>
+        <translation>整个堆栈，全组织变换（低倍）</translation>
+    </message>
+    <message>
+        <location line="+179"/>
         <source>Rendering section %1…</source>
         <translation>正在渲染切片 %1…</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+31"/>
         <source>Section %1 / %2: %3 (green) over %4 (blue)</source>
         <translation>切片 %1 / %2：%3（绿色）叠加于 %4（蓝色）</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Section %1 / %2: %3 (the first: nothing to compare with)</source>
         <translation>切片 %1 / %2：%3（第一张切片：无可比较对象）</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Pair %1–%2: no flags</source>
         <translation>切片对 %1–%2：无标记</translation>
     </message>
@@ -241,7 +259,7 @@
         <translation>%1 × %2 像素，1:%3，渲染耗时 %4 毫秒</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>Rendering…</source>
         <translation>正在渲染…</translation>
     </message>
@@ -251,7 +269,7 @@
         <translation>切片对 %1–%2 — %3：%4</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>No pair is flagged.</source>
         <translation>没有被标记的切片对。</translation>
     </message>
@@ -320,7 +338,7 @@
         <translation>导出已配准的切片堆栈、变换、掩膜或 Dice，供其他工具使用</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+50"/>
         <source>Save Screenshot of View</source>
         <translation>保存视图截图</translation>
     </message>
@@ -343,7 +361,7 @@
 <context>
     <name>wsi::ui::ExportDialog</name>
     <message>
-        <location filename="../ui/export/ExportDialog.cpp" line="+42"/>
+        <location filename="../ui/export/ExportDialog.cpp" line="+37"/>
         <location line="+2"/>
         <source>Export</source>
         <comment>window title</comment>
@@ -401,6 +419,26 @@
     </message>
     <message>
         <location line="+2"/>
+        <source>Merged field (displacement images, elastix DeformationFieldTransform)</source>
+        <translation>合并场（位移图像，elastix DeformationFieldTransform）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Merged field (every ROI, smooth in between)</source>
+        <translation>合并场（每个 ROI，之间平滑）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Whole-tissue transform</source>
+        <translation>全组织变换</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How the whole registered stack carries each section into the reference frame: one smooth field that equals each ROI&apos;s transform over its box, or the single whole-tissue transform</source>
+        <translation>整个配准堆栈如何把每个切片映射到参考坐标系：一个在每个 ROI 框内等于该 ROI 变换的平滑场，或单一的全组织变换</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>TIFF stack (ImageJ/Fiji)</source>
         <translation>TIFF 切片堆栈（ImageJ/Fiji）</translation>
     </message>
@@ -410,7 +448,7 @@
         <translation>OME-TIFF</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>All ROIs (elastix, masks, Dice, GeoJSON)</source>
         <translation>所有 ROI（elastix、掩膜、Dice、GeoJSON）</translation>
     </message>
@@ -447,6 +485,11 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>Sections mapped by</source>
+        <translation>切片映射方式</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Downsample</source>
         <translation>降采样倍数</translation>
     </message>
@@ -467,12 +510,12 @@
         <translation>导出</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+27"/>
         <source>No lumen masks yet: segment or import them first.</source>
         <translation>尚无管腔掩膜：请先分割或导入管腔掩膜。</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>Export into folder</source>
         <translation>导出到文件夹</translation>
     </message>
@@ -524,7 +567,7 @@
         <translation>  %2 上的轮廓“%1”不在任何 ROI 内：已忽略</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+33"/>
         <source>%1: no slide of that name in the stack: skipped</source>
         <translation>%1：切片堆栈中没有同名切片：已跳过</translation>
     </message>
@@ -536,7 +579,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+2"/>
+        <location line="+4"/>
         <source>%n lumen outline(s)</source>
         <translation>
             <numerusform>%n 个管腔轮廓</numerusform>
@@ -550,7 +593,7 @@
         </translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>Lumen outlines need a registration: register first, then import them.</source>
         <translation>管腔轮廓需要配准结果：请先配准，再导入。</translation>
     </message>
@@ -563,7 +606,7 @@
         <translation>&lt;h3&gt;WSIStack %1&lt;/h3&gt;&lt;p&gt;围绕血管对连续全切片图像堆栈进行区域配准，提供对齐检查、三维管腔以及面向 Fiji、QuPath 和 ParaView 的导出。&lt;/p&gt;&lt;p&gt;使用 Qt %2 构建（运行于 %3），OpenCV %4，VTK %5。&lt;/p&gt;&lt;p&gt;方法：Paknezhad 等，“Regional Registration of Whole Slide Image Stacks Containing Highly Deformed Artefacts”。&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>WSIStack User Guide</source>
         <translation>WSIStack 用户指南</translation>
     </message>
@@ -641,7 +684,7 @@
         <translation>GeoJSON (*.geojson *.json);;所有文件 (*)</translation>
     </message>
     <message numerus="yes">
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Importing %n GeoJSON file(s)…</source>
         <translation>
             <numerusform>正在导入 %n 个 GeoJSON 文件…</numerusform>
@@ -658,7 +701,7 @@
         <translation>导入已取消；没有任何更改。</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source>The result changed meanwhile: the outlines were not used.</source>
         <translation>结果在此期间已更改：未使用这些轮廓。</translation>
     </message>
@@ -745,22 +788,22 @@
     </message>
     <message>
         <location line="-6"/>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location line="-3"/>
+        <location line="-2"/>
         <source>&amp;Undo %1</source>
         <translation>撤销 %1(&amp;U)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>&amp;Redo %1</source>
         <translation>重做 %1(&amp;R)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>&amp;ROI Tool</source>
         <translation>ROI 工具(&amp;R)</translation>
     </message>
@@ -780,7 +823,7 @@
         <translation>将当前切片设为参考(&amp;F)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Register the stack onto the current slice; the ROIs are drawn on it (Ctrl+R)</source>
         <translation>将切片堆栈配准到当前切片；ROI 绘制在该切片上（Ctrl+R）</translation>
     </message>
@@ -820,7 +863,17 @@
         <translation>上一张切片(&amp;P)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+2"/>
+        <source>&amp;Registered Sections</source>
+        <translation>配准后的切片(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Show every section in the reference frame, through its merged field (each ROI&apos;s transform over its box, smooth in between); off: the original slides</source>
+        <translation>通过合并场在参考坐标系中显示每个切片（每个 ROI 框内为该 ROI 的变换，之间平滑）；关闭：显示原始切片</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>&amp;Magnification</source>
         <translation>放大倍率(&amp;M)</translation>
     </message>
@@ -863,23 +916,23 @@
 <context>
     <name>wsi::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main/MainWindow.cpp" line="+40"/>
-        <location line="+129"/>
+        <location filename="../ui/main/MainWindow.cpp" line="+41"/>
+        <location line="+134"/>
         <source>WSIStack</source>
         <translation>WSIStack</translation>
     </message>
     <message>
-        <location line="-125"/>
+        <location line="-130"/>
         <source>Work is running</source>
         <translation>任务正在运行</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Cannot read tiles: %1</source>
         <translation>无法读取图块：%1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+33"/>
         <source>Slices</source>
         <translation>切片</translation>
     </message>
@@ -911,14 +964,29 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
 用法：wsistack [目录 | 文件…] [--roi x,y,w,h[,名称]]…</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Cannot open this slice:
 %1</source>
         <translation>无法打开此切片：
 %1</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+5"/>
+        <source>the registration is out of date</source>
+        <translation>配准已过期</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>registered</source>
+        <translation>已配准</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>original: %1</source>
+        <translation>原始：%1</translation>
+    </message>
+    <message>
+        <location line="+56"/>
         <source>Opening another stack</source>
         <translation>打开另一个切片堆栈</translation>
     </message>
@@ -928,7 +996,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>退出</translation>
     </message>
     <message>
-        <location line="-57"/>
+        <location line="-59"/>
         <source>Open a folder of slides</source>
         <translation>打开切片文件夹</translation>
     </message>
@@ -959,7 +1027,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
 <context>
     <name>wsi::ui::MaskImportDialog</name>
     <message>
-        <location filename="../ui/lumen/MaskImportDialog.cpp" line="+24"/>
+        <location filename="../ui/lumen/MaskImportDialog.cpp" line="+25"/>
         <source>Import Lumen Masks</source>
         <translation>导入管腔掩膜</translation>
     </message>
@@ -984,7 +1052,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>未选择文件</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <source>{stem}: slide file name without extension, {index}: position in the stack (1-based), {index0}: 0-based, {index2}/{index3}: zero-padded, {roi}: ROI name; order: the folder&apos;s images in natural order, one per section</source>
         <translation>{stem}：不含扩展名的切片文件名，{index}：在堆栈中的位置（从 1 开始），{index0}：从 0 开始，{index2}/{index3}：补零，{roi}：ROI 名称；order：文件夹中的图像按自然顺序，每个切片一张</translation>
     </message>
@@ -1061,7 +1129,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         </translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
@@ -1086,14 +1154,14 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>未导入任何内容：%1</translation>
     </message>
     <message numerus="yes">
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Imported the masks of %n ROI(s); their Dice is in the Results tab.</source>
         <translation>
             <numerusform>已导入 %n 个 ROI 的掩膜；其 Dice 见“结果”选项卡。</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The result changed during the import: the masks were not used.</source>
         <translation>导入期间结果已更改：未使用这些掩膜。</translation>
     </message>
@@ -1129,7 +1197,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>区域：%1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>regional level %1 kept the incoming estimate: %2</source>
         <translation>区域配准第 %1 层保留了输入的估计：%2</translation>
     </message>
@@ -1144,7 +1212,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>失败：%1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>low whole-tissue confidence (%1)</source>
         <translation>全组织配准置信度低（%1）</translation>
     </message>
@@ -1159,7 +1227,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>回退：%1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>fine stage kept the regional result: %1</source>
         <translation>精细配准阶段保留了区域配准结果：%1</translation>
     </message>
@@ -1204,12 +1272,12 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>变形</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Dice %1, median %2 (%3)</source>
         <translation>Dice %1，中位数 %2（%3）</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+12"/>
         <source>kept</source>
         <translation>保留</translation>
     </message>
@@ -1229,7 +1297,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>在框周围 %1 × %2 px 上配准</translation>
     </message>
     <message numerus="yes">
-        <location line="+4"/>
+        <location line="+6"/>
         <source>still apart after registration: %1 px (median of %n block(s)), %2 px at most</source>
         <translation>
             <numerusform>配准后仍相差：%1 px（%n 个块的中位数），最多 %2 px</numerusform>
@@ -1737,7 +1805,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
 <context>
     <name>wsi::ui::ParamsDialog</name>
     <message>
-        <location filename="../ui/register/ParamsDialog.cpp" line="+68"/>
+        <location filename="../ui/register/ParamsDialog.cpp" line="+75"/>
         <source>Registration parameters</source>
         <translation>配准参数</translation>
     </message>
@@ -1760,7 +1828,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>未保存的更改</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>The project “%1” has unsaved changes.</source>
         <translation>项目“%1”有未保存的更改。</translation>
     </message>
@@ -1770,7 +1838,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>是否保存这些更改？</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>WSIStack projects (*.wsiproj);;JSON files (*.json);;All files (*)</source>
         <translation>WSIStack 项目 (*.wsiproj);;JSON 文件 (*.json);;所有文件 (*)</translation>
     </message>
@@ -1805,7 +1873,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>项目另存为(&amp;A)…</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>%1 (not saved as a project)</source>
         <translation>%1（未保存为项目）</translation>
     </message>
@@ -1872,7 +1940,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>项目的参考切片 %1 未被纳入；切片 %2 为参考。</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Opened the project %1</source>
         <translation>已打开项目 %1</translation>
     </message>
@@ -2074,13 +2142,13 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>已跳过</translation>
     </message>
     <message>
-        <location filename="../ui/results/DiceChart.cpp" line="+93"/>
+        <location filename="../ui/results/DiceChart.cpp" line="+94"/>
         <location filename="../ui/results/ResultsPanel.cpp" line="+20"/>
         <source>Dice per consecutive pair</source>
         <translation>每对相邻切片的 Dice</translation>
     </message>
     <message>
-        <location filename="../ui/results/ResultsPanel.cpp" line="+10"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+11"/>
         <source>Pair</source>
         <translation>切片对</translation>
     </message>
@@ -2125,19 +2193,19 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>跳对配准到切片 %1：距解 %2 px</translation>
     </message>
     <message numerus="yes">
-        <location line="+32"/>
+        <location line="+33"/>
         <source>— Dice drop at pair %1</source>
         <translation>
             <numerusform>— 配对 %1 处 Dice 骤降</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Dice: no lumen masks yet — segment them (3D vessel ▸ Segment lumen) or import them (File ▸ Import Lumen Masks…).</source>
         <translation>Dice：尚无管腔掩膜——请分割（三维血管 ▸ 分割管腔）或导入（文件 ▸ 导入管腔掩膜…）。</translation>
     </message>
     <message>
-        <location line="-171"/>
+        <location line="-173"/>
         <source>Fine</source>
         <translation>精细</translation>
     </message>
@@ -2162,7 +2230,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>尚未配准。</translation>
     </message>
     <message>
-        <location filename="../ui/results/DiceChart.cpp" line="-68"/>
+        <location filename="../ui/results/DiceChart.cpp" line="-69"/>
         <source>consecutive pair (slices)</source>
         <translation>相邻切片对（切片）</translation>
     </message>
@@ -2249,7 +2317,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>删除 %1</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+62"/>
         <source>An ROI needs an area inside the slide: this box has none.</source>
         <translation>ROI 需要在切片内有面积：此框没有。</translation>
     </message>
@@ -2288,7 +2356,7 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::SectionRenderer</name>
     <message>
-        <location filename="../ui/check/SectionRenderer.cpp" line="+57"/>
+        <location filename="../ui/check/SectionRenderer.cpp" line="+61"/>
         <source>unknown error</source>
         <translation>未知错误</translation>
     </message>
@@ -2296,7 +2364,7 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::Session</name>
     <message>
-        <location filename="../ui/session/Session.cpp" line="+61"/>
+        <location filename="../ui/session/Session.cpp" line="+62"/>
         <source>the order or selection of the slices</source>
         <translation>切片的顺序或选择</translation>
     </message>
@@ -2316,19 +2384,19 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>参数</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>This result is out of date: %1 changed since it was computed. Register again to update it.</source>
         <translation>此结果已过时：计算后更改了%1。请重新配准以更新。</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+195"/>
+        <location line="+196"/>
         <source>, </source>
         <comment>list separator</comment>
         <translation>、</translation>
     </message>
     <message>
-        <location line="-185"/>
+        <location line="-186"/>
         <source>Opening another stack</source>
         <translation>打开另一个切片堆栈</translation>
     </message>
@@ -2368,7 +2436,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>为较早结果生成的管腔掩膜已丢弃。</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>a registration</source>
         <translation>配准</translation>
     </message>
@@ -2388,7 +2456,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>%1正在运行。%2将取消它。是否继续？</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>A registration is running on the current slices, reference, ROIs and parameters. Cancel it to make this change?</source>
         <translation>正在使用当前切片、参考、ROI 和参数进行配准。是否取消配准以进行此更改？</translation>
     </message>
@@ -2404,7 +2472,7 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::SlideView</name>
     <message>
-        <location filename="../ui/view/SlideView.cpp" line="+320"/>
+        <location filename="../ui/view/SlideView.cpp" line="+321"/>
         <source>Open a folder of slides (Ctrl+O) or drop slides here</source>
         <translation>打开切片文件夹 (Ctrl+O) 或将切片拖放到此处</translation>
     </message>
@@ -2551,19 +2619,19 @@ Reference slice: the stack is registered onto it</source>
     </message>
     <message>
         <location filename="../ui/vessel3d/VesselAnalysisPanel.cpp" line="+34"/>
-        <location line="+98"/>
+        <location line="+96"/>
         <source>The vessels could not be analysed: %1</source>
         <translation>无法分析血管：%1</translation>
     </message>
     <message>
-        <location line="-96"/>
-        <location line="+100"/>
+        <location line="-95"/>
+        <location line="+99"/>
         <source>Vessel analysis cancelled.</source>
         <translation>血管分析已取消。</translation>
     </message>
     <message>
-        <location line="-90"/>
-        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="+49"/>
+        <location line="-89"/>
+        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="+58"/>
         <source>Diameter</source>
         <translation>直径</translation>
     </message>
@@ -2574,12 +2642,12 @@ Reference slice: the stack is registered onto it</source>
     </message>
     <message>
         <location line="+14"/>
-        <location line="+141"/>
+        <location line="+140"/>
         <source>Analyse</source>
         <translation>分析</translation>
     </message>
     <message>
-        <location line="-140"/>
+        <location line="-139"/>
         <source>Centre line, diameter, length, tortuosity and branch points of every ROI&apos;s lumen</source>
         <translation>每个 ROI 管腔的中心线、直径、长度、迂曲度和分支点</translation>
     </message>
@@ -2604,7 +2672,7 @@ Reference slice: the stack is registered onto it</source>
         <translation>写出数值（JSON、CSV）或中心线（VTP）</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+39"/>
         <source>Analysing the vessels…</source>
         <translation>正在分析血管…</translation>
     </message>
@@ -2642,29 +2710,29 @@ Reference slice: the stack is registered onto it</source>
     </message>
     <message>
         <location line="+35"/>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Export vessel analysis</source>
         <translation>导出血管分析</translation>
     </message>
     <message>
-        <location line="-8"/>
+        <location line="-9"/>
         <source>Figures and centre lines, JSON + CSV (*.json);;Figures, CSV (*.csv);;Centre lines, VTK XML polydata (*.vtp)</source>
         <translation>数值和中心线，JSON + CSV (*.json);;数值，CSV (*.csv);;中心线，VTK XML 多边形数据 (*.vtp)</translation>
     </message>
     <message numerus="yes">
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Exported %n file(s): %1</source>
         <translation>
             <numerusform>已导出 %n 个文件：%1</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>The analysis could not be written: %1</source>
         <translation>无法写出分析：%1</translation>
     </message>
     <message>
-        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="-29"/>
+        <location filename="../ui/vessel3d/VesselFiguresTable.cpp" line="-38"/>
         <source>%1 µm²</source>
         <translation>%1 µm²</translation>
     </message>
@@ -2674,12 +2742,12 @@ Reference slice: the stack is registered onto it</source>
         <translation>%1 px²</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+21"/>
         <source>%1: not analysed: %2</source>
         <translation>%1：未分析：%2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>%1: length %2 (trunk %3), tortuosity %4, diameter %5 (smallest %6), volume %7</source>
         <translation>%1：长度 %2（主干 %3），迂曲度 %4，直径 %5（最小 %6），体积 %7</translation>
     </message>
@@ -2711,7 +2779,7 @@ Reference slice: the stack is registered onto it</source>
         <translation>长度</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Trunk</source>
         <translation>主干</translation>
     </message>
@@ -2726,7 +2794,7 @@ Reference slice: the stack is registered onto it</source>
         <translation>最小</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Volume</source>
         <translation>体积</translation>
     </message>
@@ -2749,7 +2817,7 @@ Reference slice: the stack is registered onto it</source>
 <context>
     <name>wsi::ui::VesselDock</name>
     <message>
-        <location filename="../ui/vessel3d/VesselDock.cpp" line="+67"/>
+        <location filename="../ui/vessel3d/VesselDock.cpp" line="+68"/>
         <source> µm</source>
         <translation> µm</translation>
     </message>
@@ -2765,18 +2833,18 @@ Reference slice: the stack is registered onto it</source>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+254"/>
+        <location line="+256"/>
         <source>Segment lumen</source>
         <translation>分割管腔</translation>
     </message>
     <message>
-        <location line="-253"/>
-        <location line="+254"/>
+        <location line="-255"/>
+        <location line="+256"/>
         <source>Find the lumen in every registered section (semi-automatic)</source>
         <translation>在每张已配准切片中查找管腔（半自动）</translation>
     </message>
     <message>
-        <location line="-252"/>
+        <location line="-254"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
@@ -2792,12 +2860,12 @@ Reference slice: the stack is registered onto it</source>
     </message>
     <message>
         <location line="+37"/>
-        <location line="+129"/>
+        <location line="+133"/>
         <source>Segmenting the lumen…</source>
         <translation>正在分割管腔…</translation>
     </message>
     <message>
-        <location line="-120"/>
+        <location line="-124"/>
         <source>Cancelling the lumen segmentation…</source>
         <translation>正在取消管腔分割…</translation>
     </message>
@@ -2807,12 +2875,12 @@ Reference slice: the stack is registered onto it</source>
         <translation>无法分割管腔：%1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Lumen segmentation cancelled; the masks are as they were.</source>
         <translation>管腔分割已取消；掩膜保持不变。</translation>
     </message>
     <message numerus="yes">
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Lumen segmented in %n ROI(s).</source>
         <translation>
             <numerusform>已在 %n 个 ROI 中分割管腔。</numerusform>
@@ -2834,7 +2902,7 @@ Reference slice: the stack is registered onto it</source>
         <translation>正在构建三维表面…</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+28"/>
         <source>stacking the masks</source>
         <translation>堆叠掩膜</translation>
     </message>
@@ -2859,12 +2927,12 @@ Reference slice: the stack is registered onto it</source>
         <translation>着色</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Building the 3D surface of %1…</source>
         <translation>正在构建 %1 的三维表面…</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Building the 3D surface: %1…</source>
         <translation>正在构建三维表面：%1…</translation>
     </message>
@@ -2879,12 +2947,12 @@ Reference slice: the stack is registered onto it</source>
         <translation>正在渲染 %1 的切片图像…</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Segmenting the lumen: section %1 of %2 (%3)…</source>
         <translation>正在分割管腔：第 %1 / %2 个切片（%3）…</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+38"/>
         <source>%1: no lumen in the masks</source>
         <translation>%1：掩膜中没有管腔</translation>
     </message>
@@ -2894,7 +2962,7 @@ Reference slice: the stack is registered onto it</source>
         <translation>无法构建三维表面：%1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+28"/>
         <source>Segment again</source>
         <translation>重新分割</translation>
     </message>
@@ -2915,12 +2983,12 @@ Reference slice: the stack is registered onto it</source>
     </message>
     <message>
         <location line="+20"/>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Export mesh</source>
         <translation>导出网格</translation>
     </message>
     <message>
-        <location line="-7"/>
+        <location line="-8"/>
         <source>STL (*.stl);;PLY (*.ply);;VTK XML polydata (*.vtp);;Wavefront OBJ (*.obj)</source>
         <translation>STL (*.stl);;PLY (*.ply);;VTK XML PolyData (*.vtp);;Wavefront OBJ (*.obj)</translation>
     </message>
@@ -2932,7 +3000,7 @@ Reference slice: the stack is registered onto it</source>
         </translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>The mesh could not be written: %1</source>
         <translation>无法写入网格：%1</translation>
     </message>
@@ -3023,7 +3091,7 @@ Reference slice: the stack is registered onto it</source>
         <translation>停止血管建议</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+42"/>
         <source>No vessels found on the reference slice.</source>
         <translation>参考切片上未找到血管。</translation>
     </message>

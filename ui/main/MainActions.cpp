@@ -92,6 +92,13 @@ void MainActions::createViewMenu() {
   nextSlice->setShortcuts({QKeySequence(Qt::Key_PageDown), QKeySequence(Qt::Key_Right)});
   previousSlice = viewMenu->addAction(tr("&Previous Slice"), m_window, &MainWindow::previousSlice);
   previousSlice->setShortcuts({QKeySequence(Qt::Key_PageUp), QKeySequence(Qt::Key_Left)});
+  registeredSections = viewMenu->addAction(tr("&Registered Sections"), m_window, &MainWindow::setShowRegistered);
+  registeredSections->setCheckable(true);
+  registeredSections->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_G));
+  registeredSections->setToolTip(
+      tr("Show every section in the reference frame, through its merged field (each "
+         "ROI's transform over its box, smooth in between); off: the original slides"));
+  registeredSections->setEnabled(false);  // until there is a registration
   viewMenu->addSeparator();
   createViewerActions();
   viewMenu->addSeparator();

@@ -38,6 +38,7 @@ class MainActions : public QObject {
   QAction* fit = nullptr;
   QAction* nextSlice = nullptr;
   QAction* previousSlice = nullptr;
+  QAction* registeredSections = nullptr;  // the main view shows the sections registered (Ctrl+G)
   QAction* scaleBar = nullptr;
   QAction* overview = nullptr;
   QList<QAction*> magnifications;  // 5×, 10×, 20×, 40× (Ctrl+1 … Ctrl+4)

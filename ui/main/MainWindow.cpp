@@ -18,6 +18,7 @@
 #include "ui/common/RecentList.h"
 #include "ui/main/LaunchOptions.h"
 #include "ui/main/MainActions.h"
+#include "ui/main/RegisteredSections.h"
 #include "ui/main/SliceOpener.h"
 #include "ui/main/StatusLabels.h"
 #include "ui/main/ThumbnailStrip.h"
@@ -47,6 +48,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_session(new Ses
   m_roiTool = new RoiTool(roiModel(), m_view, this);
   m_view->setOverlay(m_roiTool);
   m_opener = new SliceOpener(this);
+  m_registered = std::make_unique<RegisteredSections>();
   setCentralWidget(m_view);
   m_actions = new MainActions(this);
   createDocks();
@@ -76,6 +78,8 @@ void MainWindow::connectSession() {
   connect(m_session, &Session::stackOpened, this, &MainWindow::onStackOpened);
   connect(m_session, &Session::stackChanged, this, &MainWindow::onStackChanged);
   connect(m_session, &Session::modifiedChanged, this, &QWidget::setWindowModified);
+  connect(m_session, &Session::resultChanged, this, &MainWindow::onResultChanged);
+  connect(m_session, &Session::staleChanged, this, &MainWindow::onResultChanged);
   connect(m_session, &Session::notice, this,
           [this](const QString& text) { statusBar()->showMessage(text, kNoticeMs); });
   connect(roiModel(), &RoiModel::rejected, this,
@@ -191,7 +195,13 @@ void MainWindow::setCurrentSlice(int index) {
     const QString name = QFileInfo(QString::fromStdString(path)).fileName();
     m_view->setPlaceholderText(
         error.isEmpty() ? QString() : tr("Cannot open this slice:\n%1").arg(name + QStringLiteral(": ") + error));
-    m_view->setSlide(slide, !first && m_view->slide());  // keep the view only from a slide that was shown
+    SlidePtr shown = slide;
+    m_registeredNote.clear();
+    if (m_showRegistered && slide)
+      shown = m_session->isStale() ? slide : m_registered->view(slide, path, registration(), &m_registeredNote);
+    if (m_showRegistered && m_session->isStale()) m_registeredNote = tr("the registration is out of date");
+    m_showingRegistered = shown != slide;
+    m_view->setSlide(shown, !first && m_view->slide());  // keep the view only from a slide that was shown
     updateStatus();
     if (error.isEmpty()) return;
     m_session->excludeUnreadable(path, error);
@@ -228,7 +238,24 @@ void MainWindow::updateReference() {
 
 void MainWindow::updateStatus() {
   m_roiTool->setOnReference(m_current < 0 || m_current == referenceSlice());
-  m_status->setSlice(stack() && m_current >= 0 ? m_current + 1 : 0, stack() ? int(stack()->size()) : 0);
+  QString note;
+  if (m_showingRegistered) note = tr("registered");
+  else if (m_showRegistered && !m_registeredNote.isEmpty()) note = tr("original: %1").arg(m_registeredNote);
+  m_status->setSlice(stack() && m_current >= 0 ? m_current + 1 : 0, stack() ? int(stack()->size()) : 0, note);
+}
+
+void MainWindow::setShowRegistered(bool on) {
+  if (on == m_showRegistered) return;
+  m_showRegistered = on;
+  m_actions->registeredSections->setChecked(on);
+  QSettings().setValue(QStringLiteral("view/registered"), on);
+  if (m_current >= 0) setCurrentSlice(m_current);
+}
+
+void MainWindow::onResultChanged() {
+  m_registered->clear();
+  m_actions->registeredSections->setEnabled(registration() != nullptr);
+  if (m_showRegistered && m_current >= 0) setCurrentSlice(m_current);
 }
 
 void MainWindow::openFolderDialog() {
@@ -264,6 +291,8 @@ void MainWindow::restoreSettings() {
   if (!restoreState(settings.value(QStringLiteral("window/state")).toByteArray()))
     resizeDocks({m_roiDock}, {int(kSideDockShare * width())}, Qt::Horizontal);
   m_actions->setRecent(RecentList(kRecentStacksKey).entries());
+  m_showRegistered = settings.value(QStringLiteral("view/registered"), false).toBool();
+  m_actions->registeredSections->setChecked(m_showRegistered);
 }
 
 bool MainWindow::mayReplaceStack() {

@@ -18,6 +18,7 @@ class QLabel;
 namespace wsi::ui {
 
 class MainActions;
+class RegisteredSections;
 class RoiListWidget;
 class RoiModel;
 class RoiTool;
@@ -64,6 +65,11 @@ class MainWindow : public QMainWindow {
   void openFolderDialog();
   void openFilesDialog();
   void setRoiMode(bool on);
+  // View ▸ Registered Sections: the view shows each section through its merged field in the
+  // reference frame (ui/main/RegisteredSections.h) while there is a current registration holding it.
+  void setShowRegistered(bool on);
+  bool showRegistered() const { return m_showRegistered; }
+  bool showingRegistered() const { return m_showingRegistered; }  // the slide shown now is registered
   void deleteSelectedRoi();
   // Asked by closeEvent after running work was confirmed stopped (e.g. the project's Save /
   // Discard / Cancel): false keeps the window open.
@@ -94,6 +100,7 @@ class MainWindow : public QMainWindow {
   void updateStatus();
   void addRecent(const QStringList& paths);
   void restoreSettings();
+  void onResultChanged();
 
   Session* m_session;
   std::string m_currentPath;     // the slice shown, so that a reorder keeps it
@@ -111,6 +118,9 @@ class MainWindow : public QMainWindow {
   StatusLabels* m_status = nullptr;
   std::function<bool()> m_closeGuard;
   bool m_shown = false;
+  bool m_showRegistered = false, m_showingRegistered = false;
+  QString m_registeredNote;  // why the shown slide is not registered, when asked for
+  std::unique_ptr<RegisteredSections> m_registered;
 };
 
 }  // namespace wsi::ui

@@ -61,8 +61,10 @@ void StatusLabels::onViewChanged() {
   m_mpp->setText(mpp ? tr("%1 µm/px").arg(locale.toString(*mpp, 'f', 3)) : tr("µm/px unknown"));
 }
 
-void StatusLabels::setSlice(int current, int count) {
-  m_slice->setText(current > 0 ? tr("Slice %1 / %2").arg(current).arg(count) : QString());
+void StatusLabels::setSlice(int current, int count, const QString& note) {
+  QString text = current > 0 ? tr("Slice %1 / %2").arg(current).arg(count) : QString();
+  if (current > 0 && !note.isEmpty()) text += QStringLiteral(" · ") + note;
+  m_slice->setText(text);
 }
 
 }  // namespace wsi::ui

@@ -17,7 +17,7 @@ class StatusLabels : public QObject {
  public:
   StatusLabels(SlideView& view, QStatusBar& bar, QObject* parent = nullptr);
 
-  void setSlice(int current, int count);  // 1-based; 0 = none
+  void setSlice(int current, int count, const QString& note = {});  // 1-based; 0 = none; note after a dot
   QString positionText() const;
   QString zoomText() const;
 
