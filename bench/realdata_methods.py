@@ -45,6 +45,40 @@ def pair_methods(o, engines, pair):
     return methods
 
 
+def with_merged_field(o, engines, pair, methods):
+    """The methods with, after each engine's whole+regional rows, a "whole+merged field" row: every point
+    through the merged field of the regional registration (`wsistack-cli map`: the ROI's transform over
+    its box, the whole-tissue transform far from it, docs/merged-field.md). It has no matrix; its
+    "field" names the registration, and map_points() maps points through it."""
+    out = {}
+    for k, m in methods.items():
+        out[k] = m
+        e = next((e for e in engines if k in (e.name + " whole+regional", e.name + " whole+regional+fine")), None)
+        last = e and (e.name + " whole+regional+fine" not in methods or k.endswith("+fine"))
+        if e and last:
+            reg = methods[e.name + " whole+regional"]
+            out[e.name + " whole+merged field"] = {
+                "matrix": None, "kind": "ours", "engine": e.name, "status": reg["status"],
+                "seconds": reg.get("seconds"), "wall_seconds": reg.get("wall_seconds"),
+                "field": {"registration": os.path.join(o.out, e.name, pair["name"] + "-regional"), "cli": e.cli}}
+    return out
+
+
+def map_points(field, points, section=1):
+    """Points of `section` mapped into the reference frame by `wsistack-cli map` through the merged field."""
+    import tempfile
+    with tempfile.NamedTemporaryFile("w", suffix=".csv", delete=False) as f:
+        f.write("x,y\n" + "".join("%r,%r\n" % (x, y) for x, y in points))
+        name = f.name
+    try:
+        out = subprocess.run([field["cli"], "map", "--registration", field["registration"], "--section", str(section),
+                              "--points", name], check=True, capture_output=True, text=True).stdout.split()
+    finally:
+        os.unlink(name)
+    assert out[0] == "x,y" and len(out) == len(points) + 1, out[:3]
+    return [tuple(float(v) for v in line.split(",")) for line in out[1:]]
+
+
 def checkerboards(o, pair, methods, boxes):
     """boxes: [(tag, (x, y, w, h), downsample)]; writes checkerboards/<pair>-<method>-<tag>.png (skipped when
     the same matrix was drawn before). Returns {method: {tag: path}}."""

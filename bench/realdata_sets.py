@@ -37,6 +37,11 @@ def _tre(m, src, tgt, keep=None):
     return out
 
 
+def _tre_mapped(mapped, tgt, keep=None):
+    """TRE of already mapped source landmarks against the targets, paired by row."""
+    return [math.hypot(m[0] - t[0], m[1] - t[1]) for m, t in zip(mapped, tgt) if keep is None or keep(t)]
+
+
 def _stats(v, diag):
     if not v:
         return None
@@ -62,7 +67,7 @@ def birl(o, engines):
         roi = (int(cx - BIRL_ROI_SIDE / 2), int(cy - BIRL_ROI_SIDE / 2), BIRL_ROI_SIDE, BIRL_ROI_SIDE)
         inside = lambda p, r=roi: r[0] <= p[0] < r[0] + r[2] and r[1] <= p[1] < r[1] + r[3]  # noqa: E731
         pair = {"name": name, "fixed": fixed, "moving": moving, "roi": roi, "roi_name": "centre"}
-        methods = rm.pair_methods(o, engines, pair)
+        methods = rm.with_merged_field(o, engines, pair, rm.pair_methods(o, engines, pair))
         for fit, f in landmark_fit.FITS.items():
             methods[fit + " fit to the landmarks"] = {"matrix": f(src, tgt), "kind": "floor"}
         sel = [k for k, t in enumerate(tgt) if inside(t)]
@@ -72,6 +77,12 @@ def birl(o, engines):
         size = [int(v) for v in row["Image size [pixels]"].strip("()").split(",")]  # (rows, cols)
         whole = (0, 0, size[1], size[0])
         for m in methods.values():
+            if m.get("field"):  # no matrix: the landmarks through the merged field
+                mapped = rm.map_points(m["field"], src)
+                m["all"] = _stats(_tre_mapped(mapped, tgt), diag)
+                m["in_roi"] = _stats(_tre_mapped(mapped, tgt, inside), diag)
+                m["residual"] = None
+                continue
             m["all"] = _stats(_tre(m["matrix"], src, tgt), diag) if m["matrix"] else None
             m["in_roi"] = _stats(_tre(m["matrix"], src, tgt, inside), diag) if m["matrix"] else None
             m["residual"] = rr.residual(o.tool, fixed, moving, m["matrix"], whole, 1, 64) if m["matrix"] else None
