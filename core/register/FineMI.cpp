@@ -29,6 +29,7 @@ std::vector<std::string> FineParams::validate() const {
   check::atLeast(p, "stepA", stepA, 0.0);
   check::range(p, "stepAlpha", stepAlpha, 0.0, 2.0, check::Ends::OpenLow);
   check::atLeast(p, "guardSamples", guardSamples, 1000);
+  if (maxSidePx != 0) check::atLeast(p, "maxSidePx", maxSidePx, 64);
   return p;
 }
 

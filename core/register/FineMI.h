@@ -41,10 +41,13 @@ struct FineParams {
   double stepAlpha = 1.0;      // alpha (elastix SP_alpha)
   int guardSamples = 50000;    // fixed sample on which MI before/after are compared
   unsigned seed = 1;           // the run is deterministic for a seed
+  // The ROI is rendered so that its longer side is at most this many px (0: level 0, whatever its
+  // size). Used by core/register/FineStage; a smaller ROI image makes every iteration cheaper.
+  int maxSidePx = 0;
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FineParams, enabled, samples, iterations, maxStepLength, histogramBins,
-                                                pyramidLevels, stepA, stepAlpha, guardSamples, seed)
+                                                pyramidLevels, stepA, stepAlpha, guardSamples, seed, maxSidePx)
 
 struct FineInput {
   // Luminance, CV_8U or CV_32F, same size: the ROI of the fixed slice and the ROI of the moving slice
@@ -60,6 +63,7 @@ struct FineResult {
   Transform optimum = Transform::Identity();  // the optimiser's own estimate, even when the guard rejected it
   double miBefore = 0, miAfter = 0;           // MI (nats) at identity and at the result, on the guard sample
   int iterations = 0;                         // iterations run, summed over levels
+  double downsample = 1;                      // level-0 px per ROI-local px of movingToFixed (FineStage)
   StageStatus status = StageStatus::Skipped;
   std::string message;
   double seconds = 0;
