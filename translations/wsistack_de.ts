@@ -1522,6 +1522,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Max side px</source>
+        <translation>Max. Seitenlänge (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Max step length</source>
         <translation>Max. Schrittlänge</translation>
     </message>

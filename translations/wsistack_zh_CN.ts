@@ -1513,6 +1513,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Max side px</source>
+        <translation>最大边长（像素）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Max step length</source>
         <translation>最大步长</translation>
     </message>

@@ -29,9 +29,12 @@
 namespace wsi {
 
 struct FineParams {
-  bool enabled = false;        // the stage is optional; registerFineMI returns Skipped when false
-  int samples = 8000;          // N_s: random coordinates drawn anew every iteration
-  int iterations = 2000;       // N_i: per pyramid level (elastix semantics)
+  bool enabled = false;  // the stage is optional; registerFineMI returns Skipped when false
+  // Defaults since issue 17 item 4 (docs/benchmark.md, "A cheaper fine stage"): 500 × 4000 on the ROI
+  // rendered at ≤ 768 px aligns the tissue as closely as 2000 × 8000 at level 0, at 1.1–1.5 × the
+  // time of a registration without it instead of 8–11 ×. The paper's elastix setting was 2000 × 8000.
+  int samples = 4000;          // N_s: random coordinates drawn anew every iteration
+  int iterations = 500;        // N_i: per pyramid level (elastix semantics)
   double maxStepLength = 1.0;  // px of the full-resolution ROI: the largest displacement of any ROI
                                // point in one iteration (the paper tried 1, 5, 10, 20)
   int histogramBins = 32;      // joint histogram bins (Parzen windows: box for fixed, cubic B-spline for moving)
@@ -43,7 +46,7 @@ struct FineParams {
   unsigned seed = 1;           // the run is deterministic for a seed
   // The ROI is rendered so that its longer side is at most this many px (0: level 0, whatever its
   // size). Used by core/register/FineStage; a smaller ROI image makes every iteration cheaper.
-  int maxSidePx = 0;
+  int maxSidePx = 768;
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FineParams, enabled, samples, iterations, maxStepLength, histogramBins,

@@ -1,6 +1,7 @@
 #pragma once
-// Adapter between the stack facade and the fine MI registration: renders both ROIs at level 0 in
-// the reference frame and converts the ROI-local affine back to level 0.
+// Adapter between the stack facade and the fine MI registration: renders both ROIs in the reference
+// frame (at level 0, or downsampled so that the longer side is at most FineParams::maxSidePx) and
+// converts the ROI-local affine back to level 0.
 #include <opencv2/core.hpp>
 
 #include "core/io/SlideSource.h"

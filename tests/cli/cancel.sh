@@ -2,7 +2,9 @@
 # Ctrl+C during a registration: exit code 3 within a second, and nothing (partial) written.
 source "$(dirname "$0")/lib.sh"
 stack=$(tiny_stack)
-"$CLI" register --stack "$stack" --rois-from "$stack" --fine --out "$WORK/out" -q >/dev/null 2>"$WORK/err.txt" &
+# The fine stage at level 0 and the paper's iteration counts: a run long enough to interrupt.
+echo '{"fine": {"enabled": true, "maxSidePx": 0, "iterations": 2000, "samples": 8000}}' >"$WORK/long.json"
+"$CLI" register --stack "$stack" --rois-from "$stack" --params "$WORK/long.json" --out "$WORK/out" -q >/dev/null 2>"$WORK/err.txt" &
 pid=$!
 wait_for_sigint_handler $pid || fail "the CLI did not install its SIGINT handler within 20 s"
 sleep 0.3

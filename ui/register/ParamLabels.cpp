@@ -49,6 +49,7 @@ const std::vector<const char*>& paramLabels() {
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Max pair shift fraction"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Max roi side"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Max side"),
+      QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Max side px"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Max step length"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Method"),
       QT_TRANSLATE_NOOP("wsi::ui::ParamLabels", "Metric"),

@@ -193,11 +193,12 @@ TEST(FineMI, ParamsValidateAndRoundTrip) {
   const FineParams p = paramsFromJson<FineParams>(Json{{"maxStepLength", 10.0}, {"enabled", true}}, "test.json");
   EXPECT_EQ(p.maxStepLength, 10.0);
   EXPECT_TRUE(p.enabled);
-  EXPECT_EQ(p.samples, 8000);  // missing keys keep defaults
+  EXPECT_EQ(p.samples, FineParams{}.samples);  // missing keys keep defaults
+  EXPECT_EQ(p.maxSidePx, 768);
   EXPECT_EQ(Json(p).get<FineParams>().seed, p.seed);
 }
 
-// By hand: the default 8000 samples x 2000 iterations on a 512^2 ROI (WSI_FINE_SIZE=n for n^2).
+// By hand: the default samples x iterations (4000 x 500) on a 512^2 ROI (WSI_FINE_SIZE=n for n^2).
 //   wsistack_core_tests --gtest_also_run_disabled_tests --gtest_filter='FineMI.DISABLED_TimingDefault512'
 TEST(FineMI, DISABLED_TimingDefault512) {
   const int size = std::getenv("WSI_FINE_SIZE") ? std::atoi(std::getenv("WSI_FINE_SIZE")) : 512;

@@ -121,7 +121,11 @@ void RegistrationWorkerTest::cancelStopsWithinASecond() {
   QSignalSpy finished(&worker, &RegistrationWorker::finished);
   QSignalSpy failed(&worker, &RegistrationWorker::failed);
   RegistrationParams params;
-  params.fine.enabled = true;  // a longer run, so there is something to cancel
+  // A longer run, so there is something to cancel: the fine stage at level 0, the paper's counts.
+  params.fine.enabled = true;
+  params.fine.maxSidePx = 0;
+  params.fine.iterations = 2000;
+  params.fine.samples = 8000;
   QVERIFY(worker.start(files(), {roi(1)}, params));
   QTest::qWait(200);
   QVERIFY(worker.isRunning());
