@@ -1,25 +1,16 @@
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/io/SlideFactory.h"
 #include "core/register/FineStage.h"
+#include "tests/core/common/TestPng.h"
 #include "tests/core/register/TexturedTissue.h"
 
 namespace wsi {
 namespace {
 
-std::string writePng(const cv::Mat& rgb, const std::string& name) {
-  std::filesystem::create_directories(WSI_TEST_TMP_DIR);
-  const std::string path = std::string(WSI_TEST_TMP_DIR) + "/" + name;
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  EXPECT_TRUE(cv::imwrite(path, bgr));
-  return path;
-}
+using test::writePng;
 
 // Largest distance between two transforms over the corners of `box`.
 double cornerGap(const Transform& a, const Transform& b, const cv::Rect& box) {

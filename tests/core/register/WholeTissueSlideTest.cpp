@@ -1,26 +1,15 @@
 // prepareSlice through a real SlideSource (a plain PNG opened by the slide factory).
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "core/io/SlideFactory.h"
 #include "core/register/WholeTissue.h"
+#include "tests/core/common/TestPng.h"
 #include "tests/core/preprocess/SyntheticTissue.h"
 
 namespace wsi {
 namespace {
 
-std::string writePng(const cv::Mat& rgb, const std::string& name) {
-  std::filesystem::create_directories(WSI_TEST_TMP_DIR);
-  const std::string path = std::string(WSI_TEST_TMP_DIR) + "/" + name;
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  EXPECT_TRUE(cv::imwrite(path, bgr));
-  return path;
-}
+using test::writePng;
 
 TEST(WholeTissueSlide, PrepareSliceReadsTheAnalysisImageAndAlignsInLevel0) {
   const cv::Size size0(1024, 896);
