@@ -1767,6 +1767,21 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Stain gate</source>
+        <translation>Färbungsprüfung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stain gate min similarity</source>
+        <translation>Färbungsprüfung: min. Ähnlichkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stain gate tolerance</source>
+        <translation>Färbungsprüfung: Toleranz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Stain search</source>
         <translation>Suche auf der Färbung</translation>
     </message>

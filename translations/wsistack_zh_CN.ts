@@ -1758,6 +1758,21 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Stain gate</source>
+        <translation>染色校验</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stain gate min similarity</source>
+        <translation>染色校验最小相似度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stain gate tolerance</source>
+        <translation>染色校验容差</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Stain search</source>
         <translation>染色搜索</translation>
     </message>

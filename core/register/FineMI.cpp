@@ -30,6 +30,8 @@ std::vector<std::string> FineParams::validate() const {
   check::range(p, "stepAlpha", stepAlpha, 0.0, 2.0, check::Ends::OpenLow);
   check::atLeast(p, "guardSamples", guardSamples, 1000);
   if (maxSidePx != 0) check::atLeast(p, "maxSidePx", maxSidePx, 64);
+  check::range(p, "stainGateTolerance", stainGateTolerance, 0.0, 1.0);
+  check::range(p, "stainGateMinSimilarity", stainGateMinSimilarity, 0.0, 10.0);
   return p;
 }
 

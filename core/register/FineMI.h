@@ -16,6 +16,7 @@
 // Measured (512^2 synthetic ROI, inverted intensities): 8000 x 2000 converges to < 0.05 px; with
 // maxStepLength 1 the capture range is about 9 deg / 15 px (travel per iteration is bounded), with
 // 10 it reaches 12 deg / 20 px. The guard cannot detect a run stopped short or a false MI optimum.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -47,10 +48,21 @@ struct FineParams {
   // The ROI is rendered so that its longer side is at most this many px (0: level 0, whatever its
   // size). Used by core/register/FineStage; a smaller ROI image makes every iteration cheaper.
   int maxSidePx = 768;
+  // The stain gate (core/register/FineStage): keep the result only when the regional stage's
+  // stain-invariant cost of the ROI (RoiCost: regional.cost on regional.channel over tissue), which
+  // does not see the stains' own structures the way the luminance MI above does, does not get worse
+  // by more than stainGateTolerance × its value at identity…
+  bool stainGate = true;
+  double stainGateTolerance = 0.01;
+  // …and, for the mi and ngf costs, only when the two stain images share enough structure to judge
+  // by: the similarity (−cost) at identity is at least this (generated stacks 0.33–0.92 nats of MI,
+  // real same-stain pairs 0.47–1.55, H&E against an IHC stain 0.02–0.12).
+  double stainGateMinSimilarity = 0.05;
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FineParams, enabled, samples, iterations, maxStepLength, histogramBins,
-                                                pyramidLevels, stepA, stepAlpha, guardSamples, seed, maxSidePx)
+                                                pyramidLevels, stepA, stepAlpha, guardSamples, seed, maxSidePx,
+                                                stainGate, stainGateTolerance, stainGateMinSimilarity)
 
 struct FineInput {
   // Luminance, CV_8U or CV_32F, same size: the ROI of the fixed slice and the ROI of the moving slice
@@ -67,6 +79,10 @@ struct FineResult {
   double miBefore = 0, miAfter = 0;           // MI (nats) at identity and at the result, on the guard sample
   int iterations = 0;                         // iterations run, summed over levels
   double downsample = 1;                      // level-0 px per ROI-local px of movingToFixed (FineStage)
+  // The stain gate (FineStage): the regional stage's cost at identity and at the optimum; NaN when
+  // it did not run (disabled, or no optimum to judge).
+  double stainCostBefore = std::numeric_limits<double>::quiet_NaN();
+  double stainCostAfter = std::numeric_limits<double>::quiet_NaN();
   StageStatus status = StageStatus::Skipped;
   std::string message;
   double seconds = 0;

@@ -1,14 +1,52 @@
 #include "core/register/FineStage.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 
+#include "core/common/Validate.h"
+#include "core/register/RoiCost.h"
+#include "core/register/RoiFeatures.h"
 #include "core/register/WarpedRegion.h"
 
 namespace wsi {
 
+namespace {
+
+// The regional stage's cost (without its distance penalty) of the moving ROI at identity and under
+// the fine result, on the stain images of the two renders.
+void judgeByStain(const cv::Mat& fixedRgb, const cv::Mat& movingRgb, const FineGate& gate, const FineParams& params,
+                  FineResult& r) {
+  const RegionalParams& rp = *gate.regional;
+  RoiImage f, m;
+  f.grey = stainImage(fixedRgb, rp.channel, gate.fixedStain);
+  f.tissue = roiTissue(fixedRgb, rp.tissueMinOd);
+  m.grey = stainImage(movingRgb, rp.channel, gate.movingStain);
+  m.tissue = roiTissue(movingRgb, rp.tissueMinOd);
+  const RoiCost cost(f, m, rp);
+  r.stainCostBefore = cost.imageCost(Transform::Identity());
+  r.stainCostAfter = cost.imageCost(r.movingToFixed);
+  const std::string channel = toString(rp.channel);
+  const bool similarity = rp.cost == RegionalCost::Mi || rp.cost == RegionalCost::Ngf;  // cost = −similarity
+  if (similarity && -r.stainCostBefore < params.stainGateMinSimilarity) {
+    r.message = "the " + channel + " images share too little structure to judge the result by (similarity " +
+                check::num(-r.stainCostBefore) + " < " + check::num(params.stainGateMinSimilarity) +
+                "): regional estimate kept";
+  } else if (r.stainCostAfter > r.stainCostBefore + params.stainGateTolerance * std::abs(r.stainCostBefore)) {
+    r.message = "the " + channel + " cost got worse (" + check::num(r.stainCostBefore) + " -> " +
+                check::num(r.stainCostAfter) + "): regional estimate kept";
+  } else {
+    return;
+  }
+  r.status = StageStatus::Fallback;
+  r.movingToFixed = Transform::Identity();
+}
+
+}  // namespace
+
 FineResult runFineStage(const SlideSource& fixed, const Transform& fixedToRef, const SlideSource& moving,
                         const Transform& movingToRef, const cv::Rect& roi0, const FineParams& params,
-                        Progress& progress) {
+                        Progress& progress, const FineGate& gate) {
   FineResult skipped;
   skipped.status = StageStatus::Skipped;
   if (!params.enabled) return skipped;
@@ -18,10 +56,16 @@ FineResult runFineStage(const SlideSource& fixed, const Transform& fixedToRef, c
   FineInput in;
   const cv::Mat f = renderWarped(fixed, fixedToRef, ds, roi);
   in.fixedGrey = luminance(f);
-  in.movingGrey = luminance(renderWarped(moving, movingToRef, ds, roi));
+  const cv::Mat m = renderWarped(moving, movingToRef, ds, roi);
+  in.movingGrey = luminance(m);
   in.fixedMask = in.fixedGrey < 250.f;  // exclude what lies outside the fixed slice
   FineResult r = registerFineMI(in, params, progress);
   r.downsample = ds;
+  if (params.stainGate && gate.regional && r.status == StageStatus::Ok) {
+    const auto start = std::chrono::steady_clock::now();
+    judgeByStain(f, m, gate, params, r);
+    r.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   return r;
 }
 

@@ -80,6 +80,8 @@ Json pairToJson(const StackRegistration& reg, const PairReport& p) {
       jr["fine"] = {{"status", toString(p.fine[r].status)},
                     {"mi_before", p.fine[r].miBefore},
                     {"mi_after", p.fine[r].miAfter},
+                    {"stain_cost_before", finiteOrNull(p.fine[r].stainCostBefore)},
+                    {"stain_cost_after", finiteOrNull(p.fine[r].stainCostAfter)},
                     {"seconds", p.fine[r].seconds},
                     {"message", p.fine[r].message}};
     rois.push_back(jr);

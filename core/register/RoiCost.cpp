@@ -54,9 +54,9 @@ double RoiCost::centreShift(const Transform& t) const {
 // cv::resize maps them).
 Transform RoiCost::toCostPx(const Transform& t) const { return level0ToLevel(t, 1.0 / m_scale); }
 
-double RoiCost::evaluate(const Transform& t) const {
-  return evaluateScaled(toCostPx(t)) + m_params.distancePenalty * centreShift(t);
-}
+double RoiCost::evaluate(const Transform& t) const { return imageCost(t) + m_params.distancePenalty * centreShift(t); }
+
+double RoiCost::imageCost(const Transform& t) const { return evaluateScaled(toCostPx(t)); }
 
 // The cost without the distance penalty, `t` in px of the resampled cost images.
 double RoiCost::evaluateScaled(const Transform& t) const {

@@ -34,6 +34,8 @@ class RoiCost {
   // Cost of warping the moving ROI by `t` (ROI-local px, moving -> fixed). +inf when the tissue
   // overlap is below 10 % of the ROI.
   double evaluate(const Transform& t) const;
+  // The same without the distance penalty: how well the images agree under `t`.
+  double imageCost(const Transform& t) const;
   // Best of identity and `proposals`, never worse than identity by this cost.
   Selection select(const std::vector<Transform>& proposals, Progress& progress) const;
   // How much worse the cost gets when `t` is nudged (4 shifts and 2 turns that move the ROI by 1.5 %

@@ -199,8 +199,9 @@ class Chain {
       regional = pair.regional[r].movingToRef;
     }
     m_out.regionalToRef[r][m] = regional;
-    pair.fine[r] =
-        runFineStage(*fixed.slide, m_out.finalToRef[r][f], *moving.slide, regional, box, m_params.fine, m_progress);
+    const FineGate gate{&m_params.regional, fixed.prepared.stain, moving.prepared.stain};
+    pair.fine[r] = runFineStage(*fixed.slide, m_out.finalToRef[r][f], *moving.slide, regional, box, m_params.fine,
+                                m_progress, gate);
     m_out.finalToRef[r][m] =
         pair.fine[r].status == StageStatus::Ok ? compose(fineToLevel0(pair.fine[r], box), regional) : regional;
   }
