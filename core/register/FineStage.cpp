@@ -28,7 +28,9 @@ void judgeByStain(const cv::Mat& fixedRgb, const cv::Mat& movingRgb, const FineG
   r.stainCostAfter = cost.imageCost(r.movingToFixed);
   const std::string channel = toString(rp.channel);
   const bool similarity = rp.cost == RegionalCost::Mi || rp.cost == RegionalCost::Ngf;  // cost = −similarity
-  if (similarity && -r.stainCostBefore < params.stainGateMinSimilarity) {
+  if (!std::isfinite(r.stainCostBefore) || !std::isfinite(r.stainCostAfter)) {
+    r.message = "the " + channel + " cost could not be measured (too little tissue in common): regional estimate kept";
+  } else if (similarity && -r.stainCostBefore < params.stainGateMinSimilarity) {
     r.message = "the " + channel + " images share too little structure to judge the result by (similarity " +
                 check::num(-r.stainCostBefore) + " < " + check::num(params.stainGateMinSimilarity) +
                 "): regional estimate kept";
