@@ -18,12 +18,7 @@ namespace {
 void judgeByStain(const cv::Mat& fixedRgb, const cv::Mat& movingRgb, const FineGate& gate, const FineParams& params,
                   FineResult& r) {
   const RegionalParams& rp = *gate.regional;
-  RoiImage f, m;
-  f.grey = stainImage(fixedRgb, rp.channel, gate.fixedStain);
-  f.tissue = roiTissue(fixedRgb, rp.tissueMinOd);
-  m.grey = stainImage(movingRgb, rp.channel, gate.movingStain);
-  m.tissue = roiTissue(movingRgb, rp.tissueMinOd);
-  const RoiCost cost(f, m, rp);
+  const RoiCost cost(stainRoi(fixedRgb, rp, gate.fixedStain), stainRoi(movingRgb, rp, gate.movingStain), rp);
   r.stainCostBefore = cost.imageCost(Transform::Identity());
   r.stainCostAfter = cost.imageCost(r.movingToFixed);
   const std::string channel = toString(rp.channel);

@@ -18,8 +18,9 @@ struct FineGate {
   StainBasis fixedStain, movingStain;
 };
 
-// Skipped when params.enabled is false. With the gate, a result that does not lower the stain cost
-// is a Fallback (the regional estimate kept; the pair is not flagged for it).
+// Skipped when params.enabled is false. With the gate, a result that makes the stain cost worse
+// (beyond FineParams::stainGateTolerance), or that it cannot judge, is a Fallback: the regional
+// estimate is kept, and the pair is not flagged for it.
 FineResult runFineStage(const SlideSource& fixed, const Transform& fixedToRef, const SlideSource& moving,
                         const Transform& movingToRef, const cv::Rect& roi0, const FineParams& params,
                         Progress& progress, const FineGate& gate = {});

@@ -11,10 +11,15 @@ cv::Mat roiTissue(const cv::Mat& rgb, double minOd) {
   return od > minOd;
 }
 
-RoiImage describeRoi(const cv::Mat& rgb, const RegionalParams& p, const StainBasis& basis) {
+RoiImage stainRoi(const cv::Mat& rgb, const RegionalParams& p, const StainBasis& basis) {
   RoiImage f;
   f.grey = stainImage(rgb, p.channel, basis);
   f.tissue = roiTissue(rgb, p.tissueMinOd);
+  return f;
+}
+
+RoiImage describeRoi(const cv::Mat& rgb, const RegionalParams& p, const StainBasis& basis) {
+  RoiImage f = stainRoi(rgb, p, basis);
   auto sift =
       cv::SIFT::create(p.maxKeypoints, p.siftOctaveLayers, p.siftContrastThreshold, p.siftEdgeThreshold, p.siftSigma);
   cv::Mat desc;

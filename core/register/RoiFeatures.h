@@ -18,8 +18,10 @@ struct RoiImage {
   cv::Mat descriptors;  // CV_32F, 128 + 2 columns (spatial coordinates appended)
 };
 
-// The stain image of an RGB ROI (`basis`: the slide's stain vectors) and its SIFT features
-// (params: channel, layers, thresholds, upsample, maxKeypoints, spatialWeight).
+// The stain image of an RGB ROI (`basis`: the slide's stain vectors; params.channel) and its tissue
+// (params.tissueMinOd), without features: what RoiCost needs.
+RoiImage stainRoi(const cv::Mat& rgb, const RegionalParams& params, const StainBasis& basis = {});
+// The same with its SIFT features (params: layers, thresholds, upsample, maxKeypoints, spatialWeight).
 RoiImage describeRoi(const cv::Mat& rgb, const RegionalParams& params, const StainBasis& basis = {});
 
 // Tissue in an RGB image by its mean optical density (above `minOd`), CV_8U 0/255.
