@@ -7,13 +7,14 @@
 #include "core/common/Error.h"
 #include "core/common/Validate.h"
 #include "core/io/SlideFactory.h"
+#include "core/vessel/SuggestTruth.h"
 #include "core/vessel/VesselSuggest.h"
 
 namespace wsi::cli {
 namespace {
 
 struct SuggestOptions {
-  std::string slide, paramsFile, json;
+  std::string slide, paramsFile, json, truth;
   std::optional<double> minRadiusUm, minRadiusPx, minScore;
   std::optional<int> maxCount;
   bool quiet = false;
@@ -30,8 +31,30 @@ SuggestParams collectParams(const SuggestOptions& o) {
   return p;
 }
 
+// The section of the generated stack `o.truth` that `o.slide` is; UsageError when it is none.
+int truthSection(const SuggestOptions& o, const GroundTruth& truth) {
+  const int section = truthSectionOf(truth, o.slide);
+  if (section < 0) throw UsageError(o.slide, "not a section of the generated stack " + o.truth);
+  return section;
+}
+
+void printTruth(const SuggestTruthScore& t) {
+  std::fprintf(stderr,
+               "wsistack-cli: truth: section %d: %d of %d lumen(s) of radius >= %.0f px found (%d of %d with "
+               "content), %d of %zu suggestion(s) on a lumen\n",
+               t.section + 1, t.found, t.sought, t.minRadiusPx, t.foundWithContent, t.soughtWithContent, t.rightCount,
+               t.right.size());
+  for (const auto& l : t.lumens)
+    if (!l.foundBy && l.radiusPx >= t.minRadiusPx)
+      std::fprintf(stderr, "wsistack-cli: truth: missed %s at %.0f,%.0f (radius %.0f px, content %.0f %%)\n",
+                   l.id.c_str(), l.centre.x, l.centre.y, l.radiusPx, 100 * l.contentFraction);
+}
+
 void run(const SuggestOptions& o) {
   const SuggestParams params = collectParams(o);
+  std::optional<GroundTruth> truth;
+  if (!o.truth.empty()) truth = readGroundTruth(o.truth);
+  const int section = truth ? truthSection(o, *truth) : -1;
   const SlidePtr slide = openSlide(o.slide);
   ConsoleProgress sink(o.quiet);
   Progress progress(&sink, &cancelToken());
@@ -42,10 +65,16 @@ void run(const SuggestOptions& o) {
   if (r.suggestions.empty())
     std::fprintf(stderr, "wsistack-cli: no vessel found (%d pale region(s) looked at, none scored %.2f or more)\n",
                  r.candidates, params.minScore);
+  std::optional<SuggestTruthScore> score;
+  if (truth) {
+    score = scoreSuggestions(r, *truth, section, params.minRadiusPx);
+    printTruth(*score);
+  }
   if (!o.json.empty()) {
     Json j = suggestionsToJson(r);
     j["slide"] = pathToJson(o.slide);
     j["params"] = Json(params);
+    if (score) j["truth"] = suggestTruthToJson(*score), j["truth"]["stack"] = pathToJson(o.truth);
     writeJsonFile(o.json, j);
   }
 }
@@ -64,6 +93,8 @@ void addSuggestCommand(CLI::App& app) {
   cmd->add_option("--min-score", o->minScore, "Leave out suggestions scoring below this (default 0.25)");
   cmd->add_option("--params", o->paramsFile, "Suggestion parameters (JSON, SuggestParams keys)");
   cmd->add_option("--json", o->json, "Also write the suggestions with their score parts to this JSON file");
+  cmd->add_option("--truth", o->truth,
+                  "A generated stack (synth) the slide is a section of: score the suggestions against its lumens");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
   cmd->callback([o] { run(*o); });
 }

@@ -37,6 +37,7 @@ GroundTruth readGroundTruth(const std::string& dir) {
         tv.maskPath = (std::filesystem::path(dir) / v.at("mask").get<std::string>()).string();
         tv.maskOffset = {v.at("mask_offset").at(0).get<int>(), v.at("mask_offset").at(1).get<int>()};
         tv.roiCenter = {v.at("roi_center").at(0).get<double>(), v.at("roi_center").at(1).get<double>()};
+        tv.contentFraction = v.value("content_fraction", 0.0);
         const double nan = std::numeric_limits<double>::quiet_NaN();
         for (const auto& p : v.value("roi_landmarks", Json::array()))
           tv.landmarks.push_back(p.is_null() ? cv::Point2d(nan, nan)

@@ -12,9 +12,10 @@ namespace wsi {
 
 struct TruthVesselSection {
   std::string id;
-  std::string maskPath;   // absolute
-  cv::Point maskOffset;   // level-0 px of the mask's top-left in the section
-  cv::Point2d roiCenter;  // where the reference ROI centre's tissue lies in this section
+  std::string maskPath;        // absolute
+  cv::Point maskOffset;        // level-0 px of the mask's top-left in the section
+  cv::Point2d roiCenter;       // where the reference ROI centre's tissue lies in this section
+  double contentFraction = 0;  // share of the lumen holding plasma and red cells (0 in older ground truth)
   // Where the tissue landmarks around the reference ROI lie in this section, in the same order in
   // every section; NaN where a landmark falls into a gap or fold here (none in older ground truth).
   std::vector<cv::Point2d> landmarks;

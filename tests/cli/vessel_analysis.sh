@@ -38,6 +38,13 @@ grep -q '"wsistack-suggestions"' "$WORK/suggest.json" || fail "suggest: no JSON"
 "$CLI" register --stack "$stack" --roi "$(head -1 "$WORK/suggest.txt" | cut -d, -f1-5)" --out "$WORK/reg-s1" -q \
   >/dev/null || fail "register does not take the suggested box"
 
+# Scored against the stack's lumens: the tiny stack's reference lumens are found, the JSON says so.
+"$CLI" suggest "$stack/section-01.tif" -q --truth "$stack" --json "$WORK/suggest-truth.json" >/dev/null \
+  2>"$WORK/suggest-truth.txt" || fail "suggest --truth failed: $(cat "$WORK/suggest-truth.txt")"
+grep -Eq '^wsistack-cli: truth: section 1: ([0-9]+) of \1 lumen\(s\) of radius >= 10 px found' \
+  "$WORK/suggest-truth.txt" || fail "suggest --truth: not every lumen found: $(cat "$WORK/suggest-truth.txt")"
+grep -q '"found_by"' "$WORK/suggest-truth.json" || fail "suggest --truth: no truth in the JSON"
+
 # Bad input.
 expect_exit 2 "--out must name a \.json" -- "$CLI" analyse --masks "$WORK/lumen" --out "$WORK/x.txt"
 expect_exit 2 "exists.*--force" -- "$CLI" analyse --masks "$WORK/lumen" --roi v1 --out "$WORK/an/seg.json"
@@ -45,4 +52,7 @@ expect_exit 1 "no masks of ROI v9" -- "$CLI" analyse --masks "$WORK/lumen" --roi
 expect_exit 2 "need --registration" -- "$CLI" analyse --masks "$stack" --out "$WORK/z.json"
 expect_exit 1 "file not found" -- "$CLI" suggest "$WORK/none.tif"
 expect_exit 2 "maxCount" -- "$CLI" suggest "$stack/section-01.tif" --max 0
+mkdir -p "$WORK/other" && cp "$stack/ground_truth.json" "$WORK/other/"
+expect_exit 2 "not a section of the generated stack" -- "$CLI" suggest "$stack/section-01.tif" --truth "$WORK/other"
+expect_exit 1 "ground_truth.json" -- "$CLI" suggest "$stack/section-01.tif" --truth "$WORK/reg"
 finish
