@@ -2572,9 +2572,14 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::SuggestionOverlay</name>
     <message>
-        <location filename="../ui/suggest/SuggestionOverlay.cpp" line="+59"/>
+        <location filename="../ui/suggest/SuggestionOverlay.cpp" line="+60"/>
         <source>%1 · score %2</source>
         <translation>%1 · Wert %2</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 · score %2 · filled lumen</source>
+        <translation>%1 · Wert %2 · gefülltes Lumen</translation>
     </message>
 </context>
 <context>

@@ -2554,9 +2554,14 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::SuggestionOverlay</name>
     <message>
-        <location filename="../ui/suggest/SuggestionOverlay.cpp" line="+59"/>
+        <location filename="../ui/suggest/SuggestionOverlay.cpp" line="+60"/>
         <source>%1 · score %2</source>
         <translation>%1 · 评分 %2</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 · score %2 · filled lumen</source>
+        <translation>%1 · 评分 %2 · 充盈管腔</translation>
     </message>
 </context>
 <context>

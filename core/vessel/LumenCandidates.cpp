@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/lumen/LumenShape.h"
 #include "core/stain/StainSeparation.h"
 
 namespace wsi {
@@ -30,17 +31,17 @@ std::vector<float> values(const cv::Mat& img, const cv::Mat& mask) {
   return out;
 }
 
-// Glass: the 2nd percentile of the smoothed OD; tissue: the median of what lies clearly above it.
-void odLevels(const cv::Mat& od, double& glass, double& tissue) {
+// Glass: the 2nd percentile of the smoothed OD; tissue: the median of what lies clearly above it;
+// dense: its 95th percentile (stained walls, nuclei).
+void odLevels(const cv::Mat& od, double& glass, double& tissue, double& dense) {
   std::vector<float> all(od.begin<float>(), od.end<float>());
   glass = percentile(all, 0.02);
   std::vector<float> above;
   for (float v : all)
     if (v > glass + 0.03) above.push_back(v);
   tissue = above.empty() ? glass + 0.1 : percentile(above, 0.5);
+  dense = above.empty() ? tissue + 0.1 : percentile(above, 0.95);
 }
-
-cv::Mat disk(int r) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * r + 1, 2 * r + 1}); }
 
 double hullAspect(const cv::Mat& hull) {
   const cv::Moments m = cv::moments(hull, true);
@@ -73,11 +74,13 @@ double jaggedness(const std::vector<cv::Point>& c, double sigma) {
 }
 
 struct Levels {
-  double glass, tissue;
+  double glass, tissue, dense;
 };
 
-// The measurements of one pale region `region` (CV_8U in `win` coordinates of the full image).
-LumenCandidate measure(const cv::Mat& od, const cv::Rect& win, const cv::Mat& region, const Levels& lv) {
+// The measurements of one region `region` (CV_8U in `win` coordinates of the full image); `pale`
+// the whole image's pale mask (what is not pale inside the lumen is content).
+LumenCandidate measure(const cv::Mat& od, const cv::Mat& pale, const cv::Rect& win, const cv::Mat& region,
+                       const Levels& lv) {
   LumenCandidate c;
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(region.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
@@ -92,6 +95,7 @@ LumenCandidate measure(const cv::Mat& od, const cv::Rect& win, const cv::Mat& re
   const double hullArea = cv::countNonZero(hull);
   c.area = cv::countNonZero(region);
   c.radius = std::sqrt(hullArea / kPi);
+  c.solidity = c.area / std::max(hullArea, 1.0);
   const cv::Moments m = cv::moments(hull, true);
   c.centre = {win.x + m.m10 / m.m00, win.y + m.m01 / m.m00};
   c.aspect = hullAspect(hull);
@@ -105,9 +109,39 @@ LumenCandidate measure(const cv::Mat& od, const cv::Rect& win, const cv::Mat& re
   c.depth = (lv.tissue - percentile(values(o, region), 0.1)) / std::max(lv.tissue - lv.glass, 1e-3);
   c.jaggedness = jaggedness(*outline, std::max(2.0, 0.25 * std::sqrt(c.area / kPi)));
   cv::Mat core;
-  cv::erode(hull & ~region, core, disk(std::max(1, int(std::lround(0.15 * c.radius)))));
+  cv::erode(hull & ~pale(win), core, disk(std::max(1, int(std::lround(0.15 * c.radius)))));
   c.content = cv::countNonZero(core) / std::max(hullArea, 1.0);
   return c;
+}
+
+// The regions of {od < threshold} that do not reach the image's edge, of plausible size, each with
+// its holes filled when `fill` (what a rim below the threshold encloses — red cells, debris — is
+// lumen), measured and appended to `out`. A channel narrower than 3 px through the wall is cut first
+// (an opening) when `fill`.
+void addRegions(const cv::Mat& od, const cv::Mat& pale, double threshold, bool fill, const CandidateOptions& options,
+                const Levels& lv, std::vector<LumenCandidate>& out) {
+  cv::Mat below = od < threshold;
+  if (fill) cv::morphologyEx(below, below, cv::MORPH_OPEN, disk(1));
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(below, labels, stats, centroids, 8, CV_32S);
+  const double minArea = 0.5 * kPi * options.minRadius * options.minRadius;
+  const double maxArea = kPi * options.maxRadius * options.maxRadius;
+  for (int l = 1; l < n; ++l) {
+    const cv::Rect box(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
+                       stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
+    if (box.x == 0 || box.y == 0 || box.br().x == below.cols || box.br().y == below.rows) continue;  // not enclosed
+    if (double(box.area()) < minArea || stats.at<int>(l, cv::CC_STAT_AREA) > maxArea) continue;
+    const double radius = 0.5 * std::sqrt(double(box.area()));
+    const int pad = 3 * (std::max(4, int(0.6 * radius)) + 2);
+    const cv::Rect win = cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
+                         cv::Rect(0, 0, below.cols, below.rows);
+    cv::Mat region = labels(win) == l;
+    if (fill) region = fillHoles(region);
+    const double area = cv::countNonZero(region);
+    if (area < minArea || area > maxArea) continue;
+    out.push_back(measure(od, pale, win, region, lv));
+    out.back().enclosed = fill;
+  }
 }
 
 }  // namespace
@@ -117,27 +151,18 @@ std::vector<LumenCandidate> findLumenCandidates(const cv::Mat& rgb, const Candid
   cv::Mat od;
   cv::GaussianBlur(meanOpticalDensity(rgb), od, cv::Size(), 1.0);
   Levels lv{};
-  odLevels(od, lv.glass, lv.tissue);
+  odLevels(od, lv.glass, lv.tissue, lv.dense);
   if (glassOut) *glassOut = lv.glass;
   if (tissueOut) *tissueOut = lv.tissue;
-  const cv::Mat pale = od < lv.glass + options.paleFraction * (lv.tissue - lv.glass);
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(pale, labels, stats, centroids, 8, CV_32S);
-  const double minArea = 0.5 * kPi * options.minRadius * options.minRadius;
-  const double maxArea = kPi * options.maxRadius * options.maxRadius;
+  const double paleLevel = lv.glass + options.paleFraction * (lv.tissue - lv.glass);
+  const cv::Mat pale = od < paleLevel;
   std::vector<LumenCandidate> out;
-  for (int l = 1; l < n; ++l) {
-    const cv::Rect box(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
-                       stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
-    const double area = stats.at<int>(l, cv::CC_STAT_AREA);
-    if (box.x == 0 || box.y == 0 || box.br().x == pale.cols || box.br().y == pale.rows) continue;  // glass, not a lumen
-    if (area < minArea || area > maxArea) continue;
-    const int pad = 3 * (std::max(4, int(0.6 * std::sqrt(area / kPi))) + 2);
-    const cv::Rect win = cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
-                         cv::Rect(0, 0, pale.cols, pale.rows);
-    const cv::Mat region = labels(win) == l;
-    out.push_back(measure(od, win, region, lv));
-  }
+  addRegions(od, pale, paleLevel, false, options, lv, out);
+  // Lumens full of content are not pale; a wall denser than the tissue around encloses them. So also
+  // the regions enclosed at levels between the tissue's median and its dense tail.
+  for (int k = 1; k <= options.enclosedLevels; ++k)
+    addRegions(od, pale, lv.tissue + (lv.dense - lv.tissue) * k / (options.enclosedLevels + 1.0), true, options, lv,
+               out);
   return out;
 }
 

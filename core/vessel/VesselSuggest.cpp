@@ -19,6 +19,7 @@ std::vector<std::string> SuggestParams::validate() const {
   check::range(out, "pxPerMinRadius", pxPerMinRadius, 1.0, 64.0);
   check::range(out, "maxAnalysisSide", maxAnalysisSide, 128, 32768);
   check::range(out, "paleFraction", paleFraction, 0.05, 0.95);
+  check::range(out, "enclosedLevels", enclosedLevels, 0, 16);
   check::range(out, "roiScale", roiScale, 1.0, 100.0);
   check::range(out, "minRoiSidePx", minRoiSidePx, 1, 1000000);
   return out;
@@ -35,11 +36,20 @@ VesselSuggestion scored(const LumenCandidate& c, double ds, double minRadiusPx) 
   s.shape = ramp(c.aspect, 0.08, 0.30);
   s.depth = ramp(c.depth, 0.55, 0.85);
   s.wall = ramp(c.wallContrast, 1.0, 1.6);
-  s.content = ramp(c.content, 0.0, 0.2);
+  s.content = ramp(c.content, 0.0, 0.2) * s.depth;  // a core inside a glass-like lumen, not speckle in tissue
   s.smoothness = ramp(c.jaggedness, 1.45, 1.15);
   s.size = ramp(std::log(std::max(s.radiusPx, 1e-9) / minRadiusPx), 0.0, std::log(10.0));
-  s.score = s.shape * s.depth * std::sqrt(std::max(s.smoothness, s.content)) *
-            (0.5 + 0.5 * std::max(s.wall, s.content)) * (0.5 + 0.5 * s.size);
+  s.enclosed = c.enclosed;
+  s.filled = c.enclosed && c.content >= 0.3;
+  if (c.enclosed) {
+    // Full of plasma and red cells, a lumen is told from a pocket of paler tissue only by its wall:
+    // denser than the tissue around, and convex (its inner edge follows the red cells and the wall's
+    // texture, so convexity rather than the outline's raggedness).
+    s.smoothness = ramp(c.solidity, 0.7, 0.9);
+    s.score = s.shape * s.wall * s.smoothness * (0.5 + 0.5 * s.size);
+  } else
+    s.score = s.shape * s.depth * std::sqrt(std::max(s.smoothness, s.content)) *
+              (0.5 + 0.5 * std::max(s.wall, s.content)) * (0.5 + 0.5 * s.size);
   return s;
 }
 
@@ -63,6 +73,7 @@ SuggestResult suggestVesselsInImage(const cv::Mat& rgb, double downsample, cv::S
   opt.minRadius = minRadiusPx / downsample;
   opt.maxRadius = params.maxRadiusFraction * std::min(size0.width, size0.height) / downsample;
   opt.paleFraction = params.paleFraction;
+  opt.enclosedLevels = params.enclosedLevels;
   const std::vector<LumenCandidate> cands = findLumenCandidates(rgb, opt);
   r.candidates = int(cands.size());
   progress.report(ProgressStage::Suggest, 2, 3, "ranking");
@@ -117,6 +128,8 @@ Json suggestionsToJson(const SuggestResult& r) {
                    {"score", s.score},
                    {"centre", {s.centre0.x, s.centre0.y}},
                    {"radius_px", s.radiusPx},
+                   {"found_as", s.enclosed ? "enclosed" : "pale"},
+                   {"filled", s.filled},
                    {"parts",
                     {{"shape", s.shape},
                      {"depth", s.depth},

@@ -4,13 +4,18 @@
 // first). The analysis image is read so that the smallest radius sought spans a few pixels, no
 // larger than a cap (then the smallest radius found grows, and the result says so).
 //
-// score = shape · depth · sqrt(max(smoothness, content)) · (0.5 + 0.5 · max(wall, content)) · (0.5 + 0.5 · size)
+// A pale candidate (LumenCandidates.h):
+//   score = shape · depth · sqrt(max(smoothness, content)) · (0.5 + 0.5 · max(wall, content)) · (0.5 + 0.5 · size)
+// an enclosed one (a region a denser wall encloses; a lumen full of plasma and red cells):
+//   score = shape · wall · convexity · (0.5 + 0.5 · size)
 // with each part in [0, 1]: shape from the hull's aspect (0.08 → 0, ≥ 0.3 → 1), depth from how
 // glass-like the lumen is (0.55 → 0, 0.85 → 1), wall from the ring's density over the tissue's
-// (1 → 0, 1.6 → 1), content from a compact core inside the lumen (0 → 0, 20 % of it → 1),
-// smoothness from the outline's raggedness (1.45 → 0, 1.15 → 1), size from the radius (the
-// smallest sought → 0, ten times it → 1). Candidates whose centre lies within the lumen of a
-// better one (or the better one's centre within theirs) are dropped (one vessel, one box).
+// (1 → 0, 1.6 → 1), content from a compact core inside the lumen (0 → 0, 20 % of it → 1) times depth
+// (the speckle of a nuclear stain in tissue is no lumen's content), smoothness from the outline's
+// raggedness (1.45 → 0, 1.15 → 1), convexity from region / hull area (0.7 → 0, 0.9 → 1; reported as
+// smoothness), size from the radius (the smallest sought → 0, ten times it → 1). Candidates whose
+// centre lies within the lumen of a better one (or the better one's centre within theirs) are
+// dropped (one vessel, one box).
 #include <string>
 #include <vector>
 
@@ -31,13 +36,15 @@ struct SuggestParams {
   double pxPerMinRadius = 4;       // analysis px across the smallest radius…
   int maxAnalysisSide = 2048;      // …unless the analysis image would be longer than this
   double paleFraction = 0.4;       // pale: OD below glass + this × (tissue − glass)
+  int enclosedLevels = 3;          // OD levels between the tissue's and the dense tail's at which regions a
+                                   // wall encloses are sought (lumens full of content); 0: pale regions only
   double roiScale = 5.5;           // box side = this × the lumen's diameter (the generator's ROIs)…
   int minRoiSidePx = 256;          // …and at least this many level-0 px
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SuggestParams, minRadiusUm, minRadiusPx, maxRadiusFraction, maxCount,
-                                                minScore, pxPerMinRadius, maxAnalysisSide, paleFraction, roiScale,
-                                                minRoiSidePx)
+                                                minScore, pxPerMinRadius, maxAnalysisSide, paleFraction, enclosedLevels,
+                                                roiScale, minRoiSidePx)
 
 struct VesselSuggestion {
   std::string name;                                                              // "s1", "s2", … in rank order
@@ -46,6 +53,8 @@ struct VesselSuggestion {
   double radiusPx = 0;                                                           // its equivalent radius, level-0 px
   double score = 0;                                                              // [0, 1]
   double shape = 0, depth = 0, wall = 0, content = 0, smoothness = 0, size = 0;  // the score's parts
+  bool enclosed = false;  // found as a region a denser wall encloses, not as a pale one
+  bool filled = false;    // enclosed, and most of its lumen is not pale: plasma, red cells
 };
 
 struct SuggestResult {

@@ -56,7 +56,10 @@ void SuggestionOverlay::paintOverlay(QPainter& p, const SlideView& view) {
     p.drawRect(r);
     p.setPen(QPen(kSuggestColour, 2, Qt::DashLine));
     p.drawRect(r);
-    const QString label = tr("%1 · score %2").arg(QString::fromStdString(s.name)).arg(s.score, 0, 'f', 2);
+    // A lumen found by the wall around it, most of it plasma or red cells rather than glass.
+    const QString label = (s.filled ? tr("%1 · score %2 · filled lumen") : tr("%1 · score %2"))
+                              .arg(QString::fromStdString(s.name))
+                              .arg(s.score, 0, 'f', 2);
     const QRectF text(r.left(), r.bottom() + 2, fm.horizontalAdvance(label) + 8, fm.height() + 4);
     p.fillRect(text, QColor(0, 0, 0, 170));
     p.setPen(kSuggestColour);

@@ -16,31 +16,21 @@
 #include "core/io/SlideFactory.h"
 #include "core/metrics/GroundTruth.h"
 #include "core/synth/StackGenerator.h"
+#include "core/vessel/SuggestTruth.h"
 #include "core/vessel/VesselSuggest.h"
 
 namespace wsi {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
 
-struct TrueLumen {
-  cv::Point2d centre;
-  double radius = 0;
-};
-
-// Section 1 of a generated one-section stack (written once per seed and vessel count).
-std::string generatedSlide(uint64_t seed, int vessels) {
-  const fs::path dir =
-      fs::path(WSI_TEST_TMP_DIR) / "suggest" / ("demo-" + std::to_string(seed) + "-" + std::to_string(vessels));
+// Section 1 of a generated one-section stack (written once per name).
+std::string generatedSlide(const std::string& name, const SynthParams& params) {
+  const fs::path dir = fs::path(WSI_TEST_TMP_DIR) / "suggest" / name;
   if (!fs::is_regular_file(dir / "ground_truth.json")) {
-    SynthParams p = synthPreset("demo");
-    p.sections = 1;
-    p.seed = seed;
-    p.vessels = vessels;
     const fs::path mine = dir.string() + ".tmp" + std::to_string(::getpid());
     fs::remove_all(mine);
-    generateStack(p, mine.string(), Progress::none());
+    generateStack(params, mine.string(), Progress::none());
     std::error_code ec;
     fs::rename(mine, dir, ec);
     if (ec) fs::remove_all(mine);
@@ -48,53 +38,81 @@ std::string generatedSlide(uint64_t seed, int vessels) {
   return dir.string();
 }
 
-std::vector<TrueLumen> trueLumens(const std::string& dir) {
-  std::vector<TrueLumen> out;
-  const GroundTruth truth = readGroundTruth(dir);
-  for (const auto& v : truth.sections.at(0).vessels) {
-    const cv::Mat m = cv::imread(v.maskPath, cv::IMREAD_GRAYSCALE);
-    const cv::Moments mo = cv::moments(m, true);
-    if (mo.m00 <= 0) continue;
-    out.push_back({{v.maskOffset.x + mo.m10 / mo.m00, v.maskOffset.y + mo.m01 / mo.m00}, std::sqrt(mo.m00 / kPi)});
-  }
-  return out;
+std::string demoSlide(uint64_t seed, int vessels) {
+  SynthParams p = synthPreset("demo");
+  p.sections = 1;
+  p.seed = seed;
+  p.vessels = vessels;
+  return generatedSlide("demo-" + std::to_string(seed) + "-" + std::to_string(vessels), p);
 }
 
-// One lumen inside the other's circle: the same vessel (the generator's branches share their
-// parent's lumen near the branch point, so one suggestion may find two vessels).
-bool sameLumen(const VesselSuggestion& s, const TrueLumen& t) {
-  return cv::norm(s.centre0 - t.centre) < std::max(s.radiusPx, t.radius);
+struct Pooled {
+  int sought = 0, found = 0, soughtWithContent = 0, foundWithContent = 0, suggested = 0, right = 0;
+  void add(const SuggestTruthScore& t) {
+    sought += t.sought, found += t.found, suggested += int(t.right.size()), right += t.rightCount;
+    soughtWithContent += t.soughtWithContent, foundWithContent += t.foundWithContent;
+  }
+};
+
+// Suggestions on section 1 of `dir`, scored against its lumens of radius >= 10 px at level 0 (the
+// target; one suggestion may find two vessels where a branch shares its parent's lumen).
+SuggestTruthScore suggestAndScore(const std::string& dir, const SuggestParams& params, double* seconds = nullptr) {
+  const SlidePtr slide = openSlide(dir + "/section-01.tif");
+  const auto t0 = std::chrono::steady_clock::now();
+  const SuggestResult r = suggestVessels(*slide, params, Progress::none());
+  if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& s : r.suggestions) EXPECT_TRUE((cv::Rect(cv::Point(0, 0), slide->levelSize(0)) & s.box0) == s.box0);
+  return scoreSuggestions(r, readGroundTruth(dir), 0, 10);
 }
 
 TEST(VesselSuggest, FindsTheGeneratedVessels) {
-  int truths = 0, found = 0, suggested = 0, right = 0;
+  Pooled all;
   std::vector<double> seconds;
   for (int vessels : {3, 8})
     for (uint64_t seed : {1, 2, 3}) {
-      const std::string dir = generatedSlide(seed, vessels);
-      const SlidePtr slide = openSlide(dir + "/section-01.tif");
-      const auto t0 = std::chrono::steady_clock::now();
-      const SuggestResult r = suggestVessels(*slide, SuggestParams{}, Progress::none());
-      seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      const std::vector<TrueLumen> lumens = trueLumens(dir);
-      int f = 0, ok = 0, sought = 0;
-      for (const auto& t : lumens)
-        if (t.radius >= 10)  // the target: lumens of radius >= 10 px at level 0
-          ++sought, f += std::any_of(r.suggestions.begin(), r.suggestions.end(),
-                                     [&](const auto& s) { return sameLumen(s, t); });
-      for (const auto& s : r.suggestions)
-        ok += std::any_of(lumens.begin(), lumens.end(), [&](const auto& t) { return sameLumen(s, t); });
-      std::printf("[ suggest ] seed %d, %d vessels: %d of %zu lumens found, %d of %zu suggestions right, %.2f s\n",
-                  int(seed), vessels, f, size_t(sought), ok, r.suggestions.size(), seconds.back());
-      truths += sought, found += f, suggested += int(r.suggestions.size()), right += ok;
-      for (const auto& s : r.suggestions) EXPECT_TRUE((cv::Rect(0, 0, 4096, 4096) & s.box0) == s.box0);
+      double s = 0;
+      const SuggestTruthScore t = suggestAndScore(demoSlide(seed, vessels), SuggestParams{}, &s);
+      seconds.push_back(s);
+      std::printf("[ suggest ] seed %d, %d vessels: %d of %d lumens found, %d of %zu suggestions right, %.2f s\n",
+                  int(seed), vessels, t.found, t.sought, t.rightCount, t.right.size(), s);
+      all.add(t);
     }
   std::sort(seconds.begin(), seconds.end());
-  std::printf("[ suggest ] recall %.3f, precision %.3f, median %.2f s per slide\n", double(found) / truths,
-              double(right) / suggested, seconds[seconds.size() / 2]);
-  EXPECT_GE(double(found) / truths, 0.9);
-  EXPECT_GE(double(right) / suggested, 0.7);
+  std::printf("[ suggest ] recall %.3f, precision %.3f, median %.2f s per slide\n", double(all.found) / all.sought,
+              double(all.right) / all.suggested, seconds[seconds.size() / 2]);
+  EXPECT_GE(double(all.found) / all.sought, 0.9);
+  EXPECT_GE(double(all.right) / all.suggested, 0.7);
   EXPECT_LE(seconds[seconds.size() / 2], 4.0);  // the target is 2 s; the test machine is shared
+}
+
+// Lumens full of plasma and red cells are not pale; the wall that encloses them finds them. Every
+// lumen of these slides has content, in the CD31 + SMA stain (rings) and in H&E.
+TEST(VesselSuggest, FindsLumensFullOfContent) {
+  Pooled withWalls, paleOnly;
+  for (const std::string stain : {"cd31-sma", "he"})
+    for (uint64_t seed : {1, 2, 3}) {
+      SynthParams p = synthPreset("demo");
+      p.sections = 1, p.seed = seed, p.vessels = 4, p.stains = {stain};
+      p.lumenContent = 1, p.lumenContentFill = 0.95;
+      const std::string dir = generatedSlide("content-" + stain + "-" + std::to_string(seed), p);
+      const SuggestTruthScore t = suggestAndScore(dir, SuggestParams{});
+      SuggestParams pale;
+      pale.enclosedLevels = 0;
+      const SuggestTruthScore u = suggestAndScore(dir, pale);
+      std::printf(
+          "[ suggest ] %s seed %d: %d of %d lumens with content found (pale regions only: %d), "
+          "%d of %zu suggestions right\n",
+          stain.c_str(), int(seed), t.foundWithContent, t.soughtWithContent, u.foundWithContent, t.rightCount,
+          t.right.size());
+      withWalls.add(t), paleOnly.add(u);
+    }
+  ASSERT_GT(withWalls.soughtWithContent, 0);
+  const double recall = double(withWalls.foundWithContent) / withWalls.soughtWithContent;
+  std::printf("[ suggest ] lumens with content: recall %.3f (pale regions only %.3f), precision %.3f\n", recall,
+              double(paleOnly.foundWithContent) / paleOnly.soughtWithContent,
+              double(withWalls.right) / withWalls.suggested);
+  EXPECT_GE(recall, 0.9);
+  EXPECT_GE(double(withWalls.right) / withWalls.suggested, 0.7);
 }
 
 TEST(VesselSuggest, PaknezhadVesselAmongTheTopFive) {
@@ -115,7 +133,8 @@ TEST(VesselSuggest, BadInputGivesClearErrors) {
   SuggestParams p;
   p.maxCount = 0;
   p.paleFraction = 2;
-  EXPECT_EQ(p.validate().size(), 2u);
+  p.enclosedLevels = -1;
+  EXPECT_EQ(p.validate().size(), 3u);
   const cv::Mat rgb(64, 64, CV_8UC3, cv::Scalar(240, 240, 240));
   EXPECT_THROW(suggestVesselsInImage(rgb, 1, rgb.size(), 10, p, Progress::none()), UsageError);
   const SuggestResult r = suggestVesselsInImage(rgb, 1, rgb.size(), 10, SuggestParams{}, Progress::none());
