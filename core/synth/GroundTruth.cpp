@@ -170,6 +170,12 @@ void GroundTruthBuilder::addSection(const SectionModel& m, std::vector<SynthVess
                        {"content_fraction", area > 0 ? double(mask.contentPx) / area : 0.0}});
     masks.push_back(std::move(mask));
   }
+  if (i == 0)  // a branch that leaves its parent inside the stack: the parent's box holds the junction
+    for (size_t t = 0; t < m_rois.size(); ++t)
+      if (m_rois[t].empty() && m_block.tubes()[t].parent >= 0) {
+        const auto p = size_t(m_block.tubes()[t].parent);
+        m_rois[t] = m_rois[p], m_roiBlock[t] = m_roiBlock[p], m_landmarksBlock[t] = m_landmarksBlock[p];
+      }
   m_sections.push_back({{"index", i},
                         {"file", sectionName(i) + ".tif"},
                         {"z_um", m.z()},

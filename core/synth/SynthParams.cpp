@@ -23,6 +23,7 @@ std::vector<std::string> SynthParams::validate() const {
   need(lumenRadiusMin >= 0.001 && lumenRadiusMin <= lumenRadiusMax && lumenRadiusMax <= 0.08,
        "lumenRadiusMin/Max: need 0.001 <= min <= max <= 0.08");
   need(maxTiltDeg >= 0 && maxTiltDeg <= 60, "maxTiltDeg: must be in 0..60");
+  need(branchStart >= -1 && branchStart <= 0.8, "branchStart: must be in -1..0.8");
   need(artefactsMin >= 0 && artefactsMin <= artefactsMax && artefactsMax <= 8,
        "artefactsMin/Max: need 0 <= min <= max <= 8");
   need(debrisPerSection >= 0 && debrisPerSection <= 200, "debrisPerSection: must be in 0..200");

@@ -15,9 +15,10 @@ struct SynthParams {
   int sections = 8;
   int width = 4096;  // level-0 px of every section
   int height = 4096;
-  int vessels = 3;     // main vessel tubes; one extra branch tube is added when >= 1
-  bool branch = true;  // add a branch tube leaving vessel 1
-  double mpp = 0.5;    // microns per level-0 pixel
+  int vessels = 3;            // main vessel tubes; one extra branch tube is added when >= 1
+  bool branch = true;         // add a branch tube leaving vessel 1…
+  double branchStart = -0.4;  // …at this fraction of the sectioned depth (< 0: before the first section)
+  double mpp = 0.5;           // microns per level-0 pixel
   double sectionThicknessUm = 4.0;
   int tileSize = 256;
   int jpegQuality = 90;
@@ -44,11 +45,12 @@ struct SynthParams {
   std::vector<std::string> validate() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SynthParams, preset, seed, sections, width, height, vessels, branch,
-                                                mpp, sectionThicknessUm, tileSize, jpegQuality, tissueFraction,
-                                                lumenRadiusMin, lumenRadiusMax, maxTiltDeg, artefactsMin, artefactsMax,
-                                                debrisPerSection, maxTranslationFraction, rotate, maxRotationDeg,
-                                                warpAmplitude, stainVariation, stains, stainHueDeg, lumenContent,
-                                                lumenContentFill, redCellDensity, wallRaggedness)
+                                                branchStart, mpp, sectionThicknessUm, tileSize, jpegQuality,
+                                                tissueFraction, lumenRadiusMin, lumenRadiusMax, maxTiltDeg,
+                                                artefactsMin, artefactsMax, debrisPerSection, maxTranslationFraction,
+                                                rotate, maxRotationDeg, warpAmplitude, stainVariation, stains,
+                                                stainHueDeg, lumenContent, lumenContentFill, redCellDensity,
+                                                wallRaggedness)
 
 // "demo" (8 x 4096², 3 vessels, seed 1), "bench" (12 x 8192²), "large" (1 x 40000²), "tiny" (4 x 1024²),
 // "multistain" (8 x 6000², stained in turn cd31-sma, he, cd31, nuclear; half the lumens with content),

@@ -121,12 +121,12 @@ void TissueBlock::makeTubes() {
     t.z0 = 0;
     m_tubes.push_back(t);
   }
-  if (m_params.branch && !m_tubes.empty()) {  // a branch leaving v1 shortly before the first section
+  if (m_params.branch && !m_tubes.empty()) {  // a branch leaving v1 (by default shortly before the first section)
     const VesselTube& p = m_tubes.front();
     VesselTube b = p;
     b.id = "v" + std::to_string(m_tubes.size() + 1);
     b.parent = 0;
-    b.z0 = -0.4 * depth - 2 * m_params.sectionThicknessUm;
+    b.z0 = m_params.branchStart * depth - (m_params.branchStart < 0 ? 2 * m_params.sectionThicknessUm : 0);
     b.p0 = p.centre(b.z0);
     b.r0 = p.r0 * uniform(rng, 0.5, 0.7);
     const double needed = (p.r0 + b.r0) * 0.9 / ((depth - b.z0) / m_params.mpp);  // separate by the last section

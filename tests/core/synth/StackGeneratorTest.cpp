@@ -204,6 +204,37 @@ TEST(StackGenerator, MainVesselsAreApart) {
     }
 }
 
+// A branch that leaves its parent inside the stack (branchStart >= 0) is absent from the first
+// section; its ROI is its parent's box, which holds the junction, and it appears further down.
+TEST(StackGenerator, ABranchInsideTheStackTakesItsParentsBox) {
+  SynthParams p = synthPreset("tiny");
+  p.sections = 8;
+  p.branchStart = 0.4;
+  const std::string dir = std::string(WSI_TEST_TMP_DIR) + "/synth-branch-inside";
+  std::filesystem::remove_all(dir);
+  generateStack(p, dir, Progress::none());
+  const Json gt = readJsonFile(dir + "/ground_truth.json");
+  std::string branch, parent;
+  Json branchRoi, parentRoi;
+  for (const auto& v : gt["vessels"])
+    if (!v["branch_of"].is_null()) branch = v["id"], parent = v["branch_of"], branchRoi = v["roi"];
+  for (const auto& v : gt["vessels"])
+    if (v["id"] == parent) parentRoi = v["roi"];
+  ASSERT_FALSE(branch.empty());
+  EXPECT_EQ(branchRoi, parentRoi);
+  EXPECT_GT(branchRoi[2].get<int>(), 0);
+  const auto has = [&](const Json& section) {
+    for (const auto& v : section["vessels"])
+      if (v["id"] == branch && v["lumen_area_px"].get<int>() > 0) return true;
+    return false;
+  };
+  EXPECT_FALSE(has(gt["sections"][0]));
+  EXPECT_TRUE(has(gt["sections"][7]));
+  SynthParams bad = p;
+  bad.branchStart = 2;
+  EXPECT_EQ(bad.validate().size(), 1u);
+}
+
 TEST(StackGenerator, WritesSlidesOpenSlideReadsBack) {
   SynthParams p = tiny(4);
   p.sections = 2;
