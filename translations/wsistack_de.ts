@@ -2570,6 +2570,54 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
     </message>
 </context>
 <context>
+    <name>wsi::ui::SuggestSettingsDialog</name>
+    <message>
+        <location filename="../ui/suggest/SuggestSettingsDialog.cpp" line="+25"/>
+        <source>Suggestion Settings</source>
+        <translation>Vorschlagseinstellungen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>µm</source>
+        <translation>µm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>px (level 0)</source>
+        <translation>px (Ebene 0)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Smallest lumen &amp;radius:</source>
+        <translation>Kleinster Lumen&amp;radius:</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>At &amp;most this many:</source>
+        <translation>&amp;Höchstens so viele:</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Lowest &amp;score shown:</source>
+        <translation>Niedrigster angezeigter &amp;Wert:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Also find lumens &amp;full of blood by their wall</source>
+        <translation>Auch blut&amp;gefüllte Lumina an ihrer Wand finden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lumens full of plasma or red cells are not pale; a wall denser than the tissue encloses them</source>
+        <translation>Lumina voller Plasma oder Erythrozyten sind nicht hell; eine Wand, dichter als das Gewebe, umschließt sie</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Defaults</source>
+        <translation>Standardwerte</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::SuggestionOverlay</name>
     <message>
         <location filename="../ui/suggest/SuggestionOverlay.cpp" line="+60"/>
@@ -3099,7 +3147,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
 <context>
     <name>wsi::ui::VesselSuggestActions</name>
     <message>
-        <location filename="../ui/suggest/VesselSuggestActions.cpp" line="+31"/>
+        <location filename="../ui/suggest/VesselSuggestActions.cpp" line="+32"/>
         <source>Suggest &amp;Vessels</source>
         <translation>&amp;Gefäße vorschlagen</translation>
     </message>
@@ -3107,6 +3155,16 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <location line="+2"/>
         <source>Find candidate vessel lumens on the reference slice (Ctrl+Shift+V)</source>
         <translation>Mögliche Gefäßlumen auf dem Referenzschnitt finden (Strg+Umschalt+V)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Suggestion Settings…</source>
+        <translation>Vorschlagseinstellungen…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>What Suggest Vessels looks for: the smallest lumen, how many, the lowest score</source>
+        <translation>Wonach „Gefäße vorschlagen“ sucht: das kleinste Lumen, wie viele, der niedrigste Wert</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -3125,12 +3183,12 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
     </message>
     <message>
         <location line="+12"/>
-        <location line="+33"/>
+        <location line="+34"/>
         <source>Suggesting vessels…</source>
         <translation>Gefäße werden gesucht…</translation>
     </message>
     <message>
-        <location line="-30"/>
+        <location line="-31"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -3140,7 +3198,7 @@ Referenzschnitt: Der Stapel wird auf ihn registriert</translation>
         <translation>Den Gefäßvorschlag anhalten</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>No vessels found on the reference slice.</source>
         <translation>Auf dem Referenzschnitt wurden keine Gefäße gefunden.</translation>
     </message>

@@ -209,7 +209,7 @@ Put the slides back or correct their paths in the project file.</numerusform>
 <context>
     <name>wsi::ui::VesselSuggestActions</name>
     <message numerus="yes">
-        <location filename="../ui/suggest/VesselSuggestActions.cpp" line="+111"/>
+        <location filename="../ui/suggest/VesselSuggestActions.cpp" line="+115"/>
         <source>%n vessel(s) suggested: ✓ makes one an ROI, ✕ dismisses it.</source>
         <translation>
             <numerusform>%n vessel suggested: ✓ makes it an ROI, ✕ dismisses it.</numerusform>

@@ -2552,6 +2552,54 @@ Put the slides back or correct their paths in the project file.</source>
     </message>
 </context>
 <context>
+    <name>wsi::ui::SuggestSettingsDialog</name>
+    <message>
+        <location filename="../ui/suggest/SuggestSettingsDialog.cpp" line="+25"/>
+        <source>Suggestion Settings</source>
+        <translation>建议设置</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>µm</source>
+        <translation>µm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>px (level 0)</source>
+        <translation>像素（第 0 层）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Smallest lumen &amp;radius:</source>
+        <translation>最小管腔半径(&amp;R)：</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>At &amp;most this many:</source>
+        <translation>最多数量(&amp;M)：</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Lowest &amp;score shown:</source>
+        <translation>显示的最低评分(&amp;S)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Also find lumens &amp;full of blood by their wall</source>
+        <translation>同时依据血管壁查找充满血液的管腔(&amp;F)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lumens full of plasma or red cells are not pale; a wall denser than the tissue encloses them</source>
+        <translation>充满血浆或红细胞的管腔并不淡染；它们被比周围组织更致密的管壁包围</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Defaults</source>
+        <translation>默认值</translation>
+    </message>
+</context>
+<context>
     <name>wsi::ui::SuggestionOverlay</name>
     <message>
         <location filename="../ui/suggest/SuggestionOverlay.cpp" line="+60"/>
@@ -3075,7 +3123,7 @@ Reference slice: the stack is registered onto it</source>
 <context>
     <name>wsi::ui::VesselSuggestActions</name>
     <message>
-        <location filename="../ui/suggest/VesselSuggestActions.cpp" line="+31"/>
+        <location filename="../ui/suggest/VesselSuggestActions.cpp" line="+32"/>
         <source>Suggest &amp;Vessels</source>
         <translation>建议血管(&amp;V)</translation>
     </message>
@@ -3083,6 +3131,16 @@ Reference slice: the stack is registered onto it</source>
         <location line="+2"/>
         <source>Find candidate vessel lumens on the reference slice (Ctrl+Shift+V)</source>
         <translation>在参考切片上查找候选血管管腔（Ctrl+Shift+V）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Suggestion Settings…</source>
+        <translation>建议设置…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>What Suggest Vessels looks for: the smallest lumen, how many, the lowest score</source>
+        <translation>“建议血管”查找的内容：最小管腔、数量、最低评分</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -3101,12 +3159,12 @@ Reference slice: the stack is registered onto it</source>
     </message>
     <message>
         <location line="+12"/>
-        <location line="+33"/>
+        <location line="+34"/>
         <source>Suggesting vessels…</source>
         <translation>正在建议血管…</translation>
     </message>
     <message>
-        <location line="-30"/>
+        <location line="-31"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
@@ -3116,7 +3174,7 @@ Reference slice: the stack is registered onto it</source>
         <translation>停止血管建议</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>No vessels found on the reference slice.</source>
         <translation>参考切片上未找到血管。</translation>
     </message>

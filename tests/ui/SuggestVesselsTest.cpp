@@ -1,10 +1,14 @@
 // Edit ▸ Suggest Vessels on a generated stack: the boxes drawn are core's suggestions for the
 // reference slide, clicking ✓ makes one an ROI with exactly that box (undoable), ✕ dismisses one,
-// Cancel ends a run without suggestions, and opening another stack drops them.
+// Cancel ends a run without suggestions, opening another stack drops them, and the settings dialog's
+// values are what the next run uses.
 #include <QAction>
+#include <QCheckBox>
 #include <QDir>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -15,6 +19,7 @@
 #include "core/vessel/VesselSuggest.h"
 #include "ui/main/MainWindow.h"
 #include "ui/roi/RoiModel.h"
+#include "ui/suggest/SuggestSettingsDialog.h"
 #include "ui/suggest/SuggestionOverlay.h"
 #include "ui/suggest/VesselSuggestActions.h"
 #include "ui/view/SlideView.h"
@@ -94,6 +99,51 @@ class SuggestVesselsTest : public QObject {
     suggest->dismissAction()->trigger();
     QVERIFY(suggest->overlay()->suggestions().empty());
     QVERIFY(!suggest->dismissAction()->isEnabled());
+  }
+
+  // Edit ▸ Suggestion Settings…: what the dialog sets is what the next run uses, and it is remembered;
+  // malformed stored settings give the defaults.
+  void settingsAreUsedAndRemembered() {
+    QSettings().remove(QStringLiteral("suggest/params"));
+    SuggestSettingsDialog dialog(SuggestSettingsDialog::load());
+    QCOMPARE(dialog.params().maxCount, SuggestParams{}.maxCount);
+    auto* max = dialog.findChild<QSpinBox*>();
+    auto* filled = dialog.findChild<QCheckBox*>();
+    QVERIFY(max && filled && filled->isChecked());
+    max->setValue(1);
+    filled->setChecked(false);
+    QCOMPARE(dialog.params().enclosedLevels, 0);
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    QDir().mkpath(QStringLiteral(WSI_SCREENSHOT_DIR));
+    dialog.grab().save(QStringLiteral(WSI_SCREENSHOT_DIR "/suggest-settings.png"));
+    filled->setChecked(true);
+    SuggestSettingsDialog::store(dialog.params());
+    QCOMPARE(SuggestSettingsDialog::load().maxCount, 1);
+
+    MainWindow window;
+    auto* suggest = new VesselSuggestActions(window);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openPaths({m_stackDir}));
+    QVERIFY(suggest->settingsAction()->isEnabled());
+    QSignalSpy finished(suggest, &VesselSuggestActions::finished);
+    suggest->suggest();
+    QVERIFY(finished.wait(60000));
+    SuggestParams one;
+    one.maxCount = 1;
+    const std::string ref = window.stack()->slice(size_t(window.referenceSlice())).path();
+    const SuggestResult core = suggestVessels(*openSlide(ref), one, Progress::none());
+    QCOMPARE(suggest->overlay()->suggestions().size(), size_t(1));
+    QCOMPARE(suggest->overlay()->suggestions()[0].box0, core.suggestions.at(0).box0);
+
+    dialog.restoreDefaults();
+    QCOMPARE(dialog.params().maxCount, SuggestParams{}.maxCount);
+    QSettings().setValue(QStringLiteral("suggest/params"), QStringLiteral("{\"maxCount\": \"many\""));
+    QCOMPARE(SuggestSettingsDialog::load().maxCount, SuggestParams{}.maxCount);
+    QSettings().setValue(QStringLiteral("suggest/params"), QStringLiteral("{\"maxCount\": 0}"));  // invalid
+    QCOMPARE(SuggestSettingsDialog::load().maxCount, SuggestParams{}.maxCount);
+    QSettings().remove(QStringLiteral("suggest/params"));
   }
 
   // The work itself stops at its first check of a cancelled token (Cancel does not merely drop a result).

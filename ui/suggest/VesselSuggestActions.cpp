@@ -13,6 +13,7 @@
 #include "ui/main/MainActions.h"
 #include "ui/main/MainWindow.h"
 #include "ui/roi/RoiModel.h"
+#include "ui/suggest/SuggestSettingsDialog.h"
 #include "ui/suggest/SuggestionOverlay.h"
 #include "ui/view/SlideView.h"
 
@@ -31,6 +32,8 @@ VesselSuggestActions::VesselSuggestActions(MainWindow& window)
   m_suggest = edit->addAction(tr("Suggest &Vessels"), this, &VesselSuggestActions::suggest);
   m_suggest->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V));
   m_suggest->setToolTip(tr("Find candidate vessel lumens on the reference slice (Ctrl+Shift+V)"));
+  m_settings = edit->addAction(tr("Suggestion Settings…"), this, &VesselSuggestActions::editSettings);
+  m_settings->setToolTip(tr("What Suggest Vessels looks for: the smallest lumen, how many, the lowest score"));
   m_dismiss = edit->addAction(tr("Dismiss Suggestions"), this, &VesselSuggestActions::dismissAll);
   createStatusWidget();
   window.slideView()->addOverlay(m_overlay);
@@ -86,7 +89,8 @@ void VesselSuggestActions::suggest() {
   m_overlay->setSuggestions({});
   const int generation = ++m_runGeneration;
   // A slide of its own: the view's tile loader reads the shown one meanwhile.
-  m_job->start([path = m_slicePath](Progress& p) { return suggestVessels(*openSlide(path), SuggestParams{}, p); },
+  m_job->start([path = m_slicePath, params = SuggestSettingsDialog::load()](
+                   Progress& p) { return suggestVessels(*openSlide(path), params, p); },
                [this, generation](const SuggestResult& r) {
                  if (generation == m_runGeneration) onResult(r);
                  else end({});
@@ -133,6 +137,11 @@ bool VesselSuggestActions::accept(int index) {
   }
   m_overlay->remove(index);
   return true;
+}
+
+void VesselSuggestActions::editSettings() {
+  SuggestSettingsDialog dialog(SuggestSettingsDialog::load(), &m_window);
+  if (dialog.exec() == QDialog::Accepted) SuggestSettingsDialog::store(dialog.params());
 }
 
 void VesselSuggestActions::dismiss(int index) { m_overlay->remove(index); }

@@ -3,8 +3,8 @@
 // worker with a progress line and Cancel in the status bar; the candidates are drawn over the slide
 // as dashed boxes (SuggestionOverlay) where ✓ makes one an ROI (through the ROI model, so it is
 // undoable and the session's edit guard applies) and ✕ dismisses it; Edit ▸ Dismiss Suggestions
-// clears them all. Opening another stack cancels a run and drops the suggestions. Created once in
-// app/gui/main.cpp.
+// clears them all; Edit ▸ Suggestion Settings… sets what it looks for (SuggestSettingsDialog).
+// Opening another stack cancels a run and drops the suggestions. Created once in app/gui/main.cpp.
 #include <QObject>
 #include <QPointer>
 #include <QString>
@@ -38,10 +38,12 @@ class VesselSuggestActions : public QObject {
   bool accept(int index);
   void dismiss(int index);
   void dismissAll();
+  void editSettings();  // Edit ▸ Suggestion Settings… (SuggestSettingsDialog), remembered
 
   SuggestionOverlay* overlay() const { return m_overlay; }
   QAction* suggestAction() const { return m_suggest; }
   QAction* dismissAction() const { return m_dismiss; }
+  QAction* settingsAction() const { return m_settings; }
   QPushButton* cancelButton() const { return m_cancel; }
   QString statusText() const;
 
@@ -61,6 +63,7 @@ class VesselSuggestActions : public QObject {
   CoreJob* m_job;
   QAction* m_suggest = nullptr;
   QAction* m_dismiss = nullptr;
+  QAction* m_settings = nullptr;
   QWidget* m_statusWidget = nullptr;
   QLabel* m_label = nullptr;
   QProgressBar* m_progress = nullptr;
