@@ -77,6 +77,7 @@ void printScore(const std::string& roi, const CentrelineScore& s, const TruthVes
 struct LoadedMasks {
   std::vector<RegisteredMasks> masks;
   std::vector<std::string> sources;
+  std::vector<std::vector<std::pair<int, std::string>>> flagged;  // per mask set: the lumen step's flagged sections
   int reference = 0;
 };
 
@@ -103,7 +104,11 @@ LoadedMasks loadMasks(const AnalyseOptions& o) {
     return out;
   }
   if (!o.registration.empty()) throw UsageError("--registration", "only with --masks naming a generated stack");
-  for (const auto& d : maskFolders(o.masks, o.rois)) out.masks.push_back(readMaskFolder(d)), out.sources.push_back(d);
+  for (const auto& d : maskFolders(o.masks, o.rois)) {
+    out.masks.push_back(readMaskFolder(d));
+    out.sources.push_back(d);
+    out.flagged.push_back(flaggedMaskSections(d));
+  }
   return out;
 }
 
@@ -115,9 +120,19 @@ void run(const AnalyseOptions& o) {
   Progress progress(&sink, &cancelToken());
   std::vector<VesselAnalysis> results;
   Json truthJson = Json::array();
-  for (const RegisteredMasks& masks : loaded.masks) {
+  for (size_t m = 0; m < loaded.masks.size(); ++m) {
+    const RegisteredMasks& masks = loaded.masks[m];
     if (!o.saveMasks.empty()) writeMaskFolder((fs::path(o.saveMasks) / masks.roiName).string(), masks);
     VesselAnalysis a = analyseVessel(masks, params, progress);
+    if (m < loaded.flagged.size() && !loaded.flagged[m].empty()) {
+      // The masks are analysed as they are; the figures may follow a leak, and the user must know.
+      std::string list;
+      for (const auto& [section, flag] : loaded.flagged[m])
+        list += (list.empty() ? "" : ", ") + std::to_string(section);
+      const std::string note = "the lumen step flagged section(s) " + list + " (" + loaded.flagged[m].front().second +
+                               "): the figures include their masks; check or correct them";
+      a.notes.push_back(note);  // printed with the summary, and in the JSON
+    }
     if (a.status == StageStatus::Ok && !o.noSurface) measureSurface(a, masks, progress);
     printSummary(a);
     if (!o.truth.empty() && a.status == StageStatus::Ok) {

@@ -114,4 +114,23 @@ RegisteredMasks readMaskFolder(const std::string& dir) {
   return m;
 }
 
+std::vector<std::pair<int, std::string>> flaggedMaskSections(const std::string& dir) {
+  const std::string index = (fs::path(dir) / "masks.json").string();
+  const Json j = readJsonFile(index);
+  std::vector<std::pair<int, std::string>> out;
+  try {
+    const Json& sections = j.at("sections");
+    for (size_t k = 0; k < sections.size(); ++k) {
+      const Json& lumen = sections[k].value("lumen", Json::object());
+      if (lumen.value("status", std::string()) != "flagged") continue;
+      const Json flags = lumen.value("flags", Json::array());
+      out.emplace_back(sections[k].value("index", int(k)) + 1,
+                       flags.empty() ? std::string() : flags[0].get<std::string>());
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError(index, std::string("malformed lumen report: ") + e.what());
+  }
+  return out;
+}
+
 }  // namespace wsi

@@ -17,5 +17,8 @@ void writeMaskFolder(const std::string& dir, const RegisteredMasks& masks, const
 // IoError naming masks.json or a PNG when missing, malformed or of the wrong size, and naming the
 // field when the box, downsample or mpp is absurd (negative, zero, beyond 10^3).
 RegisteredMasks readMaskFolder(const std::string& dir);
+// The sections (1-based) whose recorded lumen report says `flagged` (a leak, an implausible area or
+// shape), with the first flag of each; empty for a folder without reports. IoError as above.
+std::vector<std::pair<int, std::string>> flaggedMaskSections(const std::string& dir);
 
 }  // namespace wsi

@@ -29,6 +29,17 @@ awk -F, 'NR > 1 && $2 == "ok" && $3 == "um" && $4 > 5 { n++ } END { exit n != 2 
 grep -Eq "^ROI v1: length [0-9.]+ um \(trunk [0-9.]+, tortuosity [0-9.]+\), mean radius [0-9.]+ um" "$WORK/seg.txt" ||
   fail "analyse: summary line: $(cat "$WORK/seg.txt")"
 
+# A section the lumen step flagged (a leak) is analysed as it is, with a note naming it.
+cp -r "$WORK/lumen" "$WORK/lumen-flagged"
+sed -i -E -e '0,/"status": *"ok"/s//"status": "flagged"/' -e '0,/"flags": *\[\]/s//"flags": ["leak: test"]/' \
+  "$WORK/lumen-flagged/v1/masks.json"
+grep -q '"flagged"' "$WORK/lumen-flagged/v1/masks.json" || fail "test set-up: no section flagged"
+"$CLI" analyse --masks "$WORK/lumen-flagged" --roi v1 --out "$WORK/an/flagged.json" -q >"$WORK/flagged.txt" ||
+  fail "analyse (flagged) failed: $(cat "$WORK/flagged.txt")"
+grep -Eq "note: the lumen step flagged section\(s\) [0-9]+ \(leak: test\)" "$WORK/flagged.txt" ||
+  fail "analyse: no note on the flagged section: $(cat "$WORK/flagged.txt")"
+grep -q "the lumen step flagged" "$WORK/an/flagged.json" || fail "analyse: the JSON lacks the note"
+
 # Suggestion on the reference slide: x,y,w,h,name,score lines, best first, that register --roi takes.
 "$CLI" suggest "$stack/section-01.tif" -q --json "$WORK/suggest.json" >"$WORK/suggest.txt" || fail "suggest failed"
 grep -Eq '^[0-9]+,[0-9]+,[0-9]+,[0-9]+,s1,[01]\.[0-9]{3}$' "$WORK/suggest.txt" ||
