@@ -63,7 +63,7 @@ void run(const SuggestOptions& o) {
   for (const auto& s : r.suggestions)
     std::printf("%d,%d,%d,%d,%s,%.3f\n", s.box0.x, s.box0.y, s.box0.width, s.box0.height, s.name.c_str(), s.score);
   if (r.suggestions.empty())
-    std::fprintf(stderr, "wsistack-cli: no vessel found (%d pale region(s) looked at, none scored %.2f or more)\n",
+    std::fprintf(stderr, "wsistack-cli: no vessel found (%d candidate region(s) looked at, none scored %.2f or more)\n",
                  r.candidates, params.minScore);
   std::optional<SuggestTruthScore> score;
   if (truth) {

@@ -61,7 +61,7 @@ struct SuggestResult {
   std::vector<VesselSuggestion> suggestions;
   double downsample = 1;   // of the analysis image
   double minRadiusPx = 0;  // the smallest radius actually sought, level-0 px
-  int candidates = 0;      // pale regions measured
+  int candidates = 0;      // candidate regions measured (pale and enclosed)
   std::vector<std::string> notes;
 };
 
