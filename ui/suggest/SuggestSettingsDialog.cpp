@@ -10,7 +10,6 @@
 #include <QSettings>
 #include <QSpinBox>
 
-#include "core/common/Error.h"
 #include "core/common/Json.h"
 
 namespace wsi::ui {
@@ -77,9 +76,10 @@ SuggestParams SuggestSettingsDialog::params() const {
   else p.minRadiusUm = 0, p.minRadiusPx = std::max(1.0, m_radius->value());
   p.maxCount = m_max->value();
   p.minScore = m_minScore->value();
-  p.enclosedLevels = m_filled->isChecked() ? std::max(1, m_base.enclosedLevels > 0 ? m_base.enclosedLevels
-                                                                                   : SuggestParams{}.enclosedLevels)
-                                           : 0;
+  // On: the levels the parameters had, or the default number when they had none.
+  p.enclosedLevels = !m_filled->isChecked()      ? 0
+                     : m_base.enclosedLevels > 0 ? m_base.enclosedLevels
+                                                 : SuggestParams{}.enclosedLevels;
   return p;
 }
 
