@@ -99,6 +99,31 @@ std::optional<LumenRegion> nearest(const Components& cs, const RegionRules& r, c
   return LumenRegion{cs.full(best, filled), "nearest"};
 }
 
+bool priorSized(double area, const RegionRules& r) {
+  return area >= r.priorArea / r.priorAreaRatio && area <= r.priorArea * r.priorAreaRatio;
+}
+
+// The region of the prior's size nearest the seed (within maxSeedDistance of its nearest pixel).
+std::optional<LumenRegion> movedLikePrior(const Components& cs, const RegionRules& r) {
+  std::vector<double> dist(size_t(cs.count()), std::numeric_limits<double>::infinity());
+  const cv::Mat& labels = cs.labels();
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x) {
+      const int l = labels.at<int>(y, x);
+      if (l > 0) dist[size_t(l)] = std::min(dist[size_t(l)], std::hypot(x - r.seed.x, y - r.seed.y));
+    }
+  std::vector<int> order;
+  for (int l = 1; l < cs.count(); ++l)
+    if (dist[size_t(l)] <= r.maxSeedDistance && cs.rawArea(l) <= r.priorArea * r.priorAreaRatio) order.push_back(l);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return dist[size_t(a)] < dist[size_t(b)]; });
+  for (int l : order) {
+    const cv::Mat filled = cs.filledInBox(l);
+    const double area = cv::countNonZero(filled);
+    if (area >= r.minArea && area <= r.maxArea && priorSized(area, r)) return LumenRegion{cs.full(l, filled), "moved"};
+  }
+  return std::nullopt;
+}
+
 // The hole of the enclosing region `e` that holds the seed `s` (full size).
 cv::Mat holeAround(const Components& cs, const Enclosing& e, cv::Point s) {
   const cv::Mat filled = cs.full(e.label, e.filled);
@@ -118,6 +143,11 @@ std::optional<LumenRegion> chooseRegion(const cv::Mat& region, const RegionRules
   const cv::Point s(std::clamp(int(std::lround(r.seed.x)), 0, region.cols - 1),
                     std::clamp(int(std::lround(r.seed.y)), 0, region.rows - 1));
   const Enclosing e = innermostAround(cs, s);
+  // Only where the seed's region has grown far past the prior (a leak): a lumen
+  // that merely changed size is still the one at the seed.
+  const double grown = r.priorArea * r.priorAreaRatio * r.priorAreaRatio;
+  if (r.priorArea > 0 && e.label > 0 && e.area > grown)
+    if (std::optional<LumenRegion> m = movedLikePrior(cs, r)) return m;
   if (e.label > 0 && e.area > r.maxArea) {
     // Too large. The seed on it, or in a hole with no region of its own (content in a leaking
     // lumen): a leak, nothing here. In a hole that holds other regions (the seed on a vessel wall

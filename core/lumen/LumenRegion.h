@@ -3,6 +3,9 @@
 // connected component is taken with its own holes filled (what a pale rim encloses — plasma, red
 // cells — is lumen; the wall ring enclosed by tissue is not), then the one that overlaps the
 // neighbour's lumen most, else the innermost one enclosing the seed, else the nearest to the seed.
+// With a prior, a seed region that has grown past priorAreaRatio² x the prior's area gives way
+// to the nearest region of the prior's size ("moved": a tilted vessel's lumen a radius or more
+// away from its neighbour's, the seed on the tissue it left).
 #include <optional>
 #include <string>
 
@@ -17,11 +20,12 @@ struct RegionRules {
   double minArea = 0, maxArea = 0;  // px, of the filled region
   double maxSeedDistance = 0;       // px, for a region that does not enclose the seed
   double minOverlap = 0.1;          // IoU with the prior to follow it
+  double priorAreaRatio = 2.0;      // a region within [1/r, r] x priorArea is of the prior's size
 };
 
 struct LumenRegion {
   cv::Mat mask;     // CV_8UC1, full size, holes filled
-  std::string how;  // "overlap", "seed", "nearest"
+  std::string how;  // "overlap", "seed", "moved", "nearest"
 };
 
 // `region`: CV_8UC1, non-zero = below the threshold. Nothing when no component qualifies, or when

@@ -21,7 +21,7 @@ struct EnumNames<LumenStatus> {
 
 struct LumenSectionReport {
   LumenStatus status = LumenStatus::None;
-  std::string how;       // "seed", "overlap" (the neighbour's lumen), "nearest"; for None the reason
+  std::string how;       // "seed", "overlap" (the neighbour's lumen), "moved", "nearest"; for None the reason
   double threshold = 0;  // tissue score threshold of the chosen region (optical density units)
   double contrast = 0;   // mean tissue score just outside the region minus inside
   MaskShape shape;

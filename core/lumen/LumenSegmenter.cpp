@@ -77,7 +77,8 @@ std::optional<Candidate> candidateAt(const Context& c, double t) {
                           c.p.minAreaFraction * roiArea,
                           c.p.maxAreaFraction * roiArea,
                           c.p.maxSeedDistanceFraction * std::max(region.cols, region.rows),
-                          c.p.minOverlap};
+                          c.p.minOverlap,
+                          c.p.maxAreaRatio};
   std::optional<LumenRegion> chosen = chooseRegion(opened, rules);
   if (!chosen) return std::nullopt;
   Candidate k;
@@ -122,7 +123,10 @@ double merit(const Candidate& k) { return k.shape.edgeStrength * k.shape.solidit
 
 // How much a candidate is preferred before its edge strength counts: within the prior's area
 // range, then at the seed or the prior rather than merely near the seed.
-int tier(const Candidate& k, const Context& c) { return 2 * withinPrior(k, c) + (k.how != "nearest"); }
+// A region that merely has the prior's size ("moved") ranks with the nearest ones.
+int tier(const Candidate& k, const Context& c) {
+  return 2 * withinPrior(k, c) + (k.how != "nearest" && k.how != "moved");
+}
 
 // The candidate on the strongest edge among those of the best tier: every 4th threshold first,
 // then the thresholds around the best of those.
@@ -206,9 +210,13 @@ LumenStack segmentLumen(const RoiFrame& frame, const LumenParams& params, Progre
   const int n = int(frame.files.size());
   std::vector<LumenSectionReport> rep(static_cast<size_t>(n));
   int done = 0;
-  // Reference first, then outwards: each section seeded deep inside its already segmented
-  // neighbour's lumen, which is also the prior unless it is flagged (a leak must not spread).
-  auto run = [&](int k, int neighbour) {
+  // Reference first, then outwards: each section seeded deep inside its neighbour's lumen, which
+  // is also the prior when it is `ok`. A flagged neighbour whose mask is still of the size of the
+  // last `ok` lumen on the reference's side (a lumen leaving the box, a ragged outline) seeds
+  // without a prior; one that is not (a leak, a tear, nothing found) is passed over: that `ok`
+  // lumen seeds and is the prior, so a leak spreads neither its mask nor its seed.
+  auto area = [&](int i) { return double(cv::countNonZero(out.sections[size_t(i)])); };
+  auto run = [&](int k, int step) {
     progress.report(ProgressStage::Lumen, done++, n, frame.files[size_t(k)]);
     const cv::Mat rgb = renderSection(frame, k);
     if (rgb.empty()) {
@@ -216,16 +224,24 @@ LumenStack segmentLumen(const RoiFrame& frame, const LumenParams& params, Progre
       rep[size_t(k)].how = "the slide cannot be read";
       return;
     }
-    const cv::Mat near = neighbour >= 0 ? out.sections[size_t(neighbour)] : cv::Mat();
+    int from = k - step;
+    bool prior = step != 0 && rep[size_t(from)].status == LumenStatus::Ok;
+    if (step != 0 && !prior) {
+      int good = from;
+      while (good != frame.reference && rep[size_t(good)].status != LumenStatus::Ok) good -= step;
+      const double ratio = area(from) / std::max(1.0, area(good));
+      const bool sized = ratio <= params.maxAreaRatio && ratio >= 1 / params.maxAreaRatio;
+      if (rep[size_t(good)].status == LumenStatus::Ok && !sized) from = good, prior = true;
+    }
+    const cv::Mat near = step != 0 ? out.sections[size_t(from)] : cv::Mat();
     const cv::Point inside = interiorPoint(near);
-    const bool prior = neighbour >= 0 && rep[size_t(neighbour)].status == LumenStatus::Ok;
     SectionLumen r = segmentSection(rgb, inside.x >= 0 ? cv::Point2d(inside) : seed, prior ? near : cv::Mat(), params);
     out.sections[size_t(k)] = r.mask.empty() ? cv::Mat::zeros(rgb.size(), CV_8UC1) : r.mask;
     rep[size_t(k)] = std::move(r.report);
   };
-  run(frame.reference, -1);
-  for (int k = frame.reference + 1; k < n; ++k) run(k, k - 1);
-  for (int k = frame.reference - 1; k >= 0; --k) run(k, k + 1);
+  run(frame.reference, 0);
+  for (int k = frame.reference + 1; k < n; ++k) run(k, +1);
+  for (int k = frame.reference - 1; k >= 0; --k) run(k, -1);
   progress.report(ProgressStage::Lumen, n, n);
   flagSections(rep, params.flagLimits());
   return {std::move(out), std::move(rep)};

@@ -75,5 +75,32 @@ TEST(LumenRegion, ThePriorWinsOverTheSeed) {
   EXPECT_EQ(chooseRegion(two, r)->how, "seed");
 }
 
+TEST(LumenRegion, ALumenThatMovedAwayFromTheSeedIsFollowedOutOfALeak) {
+  // A tilted vessel: its lumen (r 14) lies 65 px from where the neighbour's was, and the seed —
+  // deep in the neighbour's lumen — lands on the pale tissue beside it, one region far larger
+  // than the prior. The region of the prior's size nearest the seed is the lumen.
+  cv::Mat m = cv::Mat::zeros(200, 200, CV_8UC1);
+  cv::rectangle(m, cv::Rect(60, 60, 80, 80), cv::Scalar(255), cv::FILLED);  // pale tissue (6400 px)
+  cv::circle(m, {100, 35}, 14, cv::Scalar(255), cv::FILLED);                // the lumen, walled off
+  RegionRules r = rules({100, 100});
+  r.maxArea = 20000;
+  r.maxSeedDistance = 60;
+  r.prior = disk(14, {100, 100});
+  r.priorArea = cv::countNonZero(r.prior);
+  r.minOverlap = 0.99;  // the tissue overlaps the prior; too little to follow it
+  const std::optional<LumenRegion> o = chooseRegion(m, r);
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->how, "moved");
+  EXPECT_EQ(cv::countNonZero(o->mask ^ disk(14, {100, 35})), 0);
+  // Without a prior, the seed's region (the tissue) as before.
+  RegionRules none = r;
+  none.prior = cv::Mat();
+  none.priorArea = 0;
+  EXPECT_EQ(chooseRegion(m, none)->how, "seed");
+  // A seed region that only grew (within priorAreaRatio² x the prior's area) is still the lumen.
+  r.priorArea = 6400 / 3.5;
+  EXPECT_EQ(chooseRegion(m, r)->how, "seed");
+}
+
 }  // namespace
 }  // namespace wsi

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/Error.h"
@@ -118,6 +120,49 @@ TEST(LumenSegmenter, SeedOutsideTheRoiAndBadParamsAreRefused) {
   LumenParams zeroSteps;
   zeroSteps.thresholdSteps = 1;
   EXPECT_FALSE(zeroSteps.validate().empty());
+}
+
+// A section drawn as pink tissue with a wall ring and a white lumen at `c`; with `tear`, a white
+// tear larger than the lumen reaching the image's corner, opened into the lumen by a channel
+// when `joined`.
+cv::Mat drawnSection(cv::Point c, bool tear, bool joined) {
+  cv::Mat rgb(300, 300, CV_8UC3, cv::Scalar(200, 120, 190));
+  cv::circle(rgb, c, 40, cv::Scalar(150, 60, 120), cv::FILLED);
+  cv::circle(rgb, c, 30, cv::Scalar(245, 240, 243), cv::FILLED);
+  if (tear) {
+    cv::circle(rgb, {265, 265}, 75, cv::Scalar(150, 60, 120), cv::FILLED);
+    cv::circle(rgb, {265, 265}, 65, cv::Scalar(248, 248, 248), cv::FILLED);
+  }
+  if (joined) cv::line(rgb, c, {250, 250}, cv::Scalar(245, 240, 243), 16);
+  return rgb;
+}
+
+TEST(LumenSegmenter, ALeakingSectionIsPassedOverAndTheLumenFollowedAfterIt) {
+  // Section 2's wall opens into a tear, so its mask leaks (flagged). Section 3 is whole again, the
+  // tear beside it walled off. Seeded from section 2's leak without a prior, section 3 would
+  // take the tear (the leak's deepest point lies in it); seeded from section 1, the last `ok`
+  // lumen, and with it as the prior, it takes the lumen.
+  const std::string dir = std::string(WSI_TEST_TMP_DIR) + "/lumen-leak";
+  std::filesystem::create_directories(dir);
+  RoiFrame f;
+  f.roi = {"v", cv::Rect(0, 0, 300, 300)};
+  const cv::Point lumen[] = {{120, 120}, {124, 122}, {128, 124}};
+  for (int k = 0; k < 3; ++k) {
+    f.files.push_back(dir + "/section-" + std::to_string(k + 1) + ".png");
+    cv::Mat bgr;
+    cv::cvtColor(drawnSection(lumen[k], k > 0, k == 1), bgr, cv::COLOR_RGB2BGR);
+    ASSERT_TRUE(cv::imwrite(f.files.back(), bgr));
+    f.toRef.push_back(identity());
+    f.sizes0.emplace_back(300, 300);
+  }
+  const LumenStack s = segmentLumen(f, LumenParams{}, Progress::none());
+  ASSERT_EQ(s.reports.size(), 3u);
+  EXPECT_EQ(s.reports[0].status, LumenStatus::Ok) << s.reports[0].text();
+  EXPECT_EQ(s.reports[1].status, LumenStatus::Flagged) << s.reports[1].text();
+  EXPECT_EQ(s.reports[2].status, LumenStatus::Ok) << s.reports[2].text();
+  cv::Mat truth = cv::Mat::zeros(300, 300, CV_8UC1);
+  cv::circle(truth, lumen[2], 30, cv::Scalar(255), cv::FILLED);
+  EXPECT_GE(dice(s.masks.sections[2], truth), 0.95) << s.reports[2].text();
 }
 
 }  // namespace
