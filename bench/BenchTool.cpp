@@ -12,6 +12,7 @@
 //   tile-residual FIXED MOVING M9 X Y W H DS TILE   landmark-free alignment error per tile (RealDataTools.h)
 //   export-png SLIDE DSX DSY OUT.png          the whole slide at downsamples DSX, DSY (prints the size)
 //   similarity FIXED MOVING MAXSIDE           SIFT + RANSAC similarity moving -> fixed (RealDataTools.h)
+//   rotate-crop SLIDE ANGLE KEEP OUT.png      the slide turned and cropped; prints the map (RealDataTools.h)
 // The .mhd images are inverted luminance (tissue bright, glass dark: elastix's centre-of-gravity
 // initialisation then finds the tissue) with Origin/Spacing set so that elastix's physical
 // coordinates ARE level-0 pixel coordinates of the slide (pixel j of a level with downsample d is
@@ -152,10 +153,13 @@ int main(int argc, char** argv) {
     }
     if (cmd == "similarity" && argc == 5) return bench::fitSimilarity(argv[2], argv[3], std::stoi(argv[4]));
     if (cmd == "lumen-truth" && argc == 5) return lumenTruth(argv[2], argv[3], argv[4]);
+    if (cmd == "rotate-crop" && argc == 6)
+      return bench::rotateCrop(argv[2], std::stod(argv[3]), std::stod(argv[4]), argv[5]);
     std::cerr << "usage: wsi-bench-tool export-level SLIDE MAXSIDE OUT.mhd | export-roi SLIDE X Y W H OUT.mhd |\n"
                  "       overlay FIXED MOVING M9 X Y W H OUT.png [DS] | lumen-dice FIXED MOVING M9 X Y W H |\n"
                  "       lumen-truth STACK REG LUMEN | tile-residual FIXED MOVING M9 X Y W H DS TILE |\n"
-                 "       export-png SLIDE DSX DSY OUT.png | similarity FIXED MOVING MAXSIDE\n";
+                 "       export-png SLIDE DSX DSY OUT.png | similarity FIXED MOVING MAXSIDE |\n"
+                 "       rotate-crop SLIDE ANGLE KEEP OUT.png\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "wsi-bench-tool: " << e.what() << '\n';

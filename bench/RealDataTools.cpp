@@ -1,5 +1,6 @@
 #include "bench/RealDataTools.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -193,6 +194,36 @@ int exportPng(const std::string& slide, double dsx, double dsy, const std::strin
   cv::cvtColor(img, bgr, cv::COLOR_RGB2BGR);
   if (!cv::imwrite(out, bgr)) throw std::runtime_error("cannot write " + out);
   std::printf("%d %d\n", img.cols, img.rows);
+  return 0;
+}
+
+int rotateCrop(const std::string& slide, double angleDeg, double keep, const std::string& out) {
+  if (!(keep > 0.1 && keep <= 1.0)) throw std::runtime_error("rotate-crop: KEEP must be in (0.1, 1]");
+  const wsi::SlidePtr s = wsi::openSlide(slide);
+  const cv::Mat img = s->readRegionAt(1.0, cv::Rect(cv::Point(0, 0), s->levelSize(0)));
+  std::vector<uchar> ch[3];
+  for (int y : {0, img.rows - 1})
+    for (int x = 0; x < img.cols; ++x)
+      for (int c = 0; c < 3; ++c) ch[c].push_back(img.at<cv::Vec3b>(y, x)[c]);
+  cv::Scalar glass;
+  for (int c = 0; c < 3; ++c) {
+    std::nth_element(ch[c].begin(), ch[c].begin() + std::ptrdiff_t(ch[c].size() / 2), ch[c].end());
+    glass[c] = ch[c][ch[c].size() / 2];
+  }
+  // Pixel centres: the centre of a W-px image is (W - 1) / 2.
+  const cv::Point2f centre(float(img.cols - 1) / 2.f, float(img.rows - 1) / 2.f);
+  cv::Mat m = cv::getRotationMatrix2D(centre, angleDeg, 1.0);
+  cv::Mat turned;
+  cv::warpAffine(img, turned, m, img.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, glass);
+  const int w = int(std::lround(img.cols * keep)), h = int(std::lround(img.rows * keep));
+  const int x0 = (img.cols - w) / 2, y0 = (img.rows - h) / 2;
+  m.at<double>(0, 2) -= x0;
+  m.at<double>(1, 2) -= y0;
+  cv::Mat bgr;
+  cv::cvtColor(turned(cv::Rect(x0, y0, w, h)), bgr, cv::COLOR_RGB2BGR);
+  if (!cv::imwrite(out, bgr)) throw std::runtime_error("cannot write " + out);
+  std::printf("%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,0,0,1\n", m.at<double>(0, 0), m.at<double>(0, 1), m.at<double>(0, 2),
+              m.at<double>(1, 0), m.at<double>(1, 1), m.at<double>(1, 2));
   return 0;
 }
 

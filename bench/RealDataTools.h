@@ -34,4 +34,11 @@ int exportPng(const std::string& slide, double dsx, double dsy, const std::strin
 // The scanners carry no µm per pixel: this calibrates their relative pixel size (bench/realdata.py).
 int fitSimilarity(const std::string& fixed, const std::string& moving, int maxSide);
 
+// A slide turned by `angleDeg` (counter-clockwise on screen) about its centre, the corners filled
+// with the median colour of its top and bottom rows (the glass), then the central `keep` fraction
+// of each side kept (keep < 1: tissue that fills the frame). Writes OUT.png and prints the 9
+// numbers (row-major) of the map input level-0 px -> output px, for the landmarks
+// (bench/realdata_rotations.py).
+int rotateCrop(const std::string& slide, double angleDeg, double keep, const std::string& out);
+
 }  // namespace bench
