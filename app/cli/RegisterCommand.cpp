@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "app/cli/EvaluateSupport.h"
 #include "core/common/Error.h"
 #include "core/common/Validate.h"
+#include "core/io/SlideFactory.h"
 #include "core/metrics/Dice.h"
 #include "core/metrics/GroundTruth.h"
 #include "core/register/RegistrationIo.h"
@@ -25,11 +27,17 @@ struct RegisterOptions {
   bool fine = false, wholeOnly = false, force = false, quiet = false;
 };
 
-std::vector<RoiSpec> collectRois(const RegisterOptions& o) {
+// With --whole-only and no box, one ROI "whole": the reference slide's level 0 (transforms.json
+// then holds the whole-tissue transforms, as every reader expects a ROI).
+std::vector<RoiSpec> collectRois(const RegisterOptions& o, const std::vector<std::string>& files) {
   std::vector<RoiSpec> rois = parseRois(o.rois);
   if (!o.roisFrom.empty())
     for (const auto& v : readGroundTruth(o.roisFrom).vessels) rois.push_back({v.id, v.roi});
-  if (rois.empty()) throw UsageError("register", "give at least one --roi x,y,w,h[,name] (or --rois-from DIR)");
+  const size_t ref = size_t(std::max(0, o.reference));
+  if (rois.empty() && o.wholeOnly && ref < files.size())
+    rois.push_back({"whole", cv::Rect(cv::Point(0, 0), openSlide(files[ref])->levelSize(0))});
+  if (rois.empty())
+    throw UsageError("register", "give at least one --roi x,y,w,h[,name] (or --rois-from DIR, or --whole-only)");
   return rois;
 }
 
@@ -110,7 +118,7 @@ void printSummary(const StackRegistration& reg) {
 
 void run(const RegisterOptions& o) {
   const std::vector<std::string> files = stackFiles(o.stack);
-  const std::vector<RoiSpec> rois = collectRois(o);
+  const std::vector<RoiSpec> rois = collectRois(o, files);
   const RegistrationParams params = collectParams(o);
   prepareOutputDir(o.out, o.force);
   ConsoleProgress sink(o.quiet);
@@ -137,7 +145,9 @@ void addRegisterCommand(CLI::App& app) {
   cmd->add_option("--reference", o->reference, "Index of the reference slice (default 0)");
   cmd->add_option("--params", o->paramsFile, "Parameter file (JSON, as written to params.json)");
   cmd->add_flag("--fine", o->fine, "Run the optional fine affine MI stage");
-  cmd->add_flag("--whole-only", o->wholeOnly, "Whole-tissue registration only (no regional stage)");
+  cmd->add_flag(
+      "--whole-only", o->wholeOnly,
+      "Whole-tissue registration only (no regional stage; without --roi, one ROI 'whole': the reference slide)");
   cmd->add_option("--masks", o->masks,
                   "Folder with lumen masks and ground_truth.json (a generated stack) to report Dice");
   cmd->add_option("--out", o->out, "Output folder for transforms.json, params.json, report.csv/json")->required();

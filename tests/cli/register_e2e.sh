@@ -60,6 +60,15 @@ names=$(python3 -c 'import json,sys; print(",".join(r["name"] for r in json.load
   "$WORK/whole/transforms.json")
 [[ $names == "ROI 1,ROI 2,ROI 3,"* ]] || fail "default ROI names: $names"
 
+# --whole-only needs no box: one ROI "whole", the reference slide's level 0.
+"$CLI" register --stack "$stack" --whole-only --out "$WORK/whole-only" -q >/dev/null || fail "--whole-only without --roi failed"
+python3 -c 'import json,sys
+t = json.load(open(sys.argv[1]))
+assert [(r["name"], r["box"][:2]) for r in t["rois"]] == [("whole", [0, 0])], t["rois"]
+assert t["rois"][0]["box"][2] > 0 and t["rois"][0]["box"][3] > 0, t["rois"]' "$WORK/whole-only/transforms.json" ||
+  fail "--whole-only ROI not the whole reference slide"
+expect_exit 2 "at least one --roi" -- "$CLI" register --stack "$stack" --out "$WORK/no-roi"
+
 # Flagged pairs are listed under the summary with the reason: every regional correction counts as a
 # jump here (and a coarse whole-tissue estimate makes the regional stage correct every pair).
 echo '{"regional": {"maxPairShiftFraction": 1e-9}, "wholeTissue": {"refine": {"maxSide": 128, "levels": 1}}}' >"$WORK/jump.json"
