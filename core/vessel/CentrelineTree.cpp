@@ -88,12 +88,16 @@ TreeNode blindEnd(const VoxelGrid& g, size_t voxel) {
   return n;
 }
 
-// The source: the largest opening; without openings, one end of the lumen's longest minimal path.
+// The source: the opening with the widest lumen at its central voxel (the one nearest its centroid,
+// deep in the lumen). Not the largest opening: a branch that leaves its parent at a shallow angle
+// can still be joined to it at the last section, and that opening — the pair's, the largest — has
+// its centre between the two lumens (rooted there, the junction came out on that face). Without
+// openings, one end of the lumen's longest minimal path.
 TreeNode chooseSource(const LumenVolume& vol, const std::vector<float>& dist, const std::vector<TreeNode>& openings,
                       double power, Progress& progress) {
   if (!openings.empty())
     return *std::max_element(openings.begin(), openings.end(),
-                             [](const TreeNode& a, const TreeNode& b) { return a.area < b.area; });
+                             [&](const TreeNode& a, const TreeNode& b) { return dist[a.voxel] < dist[b.voxel]; });
   size_t centre = 0;
   for (size_t i = 0; i < dist.size(); ++i)
     if (dist[i] > dist[centre]) centre = i;

@@ -1,13 +1,13 @@
 #pragma once
 // The vessel's centre line as a tree of voxel paths, VMTK's way on the voxel grid: the openings
 // of the lumen (where it meets a face at which the data ends) are the end points; minimal paths
-// from the largest opening to every other one, with a cost per step of length / distance-to-wall^p,
-// run along the middle of the lumen (Antiga et al., "Robust and objective decomposition and mapping
-// of bifurcating vessels", IEEE TMI 2004, use the Voronoi diagram; the voxel grid and the exact
-// distance field do the same job here). Lumen the paths' inscribed spheres do not explain (a blind
-// end, a branch whose opening merged with another) adds an end point at its far end. Paths that
-// meet form junctions; a side branch shorter than a multiple of the radius at its junction is a
-// bulge of the wall and is pruned.
+// from the root — the opening with the widest lumen at its centre — to every other one, with a
+// cost per step of length / distance-to-wall^p, run along the middle of the lumen (Antiga et al.,
+// "Robust and objective decomposition and mapping of bifurcating vessels", IEEE TMI 2004, use the
+// Voronoi diagram; the voxel grid and the exact distance field do the same job here). Lumen the
+// paths' inscribed spheres do not explain (a blind end, a branch whose opening merged with
+// another) adds an end point at its far end. Paths that meet form junctions; a side branch shorter
+// than a multiple of the radius at its junction is a bulge of the wall and is pruned.
 #include <cstddef>
 #include <vector>
 

@@ -2,10 +2,14 @@
 // length and branch points against the model itself.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
 #include "core/vessel/CentrelineScore.h"
+#include "core/vessel/CentrelineTree.h"
+#include "core/vessel/DistanceField.h"
+#include "core/vessel/LumenVolume.h"
 #include "core/vessel/VesselMorphometry.h"
 #include "tests/core/vessel/VesselPhantom.h"
 
@@ -74,6 +78,32 @@ TEST(VesselMorphometry, BranchPoint) {
   EXPECT_EQ(a.branches.size(), 3u);
   EXPECT_LE(sc.medianDistance, 4.0);
   EXPECT_LE(sc.medianRadiusError, 0.10);
+}
+
+TEST(VesselMorphometry, TheRootIsTheWidestOpeningNotTheLargest) {
+  // A branch still joined to its parent at the last section: that opening (the pair, with a bulge)
+  // has the larger area, but its centre lies between the two lumens. The root is the opening with
+  // the widest lumen at its centre, the parent's first section, so the branch's path meets the
+  // parent's where the branch shows (about 80 um in, where it has left the parent's lumen), not on
+  // the last section, which rooting at the pair would give.
+  test::PhantomStack s;
+  const std::vector<synth::VesselTube> tubes = test::mergedBranchTubes(s);
+  const RegisteredMasks masks = test::phantomMasks(tubes, s);
+  const VesselAnalysisParams params;
+  const LumenVolume vol = buildLumenVolume(masks, analysisUnits(masks, params), params.maxVoxels, Progress::none());
+  const std::vector<float> dist = lumenDistance(vol);
+  std::vector<TreeNode> openings = findOpenings(vol, dist);
+  ASSERT_EQ(openings.size(), 2u);
+  std::sort(openings.begin(), openings.end(), [](const TreeNode& a, const TreeNode& b) { return a.area < b.area; });
+  EXPECT_NEAR(openings[1].position.z(), s.zOf(s.sections - 1), 1e-6);  // the pair's is the larger
+  const VoxelTree tree = centrelineTree(vol, dist, params, Progress::none());
+  ASSERT_GE(tree.source, 0);
+  EXPECT_NEAR(tree.nodes[size_t(tree.source)].position.z(), 0.0, 1e-6);
+  VesselAnalysis a;
+  const CentrelineScore sc = analyseAndScore(tubes, s, &a, "joined branch");
+  ASSERT_GE(a.branchPoints.size(), 1u);
+  EXPECT_LE(a.branchPoints[0].z(), s.zOf(s.sections - 1) - 20.0);
+  EXPECT_EQ(sc.branchPointDistances.size(), 1u);
 }
 
 }  // namespace

@@ -103,4 +103,13 @@ inline std::vector<synth::VesselTube> branchingTubes(PhantomStack& s) {
   return {parent, branch};
 }
 
+// The same parent with a side branch (radius 22 px) that leaves it at z = 40 µm at a shallow
+// angle: its lumen stays joined to the parent's up to the last section (the top face shows one
+// lumen with a bulge), as on the small-vessels stacks with `branchStart` 0.3.
+inline std::vector<synth::VesselTube> mergedBranchTubes(PhantomStack& s) {
+  std::vector<synth::VesselTube> t = branchingTubes(s);
+  t[1].g = {0.22, 0.0};
+  return t;
+}
+
 }  // namespace wsi::test
