@@ -9,7 +9,8 @@ both images cropped to their central --keep fraction (1: the whole slide with it
 (`wsi-bench-tool rotate-crop`). Every variant is registered by each --cli (`register --whole-only`,
 one ROI: the central quarter) and by elastix one round (bench/elastix/affine_whole.txt, as in
 bench/realdata.py), and scored by the landmarks' median TRE. A result is **wrong** above 3 x the
-median TRE of the affine map fitted to the variant's own landmarks (the floor of any affine method);
+median TRE of the affine map fitted to the variant's own landmarks (the floor of any affine method;
+landmarks outside either turned or cropped image are left out);
 **flagged** when the engine says so (bench/realdata_runs.is_flagged).
 
 usage: realdata_rotations.py --cli [NAME=]PATH ... --tool wsi-bench-tool --data ../shared/data --out DIR
@@ -92,8 +93,17 @@ def main():
                 src = [elx.apply(mm, *q) for q in src0[:n]]
                 w, h = png_size(fixed)
                 roi = (w // 4, h // 4, w // 2, h // 2)
-                floor = median_tre(landmark_fit.affine(src, tgt), src, tgt)
-                row = {"pair": name, "keep": keep, "angle": angle, "affine_floor": floor, "methods": {}}
+                # Landmark pairs whose point left either turned or cropped image are not scored.
+                wm, hm = png_size(moving)
+                keepers = [i for i in range(n) if 0 <= tgt[i][0] < w and 0 <= tgt[i][1] < h
+                           and 0 <= src[i][0] < wm and 0 <= src[i][1] < hm]
+                tgt, src = [tgt[i] for i in keepers], [src[i] for i in keepers]
+                floor = median_tre(landmark_fit.affine(src, tgt), src, tgt) if len(keepers) >= 3 else None
+                if floor is None:
+                    print("rotations: %s keep %g turn %+g: fewer than 3 landmarks left, skipped" % (name, keep, angle))
+                    continue
+                row = {"pair": name, "keep": keep, "angle": angle, "affine_floor": floor, "landmarks": len(keepers),
+                       "methods": {}}
                 for e in engines:
                     t, r, wall = runs.register(e, [fixed, moving], os.path.join(d, e.name),
                                                ["--whole-only", "--roi", "%d,%d,%d,%d,centre" % roi])
@@ -110,7 +120,8 @@ def main():
                     "%s %s" % (k, "fail" if m["tre_median"] is None else "%.1f px" % m["tre_median"])
                     for k, m in row["methods"].items())), flush=True)
     names = list(rows[0]["methods"]) if rows else []
-    lines = ["| pair | keep | turn | affine fit | " + " | ".join(names) + " |", "|---" * (4 + len(names)) + "|"]
+    lines = ["| pair | keep | turn | landmarks | affine fit | " + " | ".join(names) + " |",
+             "|---" * (5 + len(names)) + "|"]
     tally = {k: {"wrong": 0, "wrong_flagged": 0, "good": 0, "good_flagged": 0} for k in names}
     for r in rows:
         cells = []
@@ -123,8 +134,8 @@ def main():
             c[("wrong" if wrong else "good") + "_flagged"] += bool(m["flagged"])
             cells.append(("fail" if m["tre_median"] is None else "%.1f" % m["tre_median"]) +
                          (" **wrong**" if wrong else "") + (" (flagged)" if m["flagged"] else ""))
-        lines.append("| %s | %g | %+g° | %.1f | %s |" % (r["pair"], r["keep"], r["angle"], r["affine_floor"],
-                                                          " | ".join(cells)))
+        lines.append("| %s | %g | %+g° | %d | %.1f | %s |" % (r["pair"], r["keep"], r["angle"], r["landmarks"],
+                                                               r["affine_floor"], " | ".join(cells)))
     lines += ["", "| method | variants | wrong | of them flagged | good | of them flagged | TRE median over the variants |",
               "|---|---|---|---|---|---|---|"]
     for k in names:

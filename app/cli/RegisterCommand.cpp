@@ -27,20 +27,6 @@ struct RegisterOptions {
   bool fine = false, wholeOnly = false, force = false, quiet = false;
 };
 
-// With --whole-only and no box, one ROI "whole": the reference slide's level 0 (transforms.json
-// then holds the whole-tissue transforms, as every reader expects a ROI).
-std::vector<RoiSpec> collectRois(const RegisterOptions& o, const std::vector<std::string>& files) {
-  std::vector<RoiSpec> rois = parseRois(o.rois);
-  if (!o.roisFrom.empty())
-    for (const auto& v : readGroundTruth(o.roisFrom).vessels) rois.push_back({v.id, v.roi});
-  const size_t ref = size_t(std::max(0, o.reference));
-  if (rois.empty() && o.wholeOnly && ref < files.size())
-    rois.push_back({"whole", cv::Rect(cv::Point(0, 0), openSlide(files[ref])->levelSize(0))});
-  if (rois.empty())
-    throw UsageError("register", "give at least one --roi x,y,w,h[,name] (or --rois-from DIR, or --whole-only)");
-  return rois;
-}
-
 RegistrationParams collectParams(const RegisterOptions& o) {
   RegistrationParams p;
   if (!o.paramsFile.empty()) p = paramsFromJson<RegistrationParams>(readJsonFile(o.paramsFile), o.paramsFile);
@@ -49,6 +35,24 @@ RegistrationParams collectParams(const RegisterOptions& o) {
   if (o.wholeOnly) p.regionalEnabled = false;
   check::throwIfInvalid(p.validate(), o.paramsFile.empty() ? "parameters" : o.paramsFile);
   return p;
+}
+
+// With --whole-only and no box, one ROI "whole": the reference slide's level 0 (transforms.json
+// then holds the whole-tissue transforms, as every reader expects a ROI). `reference`: the
+// parameters' (--reference, else the --params file's).
+std::vector<RoiSpec> collectRois(const RegisterOptions& o, const std::vector<std::string>& files, int reference) {
+  std::vector<RoiSpec> rois = parseRois(o.rois);
+  if (!o.roisFrom.empty())
+    for (const auto& v : readGroundTruth(o.roisFrom).vessels) rois.push_back({v.id, v.roi});
+  if (rois.empty() && o.wholeOnly) {
+    if (reference < 0 || size_t(reference) >= files.size())
+      throw UsageError("reference", "slice " + std::to_string(reference) + " does not exist (the stack has " +
+                                        std::to_string(files.size()) + " slices, counted from 0)");
+    rois.push_back({"whole", cv::Rect(cv::Point(0, 0), openSlide(files[size_t(reference)])->levelSize(0))});
+  }
+  if (rois.empty())
+    throw UsageError("register", "give at least one --roi x,y,w,h[,name] (or --rois-from DIR, or --whole-only)");
+  return rois;
 }
 
 // Why a pair was flagged, in one line: the pair's own message, else each ROI level that kept its
@@ -118,8 +122,8 @@ void printSummary(const StackRegistration& reg) {
 
 void run(const RegisterOptions& o) {
   const std::vector<std::string> files = stackFiles(o.stack);
-  const std::vector<RoiSpec> rois = collectRois(o, files);
   const RegistrationParams params = collectParams(o);
+  const std::vector<RoiSpec> rois = collectRois(o, files, params.reference);
   prepareOutputDir(o.out, o.force);
   ConsoleProgress sink(o.quiet);
   Progress progress(&sink, &cancelToken());

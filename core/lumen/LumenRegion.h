@@ -4,8 +4,9 @@
 // cells — is lumen; the wall ring enclosed by tissue is not), then the one that overlaps the
 // neighbour's lumen most, else the innermost one enclosing the seed, else the nearest to the seed.
 // With a prior, a seed region that has grown past priorAreaRatio² x the prior's area gives way
-// to the nearest region of the prior's size ("moved": a tilted vessel's lumen a radius or more
-// away from its neighbour's, the seed on the tissue it left).
+// to the nearest region of the prior's size within maxSeedDistance ("moved": a tilted vessel's
+// lumen a radius or more away from its neighbour's, the seed on the tissue it left); this comes
+// before the leak rule below.
 #include <optional>
 #include <string>
 
@@ -28,10 +29,11 @@ struct LumenRegion {
   std::string how;  // "overlap", "seed", "moved", "nearest"
 };
 
-// `region`: CV_8UC1, non-zero = below the threshold. Nothing when no component qualifies, or when
-// the innermost region enclosing the seed is larger than maxArea and the seed lies on it or in a
-// hole of it that holds no other region (a leak: a region elsewhere is not what the seed points
-// at). When that hole holds other regions (the seed on a wall the tissue encloses), the nearest of them.
+// `region`: CV_8UC1, non-zero = below the threshold. Nothing when no component qualifies, or
+// when (no "moved" region found) the innermost region enclosing the seed is larger than maxArea
+// and the seed lies on it or in a hole of it that holds no other region (a leak: a region
+// elsewhere is not what the seed points at). When that hole holds other regions (the seed on a
+// wall the tissue encloses), the nearest of them.
 std::optional<LumenRegion> chooseRegion(const cv::Mat& region, const RegionRules& rules);
 
 }  // namespace wsi

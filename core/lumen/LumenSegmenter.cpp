@@ -215,6 +215,11 @@ LumenStack segmentLumen(const RoiFrame& frame, const LumenParams& params, Progre
   // last `ok` lumen on the reference's side (a lumen leaving the box, a ragged outline) seeds
   // without a prior; one that is not (a leak, a tear, nothing found) is passed over: that `ok`
   // lumen seeds and is the prior, so a leak spreads neither its mask nor its seed.
+  // "Flagged" here is what the section's own shape says (border, solidity) or nothing found: the
+  // area flags against the neighbours come at the end (flagSections), so a compact leak that keeps
+  // off the ROI border still passes as `ok`. Holding a section to its prior's area here as well was
+  // tried: on small-vessels seed 8 it passed over a lumen that had shrunk to half and lost the
+  // vessel for ten sections, and it changed nothing elsewhere.
   auto area = [&](int i) { return double(cv::countNonZero(out.sections[size_t(i)])); };
   auto run = [&](int k, int step) {
     progress.report(ProgressStage::Lumen, done++, n, frame.files[size_t(k)]);

@@ -64,10 +64,10 @@ names=$(python3 -c 'import json,sys; print(",".join(r["name"] for r in json.load
 "$CLI" register --stack "$stack" --whole-only --out "$WORK/whole-only" -q >/dev/null || fail "--whole-only without --roi failed"
 python3 -c 'import json,sys
 t = json.load(open(sys.argv[1]))
-assert [(r["name"], r["box"][:2]) for r in t["rois"]] == [("whole", [0, 0])], t["rois"]
-assert t["rois"][0]["box"][2] > 0 and t["rois"][0]["box"][3] > 0, t["rois"]' "$WORK/whole-only/transforms.json" ||
-  fail "--whole-only ROI not the whole reference slide"
+assert [(r["name"], r["box"]) for r in t["rois"]] == [("whole", [0, 0, 1024, 1024])], t["rois"]' \
+  "$WORK/whole-only/transforms.json" || fail "--whole-only ROI not the whole reference slide"
 expect_exit 2 "at least one --roi" -- "$CLI" register --stack "$stack" --out "$WORK/no-roi"
+expect_exit 2 "slice 99 does not exist" -- "$CLI" register --stack "$stack" --whole-only --reference 99 --out "$WORK/no-ref"
 
 # Flagged pairs are listed under the summary with the reason: every regional correction counts as a
 # jump here (and a coarse whole-tissue estimate makes the regional stage correct every pair).

@@ -98,7 +98,8 @@ TEST(LumenRegion, ALumenThatMovedAwayFromTheSeedIsFollowedOutOfALeak) {
   none.priorArea = 0;
   EXPECT_EQ(chooseRegion(m, none)->how, "seed");
   // A seed region that only grew (within priorAreaRatio² x the prior's area) is still the lumen.
-  r.priorArea = 6400 / 3.5;
+  r.prior = disk(24, {100, 100});  // 1810 px: the tissue is 3.5 x that
+  r.priorArea = cv::countNonZero(r.prior);
   EXPECT_EQ(chooseRegion(m, r)->how, "seed");
 }
 
