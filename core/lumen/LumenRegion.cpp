@@ -79,19 +79,28 @@ Enclosing innermostAround(const Components& cs, cv::Point s) {
   return e;
 }
 
-// The component nearest the seed (within maxSeedDistance), among those with a pixel in `within`
-// (all when empty).
-std::optional<LumenRegion> nearest(const Components& cs, const RegionRules& r, const cv::Mat& within = cv::Mat()) {
+// Each component's distance from the seed (its nearest pixel; only pixels in `within` count when
+// it is not empty); infinity for a component with none.
+std::vector<double> seedDistances(const Components& cs, cv::Point2d seed, const cv::Mat& within = cv::Mat()) {
+  std::vector<double> d(size_t(cs.count()), std::numeric_limits<double>::infinity());
   const cv::Mat& labels = cs.labels();
-  int best = -1;
-  double bestD = r.maxSeedDistance;
   for (int y = 0; y < labels.rows; ++y)
     for (int x = 0; x < labels.cols; ++x) {
       const int l = labels.at<int>(y, x);
-      if (l <= 0 || cs.rawArea(l) > r.maxArea || (!within.empty() && !within.at<uchar>(y, x))) continue;
-      const double d = std::hypot(x - r.seed.x, y - r.seed.y);
-      if (d < bestD) bestD = d, best = l;
+      if (l > 0 && (within.empty() || within.at<uchar>(y, x)))
+        d[size_t(l)] = std::min(d[size_t(l)], std::hypot(x - seed.x, y - seed.y));
     }
+  return d;
+}
+
+// The component nearest the seed (within maxSeedDistance), among those with a pixel in `within`
+// (all when empty).
+std::optional<LumenRegion> nearest(const Components& cs, const RegionRules& r, const cv::Mat& within = cv::Mat()) {
+  const std::vector<double> d = seedDistances(cs, r.seed, within);
+  int best = -1;
+  double bestD = r.maxSeedDistance;
+  for (int l = 1; l < cs.count(); ++l)
+    if (cs.rawArea(l) <= r.maxArea && d[size_t(l)] < bestD) bestD = d[size_t(l)], best = l;
   if (best < 0) return std::nullopt;
   const cv::Mat filled = cs.filledInBox(best);
   const double area = cv::countNonZero(filled);
@@ -99,27 +108,18 @@ std::optional<LumenRegion> nearest(const Components& cs, const RegionRules& r, c
   return LumenRegion{cs.full(best, filled), "nearest"};
 }
 
-bool priorSized(double area, const RegionRules& r) {
-  return area >= r.priorArea / r.priorAreaRatio && area <= r.priorArea * r.priorAreaRatio;
-}
-
 // The region of the prior's size nearest the seed (within maxSeedDistance of its nearest pixel).
 std::optional<LumenRegion> movedLikePrior(const Components& cs, const RegionRules& r) {
-  std::vector<double> dist(size_t(cs.count()), std::numeric_limits<double>::infinity());
-  const cv::Mat& labels = cs.labels();
-  for (int y = 0; y < labels.rows; ++y)
-    for (int x = 0; x < labels.cols; ++x) {
-      const int l = labels.at<int>(y, x);
-      if (l > 0) dist[size_t(l)] = std::min(dist[size_t(l)], std::hypot(x - r.seed.x, y - r.seed.y));
-    }
+  const std::vector<double> d = seedDistances(cs, r.seed);
   std::vector<int> order;
   for (int l = 1; l < cs.count(); ++l)
-    if (dist[size_t(l)] <= r.maxSeedDistance && cs.rawArea(l) <= r.priorArea * r.priorAreaRatio) order.push_back(l);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return dist[size_t(a)] < dist[size_t(b)]; });
+    if (d[size_t(l)] <= r.maxSeedDistance && cs.rawArea(l) <= r.priorArea * r.priorAreaRatio) order.push_back(l);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return d[size_t(a)] < d[size_t(b)]; });
   for (int l : order) {
     const cv::Mat filled = cs.filledInBox(l);
     const double area = cv::countNonZero(filled);
-    if (area >= r.minArea && area <= r.maxArea && priorSized(area, r)) return LumenRegion{cs.full(l, filled), "moved"};
+    if (area >= r.minArea && area <= r.maxArea && withinAreaRatio(area / r.priorArea, r.priorAreaRatio))
+      return LumenRegion{cs.full(l, filled), "moved"};
   }
   return std::nullopt;
 }

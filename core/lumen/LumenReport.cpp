@@ -88,12 +88,12 @@ void flagSections(std::vector<LumenSectionReport>& sections, const FlagLimits& l
     const std::optional<double> typicalArea = typicalNear(sections, k, area);
     if (!typicalArea) continue;
     const double ratio = r.shape.area / *typicalArea;
-    const bool offArea = ratio > limits.maxAreaRatio || ratio < 1 / limits.maxAreaRatio;
+    const bool offArea = !withinAreaRatio(ratio, limits.maxAreaRatio);
     if (offArea) addFlag(r, fmt("area %.2f x its neighbours'", ratio));
     // A wall the stain barely shows: the outline is less sure, so a smaller area mismatch counts.
     const std::optional<double> typicalContrast = typicalNear(sections, k, contrast);
     const bool weak = typicalContrast && r.contrast * limits.maxContrastDrop < *typicalContrast;
-    if (weak && !offArea && (ratio > limits.weakWallAreaRatio || ratio < 1 / limits.weakWallAreaRatio))
+    if (weak && !offArea && !withinAreaRatio(ratio, limits.weakWallAreaRatio))
       addFlag(r, fmt("weak wall (contrast %.2f", r.contrast) + fmt(", its neighbours' %.2f)", *typicalContrast) +
                      fmt(" and area %.2f x its neighbours'", ratio));
   }

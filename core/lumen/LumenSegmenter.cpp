@@ -98,8 +98,7 @@ std::optional<Candidate> candidateAt(const Context& c, double t) {
 
 bool withinPrior(const Candidate& k, const Context& c) {
   if (c.priorArea <= 0) return true;
-  const double r = k.shape.area / c.priorArea;
-  return r <= c.p.maxAreaRatio && r >= 1 / c.p.maxAreaRatio;
+  return withinAreaRatio(k.shape.area / c.priorArea, c.p.maxAreaRatio);
 }
 
 // Thresholds evenly between the score's 0.5th and 99.5th percentile.
@@ -234,8 +233,7 @@ LumenStack segmentLumen(const RoiFrame& frame, const LumenParams& params, Progre
     if (step != 0 && !prior) {
       int good = from;
       while (good != frame.reference && rep[size_t(good)].status != LumenStatus::Ok) good -= step;
-      const double ratio = area(from) / std::max(1.0, area(good));
-      const bool sized = ratio <= params.maxAreaRatio && ratio >= 1 / params.maxAreaRatio;
+      const bool sized = withinAreaRatio(area(from) / std::max(1.0, area(good)), params.maxAreaRatio);
       if (rep[size_t(good)].status == LumenStatus::Ok && !sized) from = good, prior = true;
     }
     const cv::Mat near = step != 0 ? out.sections[size_t(from)] : cv::Mat();

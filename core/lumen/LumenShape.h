@@ -41,4 +41,7 @@ struct MaskShape {
 // Measures of the largest outer outline of `mask`; all zero for an empty mask.
 MaskShape measureMask(const cv::Mat& mask, const cv::Mat& gradient = cv::Mat());
 
+// Whether an area ratio lies within [1/limit, limit] (limit >= 1): the same lumen, size-wise.
+inline bool withinAreaRatio(double ratio, double limit) { return ratio <= limit && ratio >= 1 / limit; }
+
 }  // namespace wsi
