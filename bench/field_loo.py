@@ -15,7 +15,7 @@ independently (the default: the stack-level solution off); --reregister checks t
 onto the reference's (the tissue's own motion around the box, the ground truth's `truth-local`): it
 measures the field itself, apart from how good the regional transforms are.
 
-usage: field_loo.py --cli wsistack-cli STACK:REGISTRATION... [--reach PX] [--oracle] [--json OUT]
+usage: field_loo.py --cli wsistack-cli STACK:REGISTRATION... [--reach PX] [--oracle] [--centres-only] [--json OUT]
 """
 import argparse
 import json
@@ -52,11 +52,12 @@ def box_distance(p, box):
     return math.hypot(dx, dy)
 
 
-def tissue_points(section, vessel):
+def tissue_points(section, vessel, centre_only=False):
+    """The vessel's roi_center (the reference lumen centre's tissue, followed through the section's
+    warp) and its roi_landmarks; only the former with centre_only."""
     for v in section["vessels"]:
         if v["id"] == vessel:
-            pts = [v.get("roi_center")] + list(v.get("roi_landmarks") or [])
-            return pts
+            return [v.get("roi_center")] + ([] if centre_only else list(v.get("roi_landmarks") or []))
     return []
 
 
@@ -94,7 +95,7 @@ def oracle_registration(stack, reg, out):
     return out
 
 
-def one_stack(cli, stack, reg, reach):
+def one_stack(cli, stack, reg, reach, centre_only=False):
     truth = json.load(open(os.path.join(stack, "ground_truth.json")))
     tj = json.load(open(os.path.join(reg, "transforms.json")))
     ref = tj["reference"]
@@ -103,12 +104,12 @@ def one_stack(cli, stack, reg, reach):
     rows = []
     box_err = []
     for v in rois:
-        ref_pts = tissue_points(truth["sections"][ref], v)
+        ref_pts = tissue_points(truth["sections"][ref], v, centre_only)
         merged, whole = [], []
         for i in range(len(tj["slices"])):
             if i == ref:
                 continue
-            pts = tissue_points(truth["sections"][i], v)
+            pts = tissue_points(truth["sections"][i], v, centre_only)
             pairs = [(p, q) for p, q in zip(pts, ref_pts) if p is not None and q is not None]
             if not pairs:
                 continue
@@ -150,6 +151,8 @@ def main():
     ap.add_argument("--reach", type=float, default=0)
     ap.add_argument("--json")
     ap.add_argument("--oracle", action="store_true")
+    ap.add_argument("--centres-only", action="store_true",
+                    help="score only each vessel's roi_center (its lumen centre's tissue), not its landmarks")
     ap.add_argument("pairs", nargs="+", help="STACK:REGISTRATION")
     a = ap.parse_args()
     rows, box = [], []
@@ -158,7 +161,7 @@ def main():
         stack, reg = pr.split(":")
         if a.oracle:
             reg = oracle_registration(stack, reg, os.path.join(scratch, os.path.basename(os.path.normpath(stack))))
-        r, b = one_stack(a.cli, stack, reg, a.reach)
+        r, b = one_stack(a.cli, stack, reg, a.reach, a.centres_only)
         rows += r
         box += b
     print("stack vessel points merged_mean whole_mean ratio")
