@@ -2031,12 +2031,12 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
     <name>wsi::ui::RegisterPanel</name>
     <message>
         <location filename="../ui/register/RegisterPanel.cpp" line="+17"/>
-        <location line="+133"/>
+        <location line="+137"/>
         <source>Register</source>
         <translation>Registrieren</translation>
     </message>
     <message>
-        <location line="-132"/>
+        <location line="-136"/>
         <source>Parameters…</source>
         <translation>Parameter…</translation>
     </message>
@@ -2091,7 +2091,12 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+12"/>
+        <source>Note: %1</source>
+        <translation>Hinweis: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Registering</source>
         <translation>Registrierung läuft</translation>
     </message>
@@ -2572,7 +2577,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
 <context>
     <name>wsi::ui::SuggestSettingsDialog</name>
     <message>
-        <location filename="../ui/suggest/SuggestSettingsDialog.cpp" line="+25"/>
+        <location filename="../ui/suggest/SuggestSettingsDialog.cpp" line="+24"/>
         <source>Suggestion Settings</source>
         <translation>Vorschlagseinstellungen</translation>
     </message>

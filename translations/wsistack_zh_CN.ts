@@ -2016,12 +2016,12 @@ Put the slides back or correct their paths in the project file.</source>
     <name>wsi::ui::RegisterPanel</name>
     <message>
         <location filename="../ui/register/RegisterPanel.cpp" line="+17"/>
-        <location line="+133"/>
+        <location line="+137"/>
         <source>Register</source>
         <translation>配准</translation>
     </message>
     <message>
-        <location line="-132"/>
+        <location line="-136"/>
         <source>Parameters…</source>
         <translation>参数…</translation>
     </message>
@@ -2076,7 +2076,12 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>正在取消…</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+12"/>
+        <source>Note: %1</source>
+        <translation>注意：%1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Registering</source>
         <translation>正在配准</translation>
     </message>
@@ -2554,7 +2559,7 @@ Put the slides back or correct their paths in the project file.</source>
 <context>
     <name>wsi::ui::SuggestSettingsDialog</name>
     <message>
-        <location filename="../ui/suggest/SuggestSettingsDialog.cpp" line="+25"/>
+        <location filename="../ui/suggest/SuggestSettingsDialog.cpp" line="+24"/>
         <source>Suggestion Settings</source>
         <translation>建议设置</translation>
     </message>

@@ -123,6 +123,7 @@ void printSummary(const StackRegistration& reg) {
 void run(const RegisterOptions& o) {
   const std::vector<std::string> files = stackFiles(o.stack);
   const RegistrationParams params = collectParams(o);
+  for (const std::string& note : params.notes()) std::fprintf(stderr, "note: %s\n", note.c_str());
   const std::vector<RoiSpec> rois = collectRois(o, files, params.reference);
   prepareOutputDir(o.out, o.force);
   ConsoleProgress sink(o.quiet);

@@ -26,6 +26,17 @@ std::vector<std::string> RegistrationParams::validate() const {
   return out;
 }
 
+std::vector<std::string> RegistrationParams::notes() const {
+  std::vector<std::string> out;
+  if (stack.skipPairs && !regionalEnabled)
+    out.push_back("stack.skipPairs: no effect without the regional stage (the stack-level solution is over ROI pairs)");
+  else if (stack.skipPairs && fine.enabled)
+    out.push_back(
+        "stack.skipPairs: no effect while the fine stage is on (it refines each pair from the chain's placement, "
+        "so the chain's placements are kept)");
+  return out;
+}
+
 std::vector<std::string> StackParams::validate() const {
   std::vector<std::string> out;
   check::range(out, "skipLevels", skipLevels, 1, 8);

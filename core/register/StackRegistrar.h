@@ -42,6 +42,8 @@ struct RegistrationParams {
   FineParams fine;
   StackParams stack;  // used when regional is on and fine is off
   std::vector<std::string> validate() const;
+  // Valid settings that have no effect with the others ("stack.skipPairs: …"), for the user to read.
+  std::vector<std::string> notes() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegistrationParams, reference, regionalEnabled,
                                                 minWholeTissueConfidence, wholeTissue, regional, fine, stack)

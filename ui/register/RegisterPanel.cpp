@@ -104,6 +104,10 @@ void RegisterPanel::editParams() {
   if (dialog.exec() != QDialog::Accepted) return;
   setParams(dialog.params());
   if (!m_session) Q_EMIT paramsChanged(m_params);  // the session's signal says it otherwise
+  // Settings that the others make ineffective (RegistrationParams::notes), said where the run starts.
+  QStringList notes;
+  for (const std::string& n : dialog.params().notes()) notes << QString::fromStdString(n);
+  if (!notes.isEmpty()) m_state->setText(tr("Note: %1").arg(notes.join(QStringLiteral("\n"))));
 }
 
 namespace {

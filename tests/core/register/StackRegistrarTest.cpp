@@ -358,3 +358,20 @@ TEST_F(StackRegistrarTest, SmallBoxIsRegisteredOnAnEnlargedContext) {
   EXPECT_EQ(asDrawn.pairs.at(0).regional.at(0).context0.area(), 0);
   EXPECT_FALSE(reportToJson(asDrawn).dump().find("context_box") != std::string::npos);
 }
+
+// The stack-level solution runs only on the regional chain without the fine stage; a setting that
+// has no effect is said, not silently dropped (the CLI prints these notes).
+TEST(RegistrationParamsNotes, SkipPairsWithoutEffectIsSaid) {
+  RegistrationParams p;
+  EXPECT_TRUE(p.notes().empty());
+  p.stack.skipPairs = true;
+  EXPECT_TRUE(p.notes().empty());
+  p.fine.enabled = true;
+  ASSERT_EQ(p.notes().size(), 1u);
+  EXPECT_NE(p.notes()[0].find("fine stage"), std::string::npos) << p.notes()[0];
+  p.regionalEnabled = false;
+  ASSERT_EQ(p.notes().size(), 1u);
+  EXPECT_NE(p.notes()[0].find("regional stage"), std::string::npos) << p.notes()[0];
+  p.stack.skipPairs = false;
+  EXPECT_TRUE(p.notes().empty());
+}
