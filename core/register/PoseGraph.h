@@ -5,12 +5,14 @@
 // so that one bad pair is outvoted by the skip pairs around it instead of breaking the chain, and
 // small errors no longer add up along it. The same idea as TrakEM2's cross-section alignment and
 // OpenCV's stitching bundle adjuster; here each iteration is one linear solve, because a similarity
-// transform is linear in its parameters, and the result is made rigid about the ROI's centre.
+// (or an affine map) is linear in its parameters. With PoseModel::Rigid the result is made rigid
+// about the ROI's centre; with PoseModel::Affine (the fine stage's placements) it stays affine.
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "core/common/Transform.h"
+#include "core/register/PoseRefine.h"  // PoseModel
 
 namespace wsi {
 
@@ -21,7 +23,7 @@ struct PoseEdge {
 };
 
 struct PoseGraphResult {
-  std::vector<Transform> toRef;      // per slice, rigid, level-0 px -> the reference frame
+  std::vector<Transform> toRef;      // per slice, rigid (or affine), level-0 px -> the reference frame
   std::vector<double> edgeResidual;  // per edge: RMS disagreement at the ROI's points, reference px
   std::vector<double> edgeWeight;    // the robust weight each edge ended with (0..weight)
 };
@@ -31,6 +33,7 @@ struct PoseGraphResult {
 // the residual at which an edge's weight halves (Cauchy). Slices that no edge touches keep their
 // initial placement; so does everything when there is no edge.
 PoseGraphResult solvePoseGraph(const std::vector<Transform>& initial, int reference, const std::vector<PoseEdge>& edges,
-                               const std::vector<cv::Point2d>& points, double scalePx, int iterations = 10);
+                               const std::vector<cv::Point2d>& points, double scalePx, int iterations = 10,
+                               PoseModel model = PoseModel::Rigid);
 
 }  // namespace wsi

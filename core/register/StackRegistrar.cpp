@@ -30,10 +30,6 @@ std::vector<std::string> RegistrationParams::notes() const {
   std::vector<std::string> out;
   if (stack.skipPairs && !regionalEnabled)
     out.push_back("stack.skipPairs: no effect without the regional stage (the stack-level solution is over ROI pairs)");
-  else if (stack.skipPairs && fine.enabled)
-    out.push_back(
-        "stack.skipPairs: no effect while the fine stage is on (it refines each pair from the chain's placement, "
-        "so the chain's placements are kept)");
   return out;
 }
 
@@ -92,9 +88,9 @@ void forEachRoi(size_t rois, const Body& body) {
     if (e) std::rethrow_exception(e);
 }
 
-// The stack-level solution replaces the chain's regional placements; the fine stage's results are
-// per pair on top of them, so with fine on the chain stands.
-bool stackLevel(const RegistrationParams& p) { return p.stack.skipPairs && p.regionalEnabled && !p.fine.enabled; }
+// The stack-level solution replaces the chain's final placements: rigid ones, or with the fine stage
+// on, affine ones (each skip pair then gets the fine stage too).
+bool stackLevel(const RegistrationParams& p) { return p.stack.skipPairs && p.regionalEnabled; }
 
 class Chain {
  public:
@@ -189,7 +185,16 @@ class Chain {
       in.refSize0 = m_out.sizes0[m_out.reference];
       in.checkBox = false;
       const RegionalResult skip = registerRegion(in, p, m_progress);
-      pair.stack[r] = {before.index, skip.status, skip.movingToRef, skip.seconds, 0.0, 0.0};
+      Transform toRef = skip.movingToRef;
+      double seconds = skip.seconds;
+      if (m_params.fine.enabled && skip.status == StageStatus::Ok) {
+        const FineGate gate{&m_params.regional, before.prepared.stain, moving.prepared.stain};
+        const FineResult fine = runFineStage(*before.slide, m_out.finalToRef[r][before.index], *moving.slide, toRef,
+                                             in.roi0, m_params.fine, m_progress, gate);
+        if (fine.status == StageStatus::Ok) toRef = compose(fineToLevel0(fine, in.roi0), toRef);
+        seconds += fine.seconds;
+      }
+      pair.stack[r] = {before.index, skip.status, toRef, seconds, 0.0, 0.0};
     });
   }
 
@@ -254,10 +259,12 @@ void solveStack(StackRegistration& out, const RegistrationParams& params) {
     }
     if (!anySkip) continue;  // a chain alone is its own solution
     const double unit = std::ldexp(1.0, roiBaseLevel(out.rois[r].box0, params.regional.maxRoiSide));
-    const PoseGraphResult g =
-        solvePoseGraph(placement, out.reference, edges, roiPoints(out.rois[r].box0), params.stack.robustScalePx * unit);
+    // With the fine stage the placements are affine and stay so; the regional ones are then the chain's.
+    const PoseModel model = params.fine.enabled ? PoseModel::Affine : PoseModel::Rigid;
+    const PoseGraphResult g = solvePoseGraph(placement, out.reference, edges, roiPoints(out.rois[r].box0),
+                                             params.stack.robustScalePx * unit, 10, model);
     placement = g.toRef;
-    out.regionalToRef[r] = g.toRef;
+    if (model == PoseModel::Rigid) out.regionalToRef[r] = g.toRef;
     for (size_t k = 0; k < edges.size(); ++k) {
       PairReport& p = *owner[k].first;
       if (p.stack.size() <= r) p.stack.resize(out.rois.size());  // the first pair of a direction has no skip pair

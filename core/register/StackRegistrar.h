@@ -40,7 +40,7 @@ struct RegistrationParams {
   WholeTissueParams wholeTissue;
   RegionalParams regional;
   FineParams fine;
-  StackParams stack;  // used when regional is on and fine is off
+  StackParams stack;  // used when regional is on
   std::vector<std::string> validate() const;
   // Valid settings that have no effect with the others ("stack.skipPairs: …"), for the user to read.
   std::vector<std::string> notes() const;

@@ -95,3 +95,35 @@ TEST(PoseGraph, AChainAloneIsKeptAndNoEdgeChangesNothing) {
   for (int i = 0; i < 8; ++i)
     EXPECT_LT(errorAt(fromMiddle.toRef[i], truth[i], kBox[4]), 1e-3) << i;  // the prior: ~1e-5
 }
+
+// The fine stage's placements are affine (each slice's tissue stretched a little): with
+// PoseModel::Affine the joint solution keeps the stretch and bridges a bad pair as the rigid one
+// does; PoseModel::Rigid on the same edges cannot follow the stretch.
+TEST(PoseGraph, AffinePlacementsAreSolvedAndStayAffine) {
+  auto truth = truthPlacements(9);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> strain(-0.02, 0.02);
+  for (size_t i = 1; i < truth.size(); ++i) {
+    Transform s = Transform::Identity();
+    s(0, 0) += strain(rng), s(0, 1) += strain(rng), s(1, 0) += strain(rng), s(1, 1) += strain(rng);
+    truth[i] = truth[i] * rigid(0, 4300, 3300) * s * rigid(0, -4300, -3300);  // stretched about the box centre
+  }
+  std::vector<PoseEdge> edges;
+  for (int i = 0; i + 1 < 8; ++i)
+    edges.push_back(edge(truth, i, i + 1, i == 3 ? rigid(0.01, 25, -10) : Transform::Identity()));
+  const std::vector<PoseEdge> chain = edges;
+  for (int i = 0; i + 2 < 8; ++i) edges.push_back(edge(truth, i, i + 2));
+  const auto initial = chained(chain, 8);
+  EXPECT_GT(errorAt(initial[7], truth[7], kBox[4]), 20.0);
+  const PoseGraphResult r = solvePoseGraph(initial, 0, edges, kBox, 2.0, 10, PoseModel::Affine);
+  const PoseGraphResult rigidOnly = solvePoseGraph(initial, 0, edges, kBox, 2.0, 10, PoseModel::Rigid);
+  double worstRigid = 0;
+  for (int i = 0; i < 8; ++i)
+    for (const auto& p : kBox) {
+      EXPECT_LT(errorAt(r.toRef[i], truth[i], p), 0.5) << "slice " << i;
+      worstRigid = std::max(worstRigid, errorAt(rigidOnly.toRef[i], truth[i], p));
+    }
+  EXPECT_GT(worstRigid, 2.0);  // a ±2 % stretch over a 600 px box is several px at its corners
+  EXPECT_GT(r.edgeResidual[3], 15.0);
+  EXPECT_LT(r.edgeWeight[3], 0.05);
+}

@@ -259,6 +259,42 @@ TEST_F(StackRegistrarTest, SkipPairsAreSolvedJointlyAndReadBack) {
   }
 }
 
+// With the fine stage on, the skip pairs get the fine stage too and the joint solution keeps the
+// placements affine: every pair stays close to it, the fine placements as accurate as the chain's,
+// and the regional ones are the chain's own (the solution replaces only the final placements).
+TEST_F(StackRegistrarTest, SkipPairsWithTheFineStageSolveAffinePlacements) {
+  RegistrationParams chainOnly;
+  chainOnly.fine.enabled = true;
+  RegistrationParams p = chainOnly;
+  p.stack.skipPairs = true;
+  const StackRegistration chain = registerStack(files(), {roi(1)}, chainOnly, Progress::none());
+  const StackRegistration reg = registerStack(files(), {roi(1)}, p, Progress::none());
+  ASSERT_EQ(reg.pairs.size(), 3u);
+  int skips = 0;
+  for (const PairReport& pair : reg.pairs) {
+    ASSERT_EQ(pair.stack.size(), 1u);
+    skips += pair.stack[0].skipFixed >= 0 && pair.stack[0].skipStatus == StageStatus::Ok;
+    EXPECT_LT(pair.stack[0].residualPx, 3.0) << "pair " << pair.moving;
+  }
+  EXPECT_EQ(skips, 2);
+  bool anyAffine = false;
+  for (size_t i = 0; i < reg.files.size(); ++i) {
+    const Eigen::Matrix2d l = reg.finalToRef[0][i].topLeftCorner<2, 2>();
+    anyAffine = anyAffine || (l.transpose() * l - Eigen::Matrix2d::Identity()).norm() > 1e-6;
+    EXPECT_TRUE(reg.regionalToRef[0][i].isApprox(chain.regionalToRef[0][i], 1e-9)) << "slice " << i;
+  }
+  EXPECT_TRUE(anyAffine) << "the solution made the fine placements rigid";
+  int scored = 0;
+  for (const RegistrationEvaluation& ev :
+       {evaluateRegistration(s_truth, reg, false), evaluateRegistration(s_truth, chain, false)})
+    for (const auto& s : ev.vessels[0].variants)
+      if (s.variant == "fine") {
+        EXPECT_LE(s.treMedian, 2.0);
+        ++scored;
+      }
+  EXPECT_EQ(scored, 2);
+}
+
 // A pair left farther from the joint solution than stack.flagResidualPx is flagged: a note with the
 // issue `inconsistent`, the ROI and the pair fall back; pairs within it are not.
 TEST_F(StackRegistrarTest, PairsFarFromTheJointSolutionAreFlaggedInconsistent) {
@@ -359,16 +395,15 @@ TEST_F(StackRegistrarTest, SmallBoxIsRegisteredOnAnEnlargedContext) {
   EXPECT_FALSE(reportToJson(asDrawn).dump().find("context_box") != std::string::npos);
 }
 
-// The stack-level solution runs only on the regional chain without the fine stage; a setting that
-// has no effect is said, not silently dropped (the CLI prints these notes).
+// The stack-level solution runs only over the regional stage's ROI pairs; a setting that has no
+// effect is said, not silently dropped (the CLI prints these notes).
 TEST(RegistrationParamsNotes, SkipPairsWithoutEffectIsSaid) {
   RegistrationParams p;
   EXPECT_TRUE(p.notes().empty());
   p.stack.skipPairs = true;
   EXPECT_TRUE(p.notes().empty());
   p.fine.enabled = true;
-  ASSERT_EQ(p.notes().size(), 1u);
-  EXPECT_NE(p.notes()[0].find("fine stage"), std::string::npos) << p.notes()[0];
+  EXPECT_TRUE(p.notes().empty());
   p.regionalEnabled = false;
   ASSERT_EQ(p.notes().size(), 1u);
   EXPECT_NE(p.notes()[0].find("regional stage"), std::string::npos) << p.notes()[0];
