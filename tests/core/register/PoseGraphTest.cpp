@@ -32,6 +32,17 @@ std::vector<Transform> chained(const std::vector<PoseEdge>& chain, size_t n) {
   return t;
 }
 
+// The consecutive pairs of `truth`, pair 3 → 4 off by 25 px and 0.01 rad (edges 0–6), then the
+// exact skip pairs i → i + 2; `initial`: the chain's placements, carrying that error onwards.
+std::vector<PoseEdge> badPairAndSkipPairs(const std::vector<Transform>& truth, std::vector<Transform>& initial) {
+  std::vector<PoseEdge> edges;
+  for (int i = 0; i + 1 < 8; ++i)
+    edges.push_back(edge(truth, i, i + 1, i == 3 ? rigid(0.01, 25, -10) : Transform::Identity()));
+  initial = chained(edges, 8);
+  for (int i = 0; i + 2 < 8; ++i) edges.push_back(edge(truth, i, i + 2));
+  return edges;
+}
+
 }  // namespace
 
 // One consecutive pair 25 px off: the chain carries the error to every later slice; the skip pairs
@@ -39,12 +50,8 @@ std::vector<Transform> chained(const std::vector<PoseEdge>& chain, size_t n) {
 // the one left with a large residual.
 TEST(PoseGraph, SkipPairsBridgeABadPair) {
   const auto truth = truthPlacements(3);
-  std::vector<PoseEdge> edges;
-  for (int i = 0; i + 1 < 8; ++i)
-    edges.push_back(edge(truth, i, i + 1, i == 3 ? rigid(0.01, 25, -10) : Transform::Identity()));
-  const std::vector<PoseEdge> chain = edges;
-  for (int i = 0; i + 2 < 8; ++i) edges.push_back(edge(truth, i, i + 2));
-  const auto initial = chained(chain, 8);
+  std::vector<Transform> initial;
+  const std::vector<PoseEdge> edges = badPairAndSkipPairs(truth, initial);
   EXPECT_GT(errorAt(initial[7], truth[7], kBox[4]), 20.0);  // the chain is off after the bad pair
   const PoseGraphResult r = solvePoseGraph(initial, 0, edges, kBox, 2.0);
   for (int i = 0; i < 8; ++i)
@@ -108,12 +115,8 @@ TEST(PoseGraph, AffinePlacementsAreSolvedAndStayAffine) {
     s(0, 0) += strain(rng), s(0, 1) += strain(rng), s(1, 0) += strain(rng), s(1, 1) += strain(rng);
     truth[i] = truth[i] * rigid(0, 4300, 3300) * s * rigid(0, -4300, -3300);  // stretched about the box centre
   }
-  std::vector<PoseEdge> edges;
-  for (int i = 0; i + 1 < 8; ++i)
-    edges.push_back(edge(truth, i, i + 1, i == 3 ? rigid(0.01, 25, -10) : Transform::Identity()));
-  const std::vector<PoseEdge> chain = edges;
-  for (int i = 0; i + 2 < 8; ++i) edges.push_back(edge(truth, i, i + 2));
-  const auto initial = chained(chain, 8);
+  std::vector<Transform> initial;
+  const std::vector<PoseEdge> edges = badPairAndSkipPairs(truth, initial);
   EXPECT_GT(errorAt(initial[7], truth[7], kBox[4]), 20.0);
   const PoseGraphResult r = solvePoseGraph(initial, 0, edges, kBox, 2.0, 10, PoseModel::Affine);
   const PoseGraphResult rigidOnly = solvePoseGraph(initial, 0, edges, kBox, 2.0, 10, PoseModel::Rigid);
