@@ -2031,12 +2031,12 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
     <name>wsi::ui::RegisterPanel</name>
     <message>
         <location filename="../ui/register/RegisterPanel.cpp" line="+17"/>
-        <location line="+137"/>
+        <location line="+152"/>
         <source>Register</source>
         <translation>Registrieren</translation>
     </message>
     <message>
-        <location line="-136"/>
+        <location line="-151"/>
         <source>Parameters…</source>
         <translation>Parameter…</translation>
     </message>
@@ -2071,7 +2071,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+48"/>
         <source>Open a stack first.</source>
         <translation>Öffnen Sie zuerst einen Stapel.</translation>
     </message>
@@ -2081,7 +2081,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Zeichnen Sie zuerst eine ROI auf dem Referenzschnitt (ROI-Werkzeug, R).</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Starting…</source>
         <translation>Wird gestartet…</translation>
     </message>
@@ -2091,12 +2091,12 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="-41"/>
         <source>Note: %1</source>
         <translation>Hinweis: %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+56"/>
         <source>Registering</source>
         <translation>Registrierung läuft</translation>
     </message>

@@ -2016,12 +2016,12 @@ Put the slides back or correct their paths in the project file.</source>
     <name>wsi::ui::RegisterPanel</name>
     <message>
         <location filename="../ui/register/RegisterPanel.cpp" line="+17"/>
-        <location line="+137"/>
+        <location line="+152"/>
         <source>Register</source>
         <translation>配准</translation>
     </message>
     <message>
-        <location line="-136"/>
+        <location line="-151"/>
         <source>Parameters…</source>
         <translation>参数…</translation>
     </message>
@@ -2056,7 +2056,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+48"/>
         <source>Open a stack first.</source>
         <translation>请先打开一个切片堆栈。</translation>
     </message>
@@ -2066,7 +2066,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>请先在参考切片上绘制 ROI（ROI 工具，R）。</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Starting…</source>
         <translation>正在启动…</translation>
     </message>
@@ -2076,12 +2076,12 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>正在取消…</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="-41"/>
         <source>Note: %1</source>
         <translation>注意：%1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+56"/>
         <source>Registering</source>
         <translation>正在配准</translation>
     </message>

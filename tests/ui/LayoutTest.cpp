@@ -223,6 +223,20 @@ void LayoutTest::readableUnitsAndHints() {
   QCOMPARE(hint.count(), 1);
   QVERIFY(hint.at(0).at(0).toString().contains(QStringLiteral("ROI")));
   QVERIFY(app.docks->registerPanel()->progressBar()->format() != QStringLiteral("Failed"));
+  // A setting the others make ineffective is said on the panel's state line, and taken back.
+  RegistrationParams params = app.docks->registerPanel()->params();
+  params.regionalEnabled = false;
+  params.stack.skipPairs = true;
+  app.docks->registerPanel()->setParams(params);  // as the Parameters dialog does
+  QVERIFY2(app.docks->registerPanel()->stateText().contains(QStringLiteral("stack.skipPairs")),
+           qPrintable(app.docks->registerPanel()->stateText()));
+  for (QDockWidget* d : app.window.findChildren<QDockWidget*>())  // the Register tab in front, as a user sees it
+    if (d->widget() && d->widget()->isAncestorOf(app.docks->registerPanel())) d->raise();
+  QApplication::processEvents();
+  QVERIFY(app.docks->registerPanel()->grab().save(QStringLiteral(WSI_SCREENSHOT_DIR "/register-panel-note.png")));
+  params.regionalEnabled = true;
+  app.docks->registerPanel()->setParams(params);
+  QVERIFY2(app.docks->registerPanel()->stateText().isEmpty(), qPrintable(app.docks->registerPanel()->stateText()));
 }
 
 void LayoutTest::helpMenu() {

@@ -61,14 +61,32 @@ void RegisterPanel::setGroundTruthDir(const QString& dir) { m_worker->setGroundT
 
 void RegisterPanel::setSession(Session* session) {
   m_session = session;
-  if (m_session) connect(m_session, &Session::paramsChanged, this, [this] { Q_EMIT paramsChanged(params()); });
+  if (m_session)
+    connect(m_session, &Session::paramsChanged, this, [this] {
+      showNotes(params());
+      Q_EMIT paramsChanged(params());
+    });
 }
+
+// Settings that the others make ineffective (RegistrationParams::notes), shown on the state line
+// whenever the parameters change and when a run starts; a note no longer true is taken away.
+void RegisterPanel::showNotes(const RegistrationParams& params) {
+  QStringList notes;
+  for (const std::string& n : params.notes()) notes << QString::fromStdString(n);
+  const QString text = notes.isEmpty() ? QString() : tr("Note: %1").arg(notes.join(QStringLiteral("\n")));
+  if (!text.isEmpty()) m_state->setText(text);
+  else if (!m_note.isEmpty() && m_state->text() == m_note) m_state->clear();  // only our own note
+  m_note = text;
+}
+
+QString RegisterPanel::stateText() const { return m_state->text(); }
 
 const RegistrationParams& RegisterPanel::params() const { return m_session ? m_session->params() : m_params; }
 
 void RegisterPanel::setParams(const RegistrationParams& params) {
   if (m_session) m_session->setParams(params);
   else m_params = params;
+  showNotes(params);
 }
 
 void RegisterPanel::run() {
@@ -86,6 +104,7 @@ void RegisterPanel::run() {
   *m_runInputs = in;
   if (!m_worker->start(in.files, in.rois, in.params)) return;
   m_state->clear();
+  showNotes(in.params);
   m_slice.clear();
   m_bar->setRange(0, 0);  // busy until the first report
   m_bar->setFormat(tr("Starting…"));
@@ -104,10 +123,6 @@ void RegisterPanel::editParams() {
   if (dialog.exec() != QDialog::Accepted) return;
   setParams(dialog.params());
   if (!m_session) Q_EMIT paramsChanged(m_params);  // the session's signal says it otherwise
-  // Settings that the others make ineffective (RegistrationParams::notes), said where the run starts.
-  QStringList notes;
-  for (const std::string& n : dialog.params().notes()) notes << QString::fromStdString(n);
-  if (!notes.isEmpty()) m_state->setText(tr("Note: %1").arg(notes.join(QStringLiteral("\n"))));
 }
 
 namespace {

@@ -48,6 +48,7 @@ class RegisterPanel : public QWidget {
   QPushButton* runButton() const { return m_run; }
   QPushButton* cancelButton() const { return m_cancel; }
   QProgressBar* progressBar() const { return m_bar; }
+  QString stateText() const;  // the line under the bar: notes, hints, why a run failed
 
  public Q_SLOTS:
   // Starts the registration (does nothing while one runs). Emits failed() for missing input.
@@ -71,6 +72,8 @@ class RegisterPanel : public QWidget {
   void setRunning(bool running);
   void onFailed(const QString& message);
   void hint(const QString& message);  // missing input: not a failure
+  // RegistrationParams::notes on the state line (a note no longer true is taken away).
+  void showNotes(const RegistrationParams& params);
 
   Session* m_session = nullptr;
   std::function<RegistrationInput()> m_provider;
@@ -82,6 +85,7 @@ class RegisterPanel : public QWidget {
   QPushButton* m_cancel;
   QProgressBar* m_bar;
   QLabel* m_state;
+  QString m_note;   // the note showNotes last put on m_state ("" for none)
   QString m_slice;  // "slice i of n" of the pair being registered
   bool m_quiet = false;
 };
