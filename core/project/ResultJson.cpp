@@ -61,6 +61,9 @@ void roiFromJson(const Json& jr, PairReport& p, const std::string& subject, cons
     c.skipToRef = transformFromJson(k.at("skip_matrix"), subject);
     c.residualPx = k.at("residual_px").get<double>();
     c.skipResidualPx = k.at("skip_residual_px").get<double>();
+    if (k.contains("skip_fine_status"))  // absent before the skip pairs had a fine stage
+      c.skipFineStatus = nameInFile<StageStatus>(k.at("skip_fine_status").get<std::string>(), subject,
+                                                 field + ".stack.skip_fine_status");
     p.stack.push_back(c);
   }
   if (jr.contains("fine")) {

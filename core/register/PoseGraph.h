@@ -12,7 +12,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/common/Transform.h"
-#include "core/register/PoseRefine.h"  // PoseModel
+#include "core/register/PoseModel.h"
 
 namespace wsi {
 

@@ -14,6 +14,7 @@
 #include "core/common/Progress.h"
 #include "core/common/Transform.h"
 #include "core/register/PoseMetric.h"
+#include "core/register/PoseModel.h"
 
 namespace wsi {
 
@@ -39,13 +40,6 @@ struct PosePyramid {
 };
 // From the analysis image (`downsample` level-0 px per px).
 PosePyramid makePosePyramid(const cv::Mat& amount, const cv::Mat& mask, double downsample, const PoseRefineParams& p);
-
-enum class PoseModel { Rigid, Affine };
-template <>
-struct EnumNames<PoseModel> {
-  static constexpr std::pair<PoseModel, std::string_view> names[] = {{PoseModel::Rigid, "rigid"},
-                                                                     {PoseModel::Affine, "affine"}};
-};
 
 struct ScoredPose {
   Transform movingToFixed = Transform::Identity();  // level 0

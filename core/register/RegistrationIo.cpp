@@ -72,9 +72,13 @@ Json pairToJson(const StackRegistration& reg, const PairReport& p) {
     }
     if (r < p.stack.size()) {
       const StackCheck& c = p.stack[r];
-      jr["stack"] = {{"skip_fixed", c.skipFixed},     {"skip_status", toString(c.skipStatus)},
-                     {"skip_seconds", c.skipSeconds}, {"skip_matrix", transformToJson(c.skipToRef)},
-                     {"residual_px", c.residualPx},   {"skip_residual_px", c.skipResidualPx}};
+      jr["stack"] = {{"skip_fixed", c.skipFixed},
+                     {"skip_status", toString(c.skipStatus)},
+                     {"skip_seconds", c.skipSeconds},
+                     {"skip_matrix", transformToJson(c.skipToRef)},
+                     {"residual_px", c.residualPx},
+                     {"skip_residual_px", c.skipResidualPx},
+                     {"skip_fine_status", toString(c.skipFineStatus)}};
     }
     if (r < p.fine.size())
       jr["fine"] = {{"status", toString(p.fine[r].status)},

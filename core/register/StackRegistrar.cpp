@@ -185,16 +185,20 @@ class Chain {
       in.refSize0 = m_out.sizes0[m_out.reference];
       in.checkBox = false;
       const RegionalResult skip = registerRegion(in, p, m_progress);
-      Transform toRef = skip.movingToRef;
-      double seconds = skip.seconds;
+      StackCheck c;
+      c.skipFixed = before.index;
+      c.skipStatus = skip.status;
+      c.skipToRef = skip.movingToRef;
+      c.skipSeconds = skip.seconds;
       if (m_params.fine.enabled && skip.status == StageStatus::Ok) {
         const FineGate gate{&m_params.regional, before.prepared.stain, moving.prepared.stain};
-        const FineResult fine = runFineStage(*before.slide, m_out.finalToRef[r][before.index], *moving.slide, toRef,
-                                             in.roi0, m_params.fine, m_progress, gate);
-        if (fine.status == StageStatus::Ok) toRef = compose(fineToLevel0(fine, in.roi0), toRef);
-        seconds += fine.seconds;
+        const FineResult fine = runFineStage(*before.slide, m_out.finalToRef[r][before.index], *moving.slide,
+                                             skip.movingToRef, in.roi0, m_params.fine, m_progress, gate);
+        c.skipFineStatus = fine.status;
+        if (fine.status == StageStatus::Ok) c.skipToRef = compose(fineToLevel0(fine, in.roi0), skip.movingToRef);
+        c.skipSeconds += fine.seconds;
       }
-      pair.stack[r] = {before.index, skip.status, toRef, seconds, 0.0, 0.0};
+      pair.stack[r] = c;
     });
   }
 

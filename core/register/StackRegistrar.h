@@ -56,6 +56,8 @@ struct StackCheck {
   double skipSeconds = 0;
   double residualPx = 0;      // RMS disagreement of this pair with the joint solution (level-0 px)
   double skipResidualPx = 0;  // the same for the skip pair
+  // The skip pair's fine stage (with the fine stage on): Ok when skipToRef includes its result.
+  StageStatus skipFineStatus = StageStatus::Skipped;
 };
 
 // One consecutive pair: `moving` registered onto the already registered `fixed`.

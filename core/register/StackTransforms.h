@@ -23,7 +23,8 @@ struct StackTransforms {
   std::vector<RoiSpec> rois;
   std::vector<Transform> wholeToRef;                  // [slice] whole-tissue chain
   std::vector<std::vector<Transform>> regionalToRef;  // [roi][slice] after the regional stage
-  std::vector<std::vector<Transform>> finalToRef;     // [roi][slice] after fine (= regional if off)
+  // [roi][slice] after fine (= regional if off), and after the stack-level solution when it ran
+  std::vector<std::vector<Transform>> finalToRef;
   // [roi][slice], as transforms.json says them: whether the pair's status was ok (the reference
   // slice counts as ok) and the ROI's confidence. Empty when not known (every placement then ok).
   std::vector<std::vector<bool>> roiOk;

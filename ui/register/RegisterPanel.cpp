@@ -69,7 +69,8 @@ void RegisterPanel::setSession(Session* session) {
 }
 
 // Settings that the others make ineffective (RegistrationParams::notes), shown on the state line
-// whenever the parameters change and when a run starts; a note no longer true is taken away.
+// whenever the parameters change (a run's progress then takes the line); a note no longer true is
+// taken away.
 void RegisterPanel::showNotes(const RegistrationParams& params) {
   QStringList notes;
   for (const std::string& n : params.notes()) notes << QString::fromStdString(n);
@@ -86,7 +87,7 @@ const RegistrationParams& RegisterPanel::params() const { return m_session ? m_s
 void RegisterPanel::setParams(const RegistrationParams& params) {
   if (m_session) m_session->setParams(params);
   else m_params = params;
-  showNotes(params);
+  showNotes(this->params());  // those kept: a session may refuse a change
 }
 
 void RegisterPanel::run() {
@@ -104,7 +105,7 @@ void RegisterPanel::run() {
   *m_runInputs = in;
   if (!m_worker->start(in.files, in.rois, in.params)) return;
   m_state->clear();
-  showNotes(in.params);
+  m_note.clear();
   m_slice.clear();
   m_bar->setRange(0, 0);  // busy until the first report
   m_bar->setFormat(tr("Starting…"));

@@ -238,6 +238,7 @@ TEST_F(StackRegistrarTest, SkipPairsAreSolvedJointlyAndReadBack) {
       ++skips;
       EXPECT_EQ(c.skipFixed, pair.fixed - 1);
       EXPECT_EQ(c.skipStatus, StageStatus::Ok);
+      EXPECT_EQ(c.skipFineStatus, StageStatus::Skipped);  // the fine stage is off
       EXPECT_LT(c.skipResidualPx, 3.0);
     }
     EXPECT_TRUE(std::isfinite(c.residualPx));
@@ -273,17 +274,28 @@ TEST_F(StackRegistrarTest, SkipPairsWithTheFineStageSolveAffinePlacements) {
   int skips = 0;
   for (const PairReport& pair : reg.pairs) {
     ASSERT_EQ(pair.stack.size(), 1u);
-    skips += pair.stack[0].skipFixed >= 0 && pair.stack[0].skipStatus == StageStatus::Ok;
-    EXPECT_LT(pair.stack[0].residualPx, 3.0) << "pair " << pair.moving;
+    const StackCheck& c = pair.stack[0];
+    if (c.skipFixed < 0) continue;
+    ++skips;
+    EXPECT_EQ(c.skipStatus, StageStatus::Ok);
+    EXPECT_EQ(c.skipFineStatus, StageStatus::Ok) << "the skip pair's fine stage, pair " << pair.moving;
+    EXPECT_LT(c.residualPx, 3.0) << "pair " << pair.moving;
+    EXPECT_LT(c.skipResidualPx, 3.0) << "pair " << pair.moving;
   }
   EXPECT_EQ(skips, 2);
-  bool anyAffine = false;
+  bool anyAffine = false, solved = false;
   for (size_t i = 0; i < reg.files.size(); ++i) {
     const Eigen::Matrix2d l = reg.finalToRef[0][i].topLeftCorner<2, 2>();
     anyAffine = anyAffine || (l.transpose() * l - Eigen::Matrix2d::Identity()).norm() > 1e-6;
+    solved = solved || !reg.finalToRef[0][i].isApprox(chain.finalToRef[0][i], 1e-9);
     EXPECT_TRUE(reg.regionalToRef[0][i].isApprox(chain.regionalToRef[0][i], 1e-9)) << "slice " << i;
   }
   EXPECT_TRUE(anyAffine) << "the solution made the fine placements rigid";
+  EXPECT_TRUE(solved) << "the final placements are the chain's: the stack-level solution did not run";
+  const StackRegistration back = registrationFromJson(transformsToJson(reg, p), reportToJson(reg), "test");
+  ASSERT_EQ(back.pairs.size(), reg.pairs.size());
+  for (size_t i = 0; i < reg.pairs.size(); ++i)
+    EXPECT_EQ(back.pairs[i].stack.at(0).skipFineStatus, reg.pairs[i].stack[0].skipFineStatus);
   int scored = 0;
   for (const RegistrationEvaluation& ev :
        {evaluateRegistration(s_truth, reg, false), evaluateRegistration(s_truth, chain, false)})
