@@ -191,11 +191,8 @@ class Chain {
       c.skipToRef = skip.movingToRef;
       c.skipSeconds = skip.seconds;
       if (m_params.fine.enabled && skip.status == StageStatus::Ok) {
-        const FineGate gate{&m_params.regional, before.prepared.stain, moving.prepared.stain};
-        const FineResult fine = runFineStage(*before.slide, m_out.finalToRef[r][before.index], *moving.slide,
-                                             skip.movingToRef, in.roi0, m_params.fine, m_progress, gate);
+        const FineResult fine = fineStage(before, moving, skip.movingToRef, r, c.skipToRef);
         c.skipFineStatus = fine.status;
-        if (fine.status == StageStatus::Ok) c.skipToRef = compose(fineToLevel0(fine, in.roi0), skip.movingToRef);
         c.skipSeconds += fine.seconds;
       }
       pair.stack[r] = c;
@@ -219,11 +216,19 @@ class Chain {
       regional = pair.regional[r].movingToRef;
     }
     m_out.regionalToRef[r][m] = regional;
+    pair.fine[r] = fineStage(fixed, moving, regional, r, m_out.finalToRef[r][m]);
+  }
+
+  // ROI r's fine stage of `moving` (at `regional`) onto `fixed` (at its final placement), with the
+  // stain gate; `placed`: the placement it gives, the regional one when it is not Ok.
+  FineResult fineStage(const Loaded& fixed, const Loaded& moving, const Transform& regional, size_t r,
+                       Transform& placed) const {
+    const cv::Rect& box = m_out.rois[r].box0;
     const FineGate gate{&m_params.regional, fixed.prepared.stain, moving.prepared.stain};
-    pair.fine[r] = runFineStage(*fixed.slide, m_out.finalToRef[r][f], *moving.slide, regional, box, m_params.fine,
-                                m_progress, gate);
-    m_out.finalToRef[r][m] =
-        pair.fine[r].status == StageStatus::Ok ? compose(fineToLevel0(pair.fine[r], box), regional) : regional;
+    FineResult fine = runFineStage(*fixed.slide, m_out.finalToRef[r][fixed.index], *moving.slide, regional, box,
+                                   m_params.fine, m_progress, gate);
+    placed = fine.status == StageStatus::Ok ? compose(fineToLevel0(fine, box), regional) : regional;
+    return fine;
   }
 
   StackRegistration& m_out;

@@ -85,9 +85,12 @@ QString RegisterPanel::stateText() const { return m_state->text(); }
 const RegistrationParams& RegisterPanel::params() const { return m_session ? m_session->params() : m_params; }
 
 void RegisterPanel::setParams(const RegistrationParams& params) {
-  if (m_session) m_session->setParams(params);
-  else m_params = params;
-  showNotes(this->params());  // those kept: a session may refuse a change
+  if (m_session) {
+    m_session->setParams(params);  // its paramsChanged shows the notes of those it kept
+  } else {
+    m_params = params;
+    showNotes(m_params);
+  }
 }
 
 void RegisterPanel::run() {
