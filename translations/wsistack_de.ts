@@ -1201,6 +1201,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>tissue check: %1</source>
+        <translation>Gewebeprüfung: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>regional: %1</source>
         <translation>regional: %1</translation>
     </message>
@@ -1386,7 +1391,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Transformationsmodell</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Guard samples</source>
         <translation>Kontrollstichproben</translation>
     </message>
@@ -1441,7 +1446,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <translation>Max. Übereinstimmungen</translation>
     </message>
     <message>
-        <location line="-36"/>
+        <location line="-37"/>
         <source>Candidate max side</source>
         <translation>Max. Seitenlänge der Kandidaten</translation>
     </message>
@@ -1494,6 +1499,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
         <location line="+1"/>
         <source>Flag residual px</source>
         <translation>Markierungsrest px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Flag shift px</source>
+        <translation>Markierungsverschiebung px</translation>
     </message>
     <message>
         <location line="+8"/>
@@ -1812,6 +1822,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Tissue check</source>
+        <translation>Gewebeprüfung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Tissue min od</source>
         <translation>Gewebe: min. OD</translation>
     </message>
@@ -1834,7 +1849,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
 <context>
     <name>wsi::ui::ParamsDialog</name>
     <message>
-        <location filename="../ui/register/ParamsDialog.cpp" line="+75"/>
+        <location filename="../ui/register/ParamsDialog.cpp" line="+76"/>
         <source>Registration parameters</source>
         <translation>Registrierungsparameter</translation>
     </message>
@@ -2031,12 +2046,12 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
     <name>wsi::ui::RegisterPanel</name>
     <message>
         <location filename="../ui/register/RegisterPanel.cpp" line="+17"/>
-        <location line="+152"/>
+        <location line="+156"/>
         <source>Register</source>
         <translation>Registrieren</translation>
     </message>
     <message>
-        <location line="-151"/>
+        <location line="-155"/>
         <source>Parameters…</source>
         <translation>Parameter…</translation>
     </message>
@@ -2071,7 +2086,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+52"/>
         <source>Open a stack first.</source>
         <translation>Öffnen Sie zuerst einen Stapel.</translation>
     </message>
@@ -2091,12 +2106,12 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location line="-41"/>
+        <location line="-44"/>
         <source>Note: %1</source>
         <translation>Hinweis: %1</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+59"/>
         <source>Registering</source>
         <translation>Registrierung läuft</translation>
     </message>

@@ -1193,6 +1193,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>tissue check: %1</source>
+        <translation>组织检查：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>regional: %1</source>
         <translation>区域：%1</translation>
     </message>
@@ -1377,7 +1382,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>拟合模型</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Guard samples</source>
         <translation>校验采样点数</translation>
     </message>
@@ -1432,7 +1437,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>最大匹配数</translation>
     </message>
     <message>
-        <location line="-36"/>
+        <location line="-37"/>
         <source>Candidate max side</source>
         <translation>候选最大边长</translation>
     </message>
@@ -1485,6 +1490,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <location line="+1"/>
         <source>Flag residual px</source>
         <translation>标记残差 px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Flag shift px</source>
+        <translation>标记位移 px</translation>
     </message>
     <message>
         <location line="+8"/>
@@ -1803,6 +1813,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Tissue check</source>
+        <translation>组织检查</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Tissue min od</source>
         <translation>组织最小光密度</translation>
     </message>
@@ -1825,7 +1840,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
 <context>
     <name>wsi::ui::ParamsDialog</name>
     <message>
-        <location filename="../ui/register/ParamsDialog.cpp" line="+75"/>
+        <location filename="../ui/register/ParamsDialog.cpp" line="+76"/>
         <source>Registration parameters</source>
         <translation>配准参数</translation>
     </message>
@@ -2016,12 +2031,12 @@ Put the slides back or correct their paths in the project file.</source>
     <name>wsi::ui::RegisterPanel</name>
     <message>
         <location filename="../ui/register/RegisterPanel.cpp" line="+17"/>
-        <location line="+152"/>
+        <location line="+156"/>
         <source>Register</source>
         <translation>配准</translation>
     </message>
     <message>
-        <location line="-151"/>
+        <location line="-155"/>
         <source>Parameters…</source>
         <translation>参数…</translation>
     </message>
@@ -2056,7 +2071,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+52"/>
         <source>Open a stack first.</source>
         <translation>请先打开一个切片堆栈。</translation>
     </message>
@@ -2076,12 +2091,12 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>正在取消…</translation>
     </message>
     <message>
-        <location line="-41"/>
+        <location line="-44"/>
         <source>Note: %1</source>
         <translation>注意：%1</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+59"/>
         <source>Registering</source>
         <translation>正在配准</translation>
     </message>

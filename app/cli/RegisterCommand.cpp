@@ -56,7 +56,8 @@ std::vector<RoiSpec> collectRois(const RegisterOptions& o, const std::vector<std
 }
 
 // Why a pair was flagged, in one line: the pair's own message, else each ROI level that kept its
-// estimate ("v2 level 3 few-matches") or whose box still moves inside ("v1 deformed 6.2 px").
+// estimate ("v2 level 3 few-matches") or whose box still moves inside ("v1 deformed 6.2 px",
+// "v3 tissue-moves 5.1 px").
 std::string flagReason(const StackRegistration& reg, const PairReport& p) {
   if (!p.message.empty()) return p.message;
   std::string why;
@@ -67,6 +68,8 @@ std::string flagReason(const StackRegistration& reg, const PairReport& p) {
       char px[32] = "";
       if (l.issue == LevelIssue::Misaligned || l.issue == LevelIssue::Deformed)
         std::snprintf(px, sizeof px, " %.1f px", l.issue == LevelIssue::Misaligned ? m.medianPx : m.secondPx);
+      else if (l.issue == LevelIssue::TissueMoves && r < p.tissue.size())
+        std::snprintf(px, sizeof px, " %.1f px", p.tissue[r].shiftPx);
       why += (why.empty() ? "" : ", ") + reg.rois[r].name + (l.level >= 0 ? " level " + std::to_string(l.level) : "") +
              " " + toString(l.issue) + px;
     }

@@ -76,6 +76,16 @@ void roiFromJson(const Json& jr, PairReport& p, const std::string& subject, cons
     fr.message = f.at("message").get<std::string>();
     p.fine.push_back(std::move(fr));
   }
+  TissueCheck tc;  // absent in older files, with the fine stage on, and when the check did not run
+  if (jr.contains("tissue_check")) {
+    const Json& t = jr["tissue_check"];
+    tc.status = nameInFile<StageStatus>(t.at("status").get<std::string>(), subject, field + ".tissue_check.status");
+    tc.shiftPx = numberOrNan(t, "shift_px");
+    tc.flagged = t.at("flagged").get<bool>();
+    tc.seconds = t.at("seconds").get<double>();
+    tc.message = t.at("message").get<std::string>();
+  }
+  p.tissue.push_back(std::move(tc));
 }
 
 PairReport pairFromJson(const Json& j, const std::string& subject, const std::string& field) {

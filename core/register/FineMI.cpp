@@ -176,7 +176,8 @@ FineResult registerFineMI(const FineInput& input, const FineParams& params, Prog
   result.miAfter = guard.evaluate(guardSamples, p, frame, false).mi;
   const Transform fixedToMoving = frame.fixedToMoving(p);
   if (fixedToMoving.allFinite()) result.optimum = fixedToMoving.inverse();
-  if (!(result.miAfter >= result.miBefore) || !fixedToMoving.allFinite())
+  result.noGain = !(result.miAfter >= result.miBefore);
+  if (result.noGain || !fixedToMoving.allFinite())
     return finish(fallback(result, "MI did not improve on the incoming estimate (optimum within " +
                                        std::to_string(frame.maxDisplacement(p)) + " px of it)"));
   result.movingToFixed = fixedToMoving.inverse();

@@ -84,6 +84,7 @@ struct FineResult {
   double stainCostBefore = std::numeric_limits<double>::quiet_NaN();
   double stainCostAfter = std::numeric_limits<double>::quiet_NaN();
   StageStatus status = StageStatus::Skipped;
+  bool noGain = false;  // Fallback because the optimum did not beat identity by MI on the guard sample
   std::string message;
   double seconds = 0;
 };

@@ -21,6 +21,7 @@ namespace wsi {
 // Why a level kept the incoming estimate, machine-readable (LevelResult::message says it in words).
 // Inconsistent: the pair disagrees with the stack-level solution over the skip pairs (StackParams).
 // Misaligned / Deformed: the tissue inside the registered box still moves (RegionalParams::flagMisfitPx).
+// TissueMoves: an affine fit of the box moves its tissue away from the rigid result (TissueCheck.h).
 enum class LevelIssue {
   None,
   FewMatches,
@@ -29,7 +30,8 @@ enum class LevelIssue {
   PairShiftTooLarge,
   Inconsistent,
   Misaligned,
-  Deformed
+  Deformed,
+  TissueMoves
 };
 template <>
 struct EnumNames<LevelIssue> {
@@ -41,7 +43,8 @@ struct EnumNames<LevelIssue> {
       {LevelIssue::PairShiftTooLarge, "pair-shift-too-large"},
       {LevelIssue::Inconsistent, "inconsistent"},
       {LevelIssue::Misaligned, "misaligned"},
-      {LevelIssue::Deformed, "deformed"}};
+      {LevelIssue::Deformed, "deformed"},
+      {LevelIssue::TissueMoves, "tissue-moves"}};
 };
 
 struct LevelResult {

@@ -88,6 +88,12 @@ Json pairToJson(const StackRegistration& reg, const PairReport& p) {
                     {"stain_cost_after", finiteOrNull(p.fine[r].stainCostAfter)},
                     {"seconds", p.fine[r].seconds},
                     {"message", p.fine[r].message}};
+    if (r < p.tissue.size() && p.tissue[r].status != StageStatus::Skipped)
+      jr["tissue_check"] = {{"status", toString(p.tissue[r].status)},
+                            {"shift_px", finiteOrNull(p.tissue[r].shiftPx)},
+                            {"flagged", p.tissue[r].flagged},
+                            {"seconds", p.tissue[r].seconds},
+                            {"message", p.tissue[r].message}};
     rois.push_back(jr);
   }
   j["rois"] = rois;

@@ -23,6 +23,7 @@ std::vector<std::string> RegistrationParams::validate() const {
   check::nested(out, "regional", regional.validate());
   check::nested(out, "fine", fine.validate());
   check::nested(out, "stack", stack.validate());
+  check::nested(out, "tissueCheck", tissueCheck.validate());
   return out;
 }
 
@@ -163,6 +164,7 @@ class Chain {
     const size_t rois = m_out.rois.size();
     pair.regional.resize(m_params.regionalEnabled ? rois : 0);
     pair.fine.resize(rois);
+    pair.tissue.resize(rois);
     moving.roiImages.resize(rois);
     forEachRoi(rois, [&](size_t r) { registerRoi(fixed, moving, w, r, pair); });
     for (const auto& rr : pair.regional) pair.status = worst(pair.status, rr.status);
@@ -217,6 +219,27 @@ class Chain {
     }
     m_out.regionalToRef[r][m] = regional;
     pair.fine[r] = fineStage(fixed, moving, regional, r, m_out.finalToRef[r][m]);
+    if (m_params.regionalEnabled && !m_params.fine.enabled && pair.regional[r].status == StageStatus::Ok)
+      checkRoi(fixed, moving, regional, r, pair);
+  }
+
+  // The tissue check of a rigid result (core/register/TissueCheck.h); a flag is a note on the ROI's
+  // regional result, as the box check's is.
+  void checkRoi(const Loaded& fixed, const Loaded& moving, const Transform& regional, size_t r, PairReport& pair) {
+    const FineGate gate{&m_params.regional, fixed.prepared.stain, moving.prepared.stain};
+    TissueCheck& c = pair.tissue[r];
+    c = checkTissue(*fixed.slide, m_out.finalToRef[r][fixed.index], *moving.slide, regional, m_out.rois[r].box0,
+                    m_params.fine, m_params.tissueCheck, m_progress, gate);
+    if (!c.flagged) return;
+    RegionalResult& rr = pair.regional[r];
+    LevelResult note;
+    note.level = -1;
+    note.status = StageStatus::Fallback;
+    note.issue = LevelIssue::TissueMoves;
+    note.message = c.message;
+    rr.levels.push_back(note);
+    rr.status = StageStatus::Fallback;
+    rr.confidence = std::min(rr.confidence, 0.05);
   }
 
   // ROI r's fine stage of `moving` (at `regional`) onto `fixed` (at its final placement), with the

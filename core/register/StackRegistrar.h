@@ -11,6 +11,7 @@
 #include "core/register/FineMI.h"
 #include "core/register/RegionalSiftAligner.h"
 #include "core/register/StackTransforms.h"
+#include "core/register/TissueCheck.h"
 #include "core/register/WholeTissue.h"
 
 namespace wsi {
@@ -40,13 +41,15 @@ struct RegistrationParams {
   WholeTissueParams wholeTissue;
   RegionalParams regional;
   FineParams fine;
-  StackParams stack;  // used when regional is on
+  StackParams stack;              // used when regional is on
+  TissueCheckParams tissueCheck;  // used when regional is on and fine is off
   std::vector<std::string> validate() const;
   // Valid settings that have no effect with the others ("stack.skipPairs: …"), for the user to read.
   std::vector<std::string> notes() const;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RegistrationParams, reference, regionalEnabled,
-                                                minWholeTissueConfidence, wholeTissue, regional, fine, stack)
+                                                minWholeTissueConfidence, wholeTissue, regional, fine, stack,
+                                                tissueCheck)
 
 // One ROI of one pair as the stack-level solution saw it.
 struct StackCheck {
@@ -67,6 +70,7 @@ struct PairReport {
   std::vector<RegionalResult> regional;  // per ROI (empty when regional is off)
   std::vector<FineResult> fine;          // per ROI (status Skipped when fine is off)
   std::vector<StackCheck> stack;         // per ROI (empty when the stack-level solution is off)
+  std::vector<TissueCheck> tissue;       // per ROI (status Skipped when the check did not run)
   double prepareSeconds = 0;             // preparing the moving slice for whole-tissue work
   StageStatus status = StageStatus::Ok;  // worst of the stages; Failed when the slice was unreadable
   bool lowWholeConfidence = false;       // flagged: the whole-tissue search found no clearly best angle

@@ -27,6 +27,8 @@ void regionalFlags(const RegionalResult& r, std::vector<PairFlag>& out) {
     else if (l.issue == LevelIssue::Misaligned || l.issue == LevelIssue::Deformed)  // the kind names it
       out.push_back({l.issue == LevelIssue::Misaligned ? PairFlagKind::Misaligned : PairFlagKind::Deformed,
                      Text::tr("box check: %1").arg(q(l.message))});
+    else if (l.issue == LevelIssue::TissueMoves)  // shown as deformed: the tissue does not move rigidly
+      out.push_back({PairFlagKind::Deformed, Text::tr("tissue check: %1").arg(q(l.message))});
     else if (l.status == StageStatus::Fallback && l.level < 0)  // a note on the whole pair, not a level
       out.push_back({PairFlagKind::Fallback, Text::tr("regional: %1").arg(q(l.message))});
     else if (l.status == StageStatus::Fallback)

@@ -39,6 +39,7 @@ JsonForm::Options formOptions() {
              "wholeTissue",
              "regional",
              "fine",
+             "tissueCheck",
              "fine.enabled",
              "regional.levels",
              "regional.fit",

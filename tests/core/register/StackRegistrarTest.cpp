@@ -377,6 +377,55 @@ TEST_F(StackRegistrarTest, BoxesStillApartAfterRegistrationAreFlagged) {
   EXPECT_GE(misaligned, 1);
 }
 
+// The tissue check (TissueCheck.h) runs on every rigid pair: on the tiny stack the boxes follow the
+// tissue, nothing is flagged at the defaults and the shifts read back from report.json. With
+// tissueCheck.flagShiftPx below the largest shift measured, exactly the pairs above it are flagged
+// `tissue-moves`, fall back and keep their estimate. With the fine stage on, the check does not run.
+TEST_F(StackRegistrarTest, RigidResultsTheTissueDoesNotFollowAreFlagged) {
+  RegistrationParams p;
+  const StackRegistration first = registerStack(files(), {roi(1)}, p, Progress::none());
+  double largest = 0;
+  for (const PairReport& pair : first.pairs) {
+    const TissueCheck& c = pair.tissue.at(0);
+    ASSERT_EQ(c.status, StageStatus::Ok) << "pair " << pair.moving << ": " << c.message;
+    EXPECT_LT(c.shiftPx, p.tissueCheck.flagShiftPx) << "pair " << pair.moving;
+    EXPECT_FALSE(c.flagged);
+    largest = std::max(largest, c.shiftPx);
+  }
+  const StackRegistration back = registrationFromJson(transformsToJson(first, p), reportToJson(first), "test");
+  for (size_t i = 0; i < first.pairs.size(); ++i) {
+    EXPECT_EQ(back.pairs[i].tissue.at(0).status, StageStatus::Ok);
+    EXPECT_NEAR(back.pairs[i].tissue[0].shiftPx, first.pairs[i].tissue[0].shiftPx, 1e-9);
+  }
+  ASSERT_GT(largest, 0.01);
+  p.tissueCheck.flagShiftPx = largest * 0.99;
+  const StackRegistration reg = registerStack(files(), {roi(1)}, p, Progress::none());
+  int flagged = 0;
+  for (size_t i = 0; i < reg.pairs.size(); ++i) {
+    const PairReport& pair = reg.pairs[i];
+    const RegionalResult& rr = pair.regional[0];
+    const bool note = std::any_of(rr.levels.begin(), rr.levels.end(),
+                                  [](const LevelResult& l) { return l.issue == LevelIssue::TissueMoves; });
+    EXPECT_EQ(note, pair.tissue[0].shiftPx > p.tissueCheck.flagShiftPx) << "pair " << pair.moving;
+    EXPECT_EQ(note, pair.tissue[0].flagged);
+    if (note) {
+      EXPECT_EQ(rr.status, StageStatus::Fallback);
+      EXPECT_EQ(pair.status, StageStatus::Fallback);
+      EXPECT_LE(rr.confidence, 0.05);
+    }
+    flagged += note;
+    EXPECT_TRUE(reg.regionalToRef[0][i + 1].isApprox(first.regionalToRef[0][i + 1], 1e-9)) << "the estimate is kept";
+  }
+  EXPECT_GE(flagged, 1);
+  const StackRegistration flaggedBack = registrationFromJson(transformsToJson(reg, p), reportToJson(reg), "test");
+  for (size_t i = 0; i < reg.pairs.size(); ++i)
+    EXPECT_EQ(flaggedBack.pairs[i].tissue[0].flagged, reg.pairs[i].tissue[0].flagged);
+
+  p.fine.enabled = true;
+  const StackRegistration fine = registerStack(files(), {roi(1)}, p, Progress::none());
+  for (const PairReport& pair : fine.pairs) EXPECT_EQ(pair.tissue.at(0).status, StageStatus::Skipped);
+}
+
 // A box smaller than regional.minContextPx is registered on a larger context: the report keeps the
 // context box (and reads it back), the result is for the drawn box and still accurate.
 TEST_F(StackRegistrarTest, SmallBoxIsRegisteredOnAnEnlargedContext) {

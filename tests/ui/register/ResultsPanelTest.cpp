@@ -87,6 +87,17 @@ std::shared_ptr<const StackRegistration> fakeRegistration(int slices, int rois) 
     p.regional[0].misfit.medianPx = 0.8, p.regional[0].misfit.maxPx = 9.5, p.regional[0].misfit.blocks = 1;
     p.regional[0].status = p.regional[1].status = p.status = StageStatus::Fallback;  // as core flags them
   }
+  // Slice 2 onto 1: vessel 2's rigid result does not follow the tissue (the tissue check).
+  for (PairReport& p : reg->pairs) {
+    if (p.moving != 2 || rois < 2) continue;
+    LevelResult note;
+    note.level = -1;
+    note.status = StageStatus::Fallback;
+    note.issue = LevelIssue::TissueMoves;
+    note.message = "an affine fit moves the tissue around the vessel 6.4 px from the rigid result";
+    p.regional[1].levels.push_back(note);
+    p.regional[1].status = p.status = StageStatus::Fallback;
+  }
   return reg;
 }
 
@@ -143,6 +154,16 @@ void ResultsPanelTest::rowsSeriesAndStats() {
       panel.table()->item(6, ResultsPanel::Agreement)->toolTip().contains(QStringLiteral("0.8 px (median of 1 block")));
   QCOMPARE(panel.table()->item(6, ResultsPanel::Flags)->text(), QStringLiteral("deformed"));
   QCOMPARE(panel.table()->item(5, ResultsPanel::Flags)->text(), QString());
+  // The tissue check's flag reads as deformed, its note in the tool tip.
+  int tissueRows = 0;
+  for (int row = 0; row < panel.table()->rowCount(); ++row) {
+    const QTableWidgetItem* flags = panel.table()->item(row, ResultsPanel::Flags);
+    if (!flags->toolTip().contains(QStringLiteral("tissue check: an affine fit moves the tissue"))) continue;
+    ++tissueRows;
+    QCOMPARE(flags->text(), QStringLiteral("deformed"));
+    QCOMPARE(panel.table()->item(row, ResultsPanel::Roi)->text(), QStringLiteral("vessel 2"));
+  }
+  QCOMPARE(tissueRows, 1);
   const auto series = panel.chart()->series();
   QCOMPARE(series.size(), 2);
   auto* first = qobject_cast<QLineSeries*>(series[0]);
