@@ -21,17 +21,26 @@ import statistics
 def rows_of(reg):
     ev = json.load(open(os.path.join(reg, "evaluation.json")))
     report = json.load(open(os.path.join(reg, "report.json")))
+    # evaluate's pair i is sections i and i + 1, whatever the reference; the report lists pairs in
+    # the order they were registered.
+    by_section = {min(p["fixed"], p["moving"]): p for p in report["pairs"]}
     for v in ev["vessels"]:
         ours, truth = v["variants"]["regional"], v["variants"]["truth"]
-        for i, pair in enumerate(report["pairs"][: len(ours["pair_tre_px"])]):
-            roi = next(r for r in pair["rois"] if r["roi"] == v["vessel"])
+        for i in range(len(ours["pair_tre_px"])):
+            pair = by_section.get(i)
+            roi = next((r for r in pair["rois"] if r["roi"] == v["vessel"]), None) if pair else None
+            values = [ours["pair_tre_px"][i], truth["pair_tre_px"][i], (ours.get("tissue_pair_tre_px") or [None] * (i + 1))[i],
+                      (truth.get("tissue_pair_tre_px") or [None] * (i + 1))[i]]
+            if roi is None or "regional" not in roi or None in values:
+                continue  # a failed pair, or ground truth without tissue landmarks
             issues = [l["issue"] for l in roi["regional"]["levels"] if l["issue"] != "none"]
+            flagged = roi["regional"]["status"] != "ok"
             yield {
-                "id": f"{reg} {v['vessel']} {pair['moving']}->{pair['fixed']}",
-                "centre": ours["pair_tre_px"][i], "truth_centre": truth["pair_tre_px"][i],
-                "tissue": ours["tissue_pair_tre_px"][i], "truth_tissue": truth["tissue_pair_tre_px"][i],
-                "flagged": roi["regional"]["status"] != "ok",
-                "other_flag": roi["regional"]["status"] != "ok" and "tissue-moves" not in issues,
+                "id": f"{reg} {v['vessel']} slice {pair['moving'] + 1} onto {pair['fixed'] + 1}",
+                "centre": values[0], "truth_centre": values[1], "tissue": values[2], "truth_tissue": values[3],
+                "flagged": flagged,
+                # flagged for something else than the tissue check (kept when --sweep re-reads it)
+                "other_flag": flagged and not (issues and all(x == "tissue-moves" for x in issues)),
                 "shift": roi.get("tissue_check", {}).get("shift_px"),
             }
 

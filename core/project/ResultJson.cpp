@@ -136,7 +136,7 @@ StackRegistration registrationFromJson(const Json& transforms, const Json& repor
       const int n = int(reg.files.size());
       if (p.fixed < 0 || p.fixed >= n || p.moving < 0 || p.moving >= n)
         throw IoError(subject, "report.pairs[" + std::to_string(k) + "]: slice index out of range");
-      if (p.regional.size() > reg.rois.size() || p.fine.size() > reg.rois.size())
+      if (p.regional.size() > reg.rois.size() || p.fine.size() > reg.rois.size() || p.tissue.size() > reg.rois.size())
         throw IoError(subject, "report.pairs[" + std::to_string(k) + "]: more ROIs than the transforms list");
     }
   } catch (const nlohmann::json::exception& e) {

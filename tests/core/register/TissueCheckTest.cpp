@@ -26,20 +26,23 @@ TEST(TissueCheck, CentralShiftIsTheMeanMotionOfTheBoxsCentralHalf) {
   EXPECT_NEAR(centralShiftPx(rigidAbout(turn, 300, 600, 0, 0), box), expected, 1e-9);
 }
 
-// Two sections of the same textured tissue, the moving one stretched 4 % about the ROI centre. A
-// rigid result (here identity) cannot follow the stretch: the check measures about the stretch's
-// own shift and flags it. Where the moving section is the fixed one, nothing is flagged.
+// Two sections of the same textured tissue, the moving one turned 3° and stretched 4 % about the ROI
+// centre. The right rigid result (the turn) cannot follow the stretch: the check, measured after it,
+// reads about the stretch's own shift and flags it. Where the result is the whole motion, nothing is
+// flagged.
 TEST(TissueCheck, FlagsARigidResultThatTheTissueDoesNotFollow) {
   const cv::Size size(900, 860);
   const cv::Mat fixed = test::texturedImage(size, 5);
   const cv::Rect roi(150, 130, 600, 600);
   const cv::Point2d c(450, 430);
-  Transform stretch = identity();  // section point p shows the fixed content at stretch(p)
+  Transform stretch = identity();
   stretch(0, 0) = stretch(1, 1) = 1.04;
   stretch(0, 2) = c.x * (1 - 1.04);
   stretch(1, 2) = c.y * (1 - 1.04);
+  const Transform turn = rigidAbout(0.05, c.x, c.y, 0, 0);
+  const Transform motion = turn * stretch;  // section point p shows the fixed content at motion(p)
   cv::Mat moving;
-  cv::warpAffine(fixed, moving, toCvAffine(stretch), size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT,
+  cv::warpAffine(fixed, moving, toCvAffine(motion), size, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT,
                  cv::Scalar::all(255));
   const SlidePtr f = openSlide(test::writePng(fixed, "check-fixed.png"));
   const SlidePtr m = openSlide(test::writePng(moving, "check-stretched.png"));
@@ -49,15 +52,13 @@ TEST(TissueCheck, FlagsARigidResultThatTheTissueDoesNotFollow) {
   const double truth = centralShiftPx(stretch, roi);
   ASSERT_GT(truth, params.flagShiftPx);
 
-  const TissueCheck moved =
-      checkTissue(*f, identity(), *m, identity(), roi, FineParams{}, params, Progress::none(), gate);
+  const TissueCheck moved = checkTissue(*f, identity(), *m, turn, roi, FineParams{}, params, Progress::none(), gate);
   ASSERT_EQ(moved.status, StageStatus::Ok) << moved.message;
   EXPECT_NEAR(moved.shiftPx, truth, 0.25 * truth);
   EXPECT_TRUE(moved.flagged);
   EXPECT_NE(moved.message.find("estimate kept"), std::string::npos) << moved.message;
 
-  const TissueCheck same =
-      checkTissue(*f, identity(), *f, identity(), roi, FineParams{}, params, Progress::none(), gate);
+  const TissueCheck same = checkTissue(*f, identity(), *m, motion, roi, FineParams{}, params, Progress::none(), gate);
   ASSERT_EQ(same.status, StageStatus::Ok) << same.message;
   EXPECT_LT(same.shiftPx, 1.0);
   EXPECT_FALSE(same.flagged);
