@@ -31,6 +31,11 @@ std::vector<std::string> RegistrationParams::notes() const {
   std::vector<std::string> out;
   if (stack.skipPairs && !regionalEnabled)
     out.push_back("stack.skipPairs: no effect without the regional stage (the stack-level solution is over ROI pairs)");
+  // The check is on by default: only a setting the user changed is worth a note.
+  if ((fine.enabled || !regionalEnabled) && Json(tissueCheck) != Json(TissueCheckParams{}))
+    out.push_back(std::string("tissueCheck: no effect ") +
+                  (regionalEnabled ? "with the fine stage on (the result is then the affine fit it would check)"
+                                   : "without the regional stage (it checks the ROI results)"));
   return out;
 }
 

@@ -458,7 +458,7 @@ TEST_F(StackRegistrarTest, SmallBoxIsRegisteredOnAnEnlargedContext) {
 
 // The stack-level solution runs only over the regional stage's ROI pairs; a setting that has no
 // effect is said, not silently dropped (the CLI prints these notes).
-TEST(RegistrationParamsNotes, SkipPairsWithoutEffectIsSaid) {
+TEST(RegistrationParamsNotes, SettingsWithoutEffectAreSaid) {
   RegistrationParams p;
   EXPECT_TRUE(p.notes().empty());
   p.stack.skipPairs = true;
@@ -469,5 +469,12 @@ TEST(RegistrationParamsNotes, SkipPairsWithoutEffectIsSaid) {
   ASSERT_EQ(p.notes().size(), 1u);
   EXPECT_NE(p.notes()[0].find("regional stage"), std::string::npos) << p.notes()[0];
   p.stack.skipPairs = false;
+  EXPECT_TRUE(p.notes().empty());
+  // The tissue check, on by default, is noted only when a setting of it was changed.
+  p.regionalEnabled = true;
+  p.tissueCheck.flagShiftPx = 3;
+  ASSERT_EQ(p.notes().size(), 1u);
+  EXPECT_NE(p.notes()[0].find("tissueCheck: no effect with the fine stage on"), std::string::npos) << p.notes()[0];
+  p.fine.enabled = false;
   EXPECT_TRUE(p.notes().empty());
 }
