@@ -35,16 +35,10 @@ JsonForm::Options formOptions() {
   o.choices = ParamsDialog::stringChoices();
   o.hidden = {"reference"};
   // Pipeline order for the sections; the most used settings first inside them.
-  o.first = {"regionalEnabled",
-             "wholeTissue",
-             "regional",
-             "fine",
-             "tissueCheck",
-             "fine.enabled",
-             "regional.levels",
-             "regional.fit",
-             "regional.cost",
-             "wholeTissue.analysisMaxSide"};
+  o.first = {// the sections, in pipeline order
+             "regionalEnabled", "wholeTissue", "regional", "fine", "tissueCheck",
+             // the most used settings
+             "fine.enabled", "regional.levels", "regional.fit", "regional.cost", "wholeTissue.analysisMaxSide"};
   return o;
 }
 
