@@ -1201,11 +1201,12 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+103"/>
         <source>tissue check: %1</source>
         <translation>Gewebeprüfung: %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-101"/>
         <source>regional: %1</source>
         <translation>regional: %1</translation>
     </message>
@@ -1316,6 +1317,11 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
             <numerusform>nach der Registrierung noch versetzt: %1 px (Median von %n Block), höchstens %2 px</numerusform>
             <numerusform>nach der Registrierung noch versetzt: %1 px (Median von %n Blöcken), höchstens %2 px</numerusform>
         </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>tissue check: an affine fit moves the box&apos;s central half %1 px from this result</source>
+        <translation>Gewebeprüfung: eine affine Anpassung verschiebt die mittlere Hälfte der Box um %1 px gegenüber diesem Ergebnis</translation>
     </message>
 </context>
 <context>
@@ -1849,7 +1855,7 @@ Aufruf: wsistack [ORDNER | DATEIEN…] [--roi x,y,w,h[,Name]]…</translation>
 <context>
     <name>wsi::ui::ParamsDialog</name>
     <message>
-        <location filename="../ui/register/ParamsDialog.cpp" line="+76"/>
+        <location filename="../ui/register/ParamsDialog.cpp" line="+70"/>
         <source>Registration parameters</source>
         <translation>Registrierungsparameter</translation>
     </message>
@@ -2243,7 +2249,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Wie weit das Paar von der über alle Paare und die Sprungpaare gelösten Lage abweicht (Registrieren ▸ Parameter… ▸ Stapel ▸ Sprungpaare); leer, wenn das ausgeschaltet ist.</translation>
     </message>
     <message>
-        <location line="+131"/>
+        <location line="+132"/>
         <source>Skip pair onto slice %1: %2 px from the solution</source>
         <translation>Sprungpaar auf Schnitt %1: %2 px von der Lösung</translation>
     </message>
@@ -2261,7 +2267,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>Dice: noch keine Lumenmasken — segmentieren (3D-Gefäß ▸ Lumen segmentieren) oder importieren (Datei ▸ Lumenmasken importieren…).</translation>
     </message>
     <message>
-        <location line="-173"/>
+        <location line="-174"/>
         <source>Fine</source>
         <translation>Fein</translation>
     </message>
@@ -2292,13 +2298,13 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../ui/results/ResultsPanel.cpp" line="+117"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+118"/>
         <source>%1–%2</source>
         <translation>%1–%2</translation>
     </message>
     <message>
         <location line="+11"/>
-        <location filename="../ui/results/ResultsPanel.cpp" line="-164"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="-165"/>
         <source>Dice</source>
         <translation>Dice</translation>
     </message>
@@ -2318,7 +2324,7 @@ Legen Sie die Schnittdateien an ihren Ort zurück oder korrigieren Sie ihre Pfad
         <translation>%1 → %2</translation>
     </message>
     <message numerus="yes">
-        <location line="+35"/>
+        <location line="+36"/>
         <source>%n slices registered onto slice %1 in %2 s</source>
         <translation>
             <numerusform>%n Schnitt in %2 s auf Schnitt %1 registriert</numerusform>

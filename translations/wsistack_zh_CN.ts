@@ -1193,11 +1193,12 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+103"/>
         <source>tissue check: %1</source>
         <translation>组织检查：%1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-101"/>
         <source>regional: %1</source>
         <translation>区域：%1</translation>
     </message>
@@ -1307,6 +1308,11 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
         <translation>
             <numerusform>配准后仍相差：%1 px（%n 个块的中位数），最多 %2 px</numerusform>
         </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>tissue check: an affine fit moves the box&apos;s central half %1 px from this result</source>
+        <translation>组织检查：仿射拟合使框的中央一半相对此结果移动 %1 px</translation>
     </message>
 </context>
 <context>
@@ -1840,7 +1846,7 @@ Usage: wsistack [DIR | FILES…] [--roi x,y,w,h[,name]]…</source>
 <context>
     <name>wsi::ui::ParamsDialog</name>
     <message>
-        <location filename="../ui/register/ParamsDialog.cpp" line="+76"/>
+        <location filename="../ui/register/ParamsDialog.cpp" line="+70"/>
         <source>Registration parameters</source>
         <translation>配准参数</translation>
     </message>
@@ -2228,7 +2234,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>该切片对与基于所有切片对和跳对联合求解的位置相差多远（配准 ▸ 参数… ▸ 堆栈 ▸ 跳对）；关闭时为空。</translation>
     </message>
     <message>
-        <location line="+131"/>
+        <location line="+132"/>
         <source>Skip pair onto slice %1: %2 px from the solution</source>
         <translation>跳对配准到切片 %1：距解 %2 px</translation>
     </message>
@@ -2245,7 +2251,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>Dice：尚无管腔掩膜——请分割（三维血管 ▸ 分割管腔）或导入（文件 ▸ 导入管腔掩膜…）。</translation>
     </message>
     <message>
-        <location line="-173"/>
+        <location line="-174"/>
         <source>Fine</source>
         <translation>精细</translation>
     </message>
@@ -2276,13 +2282,13 @@ Put the slides back or correct their paths in the project file.</source>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../ui/results/ResultsPanel.cpp" line="+117"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="+118"/>
         <source>%1–%2</source>
         <translation>%1–%2</translation>
     </message>
     <message>
         <location line="+11"/>
-        <location filename="../ui/results/ResultsPanel.cpp" line="-164"/>
+        <location filename="../ui/results/ResultsPanel.cpp" line="-165"/>
         <source>Dice</source>
         <translation>Dice</translation>
     </message>
@@ -2302,7 +2308,7 @@ Put the slides back or correct their paths in the project file.</source>
         <translation>%1 → %2</translation>
     </message>
     <message numerus="yes">
-        <location line="+35"/>
+        <location line="+36"/>
         <source>%n slices registered onto slice %1 in %2 s</source>
         <translation>
             <numerusform>%n 张切片已在 %2 秒内配准到切片 %1</numerusform>

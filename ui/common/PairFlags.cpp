@@ -106,7 +106,7 @@ QString agreementText(const RegionalResult& regional) {
   return parts.join(QStringLiteral(" | "));
 }
 
-QString levelDetails(const RegionalResult& regional) {
+QString levelDetails(const RegionalResult& regional, const TissueCheck* check) {
   QStringList lines;
   for (const LevelResult& l : regional.levels)
     if (l.level >= 0)
@@ -127,6 +127,11 @@ QString levelDetails(const RegionalResult& regional) {
     lines << Text::tr("still apart after registration: %1 px (median of %n block(s)), %2 px at most", "", m.blocks)
                  .arg(locale.toString(m.medianPx, 'f', 1), locale.toString(m.maxPx, 'f', 1));
   }
+  if (check && check->status == StageStatus::Ok)
+    lines << Text::tr("tissue check: an affine fit moves the box's central half %1 px from this result")
+                 .arg(QLocale().toString(check->shiftPx, 'f', 1));
+  else if (check && check->status == StageStatus::Fallback)
+    lines << Text::tr("tissue check: %1").arg(q(check->message));
   return lines.join(QLatin1Char('\n'));
 }
 

@@ -29,8 +29,9 @@ std::vector<PairFlag> diceFlags(const std::vector<DiceSeries>& series, const std
 
 // Per level, coarse to fine: the share of the triple proposals that agree with the chosen one
 // ("92 % | 85 % | kept"; "kept" = the incoming estimate was kept), and a tooltip with the matches
-// (capped at RegionalParams::maxMatches) of how many key points, and the box's residual misfit.
+// (capped at RegionalParams::maxMatches) of how many key points, the box's residual misfit and,
+// when `check` ran, what the tissue check measured.
 QString agreementText(const RegionalResult& regional);
-QString levelDetails(const RegionalResult& regional);
+QString levelDetails(const RegionalResult& regional, const TissueCheck* check = nullptr);
 
 }  // namespace wsi::ui

@@ -184,7 +184,8 @@ void ResultsPanel::fillTable() {
       if (r < p.regional.size()) {
         m_table->setItem(row, Regional, item(status(p.regional[r].status), p.regional[r].status != StageStatus::Ok));
         m_table->setItem(row, Agreement, item(agreementText(p.regional[r])));
-        m_table->item(row, Agreement)->setToolTip(levelDetails(p.regional[r]));
+        m_table->item(row, Agreement)
+            ->setToolTip(levelDetails(p.regional[r], r < p.tissue.size() ? &p.tissue[r] : nullptr));
       } else {
         m_table->setItem(row, Regional, item(status(StageStatus::Skipped)));
         m_table->setItem(row, Agreement, item(QString()));

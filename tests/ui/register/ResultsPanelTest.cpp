@@ -97,6 +97,10 @@ std::shared_ptr<const StackRegistration> fakeRegistration(int slices, int rois) 
     note.message = "an affine fit moves the tissue around the vessel 6.4 px from the rigid result";
     p.regional[1].levels.push_back(note);
     p.regional[1].status = p.status = StageStatus::Fallback;
+    p.tissue.assign(size_t(rois), TissueCheck{});
+    p.tissue[1].status = StageStatus::Ok;
+    p.tissue[1].shiftPx = 6.4;
+    p.tissue[1].flagged = true;
   }
   return reg;
 }
@@ -162,6 +166,8 @@ void ResultsPanelTest::rowsSeriesAndStats() {
     ++tissueRows;
     QCOMPARE(flags->text(), QStringLiteral("deformed"));
     QCOMPARE(panel.table()->item(row, ResultsPanel::Roi)->text(), QStringLiteral("vessel 2"));
+    const QString measured = panel.table()->item(row, ResultsPanel::Agreement)->toolTip();
+    QVERIFY2(measured.contains(QStringLiteral("central half 6.4 px from this result")), qPrintable(measured));
   }
   QCOMPARE(tissueRows, 1);
   const auto series = panel.chart()->series();
